@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.22)
+project(fmbd VERSION 0.1.0 LANGUAGES C CXX)
+
+# Flexible multibody dynamics toolkit: FE component modes (fem, modes) and the
+# multibody engine that consumes them (multibody). One library per folder,
+# dependencies one way: fem <- modes <- multibody (multibody never includes fem).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wno-deprecated-copy -Wno-class-memaccess)
+
+option(FMBD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FMBD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+
+# Spectra 1.0 is header-only; Debian ships its CMake config.
+find_package(Spectra 1.0 QUIET)
+if(NOT TARGET Spectra::Spectra)
+  find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
+  add_library(Spectra::Spectra INTERFACE IMPORTED)
+  target_include_directories(Spectra::Spectra INTERFACE ${SPECTRA_INCLUDE_DIR})
+endif()
+
+# CHOLMOD (SuiteSparse 5.x in Debian 12 has no CMake config).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(SuiteSparse::CHOLMOD INTERFACE IMPORTED)
+target_include_directories(SuiteSparse::CHOLMOD INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(SuiteSparse::CHOLMOD INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
+
+# gmsh SDK (libgmsh-dev): the C++ API header gmsh.h.
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+add_library(gmsh::gmsh INTERFACE IMPORTED)
+target_include_directories(gmsh::gmsh INTERFACE ${GMSH_INCLUDE_DIR})
+target_link_libraries(gmsh::gmsh INTERFACE ${GMSH_LIBRARY})
+
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 QUIET)
+if(NOT TARGET CLI11::CLI11)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
+
+add_subdirectory(fem)
+add_subdirectory(modes)
+add_subdirectory(multibody)
+add_subdirectory(tools)
+
+if(FMBD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(FMBD_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(tools/bench)
+  endif()
+endif()

@@ -1,0 +1,38 @@
+#pragma once
+// Two-node 3D beam element, Euler-Bernoulli or Timoshenko (shear correction
+// factors ky, kz), in model axes. 12 DOFs: node 1 (u, theta), node 2 (u, theta).
+//
+// Stiffness: exact for the static Timoshenko beam (shear parameter
+// Phi = 12 E I / (k G A L^2); Phi = 0 gives Euler-Bernoulli).
+// Consistent mass: translational inertia with the cubic (shear-corrected)
+// interpolation plus rotary inertia rho*I of the section and polar rho*(Iy+Iz)
+// for torsion. Lumped mass: half the mass at each node with a rotary inertia
+// that keeps the element's rigid inertia about its centre.
+#include <Eigen/Core>
+
+#include "fem/model.hpp"
+
+namespace fmbd::fem {
+
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+
+/// Element axes: rows are e_x, e_y, e_z in model axes (a rotation matrix).
+/// Throws InputError when the element has zero length or `v` is parallel to it.
+Mat3 beam_axes(const Vec3& x1, const Vec3& x2, const Vec3& v);
+
+/// Stiffness in model axes. Throws InputError for non-positive E, A, Iy, Iz, J
+/// (and k for Timoshenko), zero length or a parallel orientation vector.
+Mat12 beam_stiffness(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamSection& sec);
+
+/// Mass in model axes, consistent or lumped, rotary inertia included.
+Mat12 beam_mass(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamSection& sec,
+                MassFormulation form);
+
+/// Translational displacement field of the element at natural coordinate
+/// xi in [0, 1] (0 at node 1): u(xi) = N(xi) * d, N is 3x12 in model axes,
+/// the same interpolation the consistent mass matrix uses. Needed for the
+/// modal integrals by element quadrature.
+Eigen::Matrix<double, 3, 12> beam_translation_shape(const Vec3& x1, const Vec3& x2, const Material& mat,
+                                                    const BeamSection& sec, double xi);
+
+}  // namespace fmbd::fem

@@ -1,0 +1,46 @@
+#pragma once
+// Lowest modes of K x = w^2 M x by Spectra's shift-invert Lanczos
+// (SymGEigsShiftSolver, ShiftInvert mode) over a CHOLMOD factorisation of
+// K - sigma M with sigma < 0, so the factor is positive definite for free-free
+// and pinned sets as well. Modes are mass-normalised (x^T M x = 1).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fem/assembly.hpp"
+
+namespace fmbd::fem {
+
+struct EigenRequest {
+  int num_modes = 0;         ///< elastic modes wanted (0: use cutoff only)
+  double cutoff_hz = 0;      ///< all elastic modes below this (0: use num_modes only)
+  int expected_rigid = 0;    ///< rigid-body modes the constraints imply
+  double shift = 0;          ///< sigma (< 0); 0 selects it automatically
+  double tolerance = 1e-10;  ///< Lanczos relative tolerance
+  int max_iterations = 2000; ///< Lanczos restarts
+  double rigid_tolerance = 1e-6;  ///< |f| below this times the first elastic f counts as rigid
+  std::function<void(const std::string&)> progress;  ///< optional progress lines
+  std::function<std::string(int)> dof_label;         ///< optional labels for diagnostics
+};
+
+struct EigenSolution {
+  Eigen::VectorXd omega2;          ///< elastic eigenvalues w^2, ascending
+  Eigen::MatrixXd modes;           ///< elastic modes (columns), mass-normalised
+  Eigen::VectorXd residual;        ///< ||K x - w^2 M x|| / ||K x|| per elastic mode
+  Eigen::VectorXd rigid_omega2;    ///< eigenvalues classed as rigid
+  Eigen::MatrixXd rigid_modes;     ///< rigid modes (mass-normalised)
+  double shift = 0;                ///< sigma used
+  int lanczos_iterations = 0;
+  int operator_applications = 0;   ///< forward-backward solves
+  int factorizations = 0;
+  std::vector<std::string> warnings;
+  Eigen::VectorXd frequency_hz() const;
+};
+
+/// Throws NumericalError when the factorisation fails (naming the DOF where the
+/// pivot failed), Lanczos does not converge, or when more near-zero modes are
+/// found than `expected_rigid` (a mechanism; the DOFs that move most are named).
+/// Fewer near-zero modes than expected is a loud warning in `warnings`.
+EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const EigenRequest& request);
+
+}  // namespace fmbd::fem

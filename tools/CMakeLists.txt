@@ -1,0 +1,10 @@
+# Command-line programs. Each tools/<name>.cpp with a main() becomes a program.
+file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${TOOL_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE fmbd_modes CLI11::CLI11 nlohmann_json::nlohmann_json)
+  if(TARGET fmbd_multibody)
+    target_link_libraries(${name} PRIVATE fmbd_multibody)
+  endif()
+endforeach()
