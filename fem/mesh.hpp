@@ -2,6 +2,12 @@
 // Mesh input through the gmsh API: `.msh` (format 4) files, or `.geo` files
 // meshed by the API. Physical groups name element sets (curves: beams,
 // surfaces: shells) and node sets (points, or the nodes of any group).
+//
+// Only what the Physical groups hold is read: nodes that no Physical group's
+// element uses, and entities meshed but in no Physical group (e.g. circle
+// centres), are ignored. Node indices are dense, 0..N-1, in ascending gmsh
+// node tag order; `node_tags[i]` is the gmsh tag of node i.
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -11,8 +17,8 @@
 namespace fmbd::fem {
 
 struct MeshElement {
-  int num_nodes = 0;                 ///< 2 (line), 3 (triangle), 4 (quadrilateral), 1 (point)
-  std::array<int, 4> nodes{};        ///< node indices
+  int num_nodes = 0;                 ///< 1 (point), 2 (line), 3 (triangle), 4 (quadrilateral)
+  std::array<int, 4> nodes{};        ///< node indices, gmsh ordering (counter-clockwise for faces)
   long tag = 0;                      ///< gmsh element tag
 };
 
@@ -24,22 +30,32 @@ struct MeshGroup {
 };
 
 struct Mesh {
-  std::string source;
-  std::vector<Vec3> nodes;
-  std::vector<long> node_tags;
+  std::string source;                       ///< the file read
+  std::vector<Vec3> nodes;                  ///< positions, in the file's length unit
+  std::vector<long> node_tags;              ///< gmsh node tag of each node
   std::map<std::string, MeshGroup> groups;  ///< by Physical group name
+
+  /// The named group; throws InputError naming the source and listing the groups.
+  const MeshGroup& group(const std::string& name) const;
+  /// "a, b, c": the group names, for messages.
+  std::string group_names() const;
 };
 
 struct MeshOptions {
-  double element_size = 0;   ///< .geo only: overrides the characteristic length when > 0
-  int element_order = 1;     ///< only linear elements are supported
-  bool recombine = false;    ///< .geo only: recombine triangles into quadrilaterals
+  double element_size = 0;   ///< .geo only: maximum element size when > 0 (Mesh.MeshSizeMax)
+  bool recombine = false;    ///< .geo only: recombine triangles into quadrilaterals (Mesh.RecombineAll)
+  /// .geo only: values for the file's DefineConstant parameters, by variable
+  /// name, as `gmsh -setnumber name value` (e.g. {"n_along", 60}).
+  std::map<std::string, double> parameters;
 };
 
-/// Reads `path` (.msh v4, or .geo meshed in 1D/2D by gmsh). Throws InputError
-/// naming the file when it cannot be read, has no Physical groups, has unnamed
-/// Physical groups, or holds element types the solver does not support (naming
-/// the type, the group and an element).
+/// Reads `path` (.msh v4, or .geo meshed by gmsh up to the model's dimension).
+/// Supported elements: 1-node points, 2-node lines, 3-node triangles, 4-node
+/// quadrilaterals. Throws InputError naming the file when it cannot be read or
+/// parsed, has no Physical groups, has an unnamed Physical group, uses one name
+/// for two groups, or holds element types the solver does not support (naming
+/// the type, the group and an element). gmsh's global state is guarded: calls
+/// are serialised and gmsh is finalised on every path out.
 Mesh read_mesh(const std::string& path, const MeshOptions& options = {});
 
 }  // namespace fmbd::fem

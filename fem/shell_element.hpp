@@ -1,35 +1,81 @@
 #pragma once
-// Flat shell elements in model axes: the 4-node MITC4 quadrilateral (assumed
-// transverse shear strains, free of shear locking; membrane by ... see source)
-// and a 3-node triangle, both with a drilling stiffness. 6 DOFs per node.
-// Element axes from the mesh: normal from the node ordering (counter-clockwise).
+// Flat shell elements in model axes, 6 DOFs per node (ux, uy, uz, rx, ry, rz):
+//
+//  * 4-node quadrilateral: MITC4 bending and transverse shear (Dvorkin & Bathe
+//    1984: covariant shear strains tied at the edge midpoints, so no shear
+//    locking) + QM6 membrane (Taylor, Beresford & Wilson 1976 incompatible
+//    modes, condensed) so in-plane bending of rectangles and parallelograms is
+//    exact (no in-plane shear locking of the bilinear membrane).
+//  * 3-node triangle: MITC3 bending and shear (Lee & Bathe 2004: constant
+//    tangential shear per edge, i.e. the lowest-order edge-element space) +
+//    Allman (1984) membrane, whose quadratic edge-normal displacement is driven
+//    by the drilling rotations.
+//  * Drilling: the Hughes-Brezzi (1989) term  gamma t int (rz - omega(u))^2 dA,
+//    omega(u) = (v,x - u,y)/2 the in-plane rotation of the membrane field
+//    (incompatible modes included), gamma = kShellDrillingRatio * G. It
+//    vanishes for rigid motions and constant strains, so rigid-body modes and
+//    patch tests stay exact, and makes flat assemblies non-singular.
+//
+// Element axes: e3 = unit normal from the node ordering (counter-clockwise
+// about e3): (x2-x1) x (x3-x1) for the triangle, (x3-x1) x (x4-x2) for the
+// quadrilateral; e1 along the element's xi direction ((x2+x3-x1-x4), projected);
+// e2 = e3 x e1. A warped quadrilateral is projected onto its mean plane (through
+// the node centroid, normal e3); the nodes sit at +-h from it and the element is
+// attached to them by rigid offsets (u_p = u + r x (p - x)), which keeps the six
+// rigid-body modes exact. Accepted warp: h / sqrt(A) <= kShellMaxWarp.
+//
+// Material: isotropic, plane stress; transverse shear factor 5/6.
+// Mass (consistent): translations rho t int N^T N dA with the (bi)linear N of
+// shell_translation_shape; rotary inertia rho t^3/12 int N^T N dA for the two
+// in-plane rotations; none for the drilling rotation (a fibre has no inertia
+// about its own axis), so R^T M R is the exact rigid mass of the plate.
+// Lumped: row sums of the consistent translational mass (exact total mass and
+// centre of mass) and rho t^3/12 A_i for the in-plane rotations at each node.
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "fem/model.hpp"
 
 namespace fmbd::fem {
 
+/// gamma / G of the Hughes-Brezzi drilling term. Small, so that it does not
+/// stiffen faceted curved shells, yet large enough to keep K well conditioned.
+constexpr double kShellDrillingRatio = 1e-2;
+/// Largest accepted warp of a quadrilateral: h / sqrt(A), h the nodes' distance
+/// from the mean plane, A the projected area (0.05 twists opposite edges by
+/// about 11 degrees relative to each other).
+constexpr double kShellMaxWarp = 0.05;
+/// Transverse shear correction factor.
+constexpr double kShellShearFactor = 5.0 / 6.0;
+
 struct ShellMatrices {
   Eigen::MatrixXd K;  ///< 6n x 6n stiffness, model axes
   Eigen::MatrixXd M;  ///< 6n x 6n mass (consistent with rotary inertia, or lumped)
 };
 
-/// n = 3 or 4 node coordinates. Throws InputError naming `tag` for degenerate
-/// or inverted elements (zero area, warp beyond the limit in the source),
-/// non-positive thickness, E or density.
+/// n = 3 or 4 node coordinates (counter-clockwise about the intended normal).
+/// Throws InputError naming `tag` for degenerate elements (zero area, repeated
+/// nodes), inverted or non-convex quadrilaterals, warp beyond kShellMaxWarp,
+/// non-positive thickness, E or density, or nu outside (-1, 0.5).
 ShellMatrices shell_matrices(const std::vector<Vec3>& x, const Material& mat, double thickness,
                              MassFormulation form, long tag);
 
-/// Consistent nodal load vector (6n) of a uniform pressure p acting along the
-/// element normal (positive along n = (x2-x1) x (x3-x1) direction convention of the source).
+/// Consistent nodal load vector (6n, model axes) of a uniform pressure p (force
+/// per area) acting along the element normal e3 (see above): f = p int N^T e3 dA
+/// on the translations (the rigid offsets of a warped quad add nodal moments).
 Eigen::VectorXd shell_pressure_load(const std::vector<Vec3>& x, double p, long tag);
 
-/// Translational field at natural coordinates (xi, eta) in the element's
-/// parent domain: u = N * d, 3 x 6n, as used by the consistent mass. Also the
-/// parent-domain quadrature rule that integrates the mass: points and weights
-/// with the area Jacobian included (sum of weights = area).
+/// Translational field of the element's (projected) mid-surface at natural
+/// coordinates (xi, eta): u = N * d, N is 3 x 6n in model axes, the
+/// interpolation the consistent mass integrates. Quadrilateral: xi, eta in
+/// [-1, 1] (node 1 at (-1,-1), counter-clockwise); triangle: xi = L2, eta = L3
+/// (area coordinates of nodes 2 and 3).
 Eigen::MatrixXd shell_translation_shape(const std::vector<Vec3>& x, double xi, double eta);
+
+/// Quadrature rule that integrates the consistent mass exactly: points
+/// (xi, eta) as above and weights including the area Jacobian (sum = area).
+/// 2x2 Gauss for the quadrilateral, the 3-point (degree 2) rule for the triangle.
 struct ShellQuadrature {
   std::vector<std::array<double, 2>> points;  ///< (xi, eta)
   std::vector<double> weights;                ///< include the area Jacobian

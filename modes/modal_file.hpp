@@ -3,6 +3,14 @@
 // stage to the multibody stage, and the project's single reader and writer.
 // Symbols follow the paper (Eqs. 12-21); integrals are of phi_i itself, about
 // the inboard node q (the body frame origin).
+//
+// In the file every matrix is float64 and row-major (the last index varies
+// fastest), whatever Eigen's storage order: `M` is /first/M [NM,3,3] with
+// element (i,r,c) = M[i](r,c); `Y[i][k]` is /first/Y [NM,NM,3]; `P[i][k]` is
+// /second/P [NM,NM,3,3]; `mesh_shapes[i]` is row i of /mesh/shapes [NM,NN,6].
+// Interfaces and boundary records are read back in the order written.
+//
+// For NM = 0 (rigid body only) the per-mode matrices may be left empty (0x0).
 #include <Eigen/Core>
 #include <map>
 #include <optional>
@@ -11,35 +19,46 @@
 
 namespace fmbd::modes {
 
+inline constexpr const char* kModalFormat = "fmbd-modal";  ///< root attribute `format`
+inline constexpr int kModalVersion = 1;                     ///< root attribute `version`
+/// modal_mass, modal_stiffness and I_q must satisfy
+/// max|A - A^T| <= kSymmetryTolerance * max|A|.
+inline constexpr double kSymmetryTolerance = 1e-9;
+
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 struct Interface {
-  std::string name;
-  std::string role;              ///< "inboard" (exactly one) or "outboard"
-  long node = 0;                 ///< FE node id
+  std::string name;              ///< group name under /interfaces: non-empty, no '/'
+  std::string role;              ///< attribute role: "inboard" (exactly one) or "outboard"
+  long node = 0;                 ///< FE node id (scalar int64 dataset `node`)
   Vec3 position = Vec3::Zero();  ///< undeformed position from q
   MatrixXd phi;                  ///< [NM,3] translation of each mode at the node
   MatrixXd phi_rot;              ///< [NM,3] small rotation of each mode at the node
 };
 
-/// What was used to generate the set, per interface (the /boundary group).
+/// What was used to generate the set, per interface: group
+/// /boundary/<interface> with attributes `condition` (string) and `augmented`
+/// (int 0/1), datasets `free_rotations` [k,3], `free_translations` [k,3] and
+/// `augmentation` [6,6].
 struct BoundaryRecord {
-  std::string interface;
-  std::string condition;              ///< "fixed", "pinned", "free"
-  std::vector<Vec3> free_rotations;   ///< pin axes
+  std::string interface;              ///< name of an entry of ModalData::interfaces
+  std::string condition;              ///< "fixed", "pinned" or "free"
+  std::vector<Vec3> free_rotations;   ///< pin axes, body axes
   std::vector<Vec3> free_translations;
   bool augmented = false;
-  Eigen::Matrix<double, 6, 6> augmentation = Eigen::Matrix<double, 6, 6>::Zero();  ///< 6x6 about the node
+  /// 6x6 rigid mass matrix of the augmentation about the node, DOF order
+  /// (ux, uy, uz, rx, ry, rz) in body axes; zero when not augmented.
+  Eigen::Matrix<double, 6, 6> augmentation = Eigen::Matrix<double, 6, 6>::Zero();
 };
 
 struct ModalData {
   // root attributes
-  std::string format = "fmbd-modal";
-  int version = 1;
-  std::string units;
+  std::string format = kModalFormat;
+  int version = kModalVersion;
+  std::string units;               ///< the reader exposes it; mixing units is the caller's check
   std::string body;
   std::string mode_set;
   std::string generator;
@@ -74,7 +93,8 @@ struct ModalData {
   MatrixXd mesh_nodes;                   ///< [NN,3], empty when absent
   std::vector<MatrixXd> mesh_shapes;     ///< [NM] of [NN,6]
 
-  /// Any further string attributes recorded at the root (e.g. options used).
+  /// Any further string attributes recorded at the root (e.g. options used);
+  /// names must differ from the seven above.
   std::map<std::string, std::string> attributes;
 
   int num_modes() const { return static_cast<int>(frequency_hz.size()); }
@@ -82,17 +102,25 @@ struct ModalData {
   const Interface& inboard() const;
 };
 
-/// Writes `path` atomically (temporary name in the same folder, renamed on
-/// success). Throws InputError when the folder cannot be written.
+/// Validates `data` (validate_modal_data), then writes `path` atomically: to
+/// "<path>.tmp-<pid>" in the same folder, flushed, closed and synced, then
+/// renamed. Throws InputError naming the path when the data are invalid or
+/// the folder is missing or not writable; on any failure the temporary is
+/// removed and a previous file under `path` is left as it was.
 void write_modal_file(const std::string& path, const ModalData& data);
 
 /// Reads and validates `path`: format, version, every shape against NM,
 /// finiteness, symmetry of modal_mass, modal_stiffness and I_q, positive
 /// definiteness of the rigid inertia, exactly one inboard interface. Throws
-/// InputError naming the file and the dataset.
+/// InputError naming the file and the dataset ("modal file a.h5: dataset
+/// /first/M: expected shape [3,3,3], found [3,3]"); a file that is not HDF5
+/// or is truncated gets "not an HDF5 file or truncated". Units are not
+/// checked: compare ModalData::units across files.
 ModalData read_modal_file(const std::string& path);
 
-/// The same checks on data in memory; `where` names it in messages.
+/// The same checks on data in memory; `where` starts each message. Also:
+/// mass > 0, the inboard interface at the origin, interface names unique and
+/// usable as HDF5 names, each boundary record naming an interface.
 void validate_modal_data(const ModalData& data, const std::string& where);
 
 }  // namespace fmbd::modes

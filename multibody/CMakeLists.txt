@@ -1,7 +1,15 @@
 # multibody: the articulated flexible multibody engine. Reads modal files through modes/modal_file.hpp only.
+# Time integration by SUNDIALS (Debian libsundials-dev 6.x: CVODE, ARKODE, serial N_Vector, dense solver).
+find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+foreach(lib sundials_cvode sundials_arkode sundials_nvecserial sundials_sunlinsoldense sundials_sunmatrixdense)
+  find_library(${lib}_LIBRARY ${lib} REQUIRED)
+  list(APPEND SUNDIALS_LIBRARIES ${${lib}_LIBRARY})
+endforeach()
+
 file(GLOB MB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(MB_SOURCES)
   add_library(fmbd_multibody ${MB_SOURCES})
   target_include_directories(fmbd_multibody PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(fmbd_multibody PUBLIC fmbd_modes Eigen3::Eigen yaml-cpp)
+  target_include_directories(fmbd_multibody PRIVATE ${SUNDIALS_INCLUDE_DIR})
+  target_link_libraries(fmbd_multibody PUBLIC fmbd_modes Eigen3::Eigen yaml-cpp PRIVATE ${SUNDIALS_LIBRARIES})
 endif()

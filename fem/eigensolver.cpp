@@ -1,0 +1,269 @@
+#include "fem/eigensolver.hpp"
+
+#include <Eigen/Dense>
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymGEigsShiftSolver.h>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "fem/check.hpp"
+#include "fem/cholmod_factor.hpp"
+
+namespace fmbd::fem {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+// y = (K - sigma M)^{-1} x by one CHOLMOD factorisation per shift: the
+// operator Spectra's ShiftInvert mode needs. Factorises only when the shift
+// changes, so restarts with more vectors reuse the factor.
+class ShiftInvertOp {
+ public:
+  using Scalar = double;
+  ShiftInvertOp(const SparseMatrix& K, const SparseMatrix& M, const EigenRequest& req, EigenSolution& stats)
+      : K_(K), M_(M), req_(req), stats_(stats) {}
+  Eigen::Index rows() const { return K_.rows(); }
+  Eigen::Index cols() const { return K_.cols(); }
+  void set_shift(double sigma) {
+    if (factored_ && sigma == sigma_) return;
+    sigma_ = sigma;
+    if (req_.progress)
+      req_.progress(msg("factorising K - sigma M, sigma = ", sigma, " (", K_.rows(), " DOFs, ", K_.nonZeros(),
+                        " stiffness nonzeros)"));
+    const SparseMatrix A = K_ - sigma * M_;
+    const int bad = factor_.factor(A);
+    ++stats_.factorizations;
+    if (bad >= 0) {
+      const std::string dof = req_.dof_label ? req_.dof_label(bad) : msg("reduced DOF ", bad);
+      throw NumericalError(msg("eigensolver: K - sigma M (sigma = ", sigma,
+                               ") is not positive definite; the factorisation failed at ", dof,
+                               ". Likely cause: a DOF with neither stiffness nor mass (an unconnected node or "
+                               "a rotation no element resists), or a negative stiffness or mass"));
+    }
+    factored_ = true;
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<const Eigen::VectorXd> x(x_in, K_.rows());
+    Eigen::Map<Eigen::VectorXd> y(y_out, K_.rows());
+    y = factor_.solve(x);
+    ++stats_.operator_applications;
+  }
+  double shift() const { return sigma_; }
+
+ private:
+  const SparseMatrix& K_;
+  const SparseMatrix& M_;
+  const EigenRequest& req_;
+  EigenSolution& stats_;
+  mutable CholmodFactor factor_;
+  double sigma_ = 0;
+  bool factored_ = false;
+};
+
+struct RawPairs {
+  Eigen::VectorXd lambda;
+  Eigen::MatrixXd X;
+};
+
+// Lowest `nev` eigenpairs at shift sigma, ascending.
+RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma, double tol, int maxit,
+                 EigenSolution& stats, const EigenRequest& req) {
+  using BOp = Spectra::SparseSymMatProd<double>;
+  BOp bop(M);
+  const int n = static_cast<int>(M.rows());
+  const int ncv = std::min(n, std::max(2 * nev + 1, nev + 20));
+  if (req.progress) req.progress(msg("Lanczos: ", nev, " eigenpairs, ", ncv, " basis vectors"));
+  Spectra::SymGEigsShiftSolver<ShiftInvertOp, BOp, Spectra::GEigsMode::ShiftInvert> solver(op, bop, nev, ncv, sigma);
+  solver.init();
+  solver.compute(Spectra::SortRule::LargestMagn, maxit, tol, Spectra::SortRule::SmallestAlge);
+  stats.lanczos_iterations += static_cast<int>(solver.num_iterations());
+  if (solver.info() != Spectra::CompInfo::Successful) {
+    throw NumericalError(msg("eigensolver: shift-invert Lanczos did not converge (", nev, " eigenpairs, ", ncv,
+                             " basis vectors, ", solver.num_iterations(), " restarts, tolerance ", tol,
+                             "). Likely causes: many repeated or clustered frequencies near the highest "
+                             "requested mode, or too tight a tolerance; ask for a few more modes"));
+  }
+  RawPairs out{solver.eigenvalues(), solver.eigenvectors()};
+  // Ascending order (SmallestAlge sort already ascends; keep it explicit).
+  std::vector<int> idx(out.lambda.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return out.lambda(a) < out.lambda(b); });
+  RawPairs sorted{Eigen::VectorXd(idx.size()), Eigen::MatrixXd(n, idx.size())};
+  for (size_t k = 0; k < idx.size(); ++k) {
+    sorted.lambda(k) = out.lambda(idx[k]);
+    sorted.X.col(k) = out.X.col(idx[k]);
+  }
+  return sorted;
+}
+
+// Dense fallback for tiny problems where Lanczos needs more vectors than DOFs.
+RawPairs dense_pairs(const SparseMatrix& K, const SparseMatrix& M) {
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es{Eigen::MatrixXd(K), Eigen::MatrixXd(M)};
+  if (es.info() != Eigen::Success)
+    throw NumericalError("eigensolver: dense generalised eigensolve failed (mass matrix not positive definite?)");
+  return {es.eigenvalues(), es.eigenvectors()};
+}
+
+// Upper estimate of the spectrum's scale: max K_ii / M_ii over DOFs with mass.
+double diagonal_ratio_max(const SparseMatrix& K, const SparseMatrix& M) {
+  const Eigen::VectorXd kd = K.diagonal(), md = M.diagonal();
+  const double mmax = md.cwiseAbs().maxCoeff();
+  double r = 0;
+  for (int i = 0; i < kd.size(); ++i)
+    if (md(i) > 1e-12 * mmax) r = std::max(r, kd(i) / md(i));
+  return r > 0 ? r : 1.0;
+}
+
+std::string top_dofs(const Eigen::VectorXd& x, const EigenRequest& req, int count) {
+  std::vector<int> idx(x.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  count = std::min<int>(count, x.size());
+  std::partial_sort(idx.begin(), idx.begin() + count, idx.end(),
+                    [&](int a, int b) { return std::abs(x(a)) > std::abs(x(b)); });
+  std::string s;
+  for (int k = 0; k < count; ++k)
+    s += (k ? ", " : "") + (req.dof_label ? req.dof_label(idx[k]) : msg("DOF ", idx[k]));
+  return s;
+}
+
+}  // namespace
+
+Eigen::VectorXd EigenSolution::frequency_hz() const {
+  return omega2.array().max(0.0).sqrt() / kTwoPi;
+}
+
+EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const EigenRequest& req) {
+  const int n = static_cast<int>(K.rows());
+  if (K.rows() != K.cols() || M.rows() != n || M.cols() != n)
+    throw InputError(msg("eigensolver: K is ", K.rows(), "x", K.cols(), " and M is ", M.rows(), "x", M.cols()));
+  if (req.num_modes <= 0 && req.cutoff_hz <= 0)
+    throw InputError("eigensolver: ask for a number of modes or a cutoff frequency (both are zero)");
+  if (req.shift > 0) throw InputError(msg("eigensolver: the shift must be below zero, got ", req.shift));
+  if (n == 0) throw InputError("eigensolver: the constrained model has no free DOFs");
+
+  EigenSolution sol;
+  const int rigid = std::max(0, req.expected_rigid);
+  const double lambda_cut = req.cutoff_hz > 0 ? std::pow(kTwoPi * req.cutoff_hz, 2) : 0.0;
+  const int cap = req.num_modes > 0 ? req.num_modes : n;
+  // A few extra pairs beyond the request: to see the gap after the rigid modes
+  // and to find mechanisms (more near-zero modes than the constraints imply).
+  const int extra = 2;
+  int nev = rigid + (req.num_modes > 0 ? req.num_modes : 20) + extra;
+
+  ShiftInvertOp op(K, M, req, sol);
+  RawPairs raw;
+  const bool tiny = n <= 12;
+  double sigma = req.shift;
+  if (tiny) {
+    raw = dense_pairs(K, M);
+    sigma = 0;
+  } else {
+    // The shift: small against the lowest elastic eigenvalue (accuracy of the
+    // rigid eigenvalues, convergence), yet far enough from zero that K - sigma M
+    // is safely positive definite. Without a user shift, start from a scale
+    // estimate and move the shift once the lowest elastic eigenvalue is known.
+    const double scale = diagonal_ratio_max(K, M);
+    if (sigma == 0) sigma = -1e-9 * scale;
+    auto run = [&](int want) {
+      want = std::min(want, n - 1);
+      raw = lanczos(op, M, want, sigma, req.tolerance, req.max_iterations, sol, req);
+    };
+    if (req.shift == 0 && rigid > 0) {
+      // Cheap first look at the bottom of the spectrum to place the shift.
+      RawPairs probe = lanczos(op, M, std::min(rigid + 1, n - 1), sigma, 1e-6, req.max_iterations, sol, req);
+      const double lam1 = probe.lambda(probe.lambda.size() - 1);
+      if (lam1 > 1e3 * std::abs(sigma)) {
+        sigma = -1e-3 * lam1;
+      }
+    }
+    run(nev);
+    if (req.shift == 0 && rigid == 0 && raw.lambda(0) > 0 && std::abs(sigma) > 0.5 * raw.lambda(0)) {
+      sigma = -0.01 * raw.lambda(0);  // the scale estimate was far too high: converge faster
+      run(nev);
+    }
+    // Cutoff: grow the request until the highest pair found lies above it.
+    while (lambda_cut > 0 && raw.lambda(raw.lambda.size() - 1) < lambda_cut && nev < n - 1 &&
+           nev - rigid - extra < cap) {
+      nev = std::min(n - 1, 2 * nev);
+      if (req.progress) req.progress(msg("cutoff ", req.cutoff_hz, " Hz not reached; asking for ", nev, " pairs"));
+      run(nev);
+    }
+  }
+  sol.shift = sigma;
+
+  // Mass-normalise (Spectra returns M-orthonormal vectors; make it exact).
+  for (int k = 0; k < raw.X.cols(); ++k) {
+    const double mk = raw.X.col(k).dot(M * raw.X.col(k));
+    FMBD_CHECK(mk > 0, "mode ", k, " has non-positive modal mass ", mk);
+    raw.X.col(k) /= std::sqrt(mk);
+  }
+
+  // Rigid against elastic: near-zero means |f| < rigid_tolerance * f_ref, with
+  // f_ref the lowest pair that is not itself near zero against the pairs just
+  // above it (a window of the expected rigid count plus the guard pairs).
+  const int found = static_cast<int>(raw.lambda.size());
+  const double zero_lam = std::pow(req.rigid_tolerance, 2);
+  const int window = std::min(found, rigid + extra + 1);
+  double lam_ref = 0;
+  for (int k = 0; k < found && lam_ref == 0; ++k) {
+    if (raw.lambda(k) <= 0) continue;
+    bool near_zero = false;
+    for (int j = k + 1; j < window; ++j) near_zero = near_zero || std::abs(raw.lambda(k)) < zero_lam * raw.lambda(j);
+    if (!near_zero) lam_ref = raw.lambda(k);
+  }
+  int num_zero = 0;
+  for (int k = 0; k < found; ++k)
+    if (std::abs(raw.lambda(k)) < zero_lam * lam_ref) ++num_zero;
+
+  if (num_zero > rigid) {
+    std::string detail;
+    for (int k = rigid; k < num_zero && k < rigid + 3; ++k)
+      detail += msg("\n  near-zero mode ", k + 1, " (f = ", std::sqrt(std::max(0.0, raw.lambda(k))) / kTwoPi,
+                    " Hz) moves most: ", top_dofs(raw.X.col(k), req, 5));
+    throw NumericalError(msg("eigensolver: found ", num_zero, " near-zero (rigid-body or mechanism) modes but the "
+                             "constraints imply ", rigid, ": the model has a mechanism (singular stiffness). "
+                             "Likely causes: a missing boundary condition, an unconnected part, or a hinge "
+                             "the elements do not resist.",
+                             detail));
+  }
+  if (num_zero < rigid) {
+    sol.warnings.push_back(msg("WARNING: the constraints imply ", rigid, " rigid-body modes but only ", num_zero,
+                               " modes have |f| below ", req.rigid_tolerance,
+                               " x the first elastic frequency; the lowest modes are kept as rigid by count, "
+                               "check the boundary conditions and the mesh connectivity"));
+    num_zero = rigid;
+  }
+
+  sol.rigid_omega2 = raw.lambda.head(num_zero);
+  sol.rigid_modes = raw.X.leftCols(num_zero);
+  int num_elastic = found - num_zero;
+  if (!tiny) num_elastic = std::max(0, num_elastic - extra);  // the guard pairs are not reported
+  // Apply cap and cutoff.
+  int keep = 0;
+  for (int k = 0; k < num_elastic && keep < cap; ++k) {
+    if (lambda_cut > 0 && raw.lambda(num_zero + k) > lambda_cut) break;
+    ++keep;
+  }
+  if (req.num_modes > 0 && lambda_cut <= 0 && keep < req.num_modes)
+    sol.warnings.push_back(msg("WARNING: asked for ", req.num_modes, " elastic modes, the model has only ", keep));
+  if (keep == 0)
+    throw InputError(msg("eigensolver: no elastic mode below the cutoff of ", req.cutoff_hz,
+                         " Hz (the lowest elastic mode is ",
+                         num_elastic > 0 ? std::sqrt(raw.lambda(num_zero)) / kTwoPi : 0.0,
+                         " Hz); raise the cutoff"));
+  sol.omega2 = raw.lambda.segment(num_zero, keep);
+  sol.modes = raw.X.middleCols(num_zero, keep);
+  sol.residual.resize(keep);
+  for (int k = 0; k < keep; ++k) {
+    const Eigen::VectorXd Kx = K * sol.modes.col(k);
+    const Eigen::VectorXd r = Kx - sol.omega2(k) * (M * sol.modes.col(k));
+    sol.residual(k) = r.norm() / std::max(Kx.norm(), 1e-300);
+  }
+  if (req.progress)
+    req.progress(msg("eigensolver: ", num_zero, " rigid and ", keep, " elastic modes, max residual ",
+                     keep ? sol.residual.maxCoeff() : 0.0));
+  return sol;
+}
+
+}  // namespace fmbd::fem

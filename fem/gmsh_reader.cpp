@@ -1,0 +1,259 @@
+// read_mesh through the gmsh 4.8 SDK API (see fem/mesh.hpp for the contract).
+#include <gmsh.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include "fem/check.hpp"
+#include "fem/mesh.hpp"
+
+namespace fmbd::fem {
+
+const MeshGroup& Mesh::group(const std::string& name) const {
+  auto it = groups.find(name);
+  if (it != groups.end()) return it->second;
+  throw InputError(msg(source, ": no Physical group named '", name, "' (the mesh has: ", group_names(), ")"));
+}
+
+std::string Mesh::group_names() const {
+  std::string names;
+  for (const auto& [name, g] : groups) names += (names.empty() ? "" : ", ") + name;
+  return names.empty() ? std::string("none") : names;
+}
+
+namespace {
+
+// gmsh keeps one global model and option set: one reader at a time.
+std::mutex& gmsh_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Runs one API call; gmsh 4.8 reports errors by throwing the message (a
+// std::string) or, for some paths, only in its log. Both become InputError.
+template <class F>
+void gmsh_call(const std::string& path, const char* what, F&& f) {
+  std::string error;
+  try {
+    f();
+  } catch (const std::string& s) {
+    error = s;
+  } catch (const std::exception& e) {
+    error = e.what();
+  } catch (...) {
+    error = "unknown gmsh error";
+  }
+  if (error.empty()) {
+    std::vector<std::string> log;
+    gmsh::logger::get(log);
+    for (const auto& line : log)
+      if (line.rfind("Error", 0) == 0) error = line;
+  }
+  if (!error.empty()) throw InputError(msg(path, ": gmsh could not ", what, ": ", error));
+}
+
+// initialize .. finalize, under the lock, finalised on every path out.
+class GmshSession {
+ public:
+  GmshSession(const std::string& path, const MeshOptions& options) : lock_(gmsh_mutex()) {
+    // DefineConstant overrides go in as command-line `-setnumber name value`.
+    std::vector<std::string> args{"fmbd"};
+    for (const auto& [name, value] : options.parameters) {
+      std::ostringstream v;
+      v.precision(17);
+      v << value;
+      args.insert(args.end(), {"-setnumber", name, v.str()});
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    try {
+      gmsh::initialize(static_cast<int>(argv.size()), argv.data(), /*readConfigFiles=*/false);
+    } catch (...) {
+      finalize_quietly();
+      throw InputError(msg(path, ": gmsh could not be initialised"));
+    }
+    try {
+      gmsh::option::setNumber("General.Terminal", 0);
+      gmsh::logger::start();
+    } catch (...) {
+      finalize_quietly();
+      throw InputError(msg(path, ": gmsh could not be initialised"));
+    }
+  }
+  ~GmshSession() { finalize_quietly(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  static void finalize_quietly() {
+    try {
+      gmsh::logger::stop();
+    } catch (...) {
+    }
+    try {
+      gmsh::finalize();
+    } catch (...) {
+    }
+  }
+  std::lock_guard<std::mutex> lock_;
+};
+
+const char* order_word(int order) {
+  static const char* words[] = {"zeroth", "first", "second", "third", "fourth", "fifth"};
+  return order >= 0 && order <= 5 ? words[order] : "high";
+}
+
+// e.g. "second-order triangle (type 9, gmsh 'Triangle 6')".
+std::string element_type_description(int type) {
+  std::string name;
+  int dim = 0, order = 0, num_nodes = 0, num_primary = 0;
+  std::vector<double> local;
+  try {
+    gmsh::model::mesh::getElementProperties(type, name, dim, order, num_nodes, local, num_primary);
+  } catch (...) {
+    return msg("element type ", type);
+  }
+  std::string family = name.substr(0, name.find(' '));
+  std::transform(family.begin(), family.end(), family.begin(), [](unsigned char c) { return std::tolower(c); });
+  return msg(order_word(order), "-order ", family, " (type ", type, ", gmsh '", name, "')");
+}
+
+// gmsh MSH element types the solver takes, and their node counts.
+int supported_num_nodes(int type) {
+  switch (type) {
+    case 15: return 1;  // point
+    case 1: return 2;   // 2-node line
+    case 2: return 3;   // 3-node triangle
+    case 3: return 4;   // 4-node quadrangle
+    default: return 0;
+  }
+}
+
+const char* physical_keyword(int dim) {
+  static const char* words[] = {"Physical Point", "Physical Curve", "Physical Surface", "Physical Volume"};
+  return dim >= 0 && dim <= 3 ? words[dim] : "Physical";
+}
+
+}  // namespace
+
+Mesh read_mesh(const std::string& path, const MeshOptions& options) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".msh" && ext != ".geo")
+    throw InputError(msg(path, ": expected a gmsh mesh (.msh, format 4) or geometry (.geo) file, got extension '",
+                         ext, "'"));
+  // gmsh::open silently makes an empty model for a missing file.
+  if (std::error_code ec; !std::filesystem::is_regular_file(path, ec) || !std::ifstream(path).good())
+    throw InputError(msg(path, ": cannot open mesh file (missing or unreadable)"));
+
+  GmshSession session(path, options);
+  gmsh_call(path, "read the file", [&] { gmsh::open(path); });
+  if (ext == ".geo") {
+    gmsh_call(path, "mesh the geometry", [&] {
+      if (options.element_size > 0) gmsh::option::setNumber("Mesh.MeshSizeMax", options.element_size);
+      if (options.recombine) gmsh::option::setNumber("Mesh.RecombineAll", 1);
+      gmsh::model::mesh::generate(gmsh::model::getDimension());
+    });
+  }
+
+  Mesh mesh;
+  mesh.source = path;
+  gmsh::vectorpair physicals;
+  gmsh_call(path, "list the Physical groups", [&] { gmsh::model::getPhysicalGroups(physicals); });
+  if (physicals.empty())
+    throw InputError(msg(path, ": no Physical groups; the solver reads only Physical groups, e.g. ",
+                         "Physical Curve(\"beam\") = {1}; Physical Point(\"root\") = {1};"));
+
+  // Elements hold gmsh node tags until the dense numbering is known.
+  std::set<std::size_t> used_tags;
+  std::map<std::string, std::vector<std::array<std::size_t, 4>>> element_node_tags;
+  for (const auto& [dim, tag] : physicals) {
+    std::string name;
+    gmsh_call(path, "read a Physical group name", [&] { gmsh::model::getPhysicalName(dim, tag, name); });
+    if (name.empty())
+      throw InputError(msg(path, ": Physical group ", tag, " of dimension ", dim,
+                           " has no name; name it, e.g. ", physical_keyword(dim), "(\"name\") = {...};"));
+    if (auto it = mesh.groups.find(name); it != mesh.groups.end())
+      throw InputError(msg(path, ": the name '", name, "' is used by two Physical groups (dimensions ",
+                           it->second.dim, " and ", dim, "); give each group its own name"));
+    MeshGroup& group = mesh.groups[name];
+    group.name = name;
+    group.dim = dim;
+    auto& tags_of = element_node_tags[name];
+
+    std::vector<int> entities;
+    gmsh_call(path, "read a Physical group", [&] { gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities); });
+    for (int entity : entities) {
+      std::vector<int> types;
+      std::vector<std::vector<std::size_t>> element_tags, node_tags;
+      gmsh_call(path, "read elements",
+                [&] { gmsh::model::mesh::getElements(types, element_tags, node_tags, dim, entity); });
+      for (size_t t = 0; t < types.size(); ++t) {
+        const int n = supported_num_nodes(types[t]);
+        if (n == 0)
+          throw InputError(msg(path, ": Physical group '", name, "' holds ", element_type_description(types[t]),
+                               " elements (e.g. element ", element_tags[t].front(),
+                               "), which the solver does not support; use 1-node points, 2-node lines, "
+                               "3-node triangles or 4-node quadrilaterals (first order)"));
+        FMBD_CHECK(node_tags[t].size() == n * element_tags[t].size());
+        for (size_t e = 0; e < element_tags[t].size(); ++e) {
+          MeshElement el;
+          el.num_nodes = n;
+          el.tag = static_cast<long>(element_tags[t][e]);
+          group.elements.push_back(el);
+          std::array<std::size_t, 4> nt{};
+          for (int k = 0; k < n; ++k) {
+            nt[k] = node_tags[t][n * e + k];
+            used_tags.insert(nt[k]);
+          }
+          tags_of.push_back(nt);
+        }
+      }
+    }
+  }
+
+  // Coordinates of every node, then keep those the groups use, in tag order.
+  std::vector<std::size_t> all_tags;
+  std::vector<double> coords, parametric;
+  gmsh_call(path, "read nodes", [&] {
+    gmsh::model::mesh::getNodes(all_tags, coords, parametric, -1, -1, /*includeBoundary=*/false,
+                                /*returnParametricCoord=*/false);
+  });
+  std::unordered_map<std::size_t, size_t> position;
+  position.reserve(all_tags.size());
+  for (size_t i = 0; i < all_tags.size(); ++i) position.emplace(all_tags[i], i);
+
+  std::unordered_map<std::size_t, int> index;
+  index.reserve(used_tags.size());
+  mesh.nodes.reserve(used_tags.size());
+  mesh.node_tags.reserve(used_tags.size());
+  for (std::size_t tag : used_tags) {
+    auto it = position.find(tag);
+    if (it == position.end())
+      throw InputError(msg(path, ": an element refers to node ", tag, ", which the file does not define"));
+    const size_t p = it->second;
+    index.emplace(tag, static_cast<int>(mesh.nodes.size()));
+    mesh.nodes.emplace_back(coords[3 * p], coords[3 * p + 1], coords[3 * p + 2]);
+    mesh.node_tags.push_back(static_cast<long>(tag));
+  }
+
+  for (auto& [name, group] : mesh.groups) {
+    const auto& tags_of = element_node_tags.at(name);
+    for (size_t e = 0; e < group.elements.size(); ++e) {
+      MeshElement& el = group.elements[e];
+      for (int k = 0; k < el.num_nodes; ++k) {
+        el.nodes[k] = index.at(tags_of[e][k]);
+        group.nodes.push_back(el.nodes[k]);
+      }
+    }
+    std::sort(group.nodes.begin(), group.nodes.end());
+    group.nodes.erase(std::unique(group.nodes.begin(), group.nodes.end()), group.nodes.end());
+  }
+  return mesh;
+}
+
+}  // namespace fmbd::fem

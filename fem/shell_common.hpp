@@ -1,0 +1,57 @@
+#pragma once
+// Internals shared by the flat shell elements (fem/shell_element.hpp): the
+// element frame (mean plane, axes, projected node coordinates, rigid offsets of
+// warped quadrilaterals), input checks, the plane-stress matrix and the
+// element-local stiffness of each element. Local DOFs per node, in element
+// axes: (u, v, w, rx, ry, rz); u, v in-plane, w along the normal e3.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "fem/model.hpp"
+
+namespace fmbd::fem::shell {
+
+using Vec2 = Eigen::Vector2d;
+
+struct ShellFrame {
+  int n = 0;                           ///< 3 or 4 nodes
+  Mat3 R = Mat3::Identity();           ///< rows e1, e2, e3 in model axes (local = R * model)
+  Vec3 origin = Vec3::Zero();          ///< node centroid (on the mean plane)
+  std::array<Vec2, 4> p{};             ///< projected node coordinates in (e1, e2) about origin
+  std::array<Vec3, 4> offset{};        ///< projected point minus node, model axes (zero when flat)
+  double area = 0;                     ///< area of the projected element
+  double warp = 0;                     ///< h / sqrt(area), 0 for triangles
+};
+
+/// Frame of the element with nodes x (3 or 4). Throws InputError naming `tag`
+/// for a wrong node count, zero area, an inverted or non-convex quadrilateral,
+/// or warp beyond kShellMaxWarp.
+ShellFrame shell_frame(const std::vector<Vec3>& x, long tag);
+
+/// A (6n x 6n): element-local DOFs = A * model DOFs (rotation to element axes
+/// after the rigid offset from each node to its projected point).
+Eigen::MatrixXd local_from_model(const ShellFrame& f);
+
+/// Throws InputError naming `tag` for t <= 0, E <= 0, rho <= 0 or nu outside (-1, 0.5).
+void check_shell_material(const Material& mat, double thickness, long tag);
+
+/// Plane-stress elasticity [sxx, syy, sxy] = C [exx, eyy, 2exy].
+Eigen::Matrix3d plane_stress(const Material& mat);
+
+/// 3x3 skew matrix: skew(a) b = a x b.
+Mat3 skew(const Vec3& a);
+
+/// Element-local stiffness, 24 x 24: MITC4 bending/shear + QM6 membrane + drilling.
+Eigen::MatrixXd mitc4_local_stiffness(const ShellFrame& f, const Material& mat, double thickness);
+/// Element-local stiffness, 18 x 18: MITC3 bending/shear + Allman membrane + drilling.
+Eigen::MatrixXd tri3_local_stiffness(const ShellFrame& f, const Material& mat, double thickness);
+
+/// Bilinear shape functions and their (xi, eta) derivatives, node 1 at (-1,-1).
+Eigen::Vector4d quad_shape(double xi, double eta);
+Eigen::Matrix<double, 2, 4> quad_shape_derivatives(double xi, double eta);
+
+/// 2-point Gauss abscissa 1/sqrt(3) (weights 1).
+inline constexpr double kGauss2 = 0.57735026918962576451;
+
+}  // namespace fmbd::fem::shell

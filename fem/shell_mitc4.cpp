@@ -1,0 +1,135 @@
+// 4-node flat shell: MITC4 bending and transverse shear (Dvorkin & Bathe 1984),
+// QM6 membrane (Taylor, Beresford & Wilson 1976) and the Hughes-Brezzi (1989)
+// drilling term. Element-local; see fem/shell_element.hpp for the contract.
+#include <Eigen/Dense>
+
+#include "fem/shell_common.hpp"
+#include "fem/shell_element.hpp"
+
+namespace fmbd::fem::shell {
+
+namespace {
+
+using Mat2 = Eigen::Matrix2d;
+
+Mat2 jacobian(const ShellFrame& f, double xi, double eta) {
+  // J = [x,xi y,xi; x,eta y,eta]
+  const Eigen::Matrix<double, 2, 4> dN = quad_shape_derivatives(xi, eta);
+  Mat2 J = Mat2::Zero();
+  for (int i = 0; i < 4; ++i) J += dN.col(i) * f.p[i].transpose();
+  return J;
+}
+
+// Membrane + drilling over (u, v, rz) of the 4 nodes (12) and the 4 QM6
+// incompatible amplitudes (u: 1-xi^2, 1-eta^2; v: 1-xi^2, 1-eta^2), condensed
+// to 12 x 12. Incompatible-mode derivatives use J at the centre scaled by
+// det J0 / det J (the QM6 correction), so their integral vanishes and the
+// patch test is passed on any parallelogram or general quadrilateral.
+Eigen::Matrix<double, 12, 12> membrane_drilling(const ShellFrame& f, const Material& mat, double t) {
+  const Eigen::Matrix3d C = plane_stress(mat) * t;
+  const double gamma_t = kShellDrillingRatio * mat.G() * t;
+  const Mat2 J0 = jacobian(f, 0, 0);
+  const double det0 = J0.determinant();
+  const Mat2 J0inv = J0.inverse();
+  Eigen::Matrix<double, 16, 16> K = Eigen::Matrix<double, 16, 16>::Zero();
+  for (double xi : {-kGauss2, kGauss2})
+    for (double eta : {-kGauss2, kGauss2}) {
+      const Mat2 J = jacobian(f, xi, eta);
+      const double det = J.determinant();
+      const Eigen::Matrix<double, 2, 4> dN = J.inverse() * quad_shape_derivatives(xi, eta);
+      const Eigen::Vector4d N = quad_shape(xi, eta);
+      Mat2 dPnat;
+      dPnat << -2 * xi, 0, 0, -2 * eta;
+      const Mat2 dP = (det0 / det) * J0inv * dPnat;  // columns: modes 1-xi^2, 1-eta^2
+      Eigen::Matrix<double, 3, 16> B = Eigen::Matrix<double, 3, 16>::Zero();
+      Eigen::Matrix<double, 1, 16> g = Eigen::Matrix<double, 1, 16>::Zero();  // rz - omega(u)
+      for (int i = 0; i < 4; ++i) {
+        const int u = 3 * i, v = 3 * i + 1, r = 3 * i + 2;
+        B(0, u) = dN(0, i);
+        B(1, v) = dN(1, i);
+        B(2, u) = dN(1, i);
+        B(2, v) = dN(0, i);
+        g(u) = 0.5 * dN(1, i);
+        g(v) = -0.5 * dN(0, i);
+        g(r) = N(i);
+      }
+      for (int k = 0; k < 2; ++k) {
+        const int u = 12 + k, v = 14 + k;
+        B(0, u) = dP(0, k);
+        B(1, v) = dP(1, k);
+        B(2, u) = dP(1, k);
+        B(2, v) = dP(0, k);
+        g(u) = 0.5 * dP(1, k);
+        g(v) = -0.5 * dP(0, k);
+      }
+      K += det * (B.transpose() * C * B + gamma_t * g.transpose() * g);
+    }
+  const Eigen::Matrix4d Kii = K.bottomRightCorner<4, 4>();
+  return K.topLeftCorner<12, 12>() -
+         K.topRightCorner<12, 4>() * Kii.ldlt().solve(K.bottomLeftCorner<4, 12>());
+}
+
+// Bending and MITC4 shear over (w, rx, ry) of the 4 nodes. Kinematics: the
+// in-plane displacement at height z is z (ry, -rx), so curvatures are
+// (ry,x, -rx,y, ry,y - rx,x) and shears (w,x + ry, w,y - rx).
+Eigen::Matrix<double, 12, 12> bending_shear(const ShellFrame& f, const Material& mat, double t) {
+  const Eigen::Matrix3d Db = plane_stress(mat) * (t * t * t / 12.0);
+  const double Ds = kShellShearFactor * mat.G() * t;
+  using Row = Eigen::Matrix<double, 1, 12>;
+  // Covariant shear e_xi = w,xi + x,xi ry - y,xi rx (and e_eta) at a point.
+  auto covariant = [&](double xi, double eta, int dir) {
+    const Mat2 J = jacobian(f, xi, eta);
+    const Eigen::Matrix<double, 2, 4> dN = quad_shape_derivatives(xi, eta);
+    const Eigen::Vector4d N = quad_shape(xi, eta);
+    Row e = Row::Zero();
+    for (int i = 0; i < 4; ++i) {
+      e(3 * i) = dN(dir, i);
+      e(3 * i + 1) = -J(dir, 1) * N(i);
+      e(3 * i + 2) = J(dir, 0) * N(i);
+    }
+    return e;
+  };
+  // Tying points: A (0,1), C (0,-1) for e_xi; D (1,0), B (-1,0) for e_eta.
+  const Row eA = covariant(0, 1, 0), eC = covariant(0, -1, 0);
+  const Row eD = covariant(1, 0, 1), eB = covariant(-1, 0, 1);
+
+  Eigen::Matrix<double, 12, 12> K = Eigen::Matrix<double, 12, 12>::Zero();
+  for (double xi : {-kGauss2, kGauss2})
+    for (double eta : {-kGauss2, kGauss2}) {
+      const Mat2 J = jacobian(f, xi, eta);
+      const double det = J.determinant();
+      const Eigen::Matrix<double, 2, 4> dN = J.inverse() * quad_shape_derivatives(xi, eta);
+      Eigen::Matrix<double, 3, 12> Bb = Eigen::Matrix<double, 3, 12>::Zero();
+      for (int i = 0; i < 4; ++i) {
+        const int rx = 3 * i + 1, ry = 3 * i + 2;
+        Bb(0, ry) = dN(0, i);
+        Bb(1, rx) = -dN(1, i);
+        Bb(2, ry) = dN(1, i);
+        Bb(2, rx) = -dN(0, i);
+      }
+      Eigen::Matrix<double, 2, 12> cov;
+      cov.row(0) = 0.5 * (1 + eta) * eA + 0.5 * (1 - eta) * eC;
+      cov.row(1) = 0.5 * (1 + xi) * eD + 0.5 * (1 - xi) * eB;
+      const Eigen::Matrix<double, 2, 12> Bs = J.inverse() * cov;  // covariant = J * cartesian
+      K += det * (Bb.transpose() * Db * Bb + Ds * Bs.transpose() * Bs);
+    }
+  return K;
+}
+
+}  // namespace
+
+Eigen::MatrixXd mitc4_local_stiffness(const ShellFrame& f, const Material& mat, double thickness) {
+  const Eigen::Matrix<double, 12, 12> Km = membrane_drilling(f, mat, thickness);
+  const Eigen::Matrix<double, 12, 12> Kb = bending_shear(f, mat, thickness);
+  static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
+  static constexpr int kBending[3] = {2, 3, 4};   // w, rx, ry
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(24, 24);
+  for (int a = 0; a < 12; ++a)
+    for (int b = 0; b < 12; ++b) {
+      K(6 * (a / 3) + kMembrane[a % 3], 6 * (b / 3) + kMembrane[b % 3]) += Km(a, b);
+      K(6 * (a / 3) + kBending[a % 3], 6 * (b / 3) + kBending[b % 3]) += Kb(a, b);
+    }
+  return K;
+}
+
+}  // namespace fmbd::fem::shell

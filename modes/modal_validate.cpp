@@ -1,0 +1,189 @@
+// validate_modal_data: the reader's rules of ../shared/spec/modal-file.md
+// applied to data in memory (the reader calls it after reading; the writer
+// before writing, so that it never writes a file the reader refuses).
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "fem/check.hpp"
+#include "modes/modal_file.hpp"
+#include "modes/modal_layout.hpp"
+
+namespace fmbd::modes {
+
+namespace {
+
+using h5::Shape;
+
+[[noreturn]] void fail(const std::string& where, const std::string& what,
+                       const std::string& problem) {
+  throw InputError(msg(where, ": ", what, ": ", problem));
+}
+
+Shape shape_of(const MatrixXd& a) {
+  return {static_cast<hsize_t>(a.rows()), static_cast<hsize_t>(a.cols())};
+}
+
+// Empty per-mode data is accepted for NM = 0 (see modal_file.hpp).
+void expect_shape(const std::string& where, const std::string& path, const Shape& found,
+                  const Shape& expected) {
+  if (found == expected) return;
+  if (h5::element_count(found) == 0 && h5::element_count(expected) == 0) return;
+  fail(where, "dataset " + path,
+       msg("expected shape ", h5::shape_text(expected), ", found ", h5::shape_text(found)));
+}
+
+void check_shapes(const ModalData& d, const std::string& where) {
+  const auto nm = static_cast<hsize_t>(d.num_modes());
+  expect_shape(where, "/modes/modal_mass", shape_of(d.modal_mass), {nm, nm});
+  expect_shape(where, "/modes/modal_stiffness", shape_of(d.modal_stiffness), {nm, nm});
+  expect_shape(where, "/modes/modal_damping", shape_of(d.modal_damping), {nm, nm});
+  expect_shape(where, "/zeroth/alpha", shape_of(d.alpha), {nm, 3});
+  expect_shape(where, "/zeroth/h", shape_of(d.h), {nm, 3});
+  expect_shape(where, "/first/M", {d.M.size(), 3, 3}, {nm, 3, 3});
+  expect_shape(where, "/first/Y", {d.Y.size(), nm, 3}, {nm, nm, 3});
+  for (const auto& row : d.Y) expect_shape(where, "/first/Y", {nm, row.size(), 3}, {nm, nm, 3});
+  expect_shape(where, "/second/P", {d.P.size(), nm, 3, 3}, {nm, nm, 3, 3});
+  for (const auto& row : d.P)
+    expect_shape(where, "/second/P", {nm, row.size(), 3, 3}, {nm, nm, 3, 3});
+  for (const Interface& f : d.interfaces) {
+    expect_shape(where, "/interfaces/" + f.name + "/phi", shape_of(f.phi), {nm, 3});
+    expect_shape(where, "/interfaces/" + f.name + "/phi_rot", shape_of(f.phi_rot), {nm, 3});
+  }
+  if (d.mesh_nodes.rows() == 0) {
+    if (!d.mesh_shapes.empty())
+      fail(where, "dataset /mesh/shapes", "present without /mesh/nodes");
+    return;
+  }
+  const auto nn = static_cast<hsize_t>(d.mesh_nodes.rows());
+  expect_shape(where, "/mesh/nodes", shape_of(d.mesh_nodes), {nn, 3});
+  if (d.mesh_shapes.empty()) return;
+  expect_shape(where, "/mesh/shapes", {d.mesh_shapes.size(), nn, 6}, {nm, nn, 6});
+  for (const MatrixXd& s : d.mesh_shapes) {
+    const Shape found{nm, static_cast<hsize_t>(s.rows()), static_cast<hsize_t>(s.cols())};
+    expect_shape(where, "/mesh/shapes", found, {nm, nn, 6});
+  }
+}
+
+void check_finite(const layout::Array& array, const std::string& where) {
+  for (std::size_t k = 0; k < array.values.size(); ++k) {
+    const double v = array.values[k];
+    if (std::isfinite(v)) continue;
+    fail(where, "dataset " + array.path,
+         msg("entry ", array.shape.empty() ? "(scalar)" : layout::index_text(array.shape, k),
+             " is ", std::isnan(v) ? "NaN" : "infinite", "; every number must be finite"));
+  }
+}
+
+void check_symmetric(const MatrixXd& a, const std::string& path, const std::string& where) {
+  if (a.size() == 0) return;
+  const double scale = a.cwiseAbs().maxCoeff();
+  Eigen::Index r = 0, c = 0;
+  const double worst = (a - a.transpose()).cwiseAbs().maxCoeff(&r, &c);
+  if (worst <= kSymmetryTolerance * scale) return;
+  fail(where, "dataset " + path,
+       msg("not symmetric: entry [", r, ",", c, "] = ", a(r, c), " but [", c, ",", r,
+           "] = ", a(c, r), " (tolerance ", kSymmetryTolerance, " of the largest entry ", scale,
+           ")"));
+}
+
+void check_rigid(const ModalData& d, const std::string& where) {
+  if (!(d.mass > 0)) fail(where, "dataset /rigid/mass", msg("expected a positive mass, found ", d.mass));
+  check_symmetric(d.I_q, "/rigid/I_q", where);
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (d.I_q + d.I_q.transpose()),
+                                                Eigen::EigenvaluesOnly);
+  const Vec3 lambda = eig.eigenvalues();
+  if (!(lambda.minCoeff() > 0))
+    fail(where, "dataset /rigid/I_q",
+         msg("not positive definite: eigenvalues ", lambda(0), ", ", lambda(1), ", ", lambda(2)));
+}
+
+// A name used as an HDF5 link name under /interfaces or /boundary.
+bool usable_name(const std::string& name) {
+  return !name.empty() && name != "." && name.find('/') == std::string::npos;
+}
+
+void check_interfaces(const ModalData& d, const std::string& where) {
+  std::set<std::string> names;
+  int inboard = 0;
+  double reach = 0;  // largest interface distance from q, the scale of "at q"
+  for (const Interface& f : d.interfaces) {
+    const std::string group = "group /interfaces/" + f.name;
+    if (!usable_name(f.name))
+      fail(where, "group /interfaces", msg("interface name '", f.name, "' must be non-empty and contain no '/'"));
+    if (!names.insert(f.name).second) fail(where, group, "interface name used twice");
+    if (f.role == "inboard") {
+      ++inboard;
+    } else if (f.role != "outboard") {
+      fail(where, group, msg("attribute role: expected 'inboard' or 'outboard', found '", f.role, "'"));
+    }
+    reach = std::max(reach, f.position.norm());
+  }
+  if (inboard != 1) {
+    std::string list;
+    for (const Interface& f : d.interfaces) list += (list.empty() ? "" : ", ") + f.name + " (" + f.role + ")";
+    fail(where, "group /interfaces",
+         msg("expected exactly one interface with role 'inboard' (the node q), found ", inboard,
+             "; interfaces: ", list.empty() ? "none" : list));
+  }
+  // The body frame origin is q, so the inboard interface sits at the origin.
+  const Interface& q = d.inboard();
+  if (q.position.norm() > kSymmetryTolerance * reach)
+    fail(where, "dataset /interfaces/" + q.name + "/position",
+         msg("the inboard interface is the body origin and must be at 0, found (", q.position(0), ", ",
+             q.position(1), ", ", q.position(2), "); positions are measured from q"));
+
+  std::set<std::string> recorded;
+  for (const BoundaryRecord& b : d.boundary) {
+    const std::string group = "group /boundary/" + b.interface;
+    if (!names.count(b.interface))
+      fail(where, group, "names no interface under /interfaces");
+    if (!recorded.insert(b.interface).second) fail(where, group, "interface recorded twice");
+    if (b.condition != "fixed" && b.condition != "pinned" && b.condition != "free")
+      fail(where, group,
+           msg("attribute condition: expected 'fixed', 'pinned' or 'free', found '", b.condition, "'"));
+  }
+}
+
+void check_attributes(const ModalData& d, const std::string& where) {
+  if (d.format != kModalFormat)
+    fail(where, "root attribute format", msg("expected '", kModalFormat, "', found '", d.format, "'"));
+  if (d.version != kModalVersion)
+    fail(where, "root attribute version",
+         msg("format version ", d.version, ", this reader reads version ", kModalVersion));
+  static const std::set<std::string> reserved{"format", "version", "units", "body",
+                                              "mode_set", "generator", "source_sha256"};
+  for (const auto& [name, value] : d.attributes)
+    if (reserved.count(name) || name.empty())
+      fail(where, "root attribute " + name, "extra attribute names must be non-empty and differ from the standard ones");
+}
+
+}  // namespace
+
+void validate_modal_data(const ModalData& data, const std::string& where) {
+  check_attributes(data, where);
+  check_shapes(data, where);
+  check_interfaces(data, where);  // names first: they become dataset paths below
+  for (const layout::Array& array : layout::float_arrays(data)) check_finite(array, where);
+  check_symmetric(data.modal_mass, "/modes/modal_mass", where);
+  check_symmetric(data.modal_stiffness, "/modes/modal_stiffness", where);
+  check_rigid(data, where);
+}
+
+const Interface& ModalData::interface(const std::string& name) const {
+  for (const Interface& f : interfaces)
+    if (f.name == name) return f;
+  std::string list;
+  for (const Interface& f : interfaces) list += (list.empty() ? "" : ", ") + f.name;
+  throw InputError(msg("modal data of body '", body, "': no interface '", name,
+                       "'; interfaces: ", list.empty() ? "none" : list));
+}
+
+const Interface& ModalData::inboard() const {
+  for (const Interface& f : interfaces)
+    if (f.role == "inboard") return f;
+  throw InputError(msg("modal data of body '", body, "': no interface with role 'inboard'"));
+}
+
+}  // namespace fmbd::modes

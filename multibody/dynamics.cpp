@@ -1,0 +1,235 @@
+// Mass matrix and generalized forces by Boltzmann-Hamel body equations
+// projected with the exact partial velocities (see dynamics.hpp).
+#include "multibody/dynamics.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "fem/check.hpp"
+#include "multibody/kinematics.hpp"
+
+namespace fmbd::multibody {
+namespace {
+
+Mat3 skew(const Vec3& a) {
+  Mat3 S;
+  S << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
+  return S;
+}
+
+// Applied generalized force of one node load on its body, in body coordinates.
+void add_node_load(const System& sys, const Workspace& ws, const VectorXd& q, const NodeLoadModel& l,
+                   double scale, VectorXd& F) {
+  const BodyModel& b = sys.bodies[l.body];
+  const InterfaceModel& itf = b.interfaces[l.interface];
+  const Mat3& R = ws.frames[l.body].R_WB;
+  Vec3 f = scale * l.force, tau = scale * l.torque;
+  if (l.frame == LoadFrame::World) {
+    f = R.transpose() * f;
+    tau = R.transpose() * tau;
+  }
+  Vec3 r = itf.position;
+  if (b.nm > 0) {
+    const auto e = eta(sys, q, l.body);
+    r += itf.phi.transpose() * e;
+    const Vec3 th = itf.phi_rot.transpose() * e;
+    F.segment(6, b.nm) += itf.phi * f + itf.phi_rot * (left_jacobian(th).transpose() * tau);
+  }
+  F.head<3>() += f;
+  F.segment<3>(3) += r.cross(f) + tau;
+}
+
+std::string likely_singularity_cause(const System& sys, const VectorXd& q) {
+  std::string cause;
+  for (size_t i = 0; i < sys.bodies.size(); ++i) {
+    const BodyModel& b = sys.bodies[i];
+    if (b.nm == 0) continue;
+    // The rotational-modal coupling H mu^-1 H^T against the rigid inertia
+    // (paper Sec. III.A: with cantilever modes H H^T -> I_0 as NM grows).
+    const MatrixXd Hmu = b.h.transpose() * b.mu.ldlt().solve(b.h);
+    const double ratio = (Hmu.norm()) / std::max(b.I_qR.norm(), 1e-300);
+    const MatrixXd Amu = b.alpha.transpose() * b.mu.ldlt().solve(b.alpha);
+    const double ratio_t = Amu.norm() / (std::sqrt(3.0) * b.mass);
+    const double emax = eta(sys, q, static_cast<int>(i)).cwiseAbs().maxCoeff();
+    cause += msg("; body '", b.name, "': ", b.nm, " modes, |h mu^-1 h^T|/|I_q| = ", ratio,
+                 ", |alpha mu^-1 alpha^T|/(sqrt3 m) = ", ratio_t, ", max|eta| = ", emax);
+    if (ratio > 0.99 || ratio_t > 0.99)
+      cause += " (modes clamped at the joint, e.g. many cantilever modes, nearly span the rigid motion "
+               "the joint allows: use modes consistent with the joint, or fewer)";
+  }
+  return cause;
+}
+
+}  // namespace
+
+MatrixXd body_mass_matrix(const BodyModel& b, const VectorXd& e) {
+  const int n = 6 + b.nm;
+  MatrixXd Mb = MatrixXd::Zero(n, n);
+  Vec3 s = b.mass * b.r_qc;
+  Mat3 I = b.I_qR;
+  MatrixXd H = b.h.transpose();  // [3, NM]
+  if (b.nm > 0) {
+    s += b.alpha.transpose() * e;
+    if (b.first_order)
+      for (int i = 0; i < b.nm; ++i) {
+        I += (b.M[i] + b.M[i].transpose()) * e(i);
+        for (int k = 0; k < b.nm; ++k) H.col(k) += b.Y[i][k] * e(i);
+      }
+    if (b.second_order)
+      for (int i = 0; i < b.nm; ++i)
+        for (int k = 0; k < b.nm; ++k) I += b.P[i][k] * (e(i) * e(k));
+  }
+  Mb.topLeftCorner<3, 3>() = b.mass * Mat3::Identity();
+  Mb.block<3, 3>(0, 3) = -skew(s);
+  Mb.block<3, 3>(3, 0) = skew(s);
+  Mb.block<3, 3>(3, 3) = 0.5 * (I + I.transpose());
+  if (b.nm > 0) {
+    Mb.block(0, 6, 3, b.nm) = b.alpha.transpose();
+    Mb.block(6, 0, b.nm, 3) = b.alpha;
+    Mb.block(3, 6, 3, b.nm) = H;
+    Mb.block(6, 3, b.nm, 3) = H.transpose();
+    Mb.bottomRightCorner(b.nm, b.nm) = b.mu;
+  }
+  return Mb;
+}
+
+void mass_matrix(const System& sys, Workspace& ws, double t, const VectorXd& q, MatrixXd& M) {
+  update_kinematics(sys, ws, t, q, VectorXd::Zero(sys.nv()), false);
+  VectorXd qe = q, ue = VectorXd::Zero(sys.nv());
+  apply_prescribed(sys, t, qe, ue);
+  M.setZero(sys.nv(), sys.nv());
+  for (size_t i = 0; i < sys.bodies.size(); ++i) {
+    const MatrixXd Mb = body_mass_matrix(sys.bodies[i], eta(sys, qe, static_cast<int>(i)));
+    M.noalias() += ws.J[i].transpose() * Mb * ws.J[i];
+  }
+}
+
+void equations_of_motion(const System& sys, Workspace& ws, double t, const VectorXd& q_in,
+                         const VectorXd& u_in) {
+  update_kinematics(sys, ws, t, q_in, u_in, true);
+  VectorXd q = q_in, u = u_in;
+  apply_prescribed(sys, t, q, u);
+  const int nv = sys.nv();
+  ws.M.setZero(nv, nv);
+  ws.f.setZero(nv);
+  for (size_t ib = 0; ib < sys.bodies.size(); ++ib) {
+    const int i = static_cast<int>(ib);
+    const BodyModel& b = sys.bodies[i];
+    const int nm = b.nm;
+    const VectorXd e = eta(sys, q, i);
+    const MatrixXd Mb = body_mass_matrix(b, e);
+    const VectorXd& x = ws.x[i];
+    const Vec3 v = x.head<3>(), w = x.segment<3>(3);
+    const VectorXd ed = x.tail(nm);
+    const VectorXd p = Mb * x;
+    const Vec3 pv = p.head<3>(), pw = p.segment<3>(3);
+    VectorXd r = VectorXd::Zero(6 + nm);  // F_b - (E_b without M_b x_dot's J u_dot part)
+    // Mdot_b x
+    Vec3 sd = Vec3::Zero();
+    Mat3 Id = Mat3::Zero();
+    MatrixXd Hd = MatrixXd::Zero(3, nm);
+    if (nm > 0) {
+      sd = b.alpha.transpose() * ed;
+      if (b.first_order)
+        for (int k = 0; k < nm; ++k) {
+          Id += (b.M[k] + b.M[k].transpose()) * ed(k);
+          for (int l = 0; l < nm; ++l) Hd.col(l) += b.Y[k][l] * ed(k);
+        }
+      if (b.second_order)
+        for (int k = 0; k < nm; ++k)
+          for (int l = 0; l < nm; ++l) Id += b.P[k][l] * (ed(k) * e(l) + e(k) * ed(l));
+      Id = 0.5 * (Id + Id.transpose());
+    }
+    VectorXd Mdx = VectorXd::Zero(6 + nm);
+    Mdx.head<3>() = w.cross(sd);
+    Mdx.segment<3>(3) = sd.cross(v) + Id * w + Hd * ed;
+    if (nm > 0) Mdx.tail(nm) = Hd.transpose() * w;
+    r -= Mb * ws.Jdot_u[i] + Mdx;
+    // gyroscopic (Hamel) terms
+    r.head<3>() -= w.cross(pv);
+    r.segment<3>(3) -= w.cross(pw) + v.cross(pv);
+    // dT/deta, elastic and damping forces
+    if (nm > 0) {
+      VectorXd dT = b.alpha * v.cross(w);  // d/deta_i of v.(w x s): v.(w x alpha_i) = alpha_i.(v x w)
+      if (b.first_order)
+        for (int k = 0; k < nm; ++k) {
+          dT(k) += w.dot(b.M[k] * w);  // 1/2 w.(M+M^T)w
+          for (int l = 0; l < nm; ++l) dT(k) += w.dot(b.Y[k][l]) * ed(l);
+        }
+      if (b.second_order)
+        for (int k = 0; k < nm; ++k)
+          for (int l = 0; l < nm; ++l) dT(k) += 0.5 * w.dot((b.P[k][l] + b.P[l][k]) * w) * e(l);
+      r.tail(nm) += dT - b.K * e - b.D * ed;
+    }
+    // gravity: the gradient of -g.(m p_WB + R_WB s)
+    if (sys.gravity_W.squaredNorm() > 0) {
+      const Vec3 gB = ws.frames[i].R_WB.transpose() * sys.gravity_W;
+      const Vec3 s = b.mass * b.r_qc + (nm > 0 ? Vec3(b.alpha.transpose() * e) : Vec3::Zero());
+      r.head<3>() += b.mass * gB;
+      r.segment<3>(3) += s.cross(gB);
+      if (nm > 0) r.tail(nm) += b.alpha * gB;
+    }
+    for (const NodeLoadModel& l : sys.node_loads)
+      if (l.body == i) add_node_load(sys, ws, q, l, l.profile(t), r);
+    ws.M.noalias() += ws.J[i].transpose() * Mb * ws.J[i];
+    ws.f.noalias() += ws.J[i].transpose() * r;
+  }
+  for (const JointLoadModel& l : sys.joint_loads)
+    ws.f.segment(sys.layout.u_joint[l.joint], sys.joints[l.joint].nv) += l.profile(t) * l.direction;
+  ++ws.rhs_evaluations;
+}
+
+void forward_dynamics(const System& sys, Workspace& ws, double t, const VectorXd& q, const VectorXd& u,
+                      VectorXd& u_dot) {
+  if (!q.allFinite() || !u.allFinite())
+    throw NumericalError(msg("t = ", t, ": the state holds NaN or Inf (the integration diverged)"));
+  equations_of_motion(sys, ws, t, q, u);
+  const int nv = sys.nv();
+  u_dot.setZero(nv);
+  for (size_t j = 0; j < sys.joints.size(); ++j)
+    if (sys.joints[j].prescribed)
+      u_dot.segment(sys.layout.u_joint[j], sys.joints[j].nv) = sys.joints[j].prescribed(t).vdot;
+  const std::vector<int>& F = sys.layout.free_dofs;
+  const int nf = static_cast<int>(F.size());
+  VectorXd rhs = ws.f - ws.M * u_dot;  // prescribed accelerations moved to the right
+  MatrixXd Mff(nf, nf);
+  VectorXd bf(nf);
+  for (int a = 0; a < nf; ++a) {
+    bf(a) = rhs(F[a]);
+    for (int c = 0; c < nf; ++c) Mff(a, c) = ws.M(F[a], F[c]);
+  }
+  if (!Mff.allFinite() || !bf.allFinite())
+    throw NumericalError(msg("t = ", t, ": the equations of motion hold NaN or Inf (state diverged)"));
+  Eigen::LLT<MatrixXd> llt(Mff);
+  const double rc = llt.info() == Eigen::Success ? llt.rcond() : 0.0;
+  ws.last_condition = rc > 0 ? 1.0 / rc : INFINITY;
+  if (llt.info() != Eigen::Success || rc < 1.0 / kMaxMassCondition)
+    throw NumericalError(msg("t = ", t, ": the mass matrix is ",
+                             llt.info() != Eigen::Success ? "not positive definite" : "singular",
+                             " (condition ~ ", ws.last_condition, " > ", kMaxMassCondition, ")",
+                             likely_singularity_cause(sys, q)));
+  const VectorXd af = llt.solve(bf);
+  for (int a = 0; a < nf; ++a) u_dot(F[a]) = af(a);
+  if (!u_dot.allFinite()) throw NumericalError(msg("t = ", t, ": accelerations are NaN or Inf"));
+}
+
+VectorXd load_generalized_force(const System& sys, Workspace& ws, const VectorXd& q_in,
+                                const std::string& name) {
+  const int nv = sys.nv();
+  VectorXd Q = VectorXd::Zero(nv);
+  for (const JointLoadModel& l : sys.joint_loads)
+    if (l.name == name) {
+      Q.segment(sys.layout.u_joint[l.joint], sys.joints[l.joint].nv) = l.direction;
+      return Q;
+    }
+  for (const NodeLoadModel& l : sys.node_loads)
+    if (l.name == name) {
+      update_kinematics(sys, ws, 0.0, q_in, VectorXd::Zero(nv), false);
+      VectorXd F = VectorXd::Zero(6 + sys.bodies[l.body].nm);
+      add_node_load(sys, ws, q_in, l, 1.0, F);
+      return ws.J[l.body].transpose() * F;
+    }
+  throw InputError(msg("input '", name, "': no joint or node load has that name"));
+}
+
+}  // namespace fmbd::multibody

@@ -1,0 +1,43 @@
+// Energy and momentum of the model with its kept terms (see energy.hpp).
+#include "multibody/energy.hpp"
+
+#include "multibody/dynamics.hpp"
+#include "multibody/kinematics.hpp"
+
+namespace fmbd::multibody {
+
+Energy energy(const System& sys, Workspace& ws, double t, const VectorXd& q_in, const VectorXd& u_in) {
+  update_kinematics(sys, ws, t, q_in, u_in, false);
+  VectorXd q = q_in, u = u_in;
+  apply_prescribed(sys, t, q, u);
+  Energy E;
+  for (size_t ib = 0; ib < sys.bodies.size(); ++ib) {
+    const int i = static_cast<int>(ib);
+    const BodyModel& b = sys.bodies[i];
+    const VectorXd e = eta(sys, q, i);
+    const VectorXd& x = ws.x[i];
+    E.kinetic += 0.5 * x.dot(body_mass_matrix(b, e) * x);
+    if (b.nm > 0) E.strain += 0.5 * e.dot(b.K * e);
+    const Vec3 s = b.mass * b.r_qc + (b.nm > 0 ? Vec3(b.alpha.transpose() * e) : Vec3::Zero());
+    E.gravity -= sys.gravity_W.dot(b.mass * ws.frames[i].p_WB + ws.frames[i].R_WB * s);
+  }
+  return E;
+}
+
+Momentum momentum(const System& sys, Workspace& ws, double t, const VectorXd& q_in, const VectorXd& u_in) {
+  update_kinematics(sys, ws, t, q_in, u_in, false);
+  VectorXd q = q_in, u = u_in;
+  apply_prescribed(sys, t, q, u);
+  Momentum P;
+  for (size_t ib = 0; ib < sys.bodies.size(); ++ib) {
+    const int i = static_cast<int>(ib);
+    const VectorXd p = body_mass_matrix(sys.bodies[i], eta(sys, q, i)) * ws.x[i];
+    const Mat3& R = ws.frames[i].R_WB;
+    const Vec3 L = R * p.head<3>();
+    P.linear_W += L;
+    P.angular_W += ws.frames[i].p_WB.cross(L) + R * p.segment<3>(3);
+  }
+  return P;
+}
+
+}  // namespace fmbd::multibody

@@ -1,0 +1,240 @@
+// SUNDIALS drivers (CVODE BDF + dense Newton, ARKODE ERK adaptive/fixed,
+// CVODE BDF at a fixed step) over x = (q, u).
+#include "multibody/integrate.hpp"
+
+#include <arkode/arkode_arkstep.h>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fem/check.hpp"
+#include "multibody/dynamics.hpp"
+#include "multibody/linearize.hpp"
+
+namespace fmbd::multibody {
+namespace {
+
+struct Context {
+  const System& sys;
+  Workspace ws;
+  VectorXd q, u, ud;
+  std::string error;
+  explicit Context(const System& s) : sys(s), ws(s) {}
+};
+
+int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* c = static_cast<Context*>(user);
+  const int nq = c->sys.nq(), nv = c->sys.nv();
+  const double* Y = N_VGetArrayPointer(y);
+  double* Yd = N_VGetArrayPointer(ydot);
+  c->q = Eigen::Map<const VectorXd>(Y, nq);
+  c->u = Eigen::Map<const VectorXd>(Y + nq, nv);
+  try {
+    forward_dynamics(c->sys, c->ws, t, c->q, c->u, c->ud);
+  } catch (const std::exception& e) {
+    c->error = e.what();
+    return -1;  // unrecoverable: stop the run
+  }
+  Eigen::Map<VectorXd>(Yd, nq) = c->ws.q_dot;
+  Eigen::Map<VectorXd>(Yd + nq, nv) = c->ud;
+  return 0;
+}
+
+State to_state(const System& sys, double t, N_Vector y) {
+  const double* Y = N_VGetArrayPointer(y);
+  State s;
+  s.t = t;
+  s.q = Eigen::Map<const VectorXd>(Y, sys.nq());
+  s.u = Eigen::Map<const VectorXd>(Y + sys.nq(), sys.nv());
+  normalize_quaternions(sys, s.q);
+  apply_prescribed(sys, t, s.q, s.u);
+  return s;
+}
+
+struct Sundials {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  void* mem = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  bool cvode = false;
+  ~Sundials() {
+    if (mem) {
+      if (cvode) CVodeFree(&mem); else ARKStepFree(&mem);
+    }
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+void check_flag(int flag, const char* what) {
+  if (flag < 0) throw InternalError(msg("SUNDIALS ", what, " failed with flag ", flag));
+}
+
+}  // namespace
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::CvodeBdf: return "cvode-bdf";
+    case Method::ArkodeErk: return "arkode-erk";
+    case Method::FixedErk: return "fixed-erk";
+    case Method::FixedBdf: return "fixed-bdf";
+  }
+  return "?";
+}
+
+Method method_from_name(const std::string& n) {
+  for (Method m : {Method::CvodeBdf, Method::ArkodeErk, Method::FixedErk, Method::FixedBdf})
+    if (n == method_name(m)) return m;
+  throw InputError(msg("integrator: expected one of cvode-bdf, arkode-erk, fixed-erk, fixed-bdf, found '", n, "'"));
+}
+
+RunResult integrate(const System& sys, const State& x0, double t_end, const IntegratorOptions& opt,
+                    const std::vector<double>& sample_times, const SampleCallback& on_sample) {
+  const bool fixed = opt.method == Method::FixedErk || opt.method == Method::FixedBdf;
+  if (fixed && !(opt.step > 0)) throw InputError(msg("integrator ", method_name(opt.method), ": expected step > 0"));
+  if (!fixed && !(opt.rtol > 0 && opt.atol > 0))
+    throw InputError(msg("integrator ", method_name(opt.method), ": expected rtol > 0 and atol > 0, found ", opt.rtol,
+                         ", ", opt.atol));
+  if (!(t_end >= x0.t)) throw InputError(msg("integrator: t_end ", t_end, " before t0 ", x0.t));
+  if (x0.q.size() != sys.nq() || x0.u.size() != sys.nv())
+    throw InputError(msg("integrator: state sizes (", x0.q.size(), ", ", x0.u.size(), "), expected (", sys.nq(), ", ",
+                         sys.nv(), ")"));
+  Context c(sys);
+  Sundials S;
+  const int n = sys.nq() + sys.nv();
+  check_flag(SUNContext_Create(nullptr, &S.ctx), "SUNContext_Create");
+  S.y = N_VNew_Serial(n, S.ctx);
+  {
+    double* Y = N_VGetArrayPointer(S.y);
+    Eigen::Map<VectorXd>(Y, sys.nq()) = x0.q;
+    Eigen::Map<VectorXd>(Y + sys.nq(), sys.nv()) = x0.u;
+  }
+  RunResult res;
+  res.final_state = x0;
+  IntegratorStats& st = res.stats;
+  // Highest linearised frequency, for the explicit methods' stiffness diagnostic.
+  if (opt.method == Method::ArkodeErk || opt.method == Method::FixedErk) {
+    try {
+      const Linearization lin = linearize(sys, x0);
+      st.omega_max = lin.omega2.size() ? std::sqrt(std::max(0.0, lin.omega2.maxCoeff())) : 0.0;
+    } catch (const std::exception&) {
+      st.omega_max = 0;
+    }
+  }
+  if (opt.method == Method::CvodeBdf || opt.method == Method::FixedBdf) {
+    S.cvode = true;
+    S.mem = CVodeCreate(CV_BDF, S.ctx);
+    check_flag(CVodeInit(S.mem, rhs, x0.t, S.y), "CVodeInit");
+    check_flag(CVodeSetUserData(S.mem, &c), "CVodeSetUserData");
+    S.A = SUNDenseMatrix(n, n, S.ctx);
+    S.LS = SUNLinSol_Dense(S.y, S.A, S.ctx);
+    check_flag(CVodeSetLinearSolver(S.mem, S.LS, S.A), "CVodeSetLinearSolver");  // difference-quotient Jacobian
+    check_flag(CVodeSetMaxNumSteps(S.mem, opt.max_steps), "CVodeSetMaxNumSteps");
+    check_flag(CVodeSetStopTime(S.mem, t_end), "CVodeSetStopTime");
+    if (opt.method == Method::FixedBdf) {
+      // Held at step h: the error test is made inactive by wide tolerances, the
+      // Newton iteration kept tight by a small convergence coefficient.
+      check_flag(CVodeSStolerances(S.mem, 1e3, 1e3), "CVodeSStolerances");
+      check_flag(CVodeSetNonlinConvCoef(S.mem, 1e-13), "CVodeSetNonlinConvCoef");
+      check_flag(CVodeSetMaxNonlinIters(S.mem, 20), "CVodeSetMaxNonlinIters");
+      check_flag(CVodeSetMaxOrd(S.mem, opt.order > 0 ? opt.order : 2), "CVodeSetMaxOrd");
+      check_flag(CVodeSetInitStep(S.mem, opt.step), "CVodeSetInitStep");
+      check_flag(CVodeSetMinStep(S.mem, opt.step * (1 - 1e-12)), "CVodeSetMinStep");
+      check_flag(CVodeSetMaxStep(S.mem, opt.step), "CVodeSetMaxStep");
+    } else {
+      check_flag(CVodeSStolerances(S.mem, opt.rtol, opt.atol), "CVodeSStolerances");
+      if (opt.order > 0) check_flag(CVodeSetMaxOrd(S.mem, opt.order), "CVodeSetMaxOrd");
+      if (opt.step > 0) check_flag(CVodeSetInitStep(S.mem, opt.step), "CVodeSetInitStep");
+      if (opt.max_step > 0) check_flag(CVodeSetMaxStep(S.mem, opt.max_step), "CVodeSetMaxStep");
+    }
+  } else {
+    S.mem = ARKStepCreate(rhs, nullptr, x0.t, S.y, S.ctx);
+    if (!S.mem) throw InternalError("ARKStepCreate failed");
+    check_flag(ARKStepSetUserData(S.mem, &c), "ARKStepSetUserData");
+    check_flag(ARKStepSetMaxNumSteps(S.mem, opt.max_steps), "ARKStepSetMaxNumSteps");
+    check_flag(ARKStepSetStopTime(S.mem, t_end), "ARKStepSetStopTime");
+    if (opt.order > 0) check_flag(ARKStepSetOrder(S.mem, opt.order), "ARKStepSetOrder");
+    if (opt.method == Method::FixedErk) {
+      check_flag(ARKStepSStolerances(S.mem, 1.0, 1.0), "ARKStepSStolerances");
+      check_flag(ARKStepSetFixedStep(S.mem, opt.step), "ARKStepSetFixedStep");
+    } else {
+      check_flag(ARKStepSStolerances(S.mem, opt.rtol, opt.atol), "ARKStepSStolerances");
+      if (opt.step > 0) check_flag(ARKStepSetInitStep(S.mem, opt.step), "ARKStepSetInitStep");
+      if (opt.max_step > 0) check_flag(ARKStepSetMaxStep(S.mem, opt.max_step), "ARKStepSetMaxStep");
+    }
+  }
+  if (on_sample) on_sample(to_state(sys, x0.t, S.y));
+  std::vector<double> outs;
+  for (double ts : sample_times)
+    if (ts > x0.t && ts < t_end) outs.push_back(ts);
+  std::sort(outs.begin(), outs.end());
+  outs.push_back(t_end);
+  double t = x0.t;
+  for (double tout : outs) {
+    if (tout <= t) continue;
+    const int flag = S.cvode ? CVode(S.mem, tout, S.y, &t, CV_NORMAL) : ARKStepEvolve(S.mem, tout, S.y, &t, ARK_NORMAL);
+    if (flag < 0) {
+      res.complete = false;
+      res.message = !c.error.empty()
+                        ? c.error
+                        : msg("t = ", t, ": the integrator ", method_name(opt.method), " stopped with SUNDIALS flag ",
+                              flag, S.cvode ? " (CVODE)" : " (ARKODE)",
+                              flag == -1 ? ": too many steps (max_steps)" : "",
+                              flag == -3 || flag == -4 ? ": repeated error-test or convergence failures (step too small)" : "");
+      if (t > x0.t) res.final_state = to_state(sys, t, S.y);  // last successful step
+      break;
+    }
+    res.final_state = to_state(sys, t, S.y);
+    if (on_sample && tout < t_end) on_sample(res.final_state);
+  }
+  if (res.complete && on_sample) on_sample(res.final_state);
+  // statistics
+  long nfe = 0, nfi = 0, netf = 0, nje = 0, nfeLS = 0, nni = 0, ncf = 0;
+  double hlast = 0;
+  if (S.cvode) {
+    CVodeGetNumSteps(S.mem, &st.steps);
+    CVodeGetNumRhsEvals(S.mem, &nfe);
+    CVodeGetNumErrTestFails(S.mem, &netf);
+    CVodeGetNumJacEvals(S.mem, &nje);
+    CVodeGetNumLinRhsEvals(S.mem, &nfeLS);
+    CVodeGetNumNonlinSolvIters(S.mem, &nni);
+    CVodeGetNumNonlinSolvConvFails(S.mem, &ncf);
+    CVodeGetLastStep(S.mem, &hlast);
+    st.rhs_evaluations = nfe + nfeLS;
+  } else {
+    ARKStepGetNumSteps(S.mem, &st.steps);
+    ARKStepGetNumRhsEvals(S.mem, &nfe, &nfi);
+    ARKStepGetNumErrTestFails(S.mem, &netf);
+    ARKStepGetLastStep(S.mem, &hlast);
+    st.rhs_evaluations = nfe + nfi;
+  }
+  st.rejected_steps = netf + ncf;
+  st.jacobian_evaluations = nje;
+  st.nonlinear_iterations = nni;
+  st.nonlinear_failures = ncf;
+  st.last_step = hlast;
+  st.mean_step = st.steps > 0 ? (res.final_state.t - x0.t) / st.steps : 0;
+  if (opt.method == Method::ArkodeErk && st.omega_max > 0 && st.steps > 100) {
+    // Heuristic: an accuracy-limited explicit step resolves the motion that is
+    // excited; h * omega_max near the stability bound (~2-3 for these
+    // tables), with rejections, means the step is set by stability.
+    const double hw = st.mean_step * st.omega_max;
+    if (hw > 1.0) {
+      st.stiff = true;
+      st.note = msg("explicit integrator: mean step ", st.mean_step, " s x highest linearised frequency ",
+                    st.omega_max, " rad/s = ", hw, " (", st.rejected_steps, " rejected of ", st.steps,
+                    "): the step is set by stability, the problem is stiff; use cvode-bdf");
+    }
+  }
+  return res;
+}
+
+}  // namespace fmbd::multibody

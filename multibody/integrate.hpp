@@ -1,0 +1,57 @@
+#pragma once
+// Time integration of x = (q, u), x_dot = (q_dot(q, u), u_dot) with SUNDIALS:
+//   CvodeBdf   CVODE variable-order BDF, Newton with a dense direct solver
+//              (finite-difference Jacobian): for stiff sets (cantilever modes)
+//   ArkodeErk  ARKODE explicit Runge-Kutta, adaptive (default order 4, `order` 2..8)
+//   FixedErk   ARKODE explicit Runge-Kutta with a fixed step (`step`, `order`)
+//   FixedBdf   CVODE BDF held at a fixed step with max order `order` (1..5)
+// Error control on rtol and atol (adaptive ones). Quaternions are normalised
+// at every output. A numerical failure (singular mass matrix, NaN) stops the
+// run: the result says when, why and holds the last good state.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "multibody/state.hpp"
+
+namespace fmbd::multibody {
+
+enum class Method { CvodeBdf, ArkodeErk, FixedErk, FixedBdf };
+
+struct IntegratorOptions {
+  Method method = Method::CvodeBdf;
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  double step = 0;        ///< fixed methods: step; adaptive: initial step (0 = automatic)
+  double max_step = 0;    ///< 0 = unlimited
+  int order = 0;          ///< 0 = method default
+  long max_steps = 10000000;
+};
+
+struct IntegratorStats {
+  long steps = 0, rejected_steps = 0, rhs_evaluations = 0, jacobian_evaluations = 0;
+  long nonlinear_iterations = 0, nonlinear_failures = 0;
+  double mean_step = 0, last_step = 0;
+  double omega_max = 0;          ///< highest linearised frequency at t0 [rad/s] (explicit methods)
+  bool stiff = false;            ///< explicit method whose step is set by stability
+  std::string note;              ///< the stiffness diagnostic, when any
+};
+
+struct RunResult {
+  State final_state;
+  IntegratorStats stats;
+  bool complete = true;
+  std::string message;           ///< why the run stopped early (time and cause)
+};
+
+/// Called at every sample time (and at t0) with the state there.
+using SampleCallback = std::function<void(const State&)>;
+
+RunResult integrate(const System& sys, const State& x0, double t_end, const IntegratorOptions& opt,
+                    const std::vector<double>& sample_times = {}, const SampleCallback& on_sample = {});
+
+const char* method_name(Method m);
+/// "cvode-bdf", "arkode-erk", "fixed-erk", "fixed-bdf"; throws InputError otherwise.
+Method method_from_name(const std::string& name);
+
+}  // namespace fmbd::multibody

@@ -1,0 +1,280 @@
+// Recursive kinematics over a scalar T (double, or Dual for the bias terms).
+#include "multibody/kinematics.hpp"
+
+#include "fem/check.hpp"
+#include "multibody/dual.hpp"
+
+namespace fmbd::multibody {
+namespace {
+
+template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
+template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
+template <class T> using MX = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+template <class T> using VX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+
+template <class T>
+M3<T> skew(const V3<T>& a) {
+  M3<T> S;
+  S << T(0), -a(2), a(1), a(2), T(0), -a(0), -a(1), a(0), T(0);
+  return S;
+}
+
+// exp([theta]) = I + sin(a)/a K + (1-cos a)/a^2 K^2, a = |theta|; series below 1e-4.
+template <class T>
+M3<T> exp_so3(const V3<T>& th) {
+  const T a2 = th.squaredNorm();
+  T c0, c1;
+  if (value(a2) < 1e-8) {
+    c0 = T(1) - a2 / T(6) + a2 * a2 / T(120);
+    c1 = T(0.5) - a2 / T(24) + a2 * a2 / T(720);
+  } else {
+    const T a = sqrt(a2);
+    c0 = sin(a) / a;
+    c1 = (T(1) - cos(a)) / a2;
+  }
+  const M3<T> K = skew(th);
+  return M3<T>::Identity() + c0 * K + c1 * (K * K);
+}
+
+// J_l = I + (1-cos a)/a^2 K + (a - sin a)/a^3 K^2: angular velocity of exp([theta]) in the fixed frame.
+template <class T>
+M3<T> jl_so3(const V3<T>& th) {
+  const T a2 = th.squaredNorm();
+  T c1, c2;
+  if (value(a2) < 1e-8) {
+    c1 = T(0.5) - a2 / T(24) + a2 * a2 / T(720);
+    c2 = T(1.0 / 6.0) - a2 / T(120) + a2 * a2 / T(5040);
+  } else {
+    const T a = sqrt(a2);
+    c1 = (T(1) - cos(a)) / a2;
+    c2 = (a - sin(a)) / (a2 * a);
+  }
+  const M3<T> K = skew(th);
+  return M3<T>::Identity() + c1 * K + c2 * (K * K);
+}
+
+template <class T>
+M3<T> axis_rotation(const Vec3& l, const T& angle) {
+  const M3<T> K = skew<T>(l.template cast<T>());
+  return M3<T>::Identity() + sin(angle) * K + (T(1) - cos(angle)) * (K * K);
+}
+
+template <class T>
+M3<T> quat_rotation(const T& w0, const T& x0, const T& y0, const T& z0) {
+  const T n = sqrt(w0 * w0 + x0 * x0 + y0 * y0 + z0 * z0);
+  const T w = w0 / n, x = x0 / n, y = y0 / n, z = z0 / n;
+  M3<T> R;
+  R << T(1) - T(2) * (y * y + z * z), T(2) * (x * y - w * z), T(2) * (x * z + w * y),
+      T(2) * (x * y + w * z), T(1) - T(2) * (x * x + z * z), T(2) * (y * z - w * x),
+      T(2) * (x * z - w * y), T(2) * (y * z + w * x), T(1) - T(2) * (x * x + y * y);
+  return R;
+}
+
+// X_FM of a joint and its motion subspace S [6, nv]: rows 0-2 w_FM_F, rows 3-5 d/dt p_FM_F.
+template <class T>
+void joint_transform(const JointModel& j, const T* qj, M3<T>& R, V3<T>& p, MX<T>& S) {
+  S = MX<T>::Zero(6, j.nv);
+  R = M3<T>::Identity();
+  p = V3<T>::Zero();
+  switch (j.type) {
+    case JointType::Locked:
+      break;
+    case JointType::Axes: {
+      const int nt = static_cast<int>(j.translation_axes.size());
+      for (int i = 0; i < nt; ++i) {
+        p += j.translation_axes[i].template cast<T>() * qj[i];
+        S.template block<3, 1>(3, i) = j.translation_axes[i].template cast<T>();
+      }
+      for (int k = 0; k < static_cast<int>(j.rotation_axes.size()); ++k) {
+        S.template block<3, 1>(0, nt + k) = R * j.rotation_axes[k].template cast<T>();
+        R = R * axis_rotation<T>(j.rotation_axes[k], qj[nt + k]);
+      }
+      break;
+    }
+    case JointType::Spherical:
+      R = quat_rotation(qj[0], qj[1], qj[2], qj[3]);
+      S.template block<3, 3>(0, 0) = R;
+      break;
+    case JointType::Free:
+      p = V3<T>(qj[0], qj[1], qj[2]);
+      R = quat_rotation(qj[3], qj[4], qj[5], qj[6]);
+      S.template block<3, 3>(3, 0).setIdentity();
+      S.template block<3, 3>(0, 3) = R;
+      break;
+  }
+}
+
+template <class T>
+struct Propagated {
+  std::vector<M3<T>> R_WB;
+  std::vector<V3<T>> p_WB;
+  std::vector<MX<T>> W, V;  // [3, K] w_WB_B and v_WBo_B per column of U
+};
+
+// Poses at q and body velocities for each column of U ([nv, K]).
+template <class T>
+Propagated<T> propagate(const System& sys, const VX<T>& q, const MX<T>& U) {
+  const int nb = static_cast<int>(sys.bodies.size());
+  const int K = static_cast<int>(U.cols());
+  const Layout& L = sys.layout;
+  Propagated<T> out;
+  out.R_WB.resize(nb);
+  out.p_WB.resize(nb);
+  out.W.resize(nb);
+  out.V.resize(nb);
+  for (int i = 0; i < nb; ++i) {
+    const BodyModel& b = sys.bodies[i];
+    const JointModel& j = sys.joints[i];
+    M3<T> R_WF;
+    V3<T> p_WF;
+    MX<T> wF = MX<T>::Zero(3, K), vF = MX<T>::Zero(3, K);  // F' velocity in F' axes
+    if (j.parent < 0) {
+      R_WF = j.R_PF.template cast<T>();
+      p_WF = j.p_WF.template cast<T>();
+    } else {
+      const int P = j.parent;
+      const BodyModel& pb = sys.bodies[P];
+      const InterfaceModel& itf = pb.interfaces[j.parent_interface];
+      V3<T> th = V3<T>::Zero(), u = V3<T>::Zero();
+      MX<T> thd = MX<T>::Zero(3, K), ud = MX<T>::Zero(3, K);
+      if (pb.nm > 0) {
+        const VX<T> e = q.segment(L.q_eta[P], pb.nm);
+        const MX<T> ed = U.middleRows(L.u_eta[P], pb.nm);
+        const MX<T> phr = itf.phi_rot.template cast<T>().transpose();
+        const MX<T> ph = itf.phi.template cast<T>().transpose();
+        th = phr * e;
+        u = ph * e;
+        thd = phr * ed;
+        ud = ph * ed;
+      }
+      const M3<T> R_PF = exp_so3(th) * j.R_PF.template cast<T>();
+      const V3<T> p_PF = itf.position.template cast<T>() + u;
+      R_WF = out.R_WB[P] * R_PF;
+      p_WF = out.p_WB[P] + out.R_WB[P] * p_PF;
+      wF = R_PF.transpose() * (out.W[P] + jl_so3(th) * thd);
+      vF = R_PF.transpose() * (out.V[P] - skew(p_PF) * out.W[P] + ud);
+    }
+    M3<T> R_FM;
+    V3<T> p_FM;
+    MX<T> S;
+    const VX<T> qj = q.segment(L.q_joint[i], j.nq);
+    joint_transform<T>(j, qj.data(), R_FM, p_FM, S);
+    const MX<T> Uj = U.middleRows(L.u_joint[i], j.nv);
+    const M3<T> R_WM = R_WF * R_FM;
+    const V3<T> p_WM = p_WF + R_WF * p_FM;
+    MX<T> wM, vM;
+    if (j.nv > 0) {
+      wM = R_FM.transpose() * (wF + S.topRows(3) * Uj);
+      vM = R_FM.transpose() * (vF - skew(p_FM) * wF + S.bottomRows(3) * Uj);
+    } else {
+      wM = R_FM.transpose() * wF;
+      vM = R_FM.transpose() * (vF - skew(p_FM) * wF);
+    }
+    const InterfaceModel& qi = b.interfaces[b.inboard];
+    V3<T> th = V3<T>::Zero(), uq = V3<T>::Zero();
+    MX<T> thd = MX<T>::Zero(3, K), uqd = MX<T>::Zero(3, K);
+    if (b.nm > 0) {
+      const VX<T> e = q.segment(L.q_eta[i], b.nm);
+      const MX<T> ed = U.middleRows(L.u_eta[i], b.nm);
+      const MX<T> phr = qi.phi_rot.template cast<T>().transpose();
+      const MX<T> ph = qi.phi.template cast<T>().transpose();
+      th = phr * e;
+      uq = ph * e;
+      thd = phr * ed;
+      uqd = ph * ed;
+    }
+    const M3<T> R_BM = exp_so3(th) * j.R_BM.template cast<T>();
+    out.R_WB[i] = R_WM * R_BM.transpose();
+    out.p_WB[i] = p_WM - out.R_WB[i] * uq;
+    out.W[i] = R_BM * wM - jl_so3(th) * thd;
+    out.V[i] = R_BM * vM + skew(uq) * out.W[i] - uqd;
+  }
+  return out;
+}
+
+}  // namespace
+
+Mat3 rotation_exp(const Vec3& theta) { return exp_so3<double>(theta); }
+Mat3 left_jacobian(const Vec3& theta) { return jl_so3<double>(theta); }
+Mat3 quaternion_to_rotation(const Eigen::Vector4d& q) {
+  return quat_rotation<double>(q(0), q(1), q(2), q(3));
+}
+
+void update_kinematics(const System& sys, Workspace& ws, double t, const VectorXd& q_in,
+                       const VectorXd& u_in, bool with_bias) {
+  const int nb = static_cast<int>(sys.bodies.size());
+  const int nv = sys.nv();
+  FMBD_CHECK(q_in.size() == sys.nq() && u_in.size() == nv, "state size");
+  VectorXd q = q_in, u = u_in;
+  apply_prescribed(sys, t, q, u);
+  q_dot_from_u(sys, q, u, ws.q_dot);
+  ws.frames.resize(nb);
+  ws.J.resize(nb);
+  ws.Jdot_u.resize(nb);
+  ws.x.resize(nb);
+  auto fill = [&](int i, const Mat3& R, const Vec3& p, const MatrixXd& W, const MatrixXd& V) {
+    const BodyModel& b = sys.bodies[i];
+    MatrixXd& J = ws.J[i];
+    J.setZero(6 + b.nm, nv);
+    J.topRows(3) = V;
+    J.middleRows(3, 3) = W;
+    for (int k = 0; k < b.nm; ++k) J(6 + k, sys.layout.u_eta[i] + k) = 1.0;
+    ws.x[i] = J * u;
+    ws.frames[i].R_WB = R;
+    ws.frames[i].p_WB = p;
+    ws.frames[i].v_WBo_B = ws.x[i].head<3>();
+    ws.frames[i].w_WB_B = ws.x[i].segment<3>(3);
+  };
+  if (!with_bias) {
+    const auto pr = propagate<double>(sys, q, MatrixXd::Identity(nv, nv));
+    for (int i = 0; i < nb; ++i) {
+      fill(i, pr.R_WB[i], pr.p_WB[i], pr.W[i], pr.V[i]);
+      ws.Jdot_u[i].setZero(6 + sys.bodies[i].nm);
+    }
+    return;
+  }
+  // q + eps q_dot: the eps part of J is dJ/dt along the motion.
+  Eigen::Matrix<Dual, Eigen::Dynamic, 1> qd(q.size());
+  for (int k = 0; k < q.size(); ++k) qd(k) = Dual(q(k), ws.q_dot(k));
+  const Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> Ud =
+      MatrixXd::Identity(nv, nv).cast<Dual>();
+  const auto pr = propagate<Dual>(sys, qd, Ud);
+  auto val = [](const auto& A) {
+    return A.unaryExpr([](const Dual& d) { return d.a; }).eval();
+  };
+  auto der = [](const auto& A) {
+    return A.unaryExpr([](const Dual& d) { return d.b; }).eval();
+  };
+  for (int i = 0; i < nb; ++i) {
+    const MatrixXd W = val(pr.W[i]), V = val(pr.V[i]);
+    fill(i, val(pr.R_WB[i]), val(pr.p_WB[i]), W, V);
+    VectorXd& b = ws.Jdot_u[i];
+    b.setZero(6 + sys.bodies[i].nm);
+    b.head<3>() = der(pr.V[i]) * u;
+    b.segment<3>(3) = der(pr.W[i]) * u;
+  }
+}
+
+NodeFrame interface_frame(const System& sys, const Workspace& ws, const VectorXd& q,
+                          const VectorXd& u, int body, int iface) {
+  const BodyModel& b = sys.bodies[body];
+  FMBD_CHECK(iface >= 0 && iface < static_cast<int>(b.interfaces.size()), "interface index");
+  const InterfaceModel& itf = b.interfaces[iface];
+  const BodyFrame& f = ws.frames[body];
+  NodeFrame n;
+  Vec3 thd = Vec3::Zero(), ud = Vec3::Zero();
+  if (b.nm > 0) {
+    n.deflection_B = itf.phi.transpose() * eta(sys, q, body);
+    n.rotation_B = itf.phi_rot.transpose() * eta(sys, q, body);
+    ud = itf.phi.transpose() * eta_dot(sys, u, body);
+    thd = itf.phi_rot.transpose() * eta_dot(sys, u, body);
+  }
+  const Vec3 r = itf.position + n.deflection_B;
+  n.R_WN = f.R_WB * rotation_exp(n.rotation_B);
+  n.p_WN = f.p_WB + f.R_WB * r;
+  n.w_WN_W = f.R_WB * (f.w_WB_B + left_jacobian(n.rotation_B) * thd);
+  n.v_WN_W = f.R_WB * (f.v_WBo_B + f.w_WB_B.cross(r) + ud);
+  return n;
+}
+
+}  // namespace fmbd::multibody

@@ -1,0 +1,37 @@
+#pragma once
+// Linearisation about a state (issue 5 item 5; paper Eq. 32):
+//   M du_dot + C du + K dq = B w
+// over the free velocity DOFs, dq in the tangent space of q (quaternions by
+// a small rotation vector in M axes). M is exact (mass_matrix); K = -df/dq
+// and C = -df/du by central finite differences of the generalized forces f
+// (step kFiniteDifferenceStep scaled by max(1, |q_i|)), stated in `method`.
+// Frequencies from K phi = omega^2 M phi (K symmetrised; its asymmetry is
+// reported), modes mass-normalised (Phi^T M Phi = I), influence = Phi^T B.
+#include <string>
+#include <vector>
+
+#include "multibody/state.hpp"
+
+namespace fmbd::multibody {
+
+constexpr double kFiniteDifferenceStep = 1e-6;
+
+struct Linearization {
+  std::vector<int> dofs;                 ///< velocity indices (free DOFs)
+  std::vector<std::string> dof_names;    ///< "joint:k" or "body:eta_k"
+  MatrixXd M, K, C;                      ///< [n, n]
+  VectorXd omega2;                       ///< ascending eigenvalues (may be slightly negative)
+  VectorXd frequencies_hz;               ///< sqrt(max(omega2,0)) / 2 pi
+  MatrixXd modes;                        ///< [n, n] columns mass-normalised
+  std::vector<std::string> input_names;
+  MatrixXd B;                            ///< [n, inputs]
+  MatrixXd influence;                    ///< Phi^T B [n, inputs]
+  double mass_condition = 0;             ///< 2-norm condition number of M
+  double stiffness_asymmetry = 0;        ///< ||K - K^T|| / ||K||
+  std::string method;
+};
+
+/// Inputs: names of joint or node loads (empty = every load of the system).
+Linearization linearize(const System& sys, const State& x, const std::vector<std::string>& inputs = {});
+
+}  // namespace fmbd::multibody

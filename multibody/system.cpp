@@ -1,0 +1,497 @@
+// build_system: checks a SystemSpec and resolves names, tree order, kept
+// modes, kept terms and the coordinate layout.
+#include "multibody/system.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "fem/check.hpp"
+#include "multibody/kinematics.hpp"
+
+namespace fmbd::multibody {
+namespace {
+
+bool finite(const MatrixXd& a) { return a.allFinite(); }
+
+void require_finite(const MatrixXd& a, const std::string& where) {
+  if (!finite(a)) throw InputError(msg(where, ": expected finite numbers, found NaN or Inf"));
+}
+
+int joint_nq(JointType t, int nt, int nr) {
+  switch (t) {
+    case JointType::Locked: return 0;
+    case JointType::Axes: return nt + nr;
+    case JointType::Spherical: return 4;
+    case JointType::Free: return 7;
+  }
+  return 0;
+}
+int joint_nv(JointType t, int nt, int nr) {
+  switch (t) {
+    case JointType::Locked: return 0;
+    case JointType::Axes: return nt + nr;
+    case JointType::Spherical: return 3;
+    case JointType::Free: return 6;
+  }
+  return 0;
+}
+
+// Keeps the first nm modes of the body's data.
+BodyModel make_body(const BodySpec& s, const std::string& units) {
+  const std::string where = msg("body '", s.name, "'", s.source.empty() ? "" : " (" + s.source + ")");
+  if (!s.data) throw InputError(msg(where, ": no modal or rigid data given"));
+  const modes::ModalData& d = *s.data;
+  if (!units.empty() && !d.units.empty() && d.units != units)
+    throw InputError(msg(where, ": units '", d.units, "' differ from the scene's '", units,
+                         "'; convert the file or the scene"));
+  const int avail = d.num_modes();
+  const int nm = s.modes_kept < 0 ? avail : s.modes_kept;
+  if (nm > avail)
+    throw InputError(msg(where, ": modes_kept = ", nm, " but the data hold only ", avail, " modes"));
+  BodyModel b;
+  b.name = s.name;
+  b.source = s.source;
+  b.mass = d.mass;
+  b.r_qc = d.r_qc;
+  b.I_qR = d.I_q;
+  if (!(d.mass > 0) || !std::isfinite(d.mass))
+    throw InputError(msg(where, ": /rigid/mass: expected a positive finite mass, found ", d.mass));
+  require_finite(d.r_qc, where + ": /rigid/r_qc");
+  require_finite(d.I_q, where + ": /rigid/I_q");
+  b.nm = nm;
+  auto rows = [&](const MatrixXd& a, int cols, const char* name) -> MatrixXd {
+    if (nm == 0) return MatrixXd::Zero(0, cols);
+    if (a.rows() < nm || a.cols() != cols)
+      throw InputError(msg(where, ": ", name, ": expected [", avail, ",", cols, "], found [", a.rows(), ",",
+                           a.cols(), "]"));
+    require_finite(a.topRows(nm), where + ": " + name);
+    return a.topRows(nm);
+  };
+  auto square = [&](const MatrixXd& a, const char* name, bool allow_empty) -> MatrixXd {
+    if (nm == 0) return MatrixXd::Zero(0, 0);
+    if (allow_empty && a.size() == 0) return MatrixXd::Zero(nm, nm);
+    if (a.rows() < nm || a.cols() < nm)
+      throw InputError(msg(where, ": ", name, ": expected [", avail, ",", avail, "], found [", a.rows(), ",",
+                           a.cols(), "]"));
+    require_finite(a.topLeftCorner(nm, nm), where + ": " + name);
+    return a.topLeftCorner(nm, nm);
+  };
+  b.alpha = rows(d.alpha, 3, "/zeroth/alpha");
+  b.h = rows(d.h, 3, "/zeroth/h");
+  b.mu = square(d.modal_mass, "/modes/modal_mass", false);
+  b.K = square(d.modal_stiffness, "/modes/modal_stiffness", false);
+  b.D = square(d.modal_damping, "/modes/modal_damping", true);
+  if (s.damping_ratio) {
+    if (s.damping_ratio->size() != nm)
+      throw InputError(msg(where, ": damping_ratio: expected ", nm, " values (modes kept), found ",
+                           s.damping_ratio->size()));
+    require_finite(*s.damping_ratio, where + ": damping_ratio");
+    b.D.setZero(nm, nm);
+    for (int i = 0; i < nm; ++i)
+      b.D(i, i) = 2.0 * (*s.damping_ratio)(i) * std::sqrt(std::max(0.0, b.K(i, i) * b.mu(i, i)));
+  }
+  if (nm > 0 && static_cast<int>(d.M.size()) >= nm) {
+    b.M.assign(d.M.begin(), d.M.begin() + nm);
+    for (int i = 0; i < nm; ++i) require_finite(b.M[i], where + ": /first/M");
+  }
+  if (nm > 0 && static_cast<int>(d.Y.size()) >= nm) {
+    b.Y.resize(nm);
+    for (int i = 0; i < nm; ++i) {
+      if (static_cast<int>(d.Y[i].size()) < nm) throw InputError(msg(where, ": /first/Y: wrong shape"));
+      b.Y[i].assign(d.Y[i].begin(), d.Y[i].begin() + nm);
+      for (int k = 0; k < nm; ++k) require_finite(b.Y[i][k], where + ": /first/Y");
+    }
+  }
+  if (nm > 0 && static_cast<int>(d.P.size()) >= nm) {
+    b.P.resize(nm);
+    for (int i = 0; i < nm; ++i) {
+      if (static_cast<int>(d.P[i].size()) < nm) throw InputError(msg(where, ": /second/P: wrong shape"));
+      b.P[i].assign(d.P[i].begin(), d.P[i].begin() + nm);
+      for (int k = 0; k < nm; ++k) require_finite(b.P[i][k], where + ": /second/P");
+    }
+  }
+  int inboard = -1;
+  for (const auto& itf : d.interfaces) {
+    InterfaceModel m;
+    m.name = itf.name;
+    m.position = itf.position;
+    m.phi = rows(itf.phi, 3, ("/interfaces/" + itf.name + "/phi").c_str());
+    m.phi_rot = rows(itf.phi_rot, 3, ("/interfaces/" + itf.name + "/phi_rot").c_str());
+    require_finite(m.position, where + ": /interfaces/" + itf.name + "/position");
+    if (itf.role == "inboard") {
+      if (inboard >= 0) throw InputError(msg(where, ": two inboard interfaces ('", b.interfaces[inboard].name,
+                                              "', '", itf.name, "'), expected exactly one"));
+      inboard = static_cast<int>(b.interfaces.size());
+    }
+    b.interfaces.push_back(m);
+  }
+  if (inboard < 0) throw InputError(msg(where, ": no interface with role 'inboard' (the node q)"));
+  b.inboard = inboard;
+  double Lc = b.r_qc.norm();
+  for (const auto& itf : b.interfaces) Lc = std::max(Lc, itf.position.norm());
+  b.characteristic_length = Lc;
+  return b;
+}
+
+// Unit rotation axes of the joints from W to body i, in body i's axes at the
+// initial configuration (rigid part of the kinematics).
+std::vector<Vec3> chain_rotation_axes(const System& sys, int i) {
+  // Rotations W->F of each joint and along its sequence, composed without deformation.
+  std::vector<Mat3> R_WB(sys.bodies.size());
+  std::vector<std::vector<Vec3>> axes_W(sys.bodies.size());
+  for (int b = 0; b <= i; ++b) {
+    const JointModel& j = sys.joints[b];
+    const Mat3 R_WP = j.parent < 0 ? Mat3::Identity() : R_WB[j.parent];
+    Mat3 R = R_WP * j.R_PF;
+    const VectorXd q = sys.initial_q.segment(sys.layout.q_joint[b], j.nq);
+    if (j.parent >= 0) axes_W[b] = axes_W[j.parent];
+    switch (j.type) {
+      case JointType::Locked: break;
+      case JointType::Axes: {
+        const int nt = static_cast<int>(j.translation_axes.size());
+        for (size_t k = 0; k < j.rotation_axes.size(); ++k) {
+          axes_W[b].push_back(R * j.rotation_axes[k]);
+          R = R * rotation_exp(j.rotation_axes[k] * q(nt + static_cast<int>(k)));
+        }
+        break;
+      }
+      case JointType::Spherical:
+      case JointType::Free: {
+        for (int k = 0; k < 3; ++k) axes_W[b].push_back(R.col(k));
+        R = R * quaternion_to_rotation(q.segment<4>(j.type == JointType::Free ? 3 : 0));
+        break;
+      }
+    }
+    R_WB[b] = R * j.R_BM.transpose();
+  }
+  std::vector<Vec3> out;
+  for (const Vec3& a : axes_W[i]) out.push_back(R_WB[i].transpose() * a);
+  return out;
+}
+
+// Orthonormal basis of the span of the axes (columns), rank by 1e-6.
+MatrixXd span_basis(const std::vector<Vec3>& axes) {
+  if (axes.empty()) return MatrixXd::Zero(3, 0);
+  MatrixXd A(3, axes.size());
+  for (size_t k = 0; k < axes.size(); ++k) A.col(k) = axes[k].normalized();
+  Eigen::JacobiSVD<MatrixXd> svd(A, Eigen::ComputeFullU);
+  int r = 0;
+  for (int k = 0; k < svd.singularValues().size(); ++k)
+    if (svd.singularValues()(k) > 1e-6 * svd.singularValues()(0)) ++r;
+  return svd.matrixU().leftCols(r);
+}
+
+// Largest normalised first-order coupling over the angular velocities in span(A):
+// |A^T (M_i + M_i^T) A| / sqrt(|I_qR| mu_ii) and |A^T Y_ik| / sqrt(mu_ii mu_kk).
+double first_order_measure(const BodyModel& b, const MatrixXd& A) {
+  double m = 0;
+  const double I = b.I_qR.norm();
+  for (int i = 0; i < static_cast<int>(b.M.size()); ++i) {
+    const Mat3 S = b.M[i] + b.M[i].transpose();
+    const double s = (A.transpose() * S * A).norm() / std::sqrt(std::max(I * b.mu(i, i), 1e-300));
+    m = std::max(m, s);
+  }
+  for (int i = 0; i < static_cast<int>(b.Y.size()); ++i)
+    for (int k = 0; k < static_cast<int>(b.Y[i].size()); ++k) {
+      const double s = (A.transpose() * b.Y[i][k]).norm() /
+                       std::sqrt(std::max(b.mu(i, i) * b.mu(k, k), 1e-300));
+      m = std::max(m, s);
+    }
+  return m;
+}
+
+void resolve_terms(System& sys, const SystemSpec& spec, const std::vector<int>& spec_of) {
+  for (size_t i = 0; i < sys.bodies.size(); ++i) {
+    BodyModel& b = sys.bodies[i];
+    const BodySpec& s = spec.bodies[spec_of[i]];
+    TermReport::Entry e;
+    e.body = b.name;
+    std::string why;
+    const TermChoice fc = s.first_order.value_or(spec.first_order);
+    const TermChoice sc = s.second_order.value_or(spec.second_order);
+    const bool has_first = b.nm > 0 && !b.M.empty() && !b.Y.empty();
+    const bool has_second = b.nm > 0 && !b.P.empty();
+    if (b.nm == 0) {
+      why = "rigid (no modes)";
+    } else {
+      if (fc == TermChoice::On) {
+        if (!has_first) throw InputError(msg("body '", b.name, "': first-order terms asked for, but the data have no /first/M and /first/Y"));
+        b.first_order = true;
+        why += "first order on (asked)";
+      } else if (fc == TermChoice::Off) {
+        why += "first order off (asked)";
+      } else if (!has_first) {
+        why += "first order off (auto: the data have none)";
+      } else {
+        const MatrixXd A = span_basis(chain_rotation_axes(sys, static_cast<int>(i)));
+        const double meas = first_order_measure(b, A);
+        if (A.cols() < 2) {
+          why += msg("first order off (auto: the chain to ground rotates about ", A.cols() == 0 ? "no axis" : "one axis",
+                     ", planar motion, Eqs. 37-38");
+          if (meas > kFirstOrderAutoThreshold) why += msg("; note: coupling about that axis is ", meas, ", set on to keep it");
+          why += ")";
+        } else if (meas <= kFirstOrderAutoThreshold) {
+          why += msg("first order off (auto: nonplanar rotation but planar modes, coupling ", meas, " <= ",
+                     kFirstOrderAutoThreshold, ")");
+        } else {
+          b.first_order = true;
+          why += msg("first order on (auto: rotation about non-parallel axes and nonplanar modes, coupling ", meas,
+                     " > ", kFirstOrderAutoThreshold, ")");
+        }
+      }
+      if (sc == TermChoice::On) {
+        if (!has_second) throw InputError(msg("body '", b.name, "': second-order terms asked for, but the data have no /second/P"));
+        b.second_order = true;
+        why += "; second order on (asked)";
+      } else if (sc == TermChoice::Off) {
+        why += "; second order off (asked)";
+      } else {
+        why += "; second order off (auto: softening terms left out until geometric stiffening is paired with them, Sec. IV.B-C)";
+      }
+    }
+    if (!b.first_order) { b.M.clear(); b.Y.clear(); }
+    if (!b.second_order) b.P.clear();
+    e.first_order = b.first_order;
+    e.second_order = b.second_order;
+    e.reason = why;
+    sys.terms.entries.push_back(e);
+  }
+}
+
+}  // namespace
+
+int BodyModel::interface_index(const std::string& n) const {
+  for (size_t k = 0; k < interfaces.size(); ++k)
+    if (interfaces[k].name == n) return static_cast<int>(k);
+  return -1;
+}
+int System::body_index(const std::string& n) const {
+  for (size_t k = 0; k < bodies.size(); ++k)
+    if (bodies[k].name == n) return static_cast<int>(k);
+  return -1;
+}
+int System::joint_index(const std::string& n) const {
+  for (size_t k = 0; k < joints.size(); ++k)
+    if (joints[k].name == n) return static_cast<int>(k);
+  return -1;
+}
+
+std::string TermReport::text() const {
+  std::string s;
+  for (const auto& e : entries) s += e.body + ": " + e.reason + "\n";
+  return s;
+}
+
+std::shared_ptr<modes::ModalData> rigid_body_data(const std::string& name, double mass, const Vec3& r_qc,
+                                                  const Mat3& I_q,
+                                                  const std::vector<std::pair<std::string, Vec3>>& outboard) {
+  auto d = std::make_shared<modes::ModalData>();
+  d->body = name;
+  d->mode_set = "rigid";
+  d->mass = mass;
+  d->r_qc = r_qc;
+  d->I_q = I_q;
+  d->frequency_hz.resize(0);
+  modes::Interface q;
+  q.name = "q";
+  q.role = "inboard";
+  q.phi = MatrixXd::Zero(0, 3);
+  q.phi_rot = MatrixXd::Zero(0, 3);
+  d->interfaces.push_back(q);
+  for (const auto& [n, p] : outboard) {
+    modes::Interface o;
+    o.name = n;
+    o.role = "outboard";
+    o.position = p;
+    o.phi = MatrixXd::Zero(0, 3);
+    o.phi_rot = MatrixXd::Zero(0, 3);
+    d->interfaces.push_back(o);
+  }
+  return d;
+}
+
+System build_system(const SystemSpec& spec) {
+  const int nb = static_cast<int>(spec.bodies.size());
+  if (nb == 0) throw InputError("scene: expected at least one body, found none");
+  std::map<std::string, int> body_of;
+  for (int i = 0; i < nb; ++i) {
+    const auto& n = spec.bodies[i].name;
+    if (n.empty()) throw InputError(msg("bodies[", i, "]: expected a name"));
+    if (body_of.count(n)) throw InputError(msg("body '", n, "' is defined twice"));
+    body_of[n] = i;
+  }
+  // One inboard joint per body.
+  std::vector<int> joint_of(nb, -1);
+  for (int k = 0; k < static_cast<int>(spec.joints.size()); ++k) {
+    const JointSpec& j = spec.joints[k];
+    auto it = body_of.find(j.child_body);
+    if (it == body_of.end())
+      throw InputError(msg("joint '", j.name, "': child body '", j.child_body, "' is not a body of the scene"));
+    if (joint_of[it->second] >= 0)
+      throw InputError(msg("joint '", j.name, "': body '", j.child_body, "' already has inboard joint '",
+                           spec.joints[joint_of[it->second]].name, "' (a tree has one per body)"));
+    joint_of[it->second] = k;
+    if (!j.parent_body.empty() && !body_of.count(j.parent_body))
+      throw InputError(msg("joint '", j.name, "': parent body '", j.parent_body, "' is not a body of the scene"));
+  }
+  for (int i = 0; i < nb; ++i)
+    if (joint_of[i] < 0) throw InputError(msg("body '", spec.bodies[i].name, "': no joint has it as child"));
+  // Tree order: repeatedly take bodies whose parent is placed (W first).
+  std::vector<int> order, placed(nb, -1);
+  for (bool progress = true; progress && static_cast<int>(order.size()) < nb;) {
+    progress = false;
+    for (int i = 0; i < nb; ++i) {
+      if (placed[i] >= 0) continue;
+      const std::string& p = spec.joints[joint_of[i]].parent_body;
+      if (p.empty() || placed[body_of[p]] >= 0) {
+        placed[i] = static_cast<int>(order.size());
+        order.push_back(i);
+        progress = true;
+      }
+    }
+  }
+  if (static_cast<int>(order.size()) < nb) {
+    std::string names;
+    for (int i = 0; i < nb; ++i)
+      if (placed[i] < 0) names += (names.empty() ? "" : ", ") + spec.bodies[i].name;
+    throw InputError(msg("joints: loop in the tree: bodies ", names, " never connect to the inertial frame"));
+  }
+  System sys;
+  sys.units = spec.units;
+  sys.gravity_W = spec.gravity_W;
+  require_finite(spec.gravity_W, "gravity");
+  for (int i : order) sys.bodies.push_back(make_body(spec.bodies[i], spec.units));
+  // Joints in tree order.
+  Layout& L = sys.layout;
+  for (int n = 0; n < nb; ++n) {
+    const JointSpec& s = spec.joints[joint_of[order[n]]];
+    JointModel j;
+    j.name = s.name;
+    j.type = s.type;
+    j.child = n;
+    j.parent = s.parent_body.empty() ? -1 : placed[body_of[s.parent_body]];
+    if (j.parent >= 0) {
+      j.parent_interface = sys.bodies[j.parent].interface_index(s.parent_interface);
+      if (j.parent_interface < 0) {
+        std::string known;
+        for (const auto& itf : sys.bodies[j.parent].interfaces) known += (known.empty() ? "" : ", ") + itf.name;
+        throw InputError(msg("joint '", s.name, "': body '", s.parent_body, "' has no interface '", s.parent_interface,
+                             "' (it has: ", known, ")"));
+      }
+    }
+    auto unit = [&](const std::vector<Vec3>& ax, const char* field) {
+      std::vector<Vec3> out;
+      for (const Vec3& a : ax) {
+        require_finite(a, msg("joint '", s.name, "': ", field));
+        if (a.norm() < 1e-12) throw InputError(msg("joint '", s.name, "': ", field, ": expected nonzero axes"));
+        out.push_back(a.normalized());
+      }
+      return out;
+    };
+    if (s.type == JointType::Axes) {
+      j.translation_axes = unit(s.translation_axes, "translation_axes");
+      j.rotation_axes = unit(s.rotation_axes, "rotation_axes");
+    } else if (!s.translation_axes.empty() || !s.rotation_axes.empty()) {
+      throw InputError(msg("joint '", s.name, "': axes are only for revolute/Euler/translation joints"));
+    }
+    const int nt = static_cast<int>(j.translation_axes.size()), nr = static_cast<int>(j.rotation_axes.size());
+    j.nq = joint_nq(j.type, nt, nr);
+    j.nv = joint_nv(j.type, nt, nr);
+    require_finite(s.p_WF, msg("joint '", s.name, "': position"));
+    require_finite(s.R_PF, msg("joint '", s.name, "': R_PF"));
+    require_finite(s.R_BM, msg("joint '", s.name, "': R_BM"));
+    for (const Mat3* R : {&s.R_PF, &s.R_BM})
+      if ((R->transpose() * *R - Mat3::Identity()).norm() > 1e-9 || R->determinant() < 0)
+        throw InputError(msg("joint '", s.name, "': expected a proper rotation matrix for the joint frame"));
+    j.p_WF = s.p_WF;
+    j.R_PF = s.R_PF;
+    j.R_BM = s.R_BM;
+    if (s.prescribed && j.nq != j.nv)
+      throw InputError(msg("joint '", s.name, "': prescribed motion is for locked/revolute/Euler/translation joints"));
+    j.prescribed = s.prescribed;
+    sys.joints.push_back(j);
+  }
+  // Layout and initial values.
+  L.q_joint.resize(nb); L.u_joint.resize(nb); L.q_eta.resize(nb); L.u_eta.resize(nb);
+  for (int n = 0; n < nb; ++n) {
+    L.q_joint[n] = L.nq; L.nq += sys.joints[n].nq;
+    L.u_joint[n] = L.nv; L.nv += sys.joints[n].nv;
+    L.q_eta[n] = L.nq; L.nq += sys.bodies[n].nm;
+    L.u_eta[n] = L.nv; L.nv += sys.bodies[n].nm;
+  }
+  sys.initial_q = VectorXd::Zero(L.nq);
+  sys.initial_u = VectorXd::Zero(L.nv);
+  for (int n = 0; n < nb; ++n) {
+    const JointSpec& s = spec.joints[joint_of[order[n]]];
+    const BodySpec& bs = spec.bodies[order[n]];
+    const JointModel& j = sys.joints[n];
+    auto q = sys.initial_q.segment(L.q_joint[n], j.nq);
+    if (j.type == JointType::Spherical) q(0) = 1;
+    if (j.type == JointType::Free) q(3) = 1;
+    if (s.q0.size() > 0) {
+      if (s.q0.size() != j.nq) throw InputError(msg("joint '", s.name, "': q0: expected ", j.nq, " values, found ", s.q0.size()));
+      require_finite(s.q0, msg("joint '", s.name, "': q0"));
+      q = s.q0;
+    }
+    if (s.u0.size() > 0) {
+      if (s.u0.size() != j.nv) throw InputError(msg("joint '", s.name, "': u0: expected ", j.nv, " values, found ", s.u0.size()));
+      require_finite(s.u0, msg("joint '", s.name, "': u0"));
+      sys.initial_u.segment(L.u_joint[n], j.nv) = s.u0;
+    }
+    const int nm = sys.bodies[n].nm;
+    if (bs.eta0.size() > 0) {
+      if (bs.eta0.size() != nm) throw InputError(msg("body '", bs.name, "': eta0: expected ", nm, " values, found ", bs.eta0.size()));
+      require_finite(bs.eta0, msg("body '", bs.name, "': eta0"));
+      sys.initial_q.segment(L.q_eta[n], nm) = bs.eta0;
+    }
+    if (bs.eta_dot0.size() > 0) {
+      if (bs.eta_dot0.size() != nm) throw InputError(msg("body '", bs.name, "': eta_dot0: expected ", nm, " values, found ", bs.eta_dot0.size()));
+      require_finite(bs.eta_dot0, msg("body '", bs.name, "': eta_dot0"));
+      sys.initial_u.segment(L.u_eta[n], nm) = bs.eta_dot0;
+    }
+  }
+  normalize_quaternions(sys, sys.initial_q);
+  for (int n = 0; n < nb; ++n) {
+    const JointModel& j = sys.joints[n];
+    for (int k = 0; k < j.nv; ++k)
+      if (!j.prescribed) L.free_dofs.push_back(L.u_joint[n] + k);
+    for (int k = 0; k < sys.bodies[n].nm; ++k) L.free_dofs.push_back(L.u_eta[n] + k);
+  }
+  std::sort(L.free_dofs.begin(), L.free_dofs.end());
+  // Loads.
+  for (const auto& l : spec.joint_loads) {
+    JointLoadModel m;
+    m.name = l.name;
+    m.joint = sys.joint_index(l.joint);
+    if (m.joint < 0) throw InputError(msg("load '", l.name, "': joint '", l.joint, "' is not a joint of the scene"));
+    if (l.direction.size() != sys.joints[m.joint].nv)
+      throw InputError(msg("load '", l.name, "': direction: expected ", sys.joints[m.joint].nv,
+                           " values (the joint's DOFs), found ", l.direction.size()));
+    require_finite(l.direction, msg("load '", l.name, "': direction"));
+    m.direction = l.direction;
+    m.profile = l.profile ? l.profile : Profile([](double) { return 1.0; });
+    sys.joint_loads.push_back(m);
+  }
+  for (const auto& l : spec.node_loads) {
+    NodeLoadModel m;
+    m.name = l.name;
+    m.body = sys.body_index(l.body);
+    if (m.body < 0) throw InputError(msg("load '", l.name, "': body '", l.body, "' is not a body of the scene"));
+    m.interface = sys.bodies[m.body].interface_index(l.interface);
+    if (m.interface < 0)
+      throw InputError(msg("load '", l.name, "': body '", l.body, "' has no interface '", l.interface, "'"));
+    require_finite(l.force, msg("load '", l.name, "': force"));
+    require_finite(l.torque, msg("load '", l.name, "': torque"));
+    m.force = l.force;
+    m.torque = l.torque;
+    m.frame = l.frame;
+    m.profile = l.profile ? l.profile : Profile([](double) { return 1.0; });
+    sys.node_loads.push_back(m);
+  }
+  resolve_terms(sys, spec, order);
+  return sys;
+}
+
+}  // namespace fmbd::multibody

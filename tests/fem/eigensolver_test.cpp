@@ -1,0 +1,147 @@
+// Shift-invert Lanczos eigensolver against closed-form spectra of spring-mass
+// chains, which need no elements: fixed-fixed lambda_k = 2 - 2 cos(k pi/(n+1)),
+// free-free lambda_k = 2 - 2 cos(k pi/n) (k = 0 is the rigid mode).
+#include "fem/eigensolver.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fem/check.hpp"
+
+namespace fmbd::fem {
+namespace {
+
+constexpr double kFreqTol = 1e-9;      // relative, eigenvalues of well-separated chains
+constexpr double kResidualTol = 1e-8;  // ||Kx - w^2 Mx|| / ||Kx||
+const double kPi = std::acos(-1.0);
+
+SparseMatrix chain_stiffness(int n, bool fixed_ends, double k = 1.0) {
+  std::vector<Eigen::Triplet<double, int>> t;
+  for (int i = 0; i < n; ++i) {
+    const bool end = (i == 0 || i == n - 1);
+    t.emplace_back(i, i, k * ((fixed_ends || !end) ? 2.0 : 1.0));
+    if (i + 1 < n) {
+      t.emplace_back(i, i + 1, -k);
+      t.emplace_back(i + 1, i, -k);
+    }
+  }
+  SparseMatrix K(n, n);
+  K.setFromTriplets(t.begin(), t.end());
+  return K;
+}
+
+SparseMatrix identity(int n, double m = 1.0) {
+  SparseMatrix M(n, n);
+  M.setIdentity();
+  return M * m;
+}
+
+TEST(Eigensolver, FixedChainMatchesClosedForm) {
+  const int n = 400;
+  EigenRequest req;
+  req.num_modes = 8;
+  const auto sol = solve_eigen(chain_stiffness(n, true), identity(n, 2.0), req);
+  ASSERT_EQ(sol.omega2.size(), 8);
+  EXPECT_EQ(sol.rigid_omega2.size(), 0);
+  for (int k = 1; k <= 8; ++k) {
+    const double exact = (2.0 - 2.0 * std::cos(k * kPi / (n + 1))) / 2.0;
+    EXPECT_NEAR(sol.omega2(k - 1), exact, kFreqTol * exact) << "mode " << k;
+    EXPECT_LT(sol.residual(k - 1), kResidualTol);
+  }
+  // Mass-normalised: x^T M x = 1.
+  EXPECT_NEAR((sol.modes.transpose() * identity(n, 2.0) * sol.modes - Eigen::MatrixXd::Identity(8, 8)).norm(), 0,
+              1e-10);
+}
+
+TEST(Eigensolver, FreeChainSeparatesTheRigidMode) {
+  const int n = 300;
+  EigenRequest req;
+  req.num_modes = 5;
+  req.expected_rigid = 1;
+  const auto sol = solve_eigen(chain_stiffness(n, false), identity(n), req);
+  ASSERT_EQ(sol.rigid_omega2.size(), 1);
+  ASSERT_EQ(sol.omega2.size(), 5);
+  const double f1 = std::sqrt(sol.omega2(0));
+  EXPECT_LT(std::sqrt(std::abs(sol.rigid_omega2(0))), 1e-6 * f1);
+  for (int k = 1; k <= 5; ++k) {
+    const double exact = 2.0 - 2.0 * std::cos(k * kPi / n);
+    EXPECT_NEAR(sol.omega2(k - 1), exact, kFreqTol * exact) << "mode " << k;
+  }
+  EXPECT_LT(sol.shift, 0.0);
+}
+
+TEST(Eigensolver, CutoffKeepsEveryModeBelowIt) {
+  const int n = 200;
+  EigenRequest req;
+  const double cut_omega2 = 2.0 - 2.0 * std::cos(30.5 * kPi / (n + 1));  // between modes 30 and 31
+  req.cutoff_hz = std::sqrt(cut_omega2) / (2 * kPi);
+  const auto sol = solve_eigen(chain_stiffness(n, true), identity(n), req);
+  EXPECT_EQ(sol.omega2.size(), 30);
+}
+
+TEST(Eigensolver, CutoffBelowTheFirstModeIsAnError) {
+  EigenRequest req;
+  req.cutoff_hz = 1e-6;
+  try {
+    solve_eigen(chain_stiffness(100, true), identity(100), req);
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("no elastic mode below the cutoff"));
+  }
+}
+
+TEST(Eigensolver, MechanismIsReportedWithItsDofs) {
+  // Two unconnected free chains: two rigid modes, one expected.
+  const int n = 100;
+  SparseMatrix K(2 * n, 2 * n);
+  const SparseMatrix Kc = chain_stiffness(n, false);
+  std::vector<Eigen::Triplet<double, int>> t;
+  for (int o : {0, n})
+    for (int j = 0; j < Kc.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(Kc, j); it; ++it) t.emplace_back(it.row() + o, it.col() + o, it.value());
+  K.setFromTriplets(t.begin(), t.end());
+  EigenRequest req;
+  req.num_modes = 3;
+  req.expected_rigid = 1;
+  req.dof_label = [](int i) { return msg("dof#", i); };
+  try {
+    solve_eigen(K, identity(2 * n), req);
+    FAIL() << "expected a mechanism error";
+  } catch (const NumericalError& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("found 2 near-zero"));
+    EXPECT_THAT(e.what(), testing::HasSubstr("mechanism"));
+    EXPECT_THAT(e.what(), testing::HasSubstr("dof#"));
+  }
+}
+
+TEST(Eigensolver, DofWithoutStiffnessOrMassFailsTheFactorisation) {
+  const int n = 50;
+  SparseMatrix K = chain_stiffness(n, true);
+  SparseMatrix M = identity(n);
+  K.coeffRef(7, 7) = 0;  // detach DOF 7 entirely
+  K.coeffRef(7, 6) = K.coeffRef(6, 7) = K.coeffRef(7, 8) = K.coeffRef(8, 7) = 0;
+  M.coeffRef(7, 7) = 0;
+  EigenRequest req;
+  req.num_modes = 3;
+  req.dof_label = [](int i) { return msg("dof#", i); };
+  try {
+    solve_eigen(K, M, req);
+    FAIL() << "expected a factorisation error";
+  } catch (const NumericalError& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("not positive definite"));
+    EXPECT_THAT(e.what(), testing::HasSubstr("dof#7"));
+  }
+}
+
+TEST(Eigensolver, BadRequestsAreRefused) {
+  EigenRequest req;  // neither count nor cutoff
+  EXPECT_THROW(solve_eigen(chain_stiffness(20, true), identity(20), req), InputError);
+  req.num_modes = 2;
+  req.shift = 1.0;
+  EXPECT_THROW(solve_eigen(chain_stiffness(20, true), identity(20), req), InputError);
+}
+
+}  // namespace
+}  // namespace fmbd::fem
