@@ -45,6 +45,7 @@ target_link_libraries(gmsh::gmsh INTERFACE ${GMSH_LIBRARY})
 
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the sources of a modal file
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 QUIET)
 if(NOT TARGET CLI11::CLI11)

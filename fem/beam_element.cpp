@@ -13,6 +13,8 @@
 // Hermite cubic of Euler-Bernoulli.
 #include "fem/beam_element.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "fem/check.hpp"

@@ -6,8 +6,13 @@
 // Phi = 12 E I / (k G A L^2); Phi = 0 gives Euler-Bernoulli).
 // Consistent mass: translational inertia with the cubic (shear-corrected)
 // interpolation plus rotary inertia rho*I of the section and polar rho*(Iy+Iz)
-// for torsion. Lumped mass: half the mass at each node with a rotary inertia
-// that keeps the element's rigid inertia about its centre.
+// for torsion. Lumped mass: half the mass at each node (isotropic) and half the
+// section's rotary inertia rho*L*diag(Iy+Iz, Iy, Iz) (element axes) at each node;
+// no coupling between nodes. Mass, centre of mass, torsional and rotary inertia
+// are exact; the transverse inertia about the centre is rho*A*L^3/4 instead of
+// rho*A*L^3/12 (the end lumps already exceed it; the negative nodal inertia
+// that would cancel the excess would make M indefinite). It converges as the
+// mesh is refined.
 #include <Eigen/Core>
 
 #include "fem/model.hpp"

@@ -5,6 +5,7 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "fem/check.hpp"
@@ -199,22 +200,28 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
     raw.X.col(k) /= std::sqrt(mk);
   }
 
-  // Rigid against elastic: near-zero means |f| < rigid_tolerance * f_ref, with
-  // f_ref the lowest pair that is not itself near zero against the pairs just
-  // above it (a window of the expected rigid count plus the guard pairs).
+  // Rigid against elastic. A rigid mode's computed eigenvalue is not zero but
+  // sits at the roundoff floor of the stored matrices, about eps * lambda_max
+  // (lambda_max ~ max K_ii / M_ii): for a refined mesh that floor is far above
+  // (1e-6 f1)^2. Near-zero therefore means |lambda| below the larger of
+  // rigid_tolerance^2 * lambda_ref and 100 * eps * lambda_max, with lambda_ref
+  // the lowest pair that is not itself near zero against the pairs above it.
   const int found = static_cast<int>(raw.lambda.size());
   const double zero_lam = std::pow(req.rigid_tolerance, 2);
+  const double floor_lam = 100.0 * std::numeric_limits<double>::epsilon() * (tiny ? 1.0 : diagonal_ratio_max(K, M));
   const int window = std::min(found, rigid + extra + 1);
   double lam_ref = 0;
   for (int k = 0; k < found && lam_ref == 0; ++k) {
-    if (raw.lambda(k) <= 0) continue;
+    if (raw.lambda(k) <= floor_lam) continue;
     bool near_zero = false;
     for (int j = k + 1; j < window; ++j) near_zero = near_zero || std::abs(raw.lambda(k)) < zero_lam * raw.lambda(j);
     if (!near_zero) lam_ref = raw.lambda(k);
   }
+  const double zero_limit = std::max(zero_lam * lam_ref, floor_lam);
+  sol.rigid_limit_omega2 = zero_limit;
   int num_zero = 0;
   for (int k = 0; k < found; ++k)
-    if (std::abs(raw.lambda(k)) < zero_lam * lam_ref) ++num_zero;
+    if (std::abs(raw.lambda(k)) < zero_limit) ++num_zero;
 
   if (num_zero > rigid) {
     std::string detail;
@@ -229,8 +236,9 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
   }
   if (num_zero < rigid) {
     sol.warnings.push_back(msg("WARNING: the constraints imply ", rigid, " rigid-body modes but only ", num_zero,
-                               " modes have |f| below ", req.rigid_tolerance,
-                               " x the first elastic frequency; the lowest modes are kept as rigid by count, "
+                               " modes have |f| below ", std::sqrt(zero_limit) / kTwoPi,
+                               " Hz (the larger of ", req.rigid_tolerance,
+                               " x the first elastic frequency and the roundoff floor); the lowest modes are kept as rigid by count, "
                                "check the boundary conditions and the mesh connectivity"));
     num_zero = rigid;
   }

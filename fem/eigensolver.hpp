@@ -18,7 +18,10 @@ struct EigenRequest {
   double shift = 0;          ///< sigma (< 0); 0 selects it automatically
   double tolerance = 1e-10;  ///< Lanczos relative tolerance
   int max_iterations = 2000; ///< Lanczos restarts
-  double rigid_tolerance = 1e-6;  ///< |f| below this times the first elastic f counts as rigid
+  /// |f| below this times the first elastic f counts as rigid, or below the
+  /// roundoff floor sqrt(100 eps max K_ii/M_ii) when that is larger (it is for
+  /// most refined meshes: rigid eigenvalues are computed to about eps lambda_max).
+  double rigid_tolerance = 1e-6;
   std::function<void(const std::string&)> progress;  ///< optional progress lines
   std::function<std::string(int)> dof_label;         ///< optional labels for diagnostics
 };
@@ -30,6 +33,7 @@ struct EigenSolution {
   Eigen::VectorXd rigid_omega2;    ///< eigenvalues classed as rigid
   Eigen::MatrixXd rigid_modes;     ///< rigid modes (mass-normalised)
   double shift = 0;                ///< sigma used
+  double rigid_limit_omega2 = 0;   ///< |w^2| below this counted as rigid (tolerance or roundoff floor)
   int lanczos_iterations = 0;
   int operator_applications = 0;   ///< forward-backward solves
   int factorizations = 0;

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 
 #include "fem/check.hpp"
@@ -60,26 +59,12 @@ void gmsh_call(const std::string& path, const char* what, F&& f) {
 // initialize .. finalize, under the lock, finalised on every path out.
 class GmshSession {
  public:
-  GmshSession(const std::string& path, const MeshOptions& options) : lock_(gmsh_mutex()) {
-    // DefineConstant overrides go in as command-line `-setnumber name value`.
-    std::vector<std::string> args{"fmbd"};
-    for (const auto& [name, value] : options.parameters) {
-      std::ostringstream v;
-      v.precision(17);
-      v << value;
-      args.insert(args.end(), {"-setnumber", name, v.str()});
-    }
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
+  explicit GmshSession(const std::string& path) : lock_(gmsh_mutex()) {
     try {
-      gmsh::initialize(static_cast<int>(argv.size()), argv.data(), /*readConfigFiles=*/false);
-    } catch (...) {
-      finalize_quietly();
-      throw InputError(msg(path, ": gmsh could not be initialised"));
-    }
-    try {
+      gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
       gmsh::option::setNumber("General.Terminal", 0);
       gmsh::logger::start();
+      gmsh::onelab::clear();  // parameters of an earlier read must not leak into this one
     } catch (...) {
       finalize_quietly();
       throw InputError(msg(path, ": gmsh could not be initialised"));
@@ -91,6 +76,10 @@ class GmshSession {
 
  private:
   static void finalize_quietly() {
+    try {
+      gmsh::onelab::clear();  // ONELAB outlives finalize in gmsh 4.8
+    } catch (...) {
+    }
     try {
       gmsh::logger::stop();
     } catch (...) {
@@ -150,8 +139,21 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
   if (std::error_code ec; !std::filesystem::is_regular_file(path, ec) || !std::ifstream(path).good())
     throw InputError(msg(path, ": cannot open mesh file (missing or unreadable)"));
 
-  GmshSession session(path, options);
+  GmshSession session(path);
+  // DefineConstant[x = {default, Name "Parameters/x"}] takes its value from
+  // ONELAB when the parameter is there (the API form of -setnumber, which in
+  // gmsh 4.8 would persist across initialize/finalize).
+  gmsh_call(path, "set the parameters", [&] {
+    for (const auto& [name, value] : options.parameters) gmsh::onelab::setNumber("Parameters/" + name, {value});
+  });
   gmsh_call(path, "read the file", [&] { gmsh::open(path); });
+  for (const auto& [name, value] : options.parameters) {
+    std::string json;
+    gmsh_call(path, "read the parameters", [&] { gmsh::onelab::get(json, "Parameters/" + name); });
+    if (json.find("\"clients\"") == std::string::npos)
+      throw InputError(msg(path, ": parameter '", name, "' = ", value, " is not used by the file; it defines ",
+                           "parameters as DefineConstant[", name, " = {default, Name \"Parameters/", name, "\"}]"));
+  }
   if (ext == ".geo") {
     gmsh_call(path, "mesh the geometry", [&] {
       if (options.element_size > 0) gmsh::option::setNumber("Mesh.MeshSizeMax", options.element_size);

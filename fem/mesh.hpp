@@ -44,8 +44,9 @@ struct Mesh {
 struct MeshOptions {
   double element_size = 0;   ///< .geo only: maximum element size when > 0 (Mesh.MeshSizeMax)
   bool recombine = false;    ///< .geo only: recombine triangles into quadrilaterals (Mesh.RecombineAll)
-  /// .geo only: values for the file's DefineConstant parameters, by variable
-  /// name, as `gmsh -setnumber name value` (e.g. {"n_along", 60}).
+  /// .geo only: values for the file's parameters, by name, overriding the
+  /// defaults of DefineConstant[name = {default, Name "Parameters/name"}]
+  /// (e.g. {"n_around", 16}). A name the file does not define is an InputError.
   std::map<std::string, double> parameters;
 };
 

@@ -1,5 +1,6 @@
 #include "fem/shell_common.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 
 #include "fem/check.hpp"

@@ -44,7 +44,7 @@ Mat3 skew(const Vec3& a);
 
 /// Element-local stiffness, 24 x 24: MITC4 bending/shear + QM6 membrane + drilling.
 Eigen::MatrixXd mitc4_local_stiffness(const ShellFrame& f, const Material& mat, double thickness);
-/// Element-local stiffness, 18 x 18: MITC3 bending/shear + Allman membrane + drilling.
+/// Element-local stiffness, 18 x 18: DKT bending + Allman membrane + drilling.
 Eigen::MatrixXd tri3_local_stiffness(const ShellFrame& f, const Material& mat, double thickness);
 
 /// Bilinear shape functions and their (xi, eta) derivatives, node 1 at (-1,-1).

@@ -6,10 +6,15 @@
 //    locking) + QM6 membrane (Taylor, Beresford & Wilson 1976 incompatible
 //    modes, condensed) so in-plane bending of rectangles and parallelograms is
 //    exact (no in-plane shear locking of the bilinear membrane).
-//  * 3-node triangle: MITC3 bending and shear (Lee & Bathe 2004: constant
-//    tangential shear per edge, i.e. the lowest-order edge-element space) +
-//    Allman (1984) membrane, whose quadratic edge-normal displacement is driven
-//    by the drilling rotations.
+//  * 3-node triangle: DKT bending (Batoz, Bathe & Ho 1980; discrete Kirchhoff,
+//    transverse shear neglected: a thin-shell element, free of shear locking by
+//    construction) + Allman (1984) membrane, whose quadratic edge-normal
+//    displacement is driven by the drilling rotations. MITC3 (Lee & Bathe 2004)
+//    was tried first and locks in thin plates (lambda 1.48x the Kirchhoff value
+//    on a 16x16 simply supported mesh at a/h = 1000), as its P1 rotations with
+//    edge-tied shear over-constrain the Kirchhoff limit. The Allman membrane
+//    is stiff in in-plane bending across elongated triangles (its tangential
+//    edge displacement is linear): prefer quadrilaterals where that matters.
 //  * Drilling: the Hughes-Brezzi (1989) term  gamma t int (rz - omega(u))^2 dA,
 //    omega(u) = (v,x - u,y)/2 the in-plane rotation of the membrane field
 //    (incompatible modes included), gamma = kShellDrillingRatio * G. It

@@ -1,5 +1,4 @@
-// 3-node flat shell: MITC3 bending and transverse shear (Lee & Bathe 2004),
-// Allman (1984) membrane with drilling rotations and the Hughes-Brezzi (1989)
+// 3-node flat shell: DKT bending (Batoz, Bathe & Ho 1980), Allman (1984) membrane with drilling rotations and the Hughes-Brezzi (1989)
 // drilling term. Element-local; see fem/shell_element.hpp for the contract.
 #include <Eigen/Dense>
 
@@ -74,47 +73,50 @@ Eigen::Matrix<double, 9, 9> membrane_drilling(const ShellFrame& f, const Materia
   return K;
 }
 
-// Bending (constant curvature of the linear rotations) and MITC3 shear over
-// (w, rx, ry): the tangential shear on each edge is tied at its midpoint and
-// interpolated by the lowest-order edge functions phi_e = l_i grad l_j - l_j grad l_i
-// (tangential component 1/L_e on edge e, 0 on the others).
-Eigen::Matrix<double, 9, 9> bending_shear(const ShellFrame& f, const Material& mat, double t) {
+// DKT bending (Batoz, Bathe & Ho 1980) over (w, rx, ry): the slope field
+// beta = (ry, -rx) (= -grad w in the Kirchhoff limit) is quadratic on the
+// 6-node triangle; at the corners beta is nodal, at each mid-edge its normal
+// component is the mean of the corners' and its tangential component follows
+// from the cubic w along the edge (Kirchhoff imposed there):
+//   beta_s(mid) = -3/(2L) (w_j - w_i) - (beta_i + beta_j).s / 4.
+// Transverse shear energy is neglected (thin shells; use the quadrilateral
+// for thick ones). The constant curvature patch test is passed exactly.
+Eigen::Matrix<double, 9, 9> bending(const ShellFrame& f, const Material& mat, double t) {
   const Triangle T = triangle(f);
   const Eigen::Matrix3d Db = plane_stress(mat) * (t * t * t / 12.0);
-  const double Ds = kShellShearFactor * mat.G() * t;
-  Eigen::Matrix<double, 3, 9> Bb = Eigen::Matrix<double, 3, 9>::Zero();
+  using Slope = Eigen::Matrix<double, 2, 9>;  // beta at a node of the 6-node triangle
+  std::array<Slope, 6> beta;
   for (int i = 0; i < 3; ++i) {
-    const int rx = 3 * i + 1, ry = 3 * i + 2;
-    Bb(0, ry) = T.grad[i].x();
-    Bb(1, rx) = -T.grad[i].y();
-    Bb(2, ry) = T.grad[i].y();
-    Bb(2, rx) = -T.grad[i].x();
+    beta[i].setZero();
+    beta[i](0, 3 * i + 2) = 1;   // beta_x = ry
+    beta[i](1, 3 * i + 1) = -1;  // beta_y = -rx
   }
-  // Tied tangential shear g_e = dw/ds + t_x ry - t_y rx at each edge midpoint.
-  std::array<Eigen::Matrix<double, 1, 9>, 3> g;
-  std::array<double, 3> L;
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
     const Vec2 edge = f.p[j] - f.p[i];
-    L[i] = edge.norm();
-    const Vec2 tng = edge / L[i];
-    g[i].setZero();
-    g[i](3 * i) = -1 / L[i];
-    g[i](3 * j) = 1 / L[i];
-    for (int k : {i, j}) {
-      g[i](3 * k + 1) = -0.5 * tng.y();
-      g[i](3 * k + 2) = 0.5 * tng.x();
-    }
+    const double L = edge.norm();
+    const Vec2 s = edge / L, n(s.y(), -s.x());
+    const Slope sum = beta[i] + beta[j];
+    Eigen::Matrix<double, 1, 9> bs = -0.25 * s.transpose() * sum;
+    bs(3 * j) -= 1.5 / L;
+    bs(3 * i) += 1.5 / L;
+    beta[3 + i] = 0.5 * n * (n.transpose() * sum) + s * bs;
   }
-  Eigen::Matrix<double, 9, 9> K = T.area * Bb.transpose() * Db * Bb;
+  Eigen::Matrix<double, 9, 9> K = Eigen::Matrix<double, 9, 9>::Zero();
   for (const auto& lam : kTri3) {
-    Eigen::Matrix<double, 2, 9> Bs = Eigen::Matrix<double, 2, 9>::Zero();
+    std::array<Vec2, 6> gN;
     for (int i = 0; i < 3; ++i) {
       const int j = (i + 1) % 3;
-      const Vec2 phi = lam[i] * T.grad[j] - lam[j] * T.grad[i];
-      Bs += L[i] * phi * g[i];
+      gN[i] = (4 * lam[i] - 1) * T.grad[i];
+      gN[3 + i] = 4 * (lam[j] * T.grad[i] + lam[i] * T.grad[j]);
     }
-    K += (T.area / 3) * Ds * Bs.transpose() * Bs;
+    Eigen::Matrix<double, 3, 9> Bk = Eigen::Matrix<double, 3, 9>::Zero();
+    for (int a = 0; a < 6; ++a) {
+      Bk.row(0) += gN[a].x() * beta[a].row(0);
+      Bk.row(1) += gN[a].y() * beta[a].row(1);
+      Bk.row(2) += gN[a].y() * beta[a].row(0) + gN[a].x() * beta[a].row(1);
+    }
+    K += (T.area / 3) * Bk.transpose() * Db * Bk;
   }
   return K;
 }
@@ -123,7 +125,7 @@ Eigen::Matrix<double, 9, 9> bending_shear(const ShellFrame& f, const Material& m
 
 Eigen::MatrixXd tri3_local_stiffness(const ShellFrame& f, const Material& mat, double thickness) {
   const Eigen::Matrix<double, 9, 9> Km = membrane_drilling(f, mat, thickness);
-  const Eigen::Matrix<double, 9, 9> Kb = bending_shear(f, mat, thickness);
+  const Eigen::Matrix<double, 9, 9> Kb = bending(f, mat, thickness);
   static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
   static constexpr int kBending[3] = {2, 3, 4};   // w, rx, ry
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(18, 18);

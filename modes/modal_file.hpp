@@ -45,7 +45,7 @@ struct Interface {
 /// `augmentation` [6,6].
 struct BoundaryRecord {
   std::string interface;              ///< name of an entry of ModalData::interfaces
-  std::string condition;              ///< "fixed", "pinned" or "free"
+  std::string condition;              ///< "fixed", "pinned", "free" or "general" (the free axes below)
   std::vector<Vec3> free_rotations;   ///< pin axes, body axes
   std::vector<Vec3> free_translations;
   bool augmented = false;
@@ -83,15 +83,17 @@ struct ModalData {
   std::vector<Mat3> M;             ///< [NM] of 3x3, M_i (14)
   std::vector<std::vector<Vec3>> Y;   ///< [NM][NM] Y_ik (21)
   std::vector<std::vector<Mat3>> P;   ///< [NM][NM] P_ik (16)
-  bool first_includes_rotary = false;   ///< attribute on /first
-  bool second_includes_rotary = false;  ///< attribute on /second
+  /// Attribute `includes_rotary_terms` (int 0/1) on /first and /second:
+  /// whether section and shell rotary terms are in M, Y and P.
+  bool first_includes_rotary = false;
+  bool second_includes_rotary = false;
 
   std::vector<Interface> interfaces;
   std::vector<BoundaryRecord> boundary;
 
   // optional /mesh
   MatrixXd mesh_nodes;                   ///< [NN,3], empty when absent
-  std::vector<MatrixXd> mesh_shapes;     ///< [NM] of [NN,6]
+  std::vector<MatrixXd> mesh_shapes;     ///< [NM] of [NN,6], columns (ux, uy, uz, rx, ry, rz); empty when absent
 
   /// Any further string attributes recorded at the root (e.g. options used);
   /// names must differ from the seven above.

@@ -26,30 +26,34 @@ Shape shape_of(const MatrixXd& a) {
 }
 
 // Empty per-mode data is accepted for NM = 0 (see modal_file.hpp).
-void expect_shape(const std::string& where, const std::string& path, const Shape& found,
-                  const Shape& expected) {
+void expect_shape_nm(const std::string& where, const std::string& path, const Shape& found,
+                     const Shape& expected, hsize_t nm) {
   if (found == expected) return;
   if (h5::element_count(found) == 0 && h5::element_count(expected) == 0) return;
   fail(where, "dataset " + path,
-       msg("expected shape ", h5::shape_text(expected), ", found ", h5::shape_text(found)));
+       msg("expected shape ", h5::shape_text(expected), ", found ", h5::shape_text(found),
+           " (NM = ", nm, ", the length of /modes/frequency_hz)"));
 }
 
 void check_shapes(const ModalData& d, const std::string& where) {
   const auto nm = static_cast<hsize_t>(d.num_modes());
-  expect_shape(where, "/modes/modal_mass", shape_of(d.modal_mass), {nm, nm});
-  expect_shape(where, "/modes/modal_stiffness", shape_of(d.modal_stiffness), {nm, nm});
-  expect_shape(where, "/modes/modal_damping", shape_of(d.modal_damping), {nm, nm});
-  expect_shape(where, "/zeroth/alpha", shape_of(d.alpha), {nm, 3});
-  expect_shape(where, "/zeroth/h", shape_of(d.h), {nm, 3});
-  expect_shape(where, "/first/M", {d.M.size(), 3, 3}, {nm, 3, 3});
-  expect_shape(where, "/first/Y", {d.Y.size(), nm, 3}, {nm, nm, 3});
-  for (const auto& row : d.Y) expect_shape(where, "/first/Y", {nm, row.size(), 3}, {nm, nm, 3});
-  expect_shape(where, "/second/P", {d.P.size(), nm, 3, 3}, {nm, nm, 3, 3});
+  auto expect_shape = [&](const std::string& path, const Shape& found, const Shape& expected) {
+    expect_shape_nm(where, path, found, expected, nm);
+  };
+  expect_shape("/modes/modal_mass", shape_of(d.modal_mass), {nm, nm});
+  expect_shape("/modes/modal_stiffness", shape_of(d.modal_stiffness), {nm, nm});
+  expect_shape("/modes/modal_damping", shape_of(d.modal_damping), {nm, nm});
+  expect_shape("/zeroth/alpha", shape_of(d.alpha), {nm, 3});
+  expect_shape("/zeroth/h", shape_of(d.h), {nm, 3});
+  expect_shape("/first/M", {d.M.size(), 3, 3}, {nm, 3, 3});
+  expect_shape("/first/Y", {d.Y.size(), nm, 3}, {nm, nm, 3});
+  for (const auto& row : d.Y) expect_shape("/first/Y", {nm, row.size(), 3}, {nm, nm, 3});
+  expect_shape("/second/P", {d.P.size(), nm, 3, 3}, {nm, nm, 3, 3});
   for (const auto& row : d.P)
-    expect_shape(where, "/second/P", {nm, row.size(), 3, 3}, {nm, nm, 3, 3});
+    expect_shape("/second/P", {nm, row.size(), 3, 3}, {nm, nm, 3, 3});
   for (const Interface& f : d.interfaces) {
-    expect_shape(where, "/interfaces/" + f.name + "/phi", shape_of(f.phi), {nm, 3});
-    expect_shape(where, "/interfaces/" + f.name + "/phi_rot", shape_of(f.phi_rot), {nm, 3});
+    expect_shape("/interfaces/" + f.name + "/phi", shape_of(f.phi), {nm, 3});
+    expect_shape("/interfaces/" + f.name + "/phi_rot", shape_of(f.phi_rot), {nm, 3});
   }
   if (d.mesh_nodes.rows() == 0) {
     if (!d.mesh_shapes.empty())
@@ -57,12 +61,12 @@ void check_shapes(const ModalData& d, const std::string& where) {
     return;
   }
   const auto nn = static_cast<hsize_t>(d.mesh_nodes.rows());
-  expect_shape(where, "/mesh/nodes", shape_of(d.mesh_nodes), {nn, 3});
+  expect_shape("/mesh/nodes", shape_of(d.mesh_nodes), {nn, 3});
   if (d.mesh_shapes.empty()) return;
-  expect_shape(where, "/mesh/shapes", {d.mesh_shapes.size(), nn, 6}, {nm, nn, 6});
+  expect_shape("/mesh/shapes", {d.mesh_shapes.size(), nn, 6}, {nm, nn, 6});
   for (const MatrixXd& s : d.mesh_shapes) {
     const Shape found{nm, static_cast<hsize_t>(s.rows()), static_cast<hsize_t>(s.cols())};
-    expect_shape(where, "/mesh/shapes", found, {nm, nn, 6});
+    expect_shape("/mesh/shapes", found, {nm, nn, 6});
   }
 }
 
@@ -140,9 +144,11 @@ void check_interfaces(const ModalData& d, const std::string& where) {
     if (!names.count(b.interface))
       fail(where, group, "names no interface under /interfaces");
     if (!recorded.insert(b.interface).second) fail(where, group, "interface recorded twice");
-    if (b.condition != "fixed" && b.condition != "pinned" && b.condition != "free")
+    if (b.condition != "fixed" && b.condition != "pinned" && b.condition != "free" &&
+        b.condition != "general")
       fail(where, group,
-           msg("attribute condition: expected 'fixed', 'pinned' or 'free', found '", b.condition, "'"));
+           msg("attribute condition: expected 'fixed', 'pinned', 'free' or 'general', found '",
+               b.condition, "'"));
   }
 }
 

@@ -7,6 +7,10 @@
 namespace fmbd::multibody {
 namespace {
 
+using std::cos;
+using std::sin;
+using std::sqrt;
+
 template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
 template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
 template <class T> using MX = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;

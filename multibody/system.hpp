@@ -30,7 +30,7 @@
 //   symmetric positive definite. Modal stiffness K and damping D act on eta.
 // Whatever terms are kept, the model is exactly Lagrangian: energy and
 // momentum of the unloaded, undamped system are conserved.
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include <functional>
 #include <memory>
 #include <optional>

@@ -148,7 +148,16 @@ TEST(BeamElement, LumpedMassKeepsMassCentreAndRotaryInertia) {
   for (const auto& c : placements()) {
     const auto sec = general_section(BeamTheory::EulerBernoulli, c.v);
     const Mat12 M = beam_mass(c.x1, c.x2, steel(), sec, MassFormulation::Lumped);
-    EXPECT_LT((M - Mat12(M.diagonal().asDiagonal())).norm(), kTol * M.norm()) << "not diagonal in model axes";
+    // No coupling between nodes or between translations and rotations; the
+    // translational lumps are isotropic (diagonal in any axes), the rotary 3x3
+    // blocks are diagonal in element axes.
+    Mat12 blocks = Mat12::Zero();
+    for (int b = 0; b < 4; ++b) blocks.block<3, 3>(3 * b, 3 * b) = M.block<3, 3>(3 * b, 3 * b);
+    EXPECT_LT((M - blocks).norm(), kTol * M.norm());
+    for (int n = 0; n < 2; ++n) {
+      const Mat3 Mt = M.block<3, 3>(6 * n, 6 * n);
+      EXPECT_LT((Mt - Mt(0, 0) * Mat3::Identity()).norm(), kTol * Mt.norm());
+    }
     const double L = (c.x2 - c.x1).norm();
     const double mass = steel().rho * sec.A * L;
     const auto Rm = rigid_modes(c.x1, c.x2);
@@ -266,7 +275,7 @@ TEST(BeamElement, CantileverTipMatchesClosedFormsEulerBernoulliAndTimoshenko) {
   const Material m = steel();
   const double L = 1.5, G = m.G();
   for (auto theory : {BeamTheory::EulerBernoulli, BeamTheory::Timoshenko}) {
-    const auto s = general_section(theory, {0, 0, 1});
+    const auto s = general_section(theory, {0, 1, 0});  // element axes = model axes
     const bool timo = theory == BeamTheory::Timoshenko;
     const double shear_y = timo ? L / (s.ky * G * s.A) : 0.0;  // tip deflection per unit force, shear part
     const double shear_z = timo ? L / (s.kz * G * s.A) : 0.0;

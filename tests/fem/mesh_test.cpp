@@ -107,7 +107,7 @@ void expect_tube(const Mesh& m, const std::string& name, int along, double z_axi
   EXPECT_NEAR(surface_area(m, g), area, 1e-10 * area);
 }
 
-class TempDir : public ::testing::Test {
+class MeshFile : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::filesystem::temp_directory_path() / ("fmbd_mesh_test_" + std::to_string(::getpid()));
@@ -124,18 +124,24 @@ class TempDir : public ::testing::Test {
   // Meshes `geo` with the gmsh API at `order` and writes MSH 4.1 to `msh`.
   static void geo_to_msh(const std::string& geo, const std::string& msh, int dim, int order) {
     gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::open(geo);
-    gmsh::model::mesh::generate(dim);
-    if (order != 1) gmsh::model::mesh::setOrder(order);
-    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
-    gmsh::write(msh);
+    try {
+      gmsh::option::setNumber("General.Terminal", 0);
+      gmsh::onelab::clear();
+      gmsh::open(geo);
+      gmsh::model::mesh::generate(dim);
+      if (order != 1) gmsh::model::mesh::setOrder(order);
+      gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+      gmsh::write(msh);
+    } catch (...) {
+      gmsh::finalize();
+      FAIL() << "gmsh could not write " << msh;
+    }
     gmsh::finalize();
   }
 
   static std::filesystem::path dir_;
 };
-std::filesystem::path TempDir::dir_;
+std::filesystem::path MeshFile::dir_;
 
 std::string error_of(const std::string& path, const MeshOptions& opt = {}) {
   try {
@@ -256,9 +262,27 @@ TEST(MeshRead, ShellDensityParameters) {
   const Mesh m = read_mesh(srms("upper_arm_shell.geo"), opt);
   EXPECT_EQ(m.group("boom").elements.size(), 80u);
   EXPECT_EQ(m.nodes.size(), 8u * 11 + 2);
+  // gmsh state is global: the next read must see the file's defaults again.
+  const Mesh d = read_mesh(srms("upper_arm_shell.geo"));
+  EXPECT_EQ(d.group("boom").elements.size(), static_cast<size_t>(kAround * kAlongUpper));
 }
 
-TEST_F(TempDir, Msh4WrittenFromGeoReadsTheSame) {
+TEST(MeshBadInput, UnknownParameter) {
+  MeshOptions opt;
+  opt.parameters = {{"n_arround", 8}};
+  const std::string what = error_of(srms("upper_arm_shell.geo"), opt);
+  EXPECT_THAT(what, HasSubstr("upper_arm_shell.geo"));
+  EXPECT_THAT(what, HasSubstr("parameter 'n_arround'"));
+}
+
+TEST(MeshBadInput, BadParameterValueCaughtByTheGeo) {
+  MeshOptions opt;
+  opt.parameters = {{"n_around", 10}};
+  const std::string what = error_of(srms("upper_arm_shell.geo"), opt);
+  EXPECT_THAT(what, HasSubstr("n_around must be a multiple of 4"));
+}
+
+TEST_F(MeshFile, Msh4WrittenFromGeoReadsTheSame) {
   const std::string msh = path("upper_arm_shell.msh");
   geo_to_msh(srms("upper_arm_shell.geo"), msh, 2, 1);
   const Mesh a = read_mesh(srms("upper_arm_shell.geo"));
@@ -274,7 +298,7 @@ TEST_F(TempDir, Msh4WrittenFromGeoReadsTheSame) {
   expect_ring(b, "ring_outboard", kElbowX, 0);
 }
 
-TEST_F(TempDir, RecombineAndElementSizeOnUnstructuredSurface) {
+TEST_F(MeshFile, RecombineAndElementSizeOnUnstructuredSurface) {
   // A 2 x 1 plate meshed freely: triangles, or quads when recombined.
   const std::string geo = write("plate.geo",
                                 "Point(1)={0,0,0,0.25}; Point(2)={2,0,0,0.25}; Point(3)={2,1,0,0.25};"
@@ -298,7 +322,7 @@ TEST_F(TempDir, RecombineAndElementSizeOnUnstructuredSurface) {
   EXPECT_NEAR(line_length(fine, fine.group("edge")), 1.0, 1e-12);
 }
 
-TEST_F(TempDir, EntitiesOutsidePhysicalGroupsAreIgnored) {
+TEST_F(MeshFile, EntitiesOutsidePhysicalGroupsAreIgnored) {
   const std::string geo = write("extra.geo",
                                 "Point(1)={0,0,0}; Point(2)={1,0,0}; Point(3)={0,5,0}; Line(1)={1,2};"
                                 "Line(2)={2,3}; Transfinite Curve{1}=5; Transfinite Curve{2}=7;"
@@ -315,13 +339,13 @@ TEST(MeshBadInput, MissingFile) {
   EXPECT_THAT(what, HasSubstr("cannot open"));
 }
 
-TEST_F(TempDir, WrongExtension) {
+TEST_F(MeshFile, WrongExtension) {
   const std::string what = error_of(write("arm.stl", "solid\n"));
   EXPECT_THAT(what, HasSubstr("arm.stl"));
   EXPECT_THAT(what, HasSubstr("extension '.stl'"));
 }
 
-TEST_F(TempDir, SyntaxErrorThenAGoodReadStillWorks) {
+TEST_F(MeshFile, SyntaxErrorThenAGoodReadStillWorks) {
   const std::string bad = write("syntax.geo", "Point(1) = {0, 0;\n");
   const std::string what = error_of(bad);
   EXPECT_THAT(what, HasSubstr("syntax.geo"));
@@ -330,13 +354,13 @@ TEST_F(TempDir, SyntaxErrorThenAGoodReadStillWorks) {
   EXPECT_EQ(read_mesh(srms("upper_arm_beam.geo")).nodes.size(), 41u);
 }
 
-TEST_F(TempDir, NoPhysicalGroups) {
+TEST_F(MeshFile, NoPhysicalGroups) {
   const std::string what = error_of(write("nophys.geo", "Point(1)={0,0,0}; Point(2)={1,0,0}; Line(1)={1,2};\n"));
   EXPECT_THAT(what, HasSubstr("nophys.geo"));
   EXPECT_THAT(what, HasSubstr("no Physical groups"));
 }
 
-TEST_F(TempDir, UnnamedPhysicalGroup) {
+TEST_F(MeshFile, UnnamedPhysicalGroup) {
   const std::string what = error_of(write("unnamed.geo",
                                           "Point(1)={0,0,0}; Point(2)={1,0,0}; Line(1)={1,2};"
                                           "Physical Curve(\"beam\")={1}; Physical Point(7)={2};\n"));
@@ -344,7 +368,7 @@ TEST_F(TempDir, UnnamedPhysicalGroup) {
   EXPECT_THAT(what, HasSubstr("Physical group 7 of dimension 0 has no name"));
 }
 
-TEST_F(TempDir, OneNameForTwoGroups) {
+TEST_F(MeshFile, OneNameForTwoGroups) {
   const std::string what = error_of(write("twice.geo",
                                           "Point(1)={0,0,0}; Point(2)={1,0,0}; Line(1)={1,2};"
                                           "Physical Curve(\"tip\")={1}; Physical Point(\"tip\")={2};\n"));
@@ -352,7 +376,7 @@ TEST_F(TempDir, OneNameForTwoGroups) {
   EXPECT_THAT(what, HasSubstr("'tip' is used by two Physical groups"));
 }
 
-TEST_F(TempDir, SecondOrderTriangles) {
+TEST_F(MeshFile, SecondOrderTriangles) {
   const std::string geo = write("plate2.geo",
                                 "Point(1)={0,0,0,0.5}; Point(2)={1,0,0,0.5}; Point(3)={1,1,0,0.5};"
                                 "Point(4)={0,1,0,0.5}; Line(1)={1,2}; Line(2)={2,3}; Line(3)={3,4};"
@@ -367,7 +391,7 @@ TEST_F(TempDir, SecondOrderTriangles) {
   EXPECT_THAT(what, HasSubstr("e.g. element "));
 }
 
-TEST_F(TempDir, SecondOrderLines) {
+TEST_F(MeshFile, SecondOrderLines) {
   const std::string msh = path("beam2.msh");
   geo_to_msh(std::string(FMBD_SOURCE_DIR) + "/meshes/beams/cantilever.geo", msh, 1, 2);
   const std::string what = error_of(msh);
@@ -375,7 +399,7 @@ TEST_F(TempDir, SecondOrderLines) {
   EXPECT_THAT(what, HasSubstr("group 'beam'"));
 }
 
-TEST_F(TempDir, GeometryErrorInGeo) {
+TEST_F(MeshFile, GeometryErrorInGeo) {
   const std::string what =
       error_of(write("dup.geo", "Point(1)={0,0,0}; Point(1)={1,0,0}; Physical Point(\"p\")={1};\n"));
   EXPECT_THAT(what, HasSubstr("dup.geo"));

@@ -154,9 +154,13 @@ TEST(ShellElement, LumpedMassKeepsTotalMassAndCentre) {
     const Mat6 got = R.transpose() * sm.M * R;
     EXPECT_LT((got.topRows<3>() - expected.topRows<3>()).norm(), kTol * expected.norm());
     // Diagonal in the translations: the lumped matrix has no translation coupling.
-    for (size_t i = 0; i < c.x.size(); ++i)
-      for (size_t j = 0; j < c.x.size(); ++j)
-        if (i != j) EXPECT_EQ(sm.M.block<6, 6>(6 * i, 6 * j).norm(), 0.0);
+    for (size_t i = 0; i < c.x.size(); ++i) {
+      for (size_t j = 0; j < c.x.size(); ++j) {
+        if (i != j) {
+          EXPECT_EQ((sm.M.block<6, 6>(6 * i, 6 * j).norm()), 0.0);
+        }
+      }
+    }
   }
 }
 
@@ -328,7 +332,7 @@ TEST(ShellElement, BadInputNamesTheElement) {
   EXPECT_THAT(error_of(collinear, mat, 0.01, 17), HasSubstr("zero area"));
   const std::vector<Vec3> repeated = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 0, 0}};
   EXPECT_THAT(error_of(repeated, mat, 0.01, 18), HasSubstr("zero area"));
-  const std::vector<Vec3> bowtie = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  const std::vector<Vec3> bowtie = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {1.5, 1.2, 0}};
   EXPECT_THAT(error_of(bowtie, mat, 0.01, 19), HasSubstr("shell element 19"));
   EXPECT_THAT(error_of(bowtie, mat, 0.01, 19), HasSubstr("inverted or non-convex"));
   const std::vector<Vec3> dart = {{0, 0, 0}, {2, 0, 0}, {0.5, 0.5, 0}, {0, 2, 0}};

@@ -1,0 +1,462 @@
+#include "modes/component_spec.hpp"
+
+#include <openssl/evp.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Eigenvalues>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "fem/check.hpp"
+
+namespace fmbd::modes {
+namespace {
+
+// Field access with the file and line in every message, and a check that a
+// map holds only the fields we know (a mistyped field is an error, not ignored).
+class Spec {
+ public:
+  explicit Spec(std::string file) : file_(std::move(file)) {}
+
+  std::string where(const YAML::Node& n) const {
+    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+    return line > 0 ? msg(file_, ":", line) : file_;
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
+    throw InputError(msg(where(n), ": ", what));
+  }
+  void only(const YAML::Node& map, const std::string& what, std::initializer_list<const char*> allowed) const {
+    if (!map.IsMap()) fail(map, msg(what, ": expected a map of fields"));
+    std::set<std::string> ok(allowed.begin(), allowed.end());
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (!ok.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(kv.first, msg("unknown field '", key, "' in ", what, " (expected one of: ", list, ")"));
+      }
+    }
+  }
+  YAML::Node need(const YAML::Node& map, const char* key, const std::string& what) const {
+    const YAML::Node n = map[key];
+    if (!n) fail(map, msg(what, ": missing field '", key, "'"));
+    return n;
+  }
+  double number(const YAML::Node& n, const std::string& what) const {
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+      return n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, msg(what, ": expected a number, got '", dump(n), "'"));
+    }
+  }
+  double positive(const YAML::Node& n, const std::string& what) const {
+    const double v = number(n, what);
+    if (!(v > 0)) fail(n, msg(what, ": expected a value > 0, got ", v));
+    return v;
+  }
+  int integer(const YAML::Node& n, const std::string& what) const {
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+      return n.as<int>();
+    } catch (const YAML::Exception&) {
+      fail(n, msg(what, ": expected an integer, got '", dump(n), "'"));
+    }
+  }
+  std::string text(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, msg(what, ": expected a string, got '", dump(n), "'"));
+    return n.as<std::string>();
+  }
+  Vec3 vec3(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsSequence() || n.size() != 3)
+      fail(n, msg(what, ": expected 3 numbers [x, y, z], got '", dump(n), "'"));
+    return Vec3(number(n[0], what), number(n[1], what), number(n[2], what));
+  }
+  // [a, b, c] diagonal or [[...],[...],[...]] full.
+  Mat3 mat3(const YAML::Node& n, const std::string& what) const {
+    if (n.IsSequence() && n.size() == 3 && n[0].IsScalar()) {
+      const Vec3 d = vec3(n, what);
+      return d.asDiagonal();
+    }
+    if (!n.IsSequence() || n.size() != 3) fail(n, msg(what, ": expected [Ixx, Iyy, Izz] or a 3x3 matrix"));
+    Mat3 M;
+    for (int i = 0; i < 3; ++i) M.row(i) = vec3(n[i], what).transpose();
+    return M;
+  }
+  Mat6 mat6(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsSequence() || n.size() != 6) fail(n, msg(what, ": expected a 6x6 matrix (6 rows of 6 numbers)"));
+    Mat6 M;
+    for (int i = 0; i < 6; ++i) {
+      if (!n[i].IsSequence() || n[i].size() != 6) fail(n[i], msg(what, ": row ", i + 1, " must hold 6 numbers"));
+      for (int j = 0; j < 6; ++j) M(i, j) = number(n[i][j], what);
+    }
+    return M;
+  }
+  fem::NodeRef node_ref(const YAML::Node& n, const std::string& what) const {
+    fem::NodeRef r;
+    if (!n.IsScalar()) fail(n, msg(what, ": expected a Physical group name or a node id"));
+    try {
+      r.node_id = n.as<long>();
+    } catch (const YAML::Exception&) {
+      r.group = n.as<std::string>();
+    }
+    return r;
+  }
+  static std::string dump(const YAML::Node& n) {
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    return e.c_str();
+  }
+
+ private:
+  std::string file_;
+};
+
+fem::BeamSection beam_section(const Spec& s, const YAML::Node& n, const std::string& what, double nu) {
+  s.only(n, what, {"theory", "A", "Iy", "Iz", "J", "shear_factor", "shear_factor_y", "shear_factor_z",
+                   "circular_tube", "rectangle", "orientation"});
+  fem::BeamSection sec;
+  if (n["circular_tube"]) {
+    const YAML::Node t = n["circular_tube"];
+    s.only(t, what + ".circular_tube", {"outer_diameter", "wall"});
+    sec = fem::BeamSection::circular_tube(s.positive(s.need(t, "outer_diameter", what), what + ".outer_diameter"),
+                                          s.positive(s.need(t, "wall", what), what + ".wall"), nu);
+  } else if (n["rectangle"]) {
+    const YAML::Node t = n["rectangle"];
+    s.only(t, what + ".rectangle", {"width", "height"});
+    sec = fem::BeamSection::rectangle(s.positive(s.need(t, "width", what), what + ".width"),
+                                      s.positive(s.need(t, "height", what), what + ".height"), nu);
+  } else {
+    sec.A = s.positive(s.need(n, "A", what), what + ".A");
+    sec.Iy = s.positive(s.need(n, "Iy", what), what + ".Iy");
+    sec.Iz = s.positive(s.need(n, "Iz", what), what + ".Iz");
+    sec.J = s.positive(s.need(n, "J", what), what + ".J");
+  }
+  const std::string theory = n["theory"] ? s.text(n["theory"], what + ".theory") : "euler-bernoulli";
+  if (theory == "timoshenko") {
+    sec.theory = fem::BeamTheory::Timoshenko;
+  } else if (theory == "euler-bernoulli") {
+    sec.theory = fem::BeamTheory::EulerBernoulli;
+  } else {
+    s.fail(n["theory"], msg(what, ".theory: expected 'euler-bernoulli' or 'timoshenko', got '", theory, "'"));
+  }
+  if (n["shear_factor"]) sec.ky = sec.kz = s.positive(n["shear_factor"], what + ".shear_factor");
+  if (n["shear_factor_y"]) sec.ky = s.positive(n["shear_factor_y"], what + ".shear_factor_y");
+  if (n["shear_factor_z"]) sec.kz = s.positive(n["shear_factor_z"], what + ".shear_factor_z");
+  if (sec.theory == fem::BeamTheory::Timoshenko && !(sec.ky > 0 && sec.kz > 0))
+    s.fail(n, msg(what, ": a Timoshenko section needs shear_factor (or a circular_tube/rectangle shape)"));
+  if (n["orientation"]) sec.orientation = s.vec3(n["orientation"], what + ".orientation");
+  return sec;
+}
+
+BoundarySpec boundary(const Spec& s, const YAML::Node& n, const std::string& what) {
+  BoundarySpec b;
+  if (n.IsScalar()) {
+    b.condition = n.as<std::string>();
+    if (b.condition == "free") {
+      b.free_translations = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+      b.free_rotations = b.free_translations;
+    } else if (b.condition != "fixed") {
+      s.fail(n, msg(what, ": expected fixed, free, {pinned: [axes]} or {free_rotations, free_translations}, got '",
+                    b.condition, "'"));
+    }
+    return b;
+  }
+  s.only(n, what, {"pinned", "free_rotations", "free_translations"});
+  auto axes = [&](const YAML::Node& list, const std::string& w) {
+    std::vector<Vec3> out;
+    if (!list.IsSequence()) s.fail(list, w + ": expected a list of axes [[x,y,z], ...]");
+    if (list.size() > 0 && list[0].IsScalar()) {
+      out.push_back(s.vec3(list, w));
+    } else {
+      for (const auto& a : list) out.push_back(s.vec3(a, w));
+    }
+    for (const auto& a : out)
+      if (!(a.norm() > 0)) s.fail(list, w + ": an axis is zero");
+    return out;
+  };
+  if (n["pinned"]) {
+    b.condition = "pinned";
+    b.free_rotations = axes(n["pinned"], what + ".pinned");
+  } else {
+    b.condition = "general";
+    if (n["free_rotations"]) b.free_rotations = axes(n["free_rotations"], what + ".free_rotations");
+    if (n["free_translations"]) b.free_translations = axes(n["free_translations"], what + ".free_translations");
+  }
+  return b;
+}
+
+AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::string& name, const std::string& what) {
+  s.only(n, what, {"mass", "inertia", "offset", "matrix"});
+  AugmentationSpec a;
+  a.interface = name;
+  if (n["matrix"]) {
+    if (n["mass"] || n["inertia"] || n["offset"])
+      s.fail(n, what + ": give either matrix (6x6) or mass/inertia/offset, not both");
+    a.M = s.mat6(n["matrix"], what + ".matrix");
+    if ((a.M - a.M.transpose()).norm() > 1e-9 * a.M.norm()) s.fail(n["matrix"], what + ".matrix: not symmetric");
+    Eigen::SelfAdjointEigenSolver<Mat6> es(a.M);
+    if (!(es.eigenvalues().minCoeff() > 0))
+      s.fail(n["matrix"], msg(what, ".matrix: not positive definite (eigenvalues ", es.eigenvalues().transpose(), ")"));
+    a.description = "6x6 matrix from the spec";
+    return a;
+  }
+  const double m = s.number(s.need(n, "mass", what), what + ".mass");
+  if (!(m > 0)) s.fail(n["mass"], msg(what, ".mass: expected a value > 0, got ", m));
+  const Mat3 I = n["inertia"] ? s.mat3(n["inertia"], what + ".inertia") : Mat3::Zero();
+  if (n["inertia"]) {
+    Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (I + I.transpose()));
+    if ((I - I.transpose()).norm() > 1e-12 * I.norm() || !(es.eigenvalues().minCoeff() > 0))
+      s.fail(n["inertia"], msg(what, ".inertia: expected a symmetric positive definite inertia, eigenvalues ",
+                               es.eigenvalues().transpose()));
+  }
+  const Vec3 c = n["offset"] ? s.vec3(n["offset"], what + ".offset") : Vec3::Zero();
+  a.M = fem::point_mass_matrix(m, I, c);
+  a.description = msg("mass ", m, ", inertia about centre diag(", I.diagonal().transpose(), "), offset (",
+                      c.transpose(), ")");
+  return a;
+}
+
+}  // namespace
+
+const InterfaceSpec& ComponentSpec::inboard() const {
+  for (const auto& i : interfaces)
+    if (i.role == "inboard") return i;
+  throw InputError(msg(path, ": no inboard interface"));
+}
+
+const ModeSetSpec& ComponentSpec::mode_set(const std::string& name) const {
+  std::string names;
+  for (const auto& m : mode_sets) {
+    if (m.name == name) return m;
+    names += (names.empty() ? "" : ", ") + m.name;
+  }
+  throw InputError(msg(path, ": no mode set named '", name, "' (mode sets: ", names, ")"));
+}
+
+ComponentSpec read_component_spec(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(msg(path, ": cannot open the component spec"));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(msg(path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg));
+  }
+  const Spec s(path);
+  ComponentSpec spec;
+  spec.path = path;
+  s.only(root, "the component spec",
+         {"body", "units", "mesh", "mesh_options", "mass_matrix", "materials", "sets", "masses", "rigid_links",
+          "node_sets", "interfaces", "mode_sets"});
+  spec.body = s.text(s.need(root, "body", "the component spec"), "body");
+  spec.units = s.text(s.need(root, "units", "the component spec"), "units");
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  spec.mesh_path = (dir / s.text(s.need(root, "mesh", "the component spec"), "mesh")).string();
+  if (const YAML::Node mo = root["mesh_options"]) {
+    s.only(mo, "mesh_options", {"element_size", "recombine", "parameters"});
+    if (mo["element_size"]) spec.mesh_options.element_size = s.positive(mo["element_size"], "mesh_options.element_size");
+    if (mo["recombine"]) spec.mesh_options.recombine = mo["recombine"].as<bool>();
+    if (const YAML::Node p = mo["parameters"]) {
+      if (!p.IsMap()) s.fail(p, "mesh_options.parameters: expected a map name: value");
+      for (const auto& kv : p)
+        spec.mesh_options.parameters[kv.first.as<std::string>()] = s.number(kv.second, "mesh_options.parameters");
+    }
+  }
+  if (const YAML::Node mm = root["mass_matrix"]) {
+    const std::string v = s.text(mm, "mass_matrix");
+    if (v == "lumped") spec.mass = fem::MassFormulation::Lumped;
+    else if (v != "consistent") s.fail(mm, msg("mass_matrix: expected 'consistent' or 'lumped', got '", v, "'"));
+  }
+
+  // Materials.
+  std::map<std::string, fem::Material> materials;
+  const YAML::Node mats = s.need(root, "materials", "the component spec");
+  if (!mats.IsMap()) s.fail(mats, "materials: expected a map name: {E, nu, density}");
+  for (const auto& kv : mats) {
+    const std::string name = kv.first.as<std::string>();
+    const std::string what = "material '" + name + "'";
+    s.only(kv.second, what, {"E", "nu", "density"});
+    fem::Material m;
+    m.name = name;
+    m.E = s.positive(s.need(kv.second, "E", what), what + ".E");
+    m.nu = s.number(s.need(kv.second, "nu", what), what + ".nu");
+    if (!(m.nu > -1 && m.nu < 0.5)) s.fail(kv.second["nu"], msg(what, ".nu: expected -1 < nu < 0.5, got ", m.nu));
+    m.rho = s.positive(s.need(kv.second, "density", what), what + ".density");
+    materials[name] = m;
+  }
+
+  // Element sets by Physical group.
+  const YAML::Node sets = s.need(root, "sets", "the component spec");
+  if (!sets.IsMap()) s.fail(sets, "sets: expected a map group: {material, beam|shell}");
+  for (const auto& kv : sets) {
+    const std::string group = kv.first.as<std::string>();
+    const std::string what = "set '" + group + "'";
+    s.only(kv.second, what, {"material", "beam", "shell"});
+    const std::string mname = s.text(s.need(kv.second, "material", what), what + ".material");
+    if (!materials.count(mname)) s.fail(kv.second["material"], msg(what, ": unknown material '", mname, "'"));
+    const fem::Material& mat = materials[mname];
+    if (kv.second["beam"] && kv.second["shell"]) s.fail(kv.second, what + ": give beam or shell, not both");
+    if (kv.second["beam"]) {
+      spec.recipe.beams.push_back({group, mat, beam_section(s, kv.second["beam"], what + ".beam", mat.nu)});
+    } else if (kv.second["shell"]) {
+      const YAML::Node sh = kv.second["shell"];
+      s.only(sh, what + ".shell", {"thickness"});
+      spec.recipe.shells.push_back({group, mat, s.positive(s.need(sh, "thickness", what), what + ".shell.thickness")});
+    } else {
+      s.fail(kv.second, what + ": missing field 'beam' or 'shell'");
+    }
+  }
+
+  if (const YAML::Node ms = root["masses"]) {
+    if (!ms.IsSequence()) s.fail(ms, "masses: expected a list");
+    for (const auto& m : ms) {
+      const std::string what = "concentrated mass";
+      s.only(m, what, {"name", "node", "mass", "inertia", "offset"});
+      fem::ConcentratedMassRecipe r;
+      r.name = s.text(s.need(m, "name", what), what + ".name");
+      const std::string w = "concentrated mass '" + r.name + "'";
+      r.node = s.node_ref(s.need(m, "node", w), w + ".node");
+      r.mass = s.positive(s.need(m, "mass", w), w + ".mass");
+      if (m["inertia"]) {
+        r.inertia = s.mat3(m["inertia"], w + ".inertia");
+        Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (r.inertia + r.inertia.transpose()));
+        if (es.eigenvalues().minCoeff() < 0)
+          s.fail(m["inertia"], msg(w, ".inertia: not positive semi-definite (eigenvalues ", es.eigenvalues().transpose(), ")"));
+      }
+      if (m["offset"]) r.offset = s.vec3(m["offset"], w + ".offset");
+      spec.recipe.masses.push_back(r);
+    }
+  }
+  if (const YAML::Node rl = root["rigid_links"]) {
+    if (!rl.IsSequence()) s.fail(rl, "rigid_links: expected a list");
+    for (const auto& l : rl) {
+      s.only(l, "rigid link", {"name", "reference", "nodes"});
+      fem::RigidLinkRecipe r;
+      r.name = s.text(s.need(l, "name", "rigid link"), "rigid link.name");
+      const std::string w = "rigid link '" + r.name + "'";
+      r.reference = s.node_ref(s.need(l, "reference", w), w + ".reference");
+      r.dependents_group = s.text(s.need(l, "nodes", w), w + ".nodes");
+      spec.recipe.rigid_links.push_back(r);
+    }
+  }
+  if (const YAML::Node ns = root["node_sets"]) {
+    if (!ns.IsSequence()) s.fail(ns, "node_sets: expected a list of group names");
+    for (const auto& g : ns) spec.recipe.node_set_groups.push_back(s.text(g, "node_sets"));
+  }
+
+  // Interfaces.
+  const YAML::Node ifs = s.need(root, "interfaces", "the component spec");
+  if (!ifs.IsSequence() || ifs.size() == 0) s.fail(ifs, "interfaces: expected a list with one inboard interface");
+  int inboard = 0;
+  for (const auto& i : ifs) {
+    s.only(i, "interface", {"name", "node", "role", "joint"});
+    InterfaceSpec is;
+    is.line = i.Mark().line + 1;
+    is.name = s.text(s.need(i, "name", "interface"), "interface.name");
+    const std::string w = "interface '" + is.name + "'";
+    is.node = s.node_ref(s.need(i, "node", w), w + ".node");
+    is.role = s.text(s.need(i, "role", w), w + ".role");
+    if (is.role != "inboard" && is.role != "outboard")
+      s.fail(i["role"], msg(w, ".role: expected 'inboard' or 'outboard', got '", is.role, "'"));
+    inboard += is.role == "inboard";
+    if (const YAML::Node j = i["joint"]) {
+      s.only(j, w + ".joint", {"type", "axis", "axes"});
+      is.joint.type = s.text(s.need(j, "type", w + ".joint"), w + ".joint.type");
+      static const std::set<std::string> types{"free", "fixed", "locked", "revolute", "spherical", "unspecified"};
+      if (!types.count(is.joint.type))
+        s.fail(j["type"], msg(w, ".joint.type: expected free, fixed, locked, revolute or spherical, got '",
+                              is.joint.type, "'"));
+      if (j["axis"]) is.joint.axes.push_back(s.vec3(j["axis"], w + ".joint.axis"));
+      if (is.joint.type == "revolute" && is.joint.axes.empty())
+        s.fail(j, w + ".joint: a revolute joint needs an axis");
+    }
+    for (const auto& other : spec.interfaces)
+      if (other.name == is.name) s.fail(i, msg("interface '", is.name, "' is declared twice"));
+    spec.interfaces.push_back(is);
+  }
+  if (inboard != 1)
+    s.fail(ifs, msg("interfaces: expected exactly one with role inboard (the body frame origin q), found ", inboard));
+  auto has_interface = [&](const std::string& n) {
+    for (const auto& i : spec.interfaces)
+      if (i.name == n) return true;
+    return false;
+  };
+
+  // Mode sets.
+  const YAML::Node sets_node = s.need(root, "mode_sets", "the component spec");
+  if (!sets_node.IsSequence() || sets_node.size() == 0) s.fail(sets_node, "mode_sets: expected a non-empty list");
+  for (const auto& m : sets_node) {
+    s.only(m, "mode set", {"name", "boundary", "augmentation", "modes", "cutoff_hz", "damping"});
+    ModeSetSpec ms;
+    ms.line = m.Mark().line + 1;
+    ms.name = s.text(s.need(m, "name", "mode set"), "mode set.name");
+    const std::string w = "mode set '" + ms.name + "'";
+    for (const auto& other : spec.mode_sets)
+      if (other.name == ms.name) s.fail(m, w + " is declared twice");
+    if (const YAML::Node b = m["boundary"]) {
+      if (!b.IsMap()) s.fail(b, w + ".boundary: expected a map interface: condition");
+      for (const auto& kv : b) {
+        const std::string iname = kv.first.as<std::string>();
+        if (!has_interface(iname)) s.fail(kv.first, msg(w, ".boundary: '", iname, "' is not a declared interface"));
+        ms.boundary.emplace_back(iname, boundary(s, kv.second, w + ".boundary." + iname));
+      }
+    }
+    if (const YAML::Node a = m["augmentation"]) {
+      if (!a.IsMap()) s.fail(a, w + ".augmentation: expected a map interface: {mass, inertia, offset} or {matrix}");
+      for (const auto& kv : a) {
+        const std::string iname = kv.first.as<std::string>();
+        if (!has_interface(iname))
+          s.fail(kv.first, msg(w, ".augmentation: '", iname, "' is not a declared interface"));
+        ms.augmentation.push_back(augmentation(s, kv.second, iname, w + ".augmentation." + iname));
+      }
+    }
+    if (m["modes"]) {
+      ms.num_modes = s.integer(m["modes"], w + ".modes");
+      if (ms.num_modes <= 0) s.fail(m["modes"], msg(w, ".modes: expected a count > 0, got ", ms.num_modes));
+    }
+    if (m["cutoff_hz"]) ms.cutoff_hz = s.positive(m["cutoff_hz"], w + ".cutoff_hz");
+    if (ms.num_modes == 0 && ms.cutoff_hz == 0) s.fail(m, w + ": give modes (a count) or cutoff_hz (or both)");
+    if (const YAML::Node d = m["damping"]) {
+      if (d.IsScalar()) ms.damping.push_back(s.number(d, w + ".damping"));
+      else if (d.IsSequence())
+        for (const auto& x : d) ms.damping.push_back(s.number(x, w + ".damping"));
+      else s.fail(d, w + ".damping: expected a ratio or a list of ratios");
+      for (double z : ms.damping)
+        if (!(z >= 0 && z < 1)) s.fail(d, msg(w, ".damping: ratios must lie in [0, 1), got ", z));
+    }
+    spec.mode_sets.push_back(ms);
+  }
+  return spec;
+}
+
+std::string source_sha256(const ComponentSpec& spec) {
+  EVP_MD_CTX* ctx = EVP_MD_CTX_new();
+  FMBD_CHECK(ctx && EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr) == 1);
+  for (const std::string& file : {spec.path, spec.mesh_path}) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+      EVP_MD_CTX_free(ctx);
+      throw InputError(msg(file, ": cannot open (needed for the source hash)"));
+    }
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    const std::string bytes = ss.str();
+    EVP_DigestUpdate(ctx, bytes.data(), bytes.size());
+  }
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_DigestFinal_ex(ctx, md, &len);
+  EVP_MD_CTX_free(ctx);
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned i = 0; i < len; ++i) {
+    out += hex[md[i] >> 4];
+    out += hex[md[i] & 15];
+  }
+  return out;
+}
+
+}  // namespace fmbd::modes

@@ -1,0 +1,96 @@
+#pragma once
+// The component spec: a YAML file beside a mesh that says what the mesh's
+// Physical groups are (materials, sections, masses, rigid links), which nodes
+// are the body's interfaces (one inboard q, any number outboard), and which
+// mode sets to generate (boundary condition at every interface, augmentation
+// at outboard interfaces, modes by count or cutoff, damping).
+//
+// Example (meshes/beams/cantilever.yaml is a complete one):
+//   body: beam
+//   units: SI
+//   mesh: cantilever.geo
+//   materials: {steel: {E: 2.1e11, nu: 0.3, density: 7850}}
+//   sets: {beam: {material: steel, beam: {theory: timoshenko,
+//                 circular_tube: {outer_diameter: 0.1, wall: 0.005}, orientation: [0,0,1]}}}
+//   interfaces:
+//     - {name: root, node: root, role: inboard, joint: {type: revolute, axis: [0,0,1]}}
+//     - {name: tip, node: tip, role: outboard}
+//   mode_sets:
+//     - {name: pinned, boundary: {root: {pinned: [[0,0,1]]}}, modes: 10, damping: 0.01}
+//     - {name: pinned-augmented, boundary: {root: {pinned: [[0,0,1]]}},
+//        augmentation: {tip: {mass: 5, inertia: [1,1,1], offset: [0.2,0,0]}}, cutoff_hz: 500}
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fem/mesh.hpp"
+#include "fem/model_builder.hpp"
+
+namespace fmbd::modes {
+
+using fem::Mat3;
+using fem::Mat6;
+using fem::Vec3;
+
+/// The joint the body sits on at its inboard interface, as the multibody model
+/// will have it (used to warn when a mode set's boundary condition does not match).
+struct JointSpec {
+  std::string type = "unspecified";   ///< free, fixed (locked), revolute, spherical, unspecified
+  std::vector<Vec3> axes;             ///< revolute: one axis
+};
+
+struct InterfaceSpec {
+  std::string name;
+  fem::NodeRef node;
+  std::string role;  ///< inboard | outboard
+  JointSpec joint;
+  int line = 0;      ///< line in the spec (for messages)
+};
+
+struct BoundarySpec {
+  std::string condition = "free";        ///< fixed | pinned | free | general
+  std::vector<Vec3> free_rotations;
+  std::vector<Vec3> free_translations;
+};
+
+struct AugmentationSpec {
+  std::string interface;
+  Mat6 M = Mat6::Zero();  ///< 6x6 about the interface node, model axes
+  std::string description;  ///< what it came from (for the file's /boundary record)
+};
+
+struct ModeSetSpec {
+  std::string name;
+  std::vector<std::pair<std::string, BoundarySpec>> boundary;  ///< by interface name
+  std::vector<AugmentationSpec> augmentation;
+  int num_modes = 0;
+  double cutoff_hz = 0;
+  std::vector<double> damping;   ///< one ratio for all, or one per mode
+  int line = 0;
+};
+
+struct ComponentSpec {
+  std::string path;          ///< the spec file
+  std::string body;
+  std::string units;
+  std::string mesh_path;     ///< resolved against the spec's folder
+  fem::MeshOptions mesh_options;
+  fem::MassFormulation mass = fem::MassFormulation::Consistent;
+  fem::ModelRecipe recipe;
+  std::vector<InterfaceSpec> interfaces;
+  std::vector<ModeSetSpec> mode_sets;
+
+  const InterfaceSpec& inboard() const;
+  const ModeSetSpec& mode_set(const std::string& name) const;  ///< throws InputError listing the sets
+};
+
+/// Parses and checks the spec. Throws InputError "FILE:LINE: ..." for a missing,
+/// unknown or mistyped field, a bad value (non-positive mass, inertia not
+/// positive definite, not exactly one inboard interface, a boundary or an
+/// augmentation on an interface that is not declared, neither modes nor cutoff).
+ComponentSpec read_component_spec(const std::string& path);
+
+/// SHA-256 (hex) of the spec file and the mesh file it names (OpenSSL).
+std::string source_sha256(const ComponentSpec& spec);
+
+}  // namespace fmbd::modes

@@ -1,0 +1,256 @@
+#include "modes/mode_set.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+
+#include "fem/check.hpp"
+#include "fem/constraints.hpp"
+#include "fem/eigensolver.hpp"
+#include "modes/modal_integrals.hpp"
+
+namespace fmbd::modes {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+constexpr double kAxisTol = 1e-6;  // |a x b| below this: the same axis
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string axis_text(const Vec3& a) { return msg("(", a.x(), ", ", a.y(), ", ", a.z(), ")"); }
+
+// Does a set of free rotation axes span exactly the axes of `want`?
+bool same_span(const std::vector<Vec3>& have, const std::vector<Vec3>& want) {
+  auto rank = [](const std::vector<Vec3>& v) {
+    if (v.empty()) return 0;
+    Eigen::MatrixXd A(3, v.size());
+    for (size_t k = 0; k < v.size(); ++k) A.col(k) = v[k].normalized();
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+    int r = 0;
+    for (int k = 0; k < svd.singularValues().size(); ++k) r += svd.singularValues()(k) > kAxisTol;
+    return r;
+  };
+  std::vector<Vec3> both = have;
+  both.insert(both.end(), want.begin(), want.end());
+  return rank(have) == rank(want) && rank(both) == rank(want);
+}
+
+// The warnings of paper Sec. III: boundary conditions that do not match the joint.
+void check_joint_match(const ComponentSpec& spec, const ModeSetSpec& set, ModeSetReport& rep) {
+  const InterfaceSpec& q = spec.inboard();
+  BoundarySpec bc;  // default free
+  bc.free_translations = bc.free_rotations = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+  for (const auto& [name, b] : set.boundary)
+    if (name == q.name) bc = b;
+  const std::string& j = q.joint.type;
+  const std::string where = msg("mode set '", set.name, "': interface '", q.name, "' sits on a ", j, " joint");
+  const bool fixed = bc.free_translations.empty() && bc.free_rotations.empty();
+  const bool free = bc.free_translations.size() == 3 && same_span(bc.free_rotations, {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}) &&
+                    same_span(bc.free_translations, {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()});
+  if (j == "revolute") {
+    if (!bc.free_translations.empty() || !same_span(bc.free_rotations, q.joint.axes))
+      rep.warnings.push_back(msg("WARNING: ", where, " about ", axis_text(q.joint.axes[0]),
+                                 " but the modes are not pinned about that axis (", bc.condition,
+                                 "): the coupling l . h_i does not vanish, the system needs more modes and gains "
+                                 "a stiff high frequency (paper Sec. III.A, Table 1); use pinned modes about the "
+                                 "joint axis"));
+  } else if (j == "spherical") {
+    if (!bc.free_translations.empty() || bc.free_rotations.size() != 3)
+      rep.warnings.push_back(msg("WARNING: ", where, " but the modes are not pinned about three axes (",
+                                 bc.condition, "); use pinned modes free to rotate about x, y and z"));
+  } else if (j == "free") {
+    if (!free)
+      rep.warnings.push_back(msg("WARNING: ", where, " but the modes are ", bc.condition,
+                                 " there: rigid-elastic coupling and ill-conditioning follow (paper Sec. III.A); "
+                                 "use free modes at the inboard interface"));
+  } else if (j == "fixed" || j == "locked") {
+    if (!fixed)
+      rep.warnings.push_back(msg("WARNING: ", where, " but the modes are ", bc.condition,
+                                 " there; a locked joint transmits every load: use fixed (clamped) modes, or "
+                                 "free modes only when the body carries its own rigid DOFs"));
+  }
+  for (const auto& i : spec.interfaces) {
+    if (i.role != "outboard") continue;
+    bool aug = false;
+    for (const auto& a : set.augmentation) aug = aug || a.interface == i.name;
+    BoundarySpec ob;
+    ob.condition = "free";
+    for (const auto& [name, b] : set.boundary)
+      if (name == i.name) ob = b;
+    if (!aug && ob.condition == "free")
+      rep.notes.push_back(msg("mode set '", set.name, "': outboard interface '", i.name,
+                              "' is free and not augmented; if bodies are attached there, its natural boundary "
+                              "conditions are violated (paper Sec. III.B): augment it with their mass and inertia"));
+  }
+}
+
+}  // namespace
+
+int interface_node(const fem::Model& model, const InterfaceSpec& i) {
+  if (!i.node.group.empty()) {
+    const auto& nodes = model.node_set(i.node.group);
+    if (nodes.size() != 1)
+      throw InputError(msg(model.source, ": interface '", i.name, "': Physical group '", i.node.group, "' has ",
+                           nodes.size(), " nodes, expected exactly one"));
+    return nodes[0];
+  }
+  try {
+    return model.node_index(i.node.node_id);
+  } catch (const InputError& e) {
+    throw InputError(msg("interface '", i.name, "': ", e.what()));
+  }
+}
+
+ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model, const fem::SystemMatrices& KM,
+                               const ModeSetSpec& set, const std::function<void(const std::string&)>& progress) {
+  ModeSetResult res;
+  ModeSetReport& rep = res.report;
+  ModalData& d = res.data;
+  rep.name = set.name;
+  const int q_node = interface_node(model, spec.inboard());
+
+  // Boundary conditions at every interface (free unless the set says otherwise).
+  std::vector<fem::NodeCondition> conds;
+  for (const auto& [name, b] : set.boundary) {
+    const InterfaceSpec* is = nullptr;
+    for (const auto& i : spec.interfaces)
+      if (i.name == name) is = &i;
+    FMBD_CHECK(is);
+    if (b.condition == "free") continue;
+    fem::NodeCondition c;
+    c.node = interface_node(model, *is);
+    c.name = name;
+    c.free_rotations = b.free_rotations;
+    c.free_translations = b.free_translations;
+    conds.push_back(c);
+    BoundaryRecord r;
+    r.interface = name;
+    r.condition = b.condition;
+    r.free_rotations = b.free_rotations;
+    r.free_translations = b.free_translations;
+    d.boundary.push_back(r);
+  }
+  for (const auto& i : spec.interfaces) {
+    bool listed = false;
+    for (const auto& r : d.boundary) listed = listed || r.interface == i.name;
+    if (!listed) {
+      BoundaryRecord r;
+      r.interface = i.name;
+      r.condition = "free";
+      r.free_translations = r.free_rotations = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+      d.boundary.push_back(r);
+    }
+  }
+  const fem::Reduction red = fem::build_reduction(model, conds);
+  rep.expected_rigid = red.expected_rigid_modes;
+  rep.num_dofs = model.num_dofs();
+  rep.num_reduced = red.num_reduced;
+
+  // Augmentation: 6x6 masses at outboard nodes, in the eigenproblem only.
+  std::vector<fem::PointMass> aug;
+  for (const auto& a : set.augmentation) {
+    const InterfaceSpec* is = nullptr;
+    for (const auto& i : spec.interfaces)
+      if (i.name == a.interface) is = &i;
+    FMBD_CHECK(is);
+    aug.push_back({"augmentation at " + a.interface, interface_node(model, *is), a.M});
+    for (auto& r : d.boundary)
+      if (r.interface == a.interface) {
+        r.augmented = true;
+        r.augmentation = a.M;
+      }
+  }
+  const fem::SparseMatrix Maug = aug.empty() ? KM.M : fem::SparseMatrix(KM.M + fem::assemble_point_masses(model, aug));
+  const fem::SparseMatrix Kr = red.T.transpose() * KM.K * red.T;
+  const fem::SparseMatrix Mr = red.T.transpose() * Maug * red.T;
+
+  fem::EigenRequest req;
+  req.num_modes = set.num_modes;
+  req.cutoff_hz = set.cutoff_hz;
+  req.expected_rigid = red.expected_rigid_modes;
+  req.progress = progress;
+  req.dof_label = [&](int i) { return fem::dof_label(model, red.reduced_to_full[i]); };
+  auto t0 = std::chrono::steady_clock::now();
+  const fem::EigenSolution sol = fem::solve_eigen(Kr, Mr, req);
+  rep.seconds_eigen = seconds_since(t0);
+  rep.warnings.insert(rep.warnings.end(), sol.warnings.begin(), sol.warnings.end());
+  rep.frequency_hz = sol.frequency_hz();
+  rep.rigid_frequency_hz = sol.rigid_omega2.array().abs().sqrt() / kTwoPi;
+  rep.residual = sol.residual;
+  const int nm = static_cast<int>(sol.omega2.size());
+
+  // Modal data: frequencies, integrals of the body alone, interfaces, damping.
+  t0 = std::chrono::steady_clock::now();
+  if (progress) progress(msg("modal integrals: ", nm, " modes"));
+  const Eigen::MatrixXd Phi = red.T * sol.modes;
+  d.units = spec.units;
+  d.body = spec.body;
+  d.mode_set = set.name;
+  d.frequency_hz = rep.frequency_hz;
+  compute_modal_integrals(model, KM.K, KM.M, spec.mass, Phi, q_node, d);
+  for (const auto& i : spec.interfaces)
+    d.interfaces.push_back(interface_record(model, Phi, interface_node(model, i), q_node, i.name, i.role));
+  d.modal_damping = Eigen::MatrixXd::Zero(nm, nm);
+  if (!set.damping.empty()) {
+    if (set.damping.size() != 1 && static_cast<int>(set.damping.size()) < nm)
+      throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': ", set.damping.size(),
+                           " damping ratios for ", nm, " modes; give one ratio or one per mode"));
+    // 2 zeta_i w_i in the modes' own normalisation (Phi^T M_aug Phi = I).
+    for (int i = 0; i < nm; ++i)
+      d.modal_damping(i, i) = 2.0 * set.damping[set.damping.size() == 1 ? 0 : i] * std::sqrt(sol.omega2(i));
+  }
+  rep.seconds_integrals = seconds_since(t0);
+
+  // Checks: joint coupling (Eqs. 27-28), completeness, conditioning.
+  const Eigen::MatrixXd R = fem::rigid_body_modes(model, model.nodes[q_node]);
+  const Eigen::MatrixXd coupled = Phi.transpose() * (Maug * R);  // NM x 6, augmented metric
+  const InterfaceSpec& qi = spec.inboard();
+  std::vector<std::pair<std::string, Eigen::Matrix<double, 6, 1>>> dofs;
+  auto add_dof = [&](const std::string& label, const Vec3& g, bool rot) {
+    Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();
+    (rot ? v.tail<3>() : v.head<3>()) = g.normalized();
+    dofs.emplace_back(label, v);
+  };
+  const std::string jt = qi.joint.type;
+  if (jt == "free" || jt == "unspecified")
+    for (int a = 0; a < 3; ++a) add_dof(msg("translation ", "xyz"[a]), Vec3::Unit(a), false);
+  if (jt == "free" || jt == "spherical" || jt == "unspecified")
+    for (int a = 0; a < 3; ++a) add_dof(msg("rotation about ", "xyz"[a]), Vec3::Unit(a), true);
+  if (jt == "revolute") add_dof("rotation about " + axis_text(qi.joint.axes[0]), qi.joint.axes[0], true);
+  Eigen::Matrix<double, 6, 6> G0 = Eigen::Matrix<double, 6, 6>::Zero();
+  G0 = R.transpose() * (KM.M * R);
+  for (const auto& [label, v] : dofs) {
+    JointCheck c;
+    c.dof = label;
+    const double scale = std::sqrt(std::max(v.dot(G0 * v), 1e-300));
+    if (nm > 0) {
+      Eigen::MatrixXd body(nm, 6);
+      body << d.alpha, d.h;
+      c.body = (body * v).cwiseAbs().maxCoeff() / scale;
+      c.coupled = (coupled * v).cwiseAbs().maxCoeff() / scale;
+    }
+    rep.joint_checks.push_back(c);
+  }
+  for (int a = 0; a < 3; ++a) {
+    rep.completeness.mass(a) = nm ? d.alpha.col(a).squaredNorm() / d.mass : 0.0;
+    rep.completeness.inertia(a) = nm ? d.h.col(a).squaredNorm() / d.I_q(a, a) : 0.0;
+  }
+  const Mat3 S = G0.block<3, 3>(0, 3);
+  if (S.norm() > 1e-12 * std::sqrt(d.mass * d.I_q.trace()) && nm > 0) {
+    const Mat3 sum = d.alpha.transpose() * d.h;
+    rep.completeness.first_moment = (sum.cwiseProduct(S)).sum() / S.squaredNorm();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(rigid_elastic_mass(d), Eigen::EigenvaluesOnly);
+  const double lmin = es.eigenvalues().minCoeff(), lmax = es.eigenvalues().maxCoeff();
+  rep.rigid_elastic_condition = lmin > 0 ? lmax / lmin : std::numeric_limits<double>::infinity();
+  if (!(lmin > 0))
+    rep.warnings.push_back(msg("WARNING: mode set '", set.name,
+                               "': the rigid-elastic mass block is singular (smallest eigenvalue ", lmin,
+                               "); the modes span a rigid motion (likely a full set of constrained modes)"));
+  check_joint_match(spec, set, rep);
+  return res;
+}
+
+}  // namespace fmbd::modes

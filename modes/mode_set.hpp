@@ -1,0 +1,63 @@
+#pragma once
+// One mode set of a component: boundary conditions at the interfaces,
+// augmentation masses at outboard interfaces, the eigen solution, the modal
+// integrals, and the checks the user needs to judge the set (paper Sec. III).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fem/assembly.hpp"
+#include "fem/model.hpp"
+#include "modes/component_spec.hpp"
+#include "modes/modal_file.hpp"
+
+namespace fmbd::modes {
+
+/// Coupling of each inboard-joint DOF with the modes (paper Eqs. 27-28):
+/// max_i |g . alpha_i| / sqrt(m) for a translation g, max_i |l . h_i| /
+/// sqrt(l . I_q . l) for a rotation l. Zero when the modes satisfy the joint's
+/// boundary condition. `coupled` uses the augmented mass (outboard bodies
+/// included), which vanishes for correctly augmented sets (paper Eq. 34).
+struct JointCheck {
+  std::string dof;     ///< e.g. "translation x", "rotation about (0, 0, 1)"
+  double body = 0;     ///< body alone
+  double coupled = 0;  ///< with the augmentation masses
+};
+
+/// Hughes' completeness identities: sums over the elastic modes of the modal
+/// momentum coefficients against the rigid mass, first moment and inertia
+/// (each ratio tends to 1 as the set grows for modes constrained at q).
+struct Completeness {
+  Vec3 mass = Vec3::Zero();     ///< sum_i (alpha_i . e_a)^2 / m
+  Vec3 inertia = Vec3::Zero();  ///< sum_i (h_i . e_a)^2 / I_q,aa
+  double first_moment = 0;      ///< <sum_i alpha_i h_i^T, S> / <S, S>, S = T^T M R (0 when S = 0)
+};
+
+struct ModeSetReport {
+  std::string name;
+  Eigen::VectorXd frequency_hz;
+  Eigen::VectorXd rigid_frequency_hz;
+  int expected_rigid = 0;
+  Eigen::VectorXd residual;
+  std::vector<JointCheck> joint_checks;
+  Completeness completeness;
+  double rigid_elastic_condition = 0;  ///< condition number of rigid_elastic_mass()
+  std::vector<std::string> warnings;
+  std::vector<std::string> notes;
+  int num_dofs = 0, num_reduced = 0;
+  double seconds_eigen = 0, seconds_integrals = 0;
+};
+
+struct ModeSetResult {
+  ModalData data;
+  ModeSetReport report;
+};
+
+/// Resolves an interface's node (a one-node Physical group or a node id).
+int interface_node(const fem::Model& model, const InterfaceSpec& i);
+
+/// Computes the set. K and M are the body's own assembled matrices.
+ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model, const fem::SystemMatrices& KM,
+                               const ModeSetSpec& set, const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace fmbd::modes

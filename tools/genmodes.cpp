@@ -1,0 +1,158 @@
+// genmodes: a component spec (YAML) and its mesh in, one HDF5 modal file per
+// mode set out (../shared/spec/modal-file.md), with a summary of the checks.
+//
+//   genmodes SPEC.yaml [--set NAME] [-o DIR] [--json] [--force] [--quiet]
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "fem/assembly.hpp"
+#include "fem/check.hpp"
+#include "fem/mesh.hpp"
+#include "fem/model_builder.hpp"
+#include "modes/component_spec.hpp"
+#include "modes/modal_file.hpp"
+#include "modes/mode_set.hpp"
+
+namespace {
+
+constexpr const char* kGenerator = "fmbd genmodes 0.1.0";
+
+std::vector<double> to_vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+nlohmann::json report_json(const fmbd::modes::ModeSetReport& r) {
+  nlohmann::json j;
+  j["frequencies_hz"] = to_vec(r.frequency_hz);
+  j["rigid_modes_found"] = r.rigid_frequency_hz.size();
+  j["rigid_modes_expected"] = r.expected_rigid;
+  j["rigid_frequencies_hz"] = to_vec(r.rigid_frequency_hz);
+  j["residuals"] = to_vec(r.residual);
+  for (const auto& c : r.joint_checks) j["joint_checks"].push_back({{"dof", c.dof}, {"body", c.body}, {"coupled", c.coupled}});
+  j["completeness"] = {{"mass", {r.completeness.mass.x(), r.completeness.mass.y(), r.completeness.mass.z()}},
+                       {"inertia", {r.completeness.inertia.x(), r.completeness.inertia.y(), r.completeness.inertia.z()}},
+                       {"first_moment", r.completeness.first_moment}};
+  j["rigid_elastic_condition"] = r.rigid_elastic_condition;
+  j["warnings"] = r.warnings;
+  j["notes"] = r.notes;
+  j["dofs"] = r.num_dofs;
+  j["reduced_dofs"] = r.num_reduced;
+  j["seconds_eigen"] = r.seconds_eigen;
+  j["seconds_integrals"] = r.seconds_integrals;
+  return j;
+}
+
+void print_summary(std::ostream& os, const fmbd::modes::ModeSetReport& r, const std::string& file) {
+  os << "mode set '" << r.name << "' -> " << file << "\n";
+  os << "  DOFs " << r.num_dofs << " (" << r.num_reduced << " after constraints); eigen " << r.seconds_eigen
+     << " s, integrals " << r.seconds_integrals << " s\n";
+  os << "  rigid modes: " << r.rigid_frequency_hz.size() << " found and removed (" << r.expected_rigid
+     << " implied by the constraints)\n";
+  os << "  elastic modes: " << r.frequency_hz.size();
+  if (r.residual.size()) os << ", max residual " << r.residual.maxCoeff();
+  os << "\n  frequencies [Hz]:";
+  for (int i = 0; i < r.frequency_hz.size(); ++i) {
+    if (i == 12) {
+      os << " ... " << r.frequency_hz(r.frequency_hz.size() - 1);
+      break;
+    }
+    os << " " << r.frequency_hz(i);
+  }
+  os << "\n  inboard-joint coupling, max over modes (Eqs. 27-28), body alone / with augmentation:\n";
+  for (const auto& c : r.joint_checks) os << "    " << c.dof << ": " << c.body << " / " << c.coupled << "\n";
+  if (r.joint_checks.empty()) os << "    (the joint has no DOF)\n";
+  const auto& c = r.completeness;
+  os << "  completeness (Hughes): mass " << c.mass.transpose() << ", inertia " << c.inertia.transpose()
+     << ", first moment " << c.first_moment << "\n";
+  os << "  condition number of the rigid-elastic mass block: " << r.rigid_elastic_condition << "\n";
+  for (const auto& w : r.warnings) os << "  " << w << "\n";
+  for (const auto& n : r.notes) os << "  note: " << n << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"genmodes: component modes and modal integrals from a mesh and a component spec"};
+  std::string spec_path, set_name, out_dir = ".";
+  bool json = false, force = false, quiet = false;
+  app.add_option("spec", spec_path, "component spec (YAML)")->required();
+  app.add_option("-s,--set", set_name, "compute only this mode set");
+  app.add_option("-o,--output", out_dir, "folder for the modal files (default: .)");
+  app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
+  app.add_flag("-f,--force", force, "recompute sets whose file is up to date");
+  app.add_flag("-q,--quiet", quiet, "no progress lines");
+  CLI11_PARSE(app, argc, argv);
+
+  auto progress = [&](const std::string& line) {
+    if (!quiet) std::cerr << "genmodes: " << line << std::endl;
+  };
+  try {
+    const fmbd::modes::ComponentSpec spec = fmbd::modes::read_component_spec(spec_path);
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec || !std::filesystem::is_directory(out_dir))
+      throw fmbd::InputError(fmbd::msg("output folder '", out_dir, "' cannot be created: ", ec.message()));
+    const std::string hash = fmbd::modes::source_sha256(spec);
+    progress(fmbd::msg("spec ", spec_path, ", body '", spec.body, "', units ", spec.units, ", mesh ", spec.mesh_path,
+                       ", output ", out_dir, force ? ", --force" : ""));
+
+    std::vector<const fmbd::modes::ModeSetSpec*> sets;
+    if (!set_name.empty()) sets.push_back(&spec.mode_set(set_name));
+    else
+      for (const auto& s : spec.mode_sets) sets.push_back(&s);
+
+    nlohmann::json out;
+    out["spec"] = spec_path;
+    out["body"] = spec.body;
+    out["units"] = spec.units;
+    out["source_sha256"] = hash;
+    out["sets"] = nlohmann::json::array();
+
+    std::optional<fmbd::fem::Model> model;
+    std::optional<fmbd::fem::SystemMatrices> KM;
+    for (const auto* set : sets) {
+      const std::string file = (std::filesystem::path(out_dir) / (spec.body + "." + set->name + ".h5")).string();
+      if (!force && std::filesystem::exists(file)) {
+        try {
+          const auto old = fmbd::modes::read_modal_file(file);
+          if (old.source_sha256 == hash && old.generator == kGenerator) {
+            progress(fmbd::msg("mode set '", set->name, "': ", file, " is up to date (same source hash); skipped"));
+            out["sets"].push_back({{"name", set->name}, {"file", file}, {"skipped", true},
+                                   {"frequencies_hz", to_vec(old.frequency_hz)}});
+            if (!json && quiet) std::cout << "mode set '" << set->name << "' up to date: " << file << "\n";
+            continue;
+          }
+        } catch (const fmbd::InputError& e) {
+          progress(fmbd::msg("existing ", file, " is not usable (", e.what(), "); recomputing"));
+        }
+      }
+      if (!model) {
+        progress("reading mesh " + spec.mesh_path);
+        const auto mesh = fmbd::fem::read_mesh(spec.mesh_path, spec.mesh_options);
+        model = fmbd::fem::build_model(mesh, spec.recipe);
+        progress(fmbd::msg("model: ", model->num_nodes(), " nodes, ", model->beams.size(), " beams, ",
+                           model->shells.size(), " shells, ", model->masses.size(), " masses, ",
+                           model->rigid_links.size(), " rigid links; assembling"));
+        KM = fmbd::fem::assemble(*model, spec.mass);
+      }
+      auto res = fmbd::modes::compute_mode_set(spec, *model, *KM, *set, progress);
+      res.data.generator = kGenerator;
+      res.data.source_sha256 = hash;
+      res.data.attributes["spec"] = spec_path;
+      res.data.attributes["mass_matrix"] = spec.mass == fmbd::fem::MassFormulation::Lumped ? "lumped" : "consistent";
+      fmbd::modes::write_modal_file(file, res.data);
+      auto j = report_json(res.report);
+      j["name"] = set->name;
+      j["file"] = file;
+      j["skipped"] = false;
+      out["sets"].push_back(j);
+      if (!json) print_summary(std::cout, res.report, file);
+    }
+    if (json) std::cout << out.dump(2) << std::endl;
+  } catch (const std::exception& e) {
+    std::cerr << "genmodes: error: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}
