@@ -135,6 +135,21 @@ TEST(Eigensolver, DofWithoutStiffnessOrMassFailsTheFactorisation) {
   }
 }
 
+TEST(Eigensolver, NonConvergenceIsReported) {
+  // Many clustered eigenvalues, one restart allowed, a tolerance near eps.
+  const int n = 2000;
+  EigenRequest req;
+  req.num_modes = 60;
+  req.max_iterations = 1;
+  req.tolerance = 1e-15;
+  try {
+    solve_eigen(chain_stiffness(n, true), identity(n), req);
+    FAIL() << "expected non-convergence";
+  } catch (const NumericalError& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("did not converge"));
+  }
+}
+
 TEST(Eigensolver, BadRequestsAreRefused) {
   EigenRequest req;  // neither count nor cutoff
   EXPECT_THROW(solve_eigen(chain_stiffness(20, true), identity(20), req), InputError);
