@@ -4,6 +4,7 @@
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -15,6 +16,9 @@ namespace fmbd::fem {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // y = (K - sigma M)^{-1} x by one CHOLMOD factorisation per shift: the
 // operator Spectra's ShiftInvert mode needs. Factorises only when the shift
@@ -32,9 +36,11 @@ class ShiftInvertOp {
     if (req_.progress)
       req_.progress(msg("factorising K - sigma M, sigma = ", sigma, " (", K_.rows(), " DOFs, ", K_.nonZeros(),
                         " stiffness nonzeros)"));
+    const auto t0 = Clock::now();
     const SparseMatrix A = K_ - sigma * M_;
     const int bad = factor_.factor(A);
     ++stats_.factorizations;
+    stats_.seconds_factorization += seconds_since(t0);
     if (bad >= 0) {
       const std::string dof = req_.dof_label ? req_.dof_label(bad) : msg("reduced DOF ", bad);
       throw NumericalError(msg("eigensolver: K - sigma M (sigma = ", sigma,
@@ -43,12 +49,15 @@ class ShiftInvertOp {
                                "a rotation no element resists), or a negative stiffness or mass"));
     }
     factored_ = true;
+    stats_.factor_nonzeros = factor_.factor_nonzeros();
   }
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<const Eigen::VectorXd> x(x_in, K_.rows());
     Eigen::Map<Eigen::VectorXd> y(y_out, K_.rows());
+    const auto t0 = Clock::now();
     y = factor_.solve(x);
     ++stats_.operator_applications;
+    stats_.seconds_solves += seconds_since(t0);
   }
   double shift() const { return sigma_; }
 
@@ -70,6 +79,8 @@ struct RawPairs {
 // Lowest `nev` eigenpairs at shift sigma, ascending.
 RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma, double tol, int maxit,
                  EigenSolution& stats, const EigenRequest& req) {
+  const auto t0 = Clock::now();
+  const double factor_before = stats.seconds_factorization;
   using BOp = Spectra::SparseSymMatProd<double>;
   BOp bop(M);
   const int n = static_cast<int>(M.rows());
@@ -86,6 +97,7 @@ RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma
                              "requested mode, or too tight a tolerance; ask for a few more modes"));
   }
   RawPairs out{solver.eigenvalues(), solver.eigenvectors()};
+  stats.seconds_lanczos += seconds_since(t0) - (stats.seconds_factorization - factor_before);
   // Ascending order (SmallestAlge sort already ascends; keep it explicit).
   std::vector<int> idx(out.lambda.size());
   std::iota(idx.begin(), idx.end(), 0);

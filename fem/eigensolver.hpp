@@ -37,6 +37,11 @@ struct EigenSolution {
   int lanczos_iterations = 0;
   int operator_applications = 0;   ///< forward-backward solves
   int factorizations = 0;
+  long factor_nonzeros = 0;        ///< nonzeros of the (last) Cholesky factor L
+  // Wall time of the stage's parts (for benchmarks and progress reports).
+  double seconds_factorization = 0;  ///< CHOLMOD analysis and factorisation(s)
+  double seconds_lanczos = 0;        ///< Lanczos iterations, forward-backward solves included
+  double seconds_solves = 0;         ///< the part of seconds_lanczos spent in forward-backward solves
   std::vector<std::string> warnings;
   Eigen::VectorXd frequency_hz() const;
 };

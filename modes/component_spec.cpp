@@ -4,12 +4,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 
 #include "fem/check.hpp"
+#include "modes/augmentation.hpp"
 
 namespace fmbd::modes {
 namespace {
@@ -19,11 +22,18 @@ namespace {
 class Spec {
  public:
   explicit Spec(std::string file) : file_(std::move(file)) {}
+  /// The document is an included file's text (its first `lines` lines) followed by the spec's.
+  Spec(std::string file, std::string included, int lines)
+      : file_(std::move(file)), included_(std::move(included)), included_lines_(lines) {}
 
-  std::string where(const YAML::Node& n) const {
-    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
-    return line > 0 ? msg(file_, ":", line) : file_;
+  std::string where(const YAML::Node& n) const { return where_line(n.Mark().line); }
+  std::string where_line(int line0) const {
+    if (line0 < 0) return file_;
+    if (line0 < included_lines_) return msg(included_, ":", line0 + 1);
+    return msg(file_, ":", line0 - included_lines_ + 1);
   }
+  bool from_included(const YAML::Node& n) const { return n.Mark().line >= 0 && n.Mark().line < included_lines_; }
+  const std::string& file() const { return file_; }
   [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
     throw InputError(msg(where(n), ": ", what));
   }
@@ -112,6 +122,8 @@ class Spec {
 
  private:
   std::string file_;
+  std::string included_;
+  int included_lines_ = 0;
 };
 
 fem::BeamSection beam_section(const Spec& s, const YAML::Node& n, const std::string& what, double nu) {
@@ -188,8 +200,85 @@ BoundarySpec boundary(const Spec& s, const YAML::Node& n, const std::string& wha
   return b;
 }
 
-AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::string& name, const std::string& what) {
-  s.only(n, what, {"mass", "inertia", "offset", "matrix"});
+// {mass, inertia about the centre, centre offset from the node} as a 6x6 about the node.
+Mat6 rigid_point_mass(const Spec& s, const YAML::Node& n, const std::string& what, std::string& description) {
+  const double m = s.number(s.need(n, "mass", what), what + ".mass");
+  if (!(m > 0)) s.fail(n["mass"], msg(what, ".mass: expected a value > 0, got ", m));
+  const Mat3 I = n["inertia"] ? s.mat3(n["inertia"], what + ".inertia") : Mat3::Zero();
+  if (n["inertia"]) {
+    Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (I + I.transpose()));
+    if ((I - I.transpose()).norm() > 1e-12 * I.norm() || !(es.eigenvalues().minCoeff() > 0))
+      s.fail(n["inertia"], msg(what, ".inertia: expected a symmetric positive definite inertia, eigenvalues ",
+                               es.eigenvalues().transpose()));
+  }
+  const Vec3 c = n["offset"] ? s.vec3(n["offset"], what + ".offset") : Vec3::Zero();
+  description = msg("mass ", m, ", inertia about centre diag(", I.diagonal().transpose(), "), offset (",
+                    c.transpose(), ")");
+  return fem::point_mass_matrix(m, I, c);
+}
+
+// {rigid_of: [...], masses: [...]}: the rigid mass of other components plus
+// rigid masses at this node (modes/augmentation.hpp).
+AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, const std::string& name,
+                                           const std::string& what, std::vector<std::string>& sources) {
+  AugmentationSpec a;
+  a.interface = name;
+  const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
+  std::string desc;
+  if (const YAML::Node list = n["rigid_of"]) {
+    if (!list.IsSequence() || list.size() == 0)
+      s.fail(list, what + ".rigid_of: expected a list of component specs [SPEC.yaml | {spec, mode_set, about}]");
+    for (const auto& e : list) {
+      RigidSource src;
+      if (e.IsScalar()) {
+        src.spec_path = e.as<std::string>();
+      } else {
+        s.only(e, what + ".rigid_of", {"spec", "mode_set", "about"});
+        src.spec_path = s.text(s.need(e, "spec", what + ".rigid_of"), what + ".rigid_of.spec");
+        if (e["mode_set"]) src.mode_set = s.text(e["mode_set"], what + ".rigid_of.mode_set");
+        if (e["about"]) src.about = s.text(e["about"], what + ".rigid_of.about");
+      }
+      src.spec_path = (dir / src.spec_path).string();
+      if (!std::filesystem::exists(src.spec_path))
+        s.fail(e, msg(what, ".rigid_of: component spec '", src.spec_path, "' does not exist"));
+      RigidMass r;
+      try {
+        r = rigid_mass_of(src, name);
+      } catch (const InputError& err) {
+        s.fail(e, msg(what, ".rigid_of: ", err.what()));
+      }
+      a.M += r.M;
+      sources.insert(sources.end(), r.sources.begin(), r.sources.end());
+      desc += (desc.empty() ? "" : "; ") + r.description;
+    }
+  }
+  if (const YAML::Node list = n["masses"]) {
+    if (!list.IsSequence() || list.size() == 0)
+      s.fail(list, what + ".masses: expected a list of {mass, inertia, offset}");
+    for (const auto& e : list) {
+      s.only(e, what + ".masses", {"mass", "inertia", "offset"});
+      std::string d;
+      a.M += rigid_point_mass(s, e, what + ".masses", d);
+      desc += (desc.empty() ? "" : "; ") + ("rigid " + d);
+    }
+  }
+  a.M = 0.5 * (a.M + a.M.transpose());
+  Eigen::SelfAdjointEigenSolver<Mat6> es(a.M);
+  if (!(es.eigenvalues().minCoeff() > 0))
+    s.fail(n, msg(what, ": the summed augmentation is not positive definite (eigenvalues ",
+                  es.eigenvalues().transpose(), "); add a body with rotary inertia"));
+  a.description = desc;
+  return a;
+}
+
+AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::string& name, const std::string& what,
+                              std::vector<std::string>& sources) {
+  s.only(n, what, {"mass", "inertia", "offset", "matrix", "rigid_of", "masses"});
+  if (n["rigid_of"] || n["masses"]) {
+    if (n["mass"] || n["inertia"] || n["offset"] || n["matrix"])
+      s.fail(n, what + ": give rigid_of/masses, or matrix (6x6), or mass/inertia/offset, not several");
+    return augmentation_from_sources(s, n, name, what, sources);
+  }
   AugmentationSpec a;
   a.interface = name;
   if (n["matrix"]) {
@@ -203,20 +292,27 @@ AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::str
     a.description = "6x6 matrix from the spec";
     return a;
   }
-  const double m = s.number(s.need(n, "mass", what), what + ".mass");
-  if (!(m > 0)) s.fail(n["mass"], msg(what, ".mass: expected a value > 0, got ", m));
-  const Mat3 I = n["inertia"] ? s.mat3(n["inertia"], what + ".inertia") : Mat3::Zero();
-  if (n["inertia"]) {
-    Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (I + I.transpose()));
-    if ((I - I.transpose()).norm() > 1e-12 * I.norm() || !(es.eigenvalues().minCoeff() > 0))
-      s.fail(n["inertia"], msg(what, ".inertia: expected a symmetric positive definite inertia, eigenvalues ",
-                               es.eigenvalues().transpose()));
-  }
-  const Vec3 c = n["offset"] ? s.vec3(n["offset"], what + ".offset") : Vec3::Zero();
-  a.M = fem::point_mass_matrix(m, I, c);
-  a.description = msg("mass ", m, ", inertia about centre diag(", I.diagonal().transpose(), "), offset (",
-                      c.transpose(), ")");
+  a.M = rigid_point_mass(s, n, what, a.description);
   return a;
+}
+
+// The text of a top-level `include: FILE` line, or empty.
+std::string include_line(const std::string& text) {
+  static const std::regex re(R"(^include:[ \t]*["']?([^"'#\r\n]*?)["']?[ \t]*(#.*)?$)");
+  std::istringstream in(text);
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line))
+    if (std::regex_match(line, m, re)) return m[1].str();
+  return {};
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace
@@ -238,19 +334,55 @@ const ModeSetSpec& ComponentSpec::mode_set(const std::string& name) const {
 
 ComponentSpec read_component_spec(const std::string& path) {
   YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(msg(path, ": cannot open the component spec"));
-  } catch (const YAML::ParserException& e) {
-    throw InputError(msg(path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg));
+  // `include: FILE`: FILE's text goes first so that its anchors are defined.
+  std::string included, included_text;
+  int included_lines = 0;
+  if (std::ifstream probe(path); probe) {
+    const std::string text = read_text(path);
+    const std::string inc = include_line(text);
+    if (!inc.empty()) {
+      included = (std::filesystem::path(path).parent_path() / inc).string();
+      included_text = read_text(included);
+      if (included_text.empty())
+        throw InputError(msg(path, ": include: cannot open '", included, "' (or it is empty)"));
+      if (!include_line(included_text).empty())
+        throw InputError(msg(included, ": an included file cannot include another (found 'include:')"));
+      if (included_text.back() != '\n') included_text += '\n';
+      included_lines = static_cast<int>(std::count(included_text.begin(), included_text.end(), '\n'));
+      try {
+        root = YAML::Load(included_text + text);
+      } catch (const YAML::ParserException& e) {
+        const Spec s(path, included, included_lines);
+        throw InputError(msg(s.where_line(e.mark.line), ": not valid YAML: ", e.msg));
+      }
+    }
   }
-  const Spec s(path);
+  if (included.empty()) {
+    try {
+      root = YAML::LoadFile(path);
+    } catch (const YAML::BadFile&) {
+      throw InputError(msg(path, ": cannot open the component spec"));
+    } catch (const YAML::ParserException& e) {
+      throw InputError(msg(path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg));
+    }
+  }
+  const Spec s = included.empty() ? Spec(path) : Spec(path, included, included_lines);
   ComponentSpec spec;
   spec.path = path;
+  if (!included.empty()) spec.sources.push_back(included);
   s.only(root, "the component spec",
          {"body", "units", "mesh", "mesh_options", "mass_matrix", "materials", "sets", "masses", "rigid_links",
-          "node_sets", "interfaces", "mode_sets"});
+          "node_sets", "interfaces", "mode_sets", "include", "definitions"});
+  if (!included.empty()) {
+    int definitions = 0;
+    for (const auto& kv : root) {
+      const std::string key = kv.first.as<std::string>();
+      definitions += key == "definitions";
+      if (s.from_included(kv.first) && key != "definitions")
+        s.fail(kv.first, msg("an included file may hold only 'definitions', found '", key, "'"));
+    }
+    if (definitions > 1) s.fail(root, "'definitions' is given both in the spec and in its include; keep one");
+  }
   spec.body = s.text(s.need(root, "body", "the component spec"), "body");
   spec.units = s.text(s.need(root, "units", "the component spec"), "units");
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
@@ -410,7 +542,7 @@ ComponentSpec read_component_spec(const std::string& path) {
         const std::string iname = kv.first.as<std::string>();
         if (!has_interface(iname))
           s.fail(kv.first, msg(w, ".augmentation: '", iname, "' is not a declared interface"));
-        ms.augmentation.push_back(augmentation(s, kv.second, iname, w + ".augmentation." + iname));
+        ms.augmentation.push_back(augmentation(s, kv.second, iname, w + ".augmentation." + iname, spec.sources));
       }
     }
     if (m["modes"]) {
@@ -435,7 +567,9 @@ ComponentSpec read_component_spec(const std::string& path) {
 std::string source_sha256(const ComponentSpec& spec) {
   EVP_MD_CTX* ctx = EVP_MD_CTX_new();
   FMBD_CHECK(ctx && EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr) == 1);
-  for (const std::string& file : {spec.path, spec.mesh_path}) {
+  std::vector<std::string> files{spec.path, spec.mesh_path};
+  files.insert(files.end(), spec.sources.begin(), spec.sources.end());
+  for (const std::string& file : files) {
     std::ifstream in(file, std::ios::binary);
     if (!in) {
       EVP_MD_CTX_free(ctx);

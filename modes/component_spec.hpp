@@ -19,6 +19,22 @@
 //     - {name: pinned, boundary: {root: {pinned: [[0,0,1]]}}, modes: 10, damping: 0.01}
 //     - {name: pinned-augmented, boundary: {root: {pinned: [[0,0,1]]}},
 //        augmentation: {tip: {mass: 5, inertia: [1,1,1], offset: [0.2,0,0]}}, cutoff_hz: 500}
+//
+// Shared numbers: `definitions:` is a top-level map the parser ignores; it holds
+// YAML anchors (&name) that the rest of the spec uses as aliases (*name), so a
+// number is written once. `include: FILE` (a top-level line `include: FILE`,
+// resolved against the spec's folder) reads FILE first, as if its text stood
+// before the spec's, so its anchors are usable here; FILE may hold only
+// `definitions:` (and comments) and no include of its own. Messages name the
+// file and line the node came from. meshes/srms/srms_common.yaml is one.
+//
+// Augmentation from other components (modes/augmentation.hpp), instead of
+// numbers computed by hand: at an interface, {rigid_of: [SPEC | {spec: SPEC,
+// mode_set: SET, about: INTERFACE}], masses: [{mass, inertia, offset}, ...]}
+// sums the rigid 6x6 mass of each named component's FE model about its
+// interface of the same name (or `about`, else its inboard one), with SET's own
+// augmentation added, and rigid masses whose centre is at `offset` from this
+// node. SPEC paths are resolved against the spec's folder.
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,6 +95,9 @@ struct ComponentSpec {
   fem::ModelRecipe recipe;
   std::vector<InterfaceSpec> interfaces;
   std::vector<ModeSetSpec> mode_sets;
+  /// Further files the spec depends on (its include, the specs and meshes of
+  /// rigid_of augmentations); hashed by source_sha256 after the spec and mesh.
+  std::vector<std::string> sources;
 
   const InterfaceSpec& inboard() const;
   const ModeSetSpec& mode_set(const std::string& name) const;  ///< throws InputError listing the sets
@@ -90,7 +109,7 @@ struct ComponentSpec {
 /// augmentation on an interface that is not declared, neither modes nor cutoff).
 ComponentSpec read_component_spec(const std::string& path);
 
-/// SHA-256 (hex) of the spec file and the mesh file it names (OpenSSL).
+/// SHA-256 (hex) of the spec file, the mesh file it names and its `sources` (OpenSSL).
 std::string source_sha256(const ComponentSpec& spec);
 
 }  // namespace fmbd::modes

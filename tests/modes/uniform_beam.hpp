@@ -145,30 +145,11 @@ inline fmbd::modes::ModeSetSpec mode_set(const std::string& name, int modes,
 
 // ---------------------------------------------------------------- mode types
 
-/// What a mode of the straight beam along x does, by its kinetic-energy share.
+/// What a mode of the straight beam along x does.
 enum class Kind { BendXY, BendXZ, Axial, Torsion, Mixed };
 
-/// Share of u^T M u held by the global DOFs with index % 6 in `dofs`.
-inline double share(const Eigen::VectorXd& u, const fmbd::fem::SparseMatrix& M, std::initializer_list<int> dofs) {
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(u.size());
-  for (int i = 0; i < u.size(); ++i)
-    for (int d : dofs)
-      if (i % 6 == d) v(i) = u(i);
-  return v.dot(M * v) / u.dot(M * u);
-}
-
-inline Kind kind(const Eigen::VectorXd& u, const fmbd::fem::SparseMatrix& M) {
-  constexpr double kPure = 0.999;
-  if (share(u, M, {1, 5}) > kPure) return Kind::BendXY;
-  if (share(u, M, {2, 4}) > kPure) return Kind::BendXZ;
-  if (share(u, M, {0}) > kPure) return Kind::Axial;
-  if (share(u, M, {3}) > kPure) return Kind::Torsion;
-  return Kind::Mixed;
-}
-
-/// The full-DOF mode shapes of a computed set, rebuilt from the interface
-/// records is not possible, so tests classify with the tip record instead:
-/// the dominant component of (phi, phi_rot) at the tip.
+/// Kind of mode i from its tip record (phi, phi_rot), which a cantilever
+/// moves for every mode: the DOFs of one kind carry all but 1e-6 of it.
 inline Kind tip_kind(const fmbd::modes::ModalData& d, int i) {
   const auto* tip = &d.interfaces[0];
   for (const auto& f : d.interfaces)

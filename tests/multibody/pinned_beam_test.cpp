@@ -20,6 +20,8 @@ namespace {
 constexpr double kContinuumTolerance = 1e-4;   // relative, issue 5 acceptance
 constexpr double kPrintedTable2Tolerance = 1e-4;  // 4-decimal print, relative
 constexpr double kDecouplingTolerance = 1e-10;   // relative to the matrix norm
+// The closed forms lose cosh(lambda) * eps ~ 1e-10 to cancellation at lambda_5 = 14.1.
+constexpr double kQuadratureTolerance = 1e-8;
 
 // Table 2 of the paper (magnitudes of sigma sqrt(rho sigma) Phi^T B), NM = 1..5.
 const std::vector<std::vector<double>> kTable2 = {
@@ -69,7 +71,7 @@ TEST(PinnedBeam, HMatchesEq31) {
   auto d = beam_data(planar_modes(Bc::Cantilever, 5), 1.0, 1.0, 1.0);
   for (int i = 0; i < 5; ++i) {
     const double lam = beam_root(Bc::Cantilever, i + 1);
-    EXPECT_NEAR(d->h(i, 2), 2.0 / (lam * lam), 1e-10 * 2.0 / (lam * lam)) << "mode " << i + 1;
+    EXPECT_NEAR(d->h(i, 2), 2.0 / (lam * lam), kQuadratureTolerance * 2.0 / (lam * lam)) << "mode " << i + 1;
   }
 }
 

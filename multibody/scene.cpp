@@ -1,0 +1,856 @@
+// Scene file parsing: every field checked against the known ones, every
+// error "SCENE:LINE: where: what was expected, what was found".
+#include "multibody/scene.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "fem/check.hpp"
+#include "modes/modal_file.hpp"
+
+namespace fmbd::multibody {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+/// Relative tolerance on the symmetry of a given inertia matrix.
+constexpr double kInertiaSymmetryTolerance = 1e-9;
+
+using Keys = std::initializer_list<const char*>;
+
+// Reads typed values from YAML nodes, naming the scene file and line.
+struct Reader {
+  std::string name;  // scene file, for messages
+
+  std::string at(const YAML::Node& n) const {
+    const YAML::Mark m = n.Mark();
+    return m.line >= 0 ? msg(name, ":", m.line + 1) : name;
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const { throw InputError(at(n) + ": " + what); }
+
+  static std::string found(const YAML::Node& n) {
+    if (n.IsScalar()) return "'" + n.Scalar() + "'";
+    if (n.IsSequence()) return msg("a list of ", n.size());
+    if (n.IsMap()) return "a map";
+    return "nothing";
+  }
+
+  // A map whose keys are all in `allowed`.
+  void only(const YAML::Node& n, const std::string& what, Keys allowed) const {
+    if (!n.IsMap()) fail(n, msg(what, ": expected a map of fields, found ", found(n)));
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      bool ok = false;
+      std::string list;
+      for (const char* a : allowed) {
+        ok = ok || key == a;
+        list += (list.empty() ? "" : ", ") + std::string(a);
+      }
+      if (!ok) fail(it->first, msg(what, ": unknown field '", key, "' (expected one of: ", list, ")"));
+    }
+  }
+  YAML::Node required(const YAML::Node& map, const char* key, const std::string& what) const {
+    if (!map[key]) fail(map, msg(what, ": missing field '", key, "'"));
+    return map[key];
+  }
+
+  double number(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, msg(what, ": expected a number, found ", found(n)));
+    double v = 0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, msg(what, ": expected a number, found ", found(n)));
+    }
+    if (!std::isfinite(v)) fail(n, msg(what, ": expected a finite number, found ", found(n)));
+    return v;
+  }
+  double positive(const YAML::Node& n, const std::string& what) const {
+    const double v = number(n, what);
+    if (!(v > 0)) fail(n, msg(what, ": expected a positive number, found ", v));
+    return v;
+  }
+  long integer(const YAML::Node& n, const std::string& what) const {
+    const double v = number(n, what);
+    if (v != std::floor(v)) fail(n, msg(what, ": expected an integer, found ", found(n)));
+    return static_cast<long>(v);
+  }
+  std::string text(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar() || n.Scalar().empty()) fail(n, msg(what, ": expected a name, found ", found(n)));
+    return n.Scalar();
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& what, int expected = -1) const {
+    std::vector<double> v;
+    if (n.IsScalar() && expected < 0) return {number(n, what)};
+    if (!n.IsSequence()) fail(n, msg(what, ": expected a list of numbers, found ", found(n)));
+    if (expected >= 0 && static_cast<int>(n.size()) != expected)
+      fail(n, msg(what, ": expected ", expected, " values, found ", n.size()));
+    for (size_t k = 0; k < n.size(); ++k) v.push_back(number(n[k], msg(what, "[", k, "]")));
+    return v;
+  }
+  VectorXd vector(const YAML::Node& n, const std::string& what, int expected = -1) const {
+    const auto v = numbers(n, what, expected);
+    return Eigen::Map<const VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  }
+  Vec3 vec3(const YAML::Node& n, const std::string& what) const { return vector(n, what, 3); }
+  Mat3 mat3(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsSequence() || n.size() != 3) fail(n, msg(what, ": expected 3 rows of 3 numbers, found ", found(n)));
+    Mat3 m;
+    for (int r = 0; r < 3; ++r) m.row(r) = vec3(n[r], msg(what, " row ", r + 1)).transpose();
+    return m;
+  }
+  TermChoice term(const YAML::Node& n, const std::string& what) const {
+    const std::string s = n.IsScalar() ? n.Scalar() : "";
+    if (s == "on" || s == "true" || s == "yes") return TermChoice::On;
+    if (s == "off" || s == "false" || s == "no") return TermChoice::Off;
+    if (s == "auto") return TermChoice::Auto;
+    fail(n, msg(what, ": expected on, off or auto, found ", found(n)));
+  }
+  // {sequence: "321", angles: [deg, deg, deg]}
+  Mat3 orientation(const YAML::Node& n, const std::string& what) const {
+    only(n, what, {"sequence", "angles"});
+    const std::string seq = n["sequence"] ? text(n["sequence"], what + ": sequence") : "123";
+    euler_sequence_axes(seq, at(n) + ": " + what + ": sequence");
+    const Vec3 a = vec3(required(n, "angles", what), what + ": angles") * kDeg;
+    return euler_to_rotation(seq, a);
+  }
+};
+
+std::string quoted(const std::string& kind, const std::string& name) { return msg(kind, " '", name, "'"); }
+
+// ------------------------------------------------------------------ profiles
+
+TimeProfile parse_profile(const Reader& rd, const YAML::Node& n, const std::string& what) {
+  if (n.IsScalar()) {  // a bare number: constant
+    TimeProfile p;
+    p.amplitude = rd.number(n, what);
+    return p;
+  }
+  if (!n.IsMap()) rd.fail(n, msg(what, ": expected a profile map {type: ..., ...} or a number, found ", Reader::found(n)));
+  const std::string type = rd.text(rd.required(n, "type", what), what + ": type");
+  TimeProfile p;
+  try {
+    p.shape = profile_shape_from_name(type);
+  } catch (const InputError& e) {
+    rd.fail(n["type"], msg(what, ": ", e.what()));
+  }
+  const std::string w = msg(what, " (", type, ")");
+  switch (p.shape) {
+    case ProfileShape::Constant: rd.only(n, w, {"type", "amplitude", "value"}); break;
+    case ProfileShape::Step: rd.only(n, w, {"type", "amplitude", "start"}); break;
+    case ProfileShape::PiecewiseLinear: rd.only(n, w, {"type", "points"}); break;
+    case ProfileShape::Sine: rd.only(n, w, {"type", "amplitude", "frequency_hz", "phase", "offset"}); break;
+    default: rd.only(n, w, {"type", "amplitude", "start", "duration"}); break;
+  }
+  if (n["amplitude"]) p.amplitude = rd.number(n["amplitude"], w + ": amplitude");
+  if (n["value"]) p.amplitude = rd.number(n["value"], w + ": value");
+  if (n["start"]) p.start = rd.number(n["start"], w + ": start");
+  if (n["duration"]) p.duration = rd.number(n["duration"], w + ": duration");
+  if (n["frequency_hz"]) p.frequency_hz = rd.number(n["frequency_hz"], w + ": frequency_hz");
+  if (n["phase"]) p.phase = rd.number(n["phase"], w + ": phase") * kDeg;
+  if (n["offset"]) p.offset = rd.number(n["offset"], w + ": offset");
+  if (p.shape == ProfileShape::PiecewiseLinear) {
+    const YAML::Node pts = rd.required(n, "points", w);
+    if (!pts.IsSequence()) rd.fail(pts, w + ": points: expected a list of [t, value] pairs");
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const auto v = rd.numbers(pts[k], msg(w, ": points[", k, "]"), 2);
+      p.points.emplace_back(v[0], v[1]);
+    }
+  }
+  if (p.shape == ProfileShape::Pulse || p.shape == ProfileShape::Ramp || p.shape == ProfileShape::HalfSine ||
+      p.shape == ProfileShape::Versine || p.shape == ProfileShape::SpinUp)
+    rd.required(n, "duration", w);
+  if (p.shape == ProfileShape::Sine) rd.required(n, "frequency_hz", w);
+  try {
+    validate_profile(p, w);
+  } catch (const InputError& e) {
+    rd.fail(n, e.what());
+  }
+  return p;
+}
+
+Profile as_function(const TimeProfile& p) {
+  return [p](double t) { return p.value(t); };
+}
+
+// -------------------------------------------------------------------- bodies
+
+struct BodyInfo {
+  std::vector<std::string> interfaces;
+  int line = 0;
+  bool flexible = false;
+};
+
+// Inertia matrix of a rigid body: 3 numbers (principal/diagonal) or 3x3.
+Mat3 inertia_matrix(const Reader& rd, const YAML::Node& n, const std::string& what) {
+  Mat3 I = Mat3::Zero();
+  if (n.IsSequence() && n.size() == 3 && n[0].IsScalar()) {
+    I.diagonal() = rd.vec3(n, what);
+  } else {
+    I = rd.mat3(n, what);
+  }
+  if ((I - I.transpose()).norm() > kInertiaSymmetryTolerance * std::max(I.norm(), 1e-300))
+    rd.fail(n, msg(what, ": expected a symmetric matrix"));
+  Eigen::SelfAdjointEigenSolver<Mat3> es(I);
+  if (es.eigenvalues().minCoeff() < -kInertiaSymmetryTolerance * std::max(I.norm(), 1e-300))
+    rd.fail(n, msg(what, ": expected a positive semi-definite inertia, found an eigenvalue ", es.eigenvalues().minCoeff()));
+  return I;
+}
+
+BodySpec parse_rigid(const Reader& rd, const YAML::Node& n, const std::string& name, BodyInfo& info) {
+  const std::string w = quoted("body", name);
+  rd.only(n, w, {"name", "type", "mass", "centre", "inertia", "inertia_q", "interfaces"});
+  const double m = rd.positive(rd.required(n, "mass", w), w + ": mass");
+  const Vec3 c = n["centre"] ? rd.vec3(n["centre"], w + ": centre") : Vec3::Zero();
+  if (n["inertia"] && n["inertia_q"]) rd.fail(n, w + ": give either 'inertia' (about the centre) or 'inertia_q' (about q), not both");
+  if (!n["inertia"] && !n["inertia_q"]) rd.fail(n, w + ": missing field 'inertia' (about the centre of mass)");
+  Mat3 I_q;
+  if (n["inertia"]) {
+    const Mat3 I_c = inertia_matrix(rd, n["inertia"], w + ": inertia");
+    I_q = I_c + m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());  // parallel axes
+  } else {
+    I_q = inertia_matrix(rd, n["inertia_q"], w + ": inertia_q");
+  }
+  std::vector<std::pair<std::string, Vec3>> itfs;
+  info.interfaces = {"q"};
+  if (n["interfaces"]) {
+    const YAML::Node im = n["interfaces"];
+    if (!im.IsMap()) rd.fail(im, w + ": interfaces: expected a map name: [x, y, z], found " + Reader::found(im));
+    for (auto it = im.begin(); it != im.end(); ++it) {
+      const std::string in = it->first.Scalar();
+      if (in == "q") rd.fail(it->first, w + ": interfaces: 'q' is the inboard node (at the origin); choose another name");
+      if (std::count(info.interfaces.begin(), info.interfaces.end(), in))
+        rd.fail(it->first, w + ": interfaces: '" + in + "' given twice");
+      itfs.emplace_back(in, rd.vec3(it->second, w + ": interfaces: " + in));
+      info.interfaces.push_back(in);
+    }
+  }
+  BodySpec b;
+  b.name = name;
+  b.data = rigid_body_data(name, m, c, I_q, itfs);
+  b.source = "rigid";
+  return b;
+}
+
+BodySpec parse_flexible(const Reader& rd, const YAML::Node& n, const std::string& name, const std::string& base_dir,
+                        const std::string& units, BodyInfo& info, std::vector<std::string>& notes) {
+  const std::string w = quoted("body", name);
+  rd.only(n, w, {"name", "type", "modal_file", "modes", "cutoff_hz", "damping", "first_order", "second_order", "eta0",
+                 "eta_dot0"});
+  const YAML::Node fn = rd.required(n, "modal_file", w);
+  const std::string file = rd.text(fn, w + ": modal_file");
+  const std::filesystem::path p = std::filesystem::path(file).is_absolute()
+                                      ? std::filesystem::path(file)
+                                      : std::filesystem::path(base_dir) / file;
+  std::shared_ptr<modes::ModalData> data;
+  try {
+    data = std::make_shared<modes::ModalData>(modes::read_modal_file(p.string()));
+  } catch (const InputError& e) {
+    rd.fail(fn, msg(w, ": modal_file: ", e.what()));
+  }
+  if (data->units != units)
+    rd.fail(fn, msg(w, ": modal_file ", p.string(), " has units '", data->units, "' but the scene has units '", units,
+                    "'; regenerate the modes in the scene's units or change the scene's"));
+  const int avail = data->num_modes();
+  int kept = avail;
+  std::string how = "all";
+  if (n["modes"] && n["cutoff_hz"]) rd.fail(n, w + ": give either 'modes' or 'cutoff_hz', not both");
+  if (n["modes"]) {
+    const long k = rd.integer(n["modes"], w + ": modes");
+    if (k < 0) rd.fail(n["modes"], msg(w, ": modes: expected a count >= 0, found ", k));
+    if (k > avail)
+      rd.fail(n["modes"], msg(w, ": modes: ", k, " asked for, but ", p.string(), " has only ", avail, " modes"));
+    kept = static_cast<int>(k);
+    how = msg("modes: ", k);
+  } else if (n["cutoff_hz"]) {
+    const double fc = rd.positive(n["cutoff_hz"], w + ": cutoff_hz");
+    kept = 0;
+    while (kept < avail && data->frequency_hz(kept) <= fc) ++kept;
+    how = msg("cutoff_hz: ", fc);
+  }
+  notes.push_back(msg("body ", name, ": ", p.string(), " (", avail, " modes, units ", data->units, "), ", kept,
+                      " kept (", how, ")"));
+  BodySpec b;
+  b.name = name;
+  b.data = data;
+  b.source = p.string();
+  b.modes_kept = kept;
+  if (n["damping"]) {
+    const YAML::Node dn = n["damping"];
+    VectorXd z = dn.IsScalar() ? VectorXd::Constant(kept, rd.number(dn, w + ": damping"))
+                               : rd.vector(dn, w + ": damping (one ratio per kept mode)", kept);
+    for (int i = 0; i < z.size(); ++i)
+      if (z(i) < 0) rd.fail(dn, msg(w, ": damping: expected ratios >= 0, found ", z(i)));
+    b.damping_ratio = z;
+  }
+  if (n["first_order"]) b.first_order = rd.term(n["first_order"], w + ": first_order");
+  if (n["second_order"]) b.second_order = rd.term(n["second_order"], w + ": second_order");
+  if (n["eta0"]) b.eta0 = rd.vector(n["eta0"], w + ": eta0 (one per kept mode)", kept);
+  if (n["eta_dot0"]) b.eta_dot0 = rd.vector(n["eta_dot0"], w + ": eta_dot0 (one per kept mode)", kept);
+  info.flexible = true;
+  for (const auto& itf : data->interfaces) info.interfaces.push_back(itf.name);
+  return b;
+}
+
+// -------------------------------------------------------------------- joints
+
+// A prescribed DOF: {coordinate: PROFILE} or {rate: PROFILE}; scale = deg -> rad for rotations.
+struct PrescribedDof {
+  TimeProfile profile;
+  bool by_rate = false;
+};
+
+PrescribedDof parse_prescribed_dof(const Reader& rd, const YAML::Node& n, const std::string& what, double scale) {
+  rd.only(n, what, {"coordinate", "rate"});
+  if (n["coordinate"] && n["rate"]) rd.fail(n, what + ": give either 'coordinate' or 'rate', not both");
+  PrescribedDof d;
+  if (n["coordinate"]) {
+    d.profile = parse_profile(rd, n["coordinate"], what + ": coordinate").scaled(scale);
+  } else if (n["rate"]) {
+    d.profile = parse_profile(rd, n["rate"], what + ": rate").scaled(scale);
+    d.by_rate = true;
+  } else {
+    rd.fail(n, what + ": missing field 'coordinate' or 'rate'");
+  }
+  return d;
+}
+
+JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::string& type_out) {
+  const std::string w0 = msg("joints[", index, "]");
+  if (!n.IsMap()) rd.fail(n, w0 + ": expected a map of fields, found " + Reader::found(n));
+  JointSpec j;
+  j.name = rd.text(rd.required(n, "name", w0), w0 + ": name");
+  const std::string w = quoted("joint", j.name);
+  const std::string type = rd.text(rd.required(n, "type", w), w + ": type");
+  type_out = type;
+  Keys common = {"name", "type", "parent", "interface", "child", "position", "frame", "child_frame"};
+  std::vector<const char*> allowed(common);
+  auto allow = [&](Keys more) { allowed.insert(allowed.end(), more.begin(), more.end()); };
+  int nt = 0, nr = 0;
+  if (type == "locked") {
+    j.type = JointType::Locked;
+  } else if (type == "revolute") {
+    allow({"axis", "q0", "u0", "prescribed"});
+    j.rotation_axes = {rd.vec3(rd.required(n, "axis", w), w + ": axis")};
+  } else if (type == "euler") {
+    allow({"sequence", "axes", "translations", "q0", "u0", "prescribed"});
+    if (n["sequence"] && n["axes"]) rd.fail(n, w + ": give either 'sequence' or 'axes', not both");
+    if (n["sequence"]) {
+      j.rotation_axes = euler_sequence_axes(rd.text(n["sequence"], w + ": sequence"), rd.at(n["sequence"]) + ": " + w + ": sequence");
+    } else {
+      const YAML::Node ax = rd.required(n, "axes", w);
+      if (!ax.IsSequence() || ax.size() == 0) rd.fail(ax, w + ": axes: expected a list of [x, y, z] axes");
+      for (size_t k = 0; k < ax.size(); ++k) j.rotation_axes.push_back(rd.vec3(ax[k], msg(w, ": axes[", k, "]")));
+    }
+  } else if (type == "translation") {
+    allow({"translations", "q0", "u0", "prescribed"});
+    rd.required(n, "translations", w);
+  } else if (type == "spherical") {
+    j.type = JointType::Spherical;
+    allow({"orientation0", "quaternion0", "angular_velocity0"});
+  } else if (type == "free") {
+    j.type = JointType::Free;
+    allow({"position0", "orientation0", "quaternion0", "velocity0", "angular_velocity0"});
+  } else {
+    rd.fail(n["type"], msg(w, ": type: expected one of locked, revolute, euler, translation, spherical, free, found '",
+                           type, "'"));
+  }
+  // unknown fields
+  {
+    std::string list;
+    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+        rd.fail(it->first, msg(w, ": unknown field '", key, "' for a ", type, " joint (expected one of: ", list, ")"));
+    }
+  }
+  if (n["translations"]) {
+    const YAML::Node ax = n["translations"];
+    if (!ax.IsSequence() || ax.size() == 0) rd.fail(ax, w + ": translations: expected a list of [x, y, z] axes");
+    for (size_t k = 0; k < ax.size(); ++k) j.translation_axes.push_back(rd.vec3(ax[k], msg(w, ": translations[", k, "]")));
+  }
+  nt = static_cast<int>(j.translation_axes.size());
+  nr = static_cast<int>(j.rotation_axes.size());
+  for (size_t k = 0; k < j.translation_axes.size(); ++k)
+    if (j.translation_axes[k].norm() == 0) rd.fail(n["translations"], msg(w, ": translations[", k, "]: expected a nonzero axis"));
+  if (type == "revolute" && j.rotation_axes[0].norm() == 0) rd.fail(n["axis"], w + ": axis: expected a nonzero axis");
+  if (n["axes"])
+    for (size_t k = 0; k < j.rotation_axes.size(); ++k)
+      if (j.rotation_axes[k].norm() == 0) rd.fail(n["axes"], msg(w, ": axes[", k, "]: expected a nonzero axis"));
+
+  // connection
+  const std::string parent = n["parent"] ? rd.text(n["parent"], w + ": parent") : "world";
+  j.parent_body = parent == "world" ? "" : parent;
+  if (n["interface"]) {
+    if (j.parent_body.empty()) rd.fail(n["interface"], w + ": interface: the parent is world; use 'position' instead");
+    j.parent_interface = rd.text(n["interface"], w + ": interface");
+  } else if (!j.parent_body.empty()) {
+    rd.fail(n, msg(w, ": missing field 'interface' (the node of parent body '", parent, "' that the joint acts at)"));
+  }
+  if (n["position"]) {
+    if (!j.parent_body.empty()) rd.fail(n["position"], w + ": position: only for joints to world (a body's joint is at its interface)");
+    j.p_WF = rd.vec3(n["position"], w + ": position");
+  }
+  if (n["frame"]) j.R_PF = rd.orientation(n["frame"], w + ": frame");
+  if (n["child_frame"]) j.R_BM = rd.orientation(n["child_frame"], w + ": child_frame");
+  j.child_body = rd.text(rd.required(n, "child", w), w + ": child");
+
+  // initial values; rotations in degrees
+  const int nv = nt + nr;
+  auto scale_of = [&](int k) { return k < nt ? 1.0 : kDeg; };
+  if (n["q0"]) {
+    j.q0 = rd.vector(n["q0"], msg(w, ": q0 (", nt, " translations then ", nr, " angles in degrees)"), nv);
+    for (int k = 0; k < nv; ++k) j.q0(k) *= scale_of(k);
+  }
+  if (n["u0"]) {
+    j.u0 = rd.vector(n["u0"], msg(w, ": u0 (", nt, " velocities then ", nr, " rates in deg/s)"), nv);
+    for (int k = 0; k < nv; ++k) j.u0(k) *= scale_of(k);
+  }
+  if (j.type == JointType::Spherical || j.type == JointType::Free) {
+    Eigen::Vector4d quat(1, 0, 0, 0);
+    if (n["orientation0"] && n["quaternion0"]) rd.fail(n, w + ": give either 'orientation0' or 'quaternion0', not both");
+    if (n["orientation0"]) {
+      const Eigen::Quaterniond qq(rd.orientation(n["orientation0"], w + ": orientation0"));
+      quat << qq.w(), qq.x(), qq.y(), qq.z();
+    }
+    if (n["quaternion0"]) {
+      quat = rd.vector(n["quaternion0"], w + ": quaternion0 (w, x, y, z)", 4);
+      if (quat.norm() < 1e-12) rd.fail(n["quaternion0"], w + ": quaternion0: expected a nonzero quaternion");
+      quat.normalize();
+    }
+    const Vec3 w0v = n["angular_velocity0"] ? Vec3(rd.vec3(n["angular_velocity0"], w + ": angular_velocity0 (deg/s, M axes)") * kDeg)
+                                            : Vec3::Zero();
+    if (j.type == JointType::Spherical) {
+      j.q0 = quat;
+      j.u0 = w0v;
+    } else {
+      const Vec3 p0 = n["position0"] ? rd.vec3(n["position0"], w + ": position0") : Vec3::Zero();
+      const Vec3 v0 = n["velocity0"] ? rd.vec3(n["velocity0"], w + ": velocity0 (in F)") : Vec3::Zero();
+      j.q0.resize(7);
+      j.q0 << p0, quat;
+      j.u0.resize(6);
+      j.u0 << v0, w0v;
+    }
+  }
+  if (n["prescribed"]) {
+    const YAML::Node pn = n["prescribed"];
+    std::vector<PrescribedDof> dofs;
+    if (pn.IsMap()) {
+      if (nv != 1) rd.fail(pn, msg(w, ": prescribed: the joint has ", nv, " DOFs; give a list with one entry per DOF"));
+      dofs.push_back(parse_prescribed_dof(rd, pn, w + ": prescribed", scale_of(0)));
+    } else if (pn.IsSequence()) {
+      if (static_cast<int>(pn.size()) != nv)
+        rd.fail(pn, msg(w, ": prescribed: expected ", nv, " entries (one per DOF), found ", pn.size()));
+      for (int k = 0; k < nv; ++k)
+        dofs.push_back(parse_prescribed_dof(rd, pn[k], msg(w, ": prescribed[", k, "]"), scale_of(k)));
+    } else {
+      rd.fail(pn, w + ": prescribed: expected {coordinate: PROFILE} or {rate: PROFILE}");
+    }
+    const VectorXd q0 = j.q0.size() ? j.q0 : VectorXd::Zero(nv);
+    j.prescribed = [dofs, q0](double t) {
+      JointMotion m;
+      const int n = static_cast<int>(dofs.size());
+      m.q.resize(n); m.v.resize(n); m.vdot.resize(n);
+      for (int k = 0; k < n; ++k) {
+        const TimeProfile& p = dofs[k].profile;
+        if (dofs[k].by_rate) {
+          m.q(k) = q0(k) + p.integral(t);
+          m.v(k) = p.value(t);
+          m.vdot(k) = p.rate(t);
+        } else {
+          m.q(k) = q0(k) + p.value(t);
+          m.v(k) = p.rate(t);
+          m.vdot(k) = p.accel(t);
+        }
+      }
+      return m;
+    };
+  }
+  return j;
+}
+
+// Checks names and the tree with the lines of the file (build_system checks them
+// too, but cannot say where they are).
+void check_tree(const Reader& rd, const YAML::Node& joints, const std::vector<JointSpec>& js,
+                const std::map<std::string, BodyInfo>& bodies) {
+  std::map<std::string, size_t> joint_of;
+  for (size_t k = 0; k < js.size(); ++k) {
+    const JointSpec& j = js[k];
+    const YAML::Node n = joints[k];
+    const std::string w = quoted("joint", j.name);
+    auto known = [&]() {
+      std::string s;
+      for (const auto& [name, info] : bodies) s += (s.empty() ? "" : ", ") + name;
+      return s;
+    };
+    if (!bodies.count(j.child_body))
+      rd.fail(n["child"], msg(w, ": child: unknown body '", j.child_body, "' (bodies: ", known(), ")"));
+    if (joint_of.count(j.child_body))
+      rd.fail(n["child"], msg(w, ": child: body '", j.child_body, "' already has inboard joint '",
+                              js[joint_of[j.child_body]].name, "' (a tree has one per body)"));
+    joint_of[j.child_body] = k;
+    if (!j.parent_body.empty()) {
+      auto it = bodies.find(j.parent_body);
+      if (it == bodies.end())
+        rd.fail(n["parent"], msg(w, ": parent: unknown body '", j.parent_body, "' (bodies: ", known(), ", or world)"));
+      const auto& itfs = it->second.interfaces;
+      if (!std::count(itfs.begin(), itfs.end(), j.parent_interface)) {
+        std::string list;
+        for (const auto& s : itfs) list += (list.empty() ? "" : ", ") + s;
+        rd.fail(n["interface"], msg(w, ": interface: body '", j.parent_body, "' has no interface '", j.parent_interface,
+                                    "' (it has: ", list, ")"));
+      }
+    }
+    for (size_t m = 0; m < k; ++m)
+      if (js[m].name == j.name) rd.fail(n["name"], msg(w, ": a joint of this name is defined above"));
+  }
+  for (const auto& [name, info] : bodies)
+    if (!joint_of.count(name))
+      throw InputError(msg(rd.name, ":", info.line, ": body '", name, "': no joint has it as child (every body needs an inboard joint)"));
+  // Loops: follow parents from each body; a chain longer than the body count never reaches world.
+  for (size_t k = 0; k < js.size(); ++k) {
+    std::string b = js[k].child_body;
+    std::vector<std::string> chain = {b};
+    for (size_t steps = 0; steps <= js.size(); ++steps) {
+      const std::string& p = js[joint_of[b]].parent_body;
+      if (p.empty()) break;
+      if (std::count(chain.begin(), chain.end(), p)) {
+        std::string loop;
+        for (const auto& c : chain) loop += c + " -> ";
+        rd.fail(joints[k], msg(quoted("joint", js[k].name), ": loop in the tree: ", loop, p,
+                               " never reaches world"));
+      }
+      chain.push_back(p);
+      b = p;
+    }
+  }
+}
+
+// --------------------------------------------------------------------- loads
+
+void parse_load(const Reader& rd, const YAML::Node& n, int index, SystemSpec& spec, const std::vector<JointSpec>& joints,
+                const std::map<std::string, BodyInfo>& bodies) {
+  const std::string w0 = msg("loads[", index, "]");
+  if (!n.IsMap()) rd.fail(n, w0 + ": expected a map of fields, found " + Reader::found(n));
+  const std::string name = rd.text(rd.required(n, "name", w0), w0 + ": name");
+  const std::string w = quoted("load", name);
+  const TimeProfile prof = n["profile"] ? parse_profile(rd, n["profile"], w + ": profile") : TimeProfile{};
+  if (n["joint"]) {
+    rd.only(n, w, {"name", "joint", "direction", "profile"});
+    JointLoadSpec l;
+    l.name = name;
+    l.joint = rd.text(n["joint"], w + ": joint");
+    auto it = std::find_if(joints.begin(), joints.end(), [&](const JointSpec& j) { return j.name == l.joint; });
+    if (it == joints.end()) rd.fail(n["joint"], msg(w, ": joint: unknown joint '", l.joint, "'"));
+    const int nv = it->type == JointType::Axes ? static_cast<int>(it->translation_axes.size() + it->rotation_axes.size())
+                   : it->type == JointType::Spherical ? 3
+                   : it->type == JointType::Free     ? 6
+                                                     : 0;
+    if (nv == 0) rd.fail(n["joint"], msg(w, ": joint '", l.joint, "' is locked (no DOF to load)"));
+    if (n["direction"]) {
+      l.direction = rd.vector(n["direction"], msg(w, ": direction (one per DOF of joint '", l.joint, "')"), nv);
+    } else {
+      if (nv != 1) rd.fail(n, msg(w, ": missing field 'direction' (joint '", l.joint, "' has ", nv, " DOFs)"));
+      l.direction = VectorXd::Ones(1);
+    }
+    l.profile = as_function(prof);
+    spec.joint_loads.push_back(l);
+  } else if (n["body"]) {
+    rd.only(n, w, {"name", "body", "interface", "force", "torque", "frame", "profile"});
+    NodeLoadSpec l;
+    l.name = name;
+    l.body = rd.text(n["body"], w + ": body");
+    auto it = bodies.find(l.body);
+    if (it == bodies.end()) rd.fail(n["body"], msg(w, ": body: unknown body '", l.body, "'"));
+    l.interface = rd.text(rd.required(n, "interface", w), w + ": interface");
+    if (!std::count(it->second.interfaces.begin(), it->second.interfaces.end(), l.interface))
+      rd.fail(n["interface"], msg(w, ": interface: body '", l.body, "' has no interface '", l.interface, "'"));
+    if (!n["force"] && !n["torque"]) rd.fail(n, w + ": expected 'force' and/or 'torque'");
+    if (n["force"]) l.force = rd.vec3(n["force"], w + ": force");
+    if (n["torque"]) l.torque = rd.vec3(n["torque"], w + ": torque");
+    const std::string fr = n["frame"] ? rd.text(n["frame"], w + ": frame") : "world";
+    if (fr == "world") l.frame = LoadFrame::World;
+    else if (fr == "body") l.frame = LoadFrame::Body;
+    else rd.fail(n["frame"], msg(w, ": frame: expected world or body, found '", fr, "'"));
+    l.profile = as_function(prof);
+    spec.node_loads.push_back(l);
+  } else {
+    rd.fail(n, w + ": expected a field 'joint' (joint load) or 'body' (node load)");
+  }
+}
+
+// ------------------------------------------------------------------- outputs
+
+void parse_output(const Reader& rd, const YAML::Node& n, Scene& sc, const std::map<std::string, BodyInfo>& bodies) {
+  rd.only(n, "output", {"interval", "euler", "signals"});
+  if (n["interval"]) sc.output.interval = rd.positive(n["interval"], "output: interval");
+  if (n["euler"]) {
+    sc.output.euler = rd.text(n["euler"], "output: euler");
+    euler_sequence_axes(sc.output.euler, rd.at(n["euler"]) + ": output: euler");
+  }
+  if (!n["signals"]) return;
+  const YAML::Node s = n["signals"];
+  if (!s.IsSequence()) rd.fail(s, "output: signals: expected a list");
+  auto body_known = [&](const YAML::Node& v, const std::string& what) {
+    const std::string b = rd.text(v, what);
+    if (!bodies.count(b)) rd.fail(v, msg(what, ": unknown body '", b, "'"));
+    return b;
+  };
+  for (size_t k = 0; k < s.size(); ++k) {
+    const YAML::Node e = s[k];
+    const std::string w = msg("output: signals[", k, "]");
+    const int line = e.Mark().line + 1;
+    auto push = [&](SignalSpec::Kind kind, const std::string& body = "", const std::string& itf = "",
+                    const std::string& joint = "", const std::string& euler = "") {
+      SignalSpec sp;
+      sp.kind = kind; sp.body = body; sp.interface = itf; sp.joint = joint;
+      sp.euler = euler.empty() ? sc.output.euler : euler;
+      sp.line = line;
+      sc.output.signals.push_back(sp);
+    };
+    if (e.IsScalar()) {
+      const std::string v = e.Scalar();
+      if (v == "joints") {
+        for (const auto& j : sc.spec.joints) push(SignalSpec::Kind::Joint, "", "", j.name);
+      } else if (v == "modal") {
+        for (const auto& b : sc.spec.bodies)
+          if (bodies.at(b.name).flexible) push(SignalSpec::Kind::Modal, b.name);
+      } else if (v == "bodies") {
+        for (const auto& b : sc.spec.bodies) push(SignalSpec::Kind::Body, b.name);
+      } else if (v == "nodes") {
+        for (const auto& b : sc.spec.bodies)
+          for (const auto& i : bodies.at(b.name).interfaces) push(SignalSpec::Kind::Node, b.name, i);
+      } else if (v == "energy") {
+        push(SignalSpec::Kind::Energy);
+      } else if (v == "momentum") {
+        push(SignalSpec::Kind::Momentum);
+      } else {
+        rd.fail(e, msg(w, ": expected joints, modal, bodies, nodes, energy, momentum or a map, found '", v, "'"));
+      }
+      continue;
+    }
+    rd.only(e, w, {"joint", "body", "interface", "modal", "euler"});
+    std::string euler;
+    if (e["euler"]) {
+      euler = rd.text(e["euler"], w + ": euler");
+      euler_sequence_axes(euler, rd.at(e["euler"]) + ": " + w + ": euler");
+    }
+    if (e["joint"]) {
+      const std::string j = rd.text(e["joint"], w + ": joint");
+      if (std::none_of(sc.spec.joints.begin(), sc.spec.joints.end(), [&](const JointSpec& x) { return x.name == j; }))
+        rd.fail(e["joint"], msg(w, ": joint: unknown joint '", j, "'"));
+      push(SignalSpec::Kind::Joint, "", "", j);
+    } else if (e["modal"]) {
+      const std::string b = body_known(e["modal"], w + ": modal");
+      if (!bodies.at(b).flexible) rd.fail(e["modal"], msg(w, ": modal: body '", b, "' is rigid (no modal coordinates)"));
+      push(SignalSpec::Kind::Modal, b);
+    } else if (e["body"]) {
+      const std::string b = body_known(e["body"], w + ": body");
+      if (e["interface"]) {
+        const std::string i = rd.text(e["interface"], w + ": interface");
+        const auto& itfs = bodies.at(b).interfaces;
+        if (!std::count(itfs.begin(), itfs.end(), i))
+          rd.fail(e["interface"], msg(w, ": interface: body '", b, "' has no interface '", i, "'"));
+        push(SignalSpec::Kind::Node, b, i, "", euler);
+      } else {
+        push(SignalSpec::Kind::Body, b, "", "", euler);
+      }
+    } else {
+      rd.fail(e, w + ": expected a field joint, body (with interface for a node) or modal");
+    }
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- Euler angles
+
+std::vector<Vec3> euler_sequence_axes(const std::string& seq, const std::string& where) {
+  bool ok = seq.size() == 3;
+  for (char c : seq) ok = ok && c >= '1' && c <= '3';
+  ok = ok && seq[0] != seq[1] && seq[1] != seq[2];
+  if (!ok)
+    throw InputError(msg(where, ": expected an Euler sequence of three axes 1-3 with no two neighbours equal (e.g. 123, 321, 313), found '",
+                         seq, "'"));
+  std::vector<Vec3> axes;
+  for (char c : seq) axes.push_back(Vec3::Unit(c - '1'));
+  return axes;
+}
+
+Mat3 euler_to_rotation(const std::string& seq, const Vec3& a) {
+  Mat3 R = Mat3::Identity();
+  for (int k = 0; k < 3; ++k) R = R * Eigen::AngleAxisd(a(k), Vec3::Unit(seq[k] - '1')).toRotationMatrix();
+  return R;
+}
+
+Vec3 rotation_to_euler(const std::string& seq, const Mat3& R) {
+  const int i = seq[0] - '1', j = seq[1] - '1';
+  const int k = 3 - i - j;  // the third axis (Tait-Bryan) or the one not used (proper Euler)
+  const double s = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;  // parity of (i, j, k)
+  Vec3 a;
+  if (seq[2] != seq[0]) {  // Tait-Bryan, R = R_i(a) R_j(b) R_k(c)
+    a(1) = std::asin(std::clamp(s * R(i, k), -1.0, 1.0));
+    a(0) = std::atan2(-s * R(j, k), R(k, k));
+    a(2) = std::atan2(-s * R(i, j), R(i, i));
+  } else {  // proper Euler, R = R_i(a) R_j(b) R_i(c)
+    a(1) = std::acos(std::clamp(R(i, i), -1.0, 1.0));
+    a(0) = std::atan2(R(j, i), -s * R(k, i));
+    a(2) = std::atan2(R(i, j), s * R(i, k));
+  }
+  return a;
+}
+
+// ------------------------------------------------------------------- the scene
+
+Scene parse_scene(const std::string& text, const std::string& name, const std::string& base_dir) {
+  Reader rd{name};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(msg(name, ":", e.mark.line + 1, ": not valid YAML: ", e.msg));
+  }
+  if (!root.IsMap()) throw InputError(msg(name, ": expected a map of scene fields at the top"));
+  rd.only(root, "scene", {"description", "units", "gravity", "terms", "bodies", "joints", "loads", "integrator", "t_end",
+                          "output", "linearize"});
+  Scene sc;
+  sc.path = name;
+  sc.units = rd.text(rd.required(root, "units", "scene"), "units");
+  sc.spec.units = sc.units;
+  if (root["gravity"]) sc.spec.gravity_W = rd.vec3(root["gravity"], "gravity");
+  if (root["terms"]) {
+    rd.only(root["terms"], "terms", {"first_order", "second_order"});
+    if (root["terms"]["first_order"]) sc.spec.first_order = rd.term(root["terms"]["first_order"], "terms: first_order");
+    if (root["terms"]["second_order"]) sc.spec.second_order = rd.term(root["terms"]["second_order"], "terms: second_order");
+  }
+
+  // bodies
+  const YAML::Node bn = rd.required(root, "bodies", "scene");
+  if (!bn.IsSequence() || bn.size() == 0) rd.fail(bn, "bodies: expected a list of bodies");
+  std::map<std::string, BodyInfo> bodies;
+  for (size_t k = 0; k < bn.size(); ++k) {
+    const YAML::Node n = bn[k];
+    const std::string w0 = msg("bodies[", k, "]");
+    if (!n.IsMap()) rd.fail(n, w0 + ": expected a map of fields, found " + Reader::found(n));
+    const std::string bname = rd.text(rd.required(n, "name", w0), w0 + ": name");
+    if (bname == "world") rd.fail(n["name"], w0 + ": name: 'world' is the inertial frame; choose another name");
+    if (bodies.count(bname)) rd.fail(n["name"], msg("body '", bname, "': defined twice (first at line ", bodies[bname].line, ")"));
+    const std::string type = rd.text(rd.required(n, "type", quoted("body", bname)), quoted("body", bname) + ": type");
+    BodyInfo info;
+    info.line = n.Mark().line + 1;
+    if (type == "rigid") sc.spec.bodies.push_back(parse_rigid(rd, n, bname, info));
+    else if (type == "flexible") sc.spec.bodies.push_back(parse_flexible(rd, n, bname, base_dir, sc.units, info, sc.notes));
+    else rd.fail(n["type"], msg("body '", bname, "': type: expected rigid or flexible, found '", type, "'"));
+    bodies[bname] = info;
+    sc.body_line[bname] = info.line;
+  }
+
+  // joints
+  const YAML::Node jn = rd.required(root, "joints", "scene");
+  if (!jn.IsSequence()) rd.fail(jn, "joints: expected a list of joints");
+  for (size_t k = 0; k < jn.size(); ++k) {
+    std::string type;
+    sc.spec.joints.push_back(parse_joint(rd, jn[k], static_cast<int>(k), type));
+    sc.joint_line[sc.spec.joints.back().name] = jn[k].Mark().line + 1;
+  }
+  check_tree(rd, jn, sc.spec.joints, bodies);
+
+  // loads
+  if (root["loads"]) {
+    const YAML::Node ln = root["loads"];
+    if (!ln.IsSequence()) rd.fail(ln, "loads: expected a list of loads");
+    std::set<std::string> names;
+    for (size_t k = 0; k < ln.size(); ++k) {
+      parse_load(rd, ln[k], static_cast<int>(k), sc.spec, sc.spec.joints, bodies);
+      const std::string ln_name = ln[k]["name"].Scalar();
+      if (!names.insert(ln_name).second) rd.fail(ln[k]["name"], msg("load '", ln_name, "': defined twice"));
+      sc.load_line[ln_name] = ln[k].Mark().line + 1;
+    }
+  }
+
+  // integrator
+  if (root["integrator"]) {
+    const YAML::Node in = root["integrator"];
+    rd.only(in, "integrator", {"method", "rtol", "atol", "step", "max_step", "order", "max_steps"});
+    if (in["method"]) {
+      try {
+        sc.integrator.method = method_from_name(rd.text(in["method"], "integrator: method"));
+      } catch (const InputError& e) {
+        rd.fail(in["method"], e.what());
+      }
+    }
+    if (in["rtol"]) sc.integrator.rtol = rd.positive(in["rtol"], "integrator: rtol");
+    if (in["atol"]) sc.integrator.atol = rd.positive(in["atol"], "integrator: atol");
+    if (in["step"]) sc.integrator.step = rd.positive(in["step"], "integrator: step");
+    if (in["max_step"]) sc.integrator.max_step = rd.positive(in["max_step"], "integrator: max_step");
+    if (in["order"]) sc.integrator.order = static_cast<int>(rd.integer(in["order"], "integrator: order"));
+    if (in["max_steps"]) sc.integrator.max_steps = rd.integer(in["max_steps"], "integrator: max_steps");
+    if (sc.integrator.max_steps <= 0) rd.fail(in["max_steps"], "integrator: max_steps: expected a positive count");
+  }
+  if (root["t_end"]) sc.t_end = rd.positive(root["t_end"], "t_end");
+
+  if (root["output"]) parse_output(rd, root["output"], sc, bodies);
+  if (sc.output.signals.empty()) {
+    // default: joints, modal coordinates, energy, momentum
+    YAML::Node d = YAML::Load("{signals: [joints, modal, energy, momentum]}");
+    const double interval = sc.output.interval;
+    const std::string euler = sc.output.euler;
+    parse_output(rd, d, sc, bodies);
+    sc.output.interval = interval;
+    sc.output.euler = euler;
+  }
+  if (root["linearize"]) {
+    const YAML::Node l = root["linearize"];
+    rd.only(l, "linearize", {"inputs"});
+    if (l["inputs"]) {
+      if (!l["inputs"].IsSequence()) rd.fail(l["inputs"], "linearize: inputs: expected a list of load names");
+      for (size_t k = 0; k < l["inputs"].size(); ++k) {
+        const std::string in = rd.text(l["inputs"][k], "linearize: inputs");
+        if (!sc.load_line.count(in)) rd.fail(l["inputs"][k], msg("linearize: inputs: unknown load '", in, "'"));
+        sc.linearize_inputs.push_back(in);
+      }
+    }
+  }
+  return sc;
+}
+
+Scene read_scene(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw InputError(msg("scene ", path, ": cannot be opened"));
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return parse_scene(ss.str(), path, dir.empty() ? "." : dir);
+}
+
+System build_scene_system(const Scene& sc) {
+  try {
+    return build_system(sc.spec);
+  } catch (const InputError& e) {
+    // Locate the first "kind 'name'" the engine's message names.
+    const std::string m = e.what();
+    size_t best = std::string::npos;
+    int line = 0;
+    for (const auto& [kind, lines] : {std::pair<std::string, const std::map<std::string, int>*>{"joint '", &sc.joint_line},
+                                      {"body '", &sc.body_line}, {"load '", &sc.load_line}}) {
+      const size_t p = m.find(kind);
+      if (p == std::string::npos || p >= best) continue;
+      const size_t s = p + kind.size(), q = m.find('\'', s);
+      auto it = lines->find(m.substr(s, q - s));
+      if (it != lines->end()) {
+        best = p;
+        line = it->second;
+      }
+    }
+    throw InputError(line > 0 ? msg(sc.path, ":", line, ": ", m) : msg(sc.path, ": ", m));
+  }
+}
+
+}  // namespace fmbd::multibody

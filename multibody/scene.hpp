@@ -1,0 +1,84 @@
+#pragma once
+// The scene file (YAML) -> a SystemSpec plus the run options (issue 5 item 1).
+// The format is described in meshes/scenes/README.md; in short:
+//
+//   units: SI                       # every modal file must say the same
+//   gravity: [0, -9.81, 0]          # in W (length/s^2), default 0
+//   terms: {first_order: auto, second_order: auto}
+//   bodies:
+//     - {name: link, type: rigid, mass: 1, centre: [0.5, 0, 0], inertia: [..],
+//        interfaces: {tip: [1, 0, 0]}}                    # the inboard node is "q"
+//     - {name: beam, type: flexible, modal_file: beam.pinned.h5, modes: 4,
+//        damping: 0.01, eta0: [...], eta_dot0: [...]}
+//   joints:
+//     - {name: pin, type: revolute, parent: world, child: link, axis: [0, 0, 1],
+//        q0: [10], u0: [0]}                              # degrees, deg/s
+//   loads:
+//     - {name: tau, joint: pin, profile: {type: pulse, amplitude: 1, start: 0, duration: 0.1}}
+//     - {name: push, body: link, interface: tip, force: [0, 1, 0], frame: world}
+//   integrator: {method: cvode-bdf, rtol: 1e-8, atol: 1e-10}
+//   t_end: 10
+//   output: {interval: 0.01, euler: "123", signals: [joints, modal, energy, momentum]}
+//
+// Angles in the file are degrees (rates deg/s), converted to radians here.
+// Every error is an InputError "SCENE:LINE: <what>" naming the field.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "multibody/integrate.hpp"
+#include "multibody/profiles.hpp"
+#include "multibody/system.hpp"
+
+namespace fmbd::multibody {
+
+/// One requested output signal group (expanded into datasets by output.hpp).
+struct SignalSpec {
+  enum class Kind { Joint, Body, Node, Modal, Energy, Momentum };
+  Kind kind = Kind::Joint;
+  std::string joint;      ///< Joint
+  std::string body;       ///< Body, Node, Modal
+  std::string interface;  ///< Node
+  std::string euler;      ///< Body, Node: Euler sequence of the angle signal ("123", "321", "313", ...)
+  int line = 0;           ///< in the scene file (1-based), for messages
+};
+
+struct OutputSpec {
+  double interval = 0;             ///< sampling interval; 0 = t_end / 1000
+  std::string euler = "123";       ///< default Euler sequence
+  std::vector<SignalSpec> signals; ///< empty in the file = joints, modal, energy, momentum
+};
+
+struct Scene {
+  std::string path;                ///< the scene file as given
+  std::string units;
+  SystemSpec spec;
+  IntegratorOptions integrator;
+  double t_end = 1;
+  OutputSpec output;
+  std::vector<std::string> linearize_inputs;  ///< empty = every load
+  /// Lines (1-based) of the named bodies, joints and loads, for messages.
+  std::map<std::string, int> body_line, joint_line, load_line;
+  /// "  body beam: beam.pinned.h5 (12 modes in the file, 4 kept: modes: 4)" etc.
+  std::vector<std::string> notes;
+};
+
+/// Reads and checks a scene file; modal files are read relative to its folder.
+Scene read_scene(const std::string& path);
+/// The same from text: `name` is used in messages, `base_dir` to find modal files.
+Scene parse_scene(const std::string& yaml_text, const std::string& name, const std::string& base_dir);
+
+/// build_system(scene.spec), with an engine InputError that names a body,
+/// joint or load prefixed by "SCENE:LINE: ".
+System build_scene_system(const Scene& scene);
+
+/// Rotation axes l_1..l_3 of an Euler sequence "123", "321", "313" (digits
+/// 1..3 = body x, y, z; no two neighbours equal); throws InputError.
+std::vector<Vec3> euler_sequence_axes(const std::string& sequence, const std::string& where);
+/// R = R(l_1, a_1) R(l_2, a_2) R(l_3, a_3) (intrinsic), angles in radians.
+Mat3 euler_to_rotation(const std::string& sequence, const Vec3& angles);
+/// The inverse of euler_to_rotation: angles in radians, the middle one in
+/// [-pi/2, pi/2] (Tait-Bryan, e.g. "123") or [0, pi] (proper Euler, e.g. "313").
+Vec3 rotation_to_euler(const std::string& sequence, const Mat3& R);
+
+}  // namespace fmbd::multibody

@@ -1,0 +1,348 @@
+// Issue-4 acceptance, the modal integrals of modes/modal_integrals.hpp
+// (paper Eqs. 13-21 with phi_i itself, modal-file.md) against references
+// worked out here:
+//  - closed forms for a uniform cantilever (rho A = 1, L = 1) bending in two
+//    planes, twisting and stretching. Each FE mode is matched to a continuum
+//    mode phi = s f(x) e (e its direction, s = +-1 from the tip sign), and
+//      M_i  = s_i int x f_i [ (e_x . e_i) U - e_x e_i^T ] dx          (14)
+//      Y_ik = s_i s_k (e_i x e_k) int f_i f_k dx                       (21)
+//      P_ik = s_i s_k [ (e_i . e_k) U - e_i e_k^T ] int f_i f_k dx     (16)
+//    integrated by Gauss quadrature of the closed-form shapes: bending,
+//    psi_n of Eqs. 29-30; axial, sqrt(2) sin(pi x / 2); torsion moves no
+//    point of the axis, so its translational integrals vanish.
+//  - lumped and consistent integrals converging to each other under refinement;
+//  - rigid mass, centre and inertia about q equal to direct sums over the
+//    model's elements and concentrated masses (to round-off);
+//  - two algorithms: the skew part of M_i is [h_i]x and tr P_ik / 2 is mu_ik,
+//    where h and mu come from the mass matrix and M, P from quadrature (equal
+//    up to the rotary terms, which a slender section makes negligible).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+#include "fem/assembly.hpp"
+#include "modes/mode_set.hpp"
+#include "uniform_beam.hpp"
+
+namespace fmbd::modes {
+namespace {
+
+using namespace uniform_beam;
+
+constexpr double kClosedFormTol = 1e-4;   // relative to m (Y, P) or sqrt(m) L (M), 200 elements, issue 4
+constexpr double kFrequencyTol = 1e-4;    // axial and torsion frequencies, 200 linear elements
+constexpr double kRoundoffTol = 1e-12;    // rigid totals vs direct sums, relative
+constexpr double kRotaryTol = 1e-6;       // quadrature vs mass matrix: rotary terms of Iz/A = 1e-8 neglected
+constexpr double kVanishTol = 1e-10;      // torsion's translational integrals
+constexpr int kElements = 200;
+
+ModeSetResult cantilever(const fem::Model& model, int modes, fem::MassFormulation form) {
+  ComponentSpec spec = beam_spec(model.num_nodes(), revolute_z(), form);
+  spec.mode_sets = {mode_set("cantilever", modes, {{"root", fixed()}})};
+  return compute_mode_set(spec, model, fem::assemble(model, form), spec.mode_sets[0]);
+}
+
+// The continuum mode an FE mode stands for: phi(x) = s f(x) e.
+struct Continuum {
+  Kind kind = Kind::Mixed;
+  int n = 0;  // index within its kind, 1-based
+  double s = 1;
+  Vec3 e = Vec3::Zero();
+  std::function<double(double)> f = [](double) { return 0.0; };
+};
+
+std::vector<Continuum> match(const ModalData& d) {
+  std::vector<Continuum> out;
+  int count[5] = {0, 0, 0, 0, 0};
+  const Interface& tip = d.interface("tip");
+  for (int i = 0; i < d.num_modes(); ++i) {
+    Continuum c;
+    c.kind = tip_kind(d, i);
+    c.n = ++count[static_cast<int>(c.kind)];
+    const int n = c.n;
+    if (c.kind == Kind::BendXY || c.kind == Kind::BendXZ) {
+      const int a = c.kind == Kind::BendXY ? 1 : 2;
+      c.e = Vec3::Unit(a);
+      c.f = [n](double x) { return cantilever_psi(n, x); };
+      c.s = (tip.phi(i, a) > 0) == (cantilever_psi(n, 1.0) > 0) ? 1 : -1;
+    } else if (c.kind == Kind::Axial) {
+      EXPECT_EQ(n, 1) << "only the first axial mode has a closed form here";
+      c.e = Vec3::UnitX();
+      c.f = [](double x) { return std::sqrt(2.0) * std::sin(M_PI * x / 2); };
+      c.s = tip.phi(i, 0) > 0 ? 1 : -1;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+Mat3 ref_M(const Continuum& c) {
+  const double q = c.s * integrate([&](double x) { return x * c.f(x); });
+  return q * (c.e.x() * Mat3::Identity() - Vec3::UnitX() * c.e.transpose());
+}
+double overlap(const Continuum& a, const Continuum& b) {
+  return a.s * b.s * integrate([&](double x) { return a.f(x) * b.f(x); });
+}
+Vec3 ref_Y(const Continuum& a, const Continuum& b) { return overlap(a, b) * a.e.cross(b.e); }
+Mat3 ref_P(const Continuum& a, const Continuum& b) {
+  return overlap(a, b) * (a.e.dot(b.e) * Mat3::Identity() - a.e * b.e.transpose());
+}
+
+// Worst errors of M, Y, P over the modes `use` (scales m = 1, sqrt(m) L = 1).
+struct Errors {
+  double M = 0, Y = 0, P = 0;
+};
+Errors compare(const ModalData& d, const std::vector<Continuum>& c, const std::vector<int>& use) {
+  Errors e;
+  for (int i : use) {
+    e.M = std::max(e.M, (d.M[i] - ref_M(c[i])).norm());
+    for (int k : use) {
+      e.Y = std::max(e.Y, (d.Y[i][k] - ref_Y(c[i], c[k])).norm());
+      e.P = std::max(e.P, (d.P[i][k] - ref_P(c[i], c[k])).norm());
+    }
+  }
+  return e;
+}
+
+TEST(ModalIntegrals, BendingInTwoPlanesMatchesClosedForms) {
+  const fem::Model model = straight_beam(kElements);
+  const ModeSetResult r = cantilever(model, 10, fem::MassFormulation::Consistent);
+  const ModalData& d = r.data;
+  const std::vector<Continuum> c = match(d);
+  std::vector<int> use;
+  int xy = 0, xz = 0;
+  for (int i = 0; i < d.num_modes(); ++i) {
+    ASSERT_TRUE(c[i].kind == Kind::BendXY || c[i].kind == Kind::BendXZ) << "mode " << i << " is not pure bending";
+    xy += c[i].kind == Kind::BendXY;
+    xz += c[i].kind == Kind::BendXZ;
+    use.push_back(i);
+  }
+  EXPECT_GE(xy, 5);
+  EXPECT_GE(xz, 3);
+  const Errors e = compare(d, c, use);
+  EXPECT_LT(e.M, kClosedFormTol);
+  EXPECT_LT(e.Y, kClosedFormTol);
+  EXPECT_LT(e.P, kClosedFormTol);
+  std::printf("  bending (%d x-y, %d x-z modes): worst |M_i - ref| %.2e, |Y_ik - ref| %.2e, |P_ik - ref| %.2e\n", xy,
+              xz, e.M, e.Y, e.P);
+  // The pairs that carry Y: x-y mode n with x-z mode n (e_y x e_z = e_x), |Y| = 1.
+  for (int i : use)
+    for (int k : use)
+      if (c[i].kind == Kind::BendXY && c[k].kind == Kind::BendXZ && c[i].n == c[k].n)
+        EXPECT_NEAR(std::abs(d.Y[i][k].x()), 1.0, kClosedFormTol) << "pair " << i << ", " << k;
+}
+
+TEST(ModalIntegrals, AxialAndTorsionModesMatchClosedForms) {
+  // Iz/A = 1e-6 brings the first axial mode (w = pi/2 sqrt(E/rho) = 1571) within
+  // the lowest 28 modes; J = 0.263 (Iy + Iz) puts torsion at w ~ 500.
+  BeamProperties p;
+  p.r2 = 1e-6;
+  p.j_over_ip = 0.263;
+  const fem::Model model = straight_beam(kElements, p);
+  const ModeSetResult r = cantilever(model, 28, fem::MassFormulation::Consistent);
+  const ModalData& d = r.data;
+  const std::vector<Continuum> c = match(d);
+  int axial = -1, torsion = -1;
+  std::vector<int> use;
+  for (int i = 0; i < d.num_modes(); ++i) {
+    if (c[i].kind == Kind::Axial && axial < 0) axial = i;
+    if (c[i].kind == Kind::Torsion && torsion < 0) torsion = i;
+    // Bending modes 1-2 only: rotary inertia (r2 lambda^2) stays below 3e-5 there.
+    if ((c[i].kind == Kind::BendXY || c[i].kind == Kind::BendXZ) && c[i].n <= 2) use.push_back(i);
+  }
+  ASSERT_GE(axial, 0) << "no axial mode among the first 28";
+  ASSERT_GE(torsion, 0) << "no torsion mode among the first 28";
+  const fem::Material& mat = model.sets[0].material;
+  const fem::BeamSection& sec = model.sets[0].beam;
+  const double w_axial = M_PI / 2 * std::sqrt(mat.E / mat.rho);
+  const double w_torsion = M_PI / 2 * std::sqrt(mat.G() * sec.J / (mat.rho * (sec.Iy + sec.Iz)));
+  const double ea = d.frequency_hz(axial) * 2 * M_PI / w_axial - 1;
+  const double et = d.frequency_hz(torsion) * 2 * M_PI / w_torsion - 1;
+  EXPECT_LT(std::abs(ea), kFrequencyTol);
+  EXPECT_LT(std::abs(et), kFrequencyTol);
+
+  use.push_back(axial);
+  const Errors e = compare(d, c, use);
+  EXPECT_LT(e.M, kClosedFormTol);
+  EXPECT_LT(e.Y, kClosedFormTol);
+  EXPECT_LT(e.P, kClosedFormTol);
+  // The axial mode's own integrals, spelled out: M = (4 sqrt 2 / pi^2)(U - e_x e_x), P = U - e_x e_x.
+  const Mat3 Ux = Mat3::Identity() - Vec3::UnitX() * Vec3::UnitX().transpose();
+  EXPECT_LT((c[axial].s * d.M[axial] - 4 * std::sqrt(2.0) / (M_PI * M_PI) * Ux).norm(), kClosedFormTol);
+  EXPECT_LT((d.P[axial][axial] - Ux).norm(), kClosedFormTol);
+
+  // Torsion moves no point of the axis: every translational integral with it vanishes.
+  double t = d.M[torsion].norm();
+  for (int k = 0; k < d.num_modes(); ++k) t = std::max({t, d.Y[torsion][k].norm(), d.P[torsion][k].norm()});
+  EXPECT_LT(t, kVanishTol);
+  EXPECT_GT(d.interface("tip").phi_rot.row(torsion).norm(), 1.0) << "the torsion mode should twist the tip";
+  std::printf("  axial %.2e / torsion %.2e relative frequency error; with the axial mode: worst |M - ref| %.2e, "
+              "|Y - ref| %.2e, |P - ref| %.2e; torsion's largest %.1e\n",
+              ea, et, e.M, e.Y, e.P, t);
+}
+
+TEST(ModalIntegrals, LumpedAndConsistentIntegralsConvergeToEachOther) {
+  const int meshes[3] = {20, 40, 80};
+  double diff[3];
+  for (int m = 0; m < 3; ++m) {
+    const fem::Model model = straight_beam(meshes[m]);
+    const ModeSetResult rc = cantilever(model, 4, fem::MassFormulation::Consistent);
+    const ModeSetResult rl = cantilever(model, 4, fem::MassFormulation::Lumped);
+    const ModalData &c = rc.data, &l = rl.data;
+    const std::vector<Continuum> mc = match(c), ml = match(l);
+    // Signs of the lumped modes aligned with the consistent ones (both matched to the continuum).
+    double D = 0;
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_EQ(mc[i].kind, ml[i].kind) << "mode " << i;
+      ASSERT_EQ(mc[i].n, ml[i].n) << "mode " << i;
+      const double si = mc[i].s * ml[i].s;
+      D = std::max({D, (c.M[i] - si * l.M[i]).norm(), (c.alpha.row(i) - si * l.alpha.row(i)).norm(),
+                    (c.h.row(i) - si * l.h.row(i)).norm()});
+      for (int k = 0; k < 4; ++k) {
+        const double sk = mc[k].s * ml[k].s;
+        D = std::max({D, (c.Y[i][k] - si * sk * l.Y[i][k]).norm(), (c.P[i][k] - si * sk * l.P[i][k]).norm()});
+      }
+    }
+    diff[m] = D;
+    std::printf("  %3d elements: max |consistent - lumped| over alpha, h, M, Y, P (4 modes) = %.3e\n", meshes[m], D);
+  }
+  // Halving the element size must at least halve the difference (it is O(h^2)).
+  EXPECT_LT(diff[1], 0.5 * diff[0]);
+  EXPECT_LT(diff[2], 0.5 * diff[1]);
+  EXPECT_LT(diff[2], 1e-2);
+}
+
+// ---------------------------------------------------------------- a beam, a link and masses
+
+struct Assembly3D {
+  fem::Model model;
+  Vec3 xq;
+};
+
+// An inclined beam from xq, a node off its tip held by a rigid link, a
+// concentrated mass with an offset centre and a full inertia on that node,
+// and a second mass on a beam node.
+Assembly3D linked_model(bool with_inertia, double r2) {
+  Assembly3D a;
+  fem::Model& m = a.model;
+  m.source = "beam with link and masses";
+  a.xq = Vec3(1.0, 2.0, -0.5);
+  const Vec3 dir = Vec3(1, 2, 2) / 3.0;
+  const double L = 3.0;
+  const int n = 6;
+  for (int i = 0; i <= n; ++i) m.add_node(a.xq + dir * (L * i / n));
+  fem::Material mat{"al", 70e9, 0.33, 2700};
+  fem::BeamSection s;
+  s.A = 0.01;
+  s.Iz = r2 * s.A;
+  s.Iy = 3 * s.Iz;
+  s.J = s.Iy + s.Iz;
+  s.orientation = Vec3(0, 0, 1);
+  m.sets.push_back(fem::ElementSet{"beam", fem::SetKind::Beam, mat, s, {}});
+  for (int i = 0; i < n; ++i) m.beams.push_back(fem::BeamElement{0, {i, i + 1}, i + 1});
+  const int p = m.add_node(m.nodes[n] + Vec3(0.2, -0.1, 0.3));
+  m.rigid_links.push_back(fem::RigidLink{"bracket", n, {p}});
+  Mat3 Ic;
+  Ic << 0.4, 0.05, 0, 0.05, 0.3, 0.02, 0, 0.02, 0.2;
+  if (!with_inertia) Ic.setZero();
+  m.masses.push_back(fem::PointMass{"payload", p, fem::point_mass_matrix(5.0, Ic, Vec3(0.1, 0.05, -0.2))});
+  m.masses.push_back(
+      fem::PointMass{"clamp", 3, fem::point_mass_matrix(1.5, with_inertia ? Mat3(0.01 * Mat3::Identity()) : Mat3::Zero(),
+                                                        Vec3::Zero())});
+  return a;
+}
+
+ModeSetResult free_free(const fem::Model& model, int modes, fem::MassFormulation form) {
+  JointSpec j;
+  j.type = "free";
+  ComponentSpec spec = beam_spec(7, j, form);  // tip: node id 7, the beam's end
+  spec.mode_sets = {mode_set("free-free", modes, {})};
+  return compute_mode_set(spec, model, fem::assemble(model, form), spec.mode_sets[0]);
+}
+
+Mat3 point_inertia(double m, const Vec3& r) { return m * (r.squaredNorm() * Mat3::Identity() - r * r.transpose()); }
+
+TEST(ModalIntegrals, RigidMassCentreAndInertiaEqualTheModelTotals) {
+  const Assembly3D a = linked_model(true, 1e-3);
+  for (auto form : {fem::MassFormulation::Consistent, fem::MassFormulation::Lumped}) {
+    const bool lumped = form == fem::MassFormulation::Lumped;
+    // Direct sums: each beam element's translational mass (a uniform rod, or
+    // half at each node when lumped) and its section's rotary inertia
+    // rho L (Ip e_x e_x + Iy e_y e_y + Iz e_z e_z) in element axes; each
+    // concentrated mass at its centre with its own inertia.
+    double m = 0;
+    Vec3 s = Vec3::Zero();
+    Mat3 I = Mat3::Zero();
+    for (const auto& e : a.model.beams) {
+      const auto& set = a.model.sets[e.set];
+      const Vec3 p1 = a.model.nodes[e.nodes[0]] - a.xq, p2 = a.model.nodes[e.nodes[1]] - a.xq;
+      const double L = (p2 - p1).norm(), me = set.material.rho * set.beam.A * L;
+      const Vec3 ex = (p2 - p1) / L, ez = ex.cross(set.beam.orientation).normalized(), ey = ez.cross(ex);
+      m += me;
+      s += me * 0.5 * (p1 + p2);
+      if (lumped) {
+        I += point_inertia(0.5 * me, p1) + point_inertia(0.5 * me, p2);
+      } else {  // int_0^L (|p + t ex|^2 U - (p + t ex)(p + t ex)^T) rho A dt
+        const Vec3 d = p2 - p1;
+        I += me * ((p1.squaredNorm() + p1.dot(d) + d.squaredNorm() / 3) * Mat3::Identity() -
+                   (p1 * p1.transpose() + 0.5 * (p1 * d.transpose() + d * p1.transpose()) + d * d.transpose() / 3));
+      }
+      const double rl = set.material.rho * L;
+      I += rl * ((set.beam.Iy + set.beam.Iz) * ex * ex.transpose() + set.beam.Iy * ey * ey.transpose() +
+                 set.beam.Iz * ez * ez.transpose());
+    }
+    const struct {
+      int node;
+      double m;
+      Mat3 Ic;
+      Vec3 c;
+    } masses[2] = {{7, 5.0, (Mat3() << 0.4, 0.05, 0, 0.05, 0.3, 0.02, 0, 0.02, 0.2).finished(), Vec3(0.1, 0.05, -0.2)},
+                   {3, 1.5, 0.01 * Mat3::Identity(), Vec3::Zero()}};
+    for (const auto& pm : masses) {
+      const Vec3 r = a.model.nodes[pm.node] + pm.c - a.xq;
+      m += pm.m;
+      s += pm.m * r;
+      I += pm.Ic + point_inertia(pm.m, r);
+    }
+
+    const ModeSetResult res = free_free(a.model, 4, form);
+    const ModalData& d = res.data;
+    const double em = std::abs(d.mass - m) / m;
+    const double ec = (d.mass * d.r_qc - s).norm() / s.norm();
+    const double ei = (d.I_q - I).norm() / I.norm();
+    EXPECT_LT(em, kRoundoffTol);
+    EXPECT_LT(ec, kRoundoffTol);
+    EXPECT_LT(ei, kRoundoffTol);
+    std::printf("  %s: relative error of m %.1e, m r_qc %.1e, I_q %.1e\n", lumped ? "lumped    " : "consistent", em,
+                ec, ei);
+  }
+}
+
+TEST(ModalIntegrals, QuadratureAgreesWithTheMassMatrixUpToRotaryTerms) {
+  // No inertia on the masses and a slender section (Iz/A = 1e-8): the rotary
+  // terms that M holds and the quadrature leaves out are then below 1e-7.
+  const Assembly3D a = linked_model(false, 1e-8);
+  for (auto form : {fem::MassFormulation::Consistent, fem::MassFormulation::Lumped}) {
+    const ModeSetResult res = free_free(a.model, 10, form);
+    const ModalData& d = res.data;
+    const double scale_h = std::sqrt(d.mass * d.I_q.trace());
+    double eh = 0, emu = 0;
+    for (int i = 0; i < d.num_modes(); ++i) {
+      const Mat3 S = d.M[i] - d.M[i].transpose();  // = [int rho x phi_i dm]x
+      eh = std::max(eh, (Vec3(S(2, 1), S(0, 2), S(1, 0)) - Vec3(d.h.row(i))).norm() / scale_h);
+      for (int k = 0; k < d.num_modes(); ++k) emu = std::max(emu, std::abs(0.5 * d.P[i][k].trace() - d.modal_mass(i, k)));
+    }
+    EXPECT_LT(eh, kRotaryTol);
+    EXPECT_LT(emu, kRotaryTol);
+    std::printf("  %s: |vee(M_i - M_i^T) - h_i| / sqrt(m tr I_q) %.1e, |tr P_ik / 2 - mu_ik| %.1e\n",
+                form == fem::MassFormulation::Lumped ? "lumped    " : "consistent", eh, emu);
+  }
+}
+
+}  // namespace
+}  // namespace fmbd::modes

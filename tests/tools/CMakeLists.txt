@@ -1,0 +1,50 @@
+# genmodes as CTest cases on a tiny beam (tests/tools/data): a normal run, the
+# bad-input cases (exit status, message, nothing written), and the gtest
+# program genmodes_test (JSON fields, skip when up to date, --force), which
+# needs the program built and its path.
+if(NOT TARGET genmodes)
+  return()
+endif()
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/genmodes-out)
+set(exe $<TARGET_FILE:genmodes>)
+
+if(TARGET genmodes_test)
+  add_dependencies(genmodes_test genmodes)
+  target_compile_definitions(genmodes_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>")
+endif()
+
+add_test(NAME genmodes.smoke
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/beam.yaml|-o|${out}/smoke|--force|--json" -DCLEAN=${out}/smoke
+                 "-DREGEX=frequencies_hz.*beam\\.pinned-augmented\\.h5" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.one_set
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/beam.yaml|--set|pinned|-o|${out}/one_set|--quiet"
+                 -DCLEAN=${out}/one_set "-DREGEX=mode set 'pinned' -> .*beam\\.pinned\\.h5"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.bad_flag
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/beam.yaml|--bogus" -DEXPECT=nonzero
+                 "-DREGEX=--bogus" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.bad_flag_prints_usage
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|--bogus" -DEXPECT=nonzero "-DREGEX=[Uu]sage"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.missing_spec
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/absent.yaml|-o|${out}/missing" -DEXPECT=nonzero
+                 -DCLEAN=${out}/missing -DNO_FILES=${out}/missing "-DREGEX=absent\\.yaml"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.unknown_field
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/bad_unknown_field.yaml|-o|${out}/unknown" -DEXPECT=nonzero
+                 -DCLEAN=${out}/unknown -DNO_FILES=${out}/unknown
+                 "-DREGEX=bad_unknown_field\\.yaml:16: unknown field 'modez'"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.cutoff_keeps_no_mode
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/bad_cutoff.yaml|-o|${out}/cutoff" -DEXPECT=nonzero
+                 -DCLEAN=${out}/cutoff -DNO_FILES=${out}/cutoff "-DREGEX=no elastic mode below the cutoff"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.unknown_set
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/beam.yaml|--set|cantilever|-o|${out}/unknown_set"
+                 -DEXPECT=nonzero -DCLEAN=${out}/unknown_set -DNO_FILES=${out}/unknown_set
+                 "-DREGEX=no mode set named 'cantilever'.*pinned, pinned-augmented"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+set_tests_properties(genmodes.smoke genmodes.one_set genmodes.bad_flag genmodes.bad_flag_prints_usage
+                     genmodes.missing_spec genmodes.unknown_field genmodes.cutoff_keeps_no_mode genmodes.unknown_set
+                     PROPERTIES TIMEOUT 120)

@@ -1,0 +1,116 @@
+// mbrun: run an articulated flexible multibody scene (YAML), or linearise it.
+//
+//   mbrun SCENE.yaml [-o OUT.h5] [--linearize] [--json] [--csv] [--t-end T]
+//         [--integrator NAME] [--rtol X] [--atol X] [--max-steps N] [--quiet]
+//
+// A run writes OUT.h5 (default: the scene's name with .h5, in the current
+// folder) and with --csv also OUT.csv; prints the resolved options at start,
+// progress on long runs (stderr), and a summary (or JSON with --json). A run
+// that stops early writes what it has (complete = 0) and exits with 2.
+// Errors: one line on stderr, exit 1.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+
+#include "fem/check.hpp"
+#include "multibody/run.hpp"
+#include "multibody/scene.hpp"
+
+namespace mb = fmbd::multibody;
+
+int main(int argc, char** argv) {
+  CLI::App app{"mbrun: articulated flexible multibody dynamics of a scene"};
+  std::string scene_path, out_path, integrator;
+  bool linearize = false, json = false, csv = false, quiet = false;
+  std::optional<double> t_end, rtol, atol;
+  std::optional<long> max_steps;
+  app.add_option("scene", scene_path, "scene file (YAML)")->required();
+  app.add_option("-o,--output", out_path, "time-history file (HDF5); default <scene name>.h5");
+  app.add_flag("-l,--linearize", linearize, "linearise at the initial state instead of running");
+  app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
+  app.add_flag("-c,--csv", csv, "also write the time histories as CSV (<output>.csv)");
+  app.add_option("-t,--t-end", t_end, "end time (overrides the scene's t_end)");
+  app.add_option("-i,--integrator", integrator, "cvode-bdf, arkode-erk, fixed-erk or fixed-bdf");
+  app.add_option("--rtol", rtol, "relative tolerance");
+  app.add_option("--atol", atol, "absolute tolerance");
+  app.add_option("--max-steps", max_steps, "most integrator steps");
+  app.add_flag("-q,--quiet", quiet, "no options or progress lines");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    mb::Scene scene = mb::read_scene(scene_path);
+    if (t_end) {
+      if (!(*t_end > 0)) throw fmbd::InputError(fmbd::msg("--t-end: expected a positive time, found ", *t_end));
+      scene.t_end = *t_end;
+    }
+    if (!integrator.empty()) scene.integrator.method = mb::method_from_name(integrator);
+    if (rtol) {
+      if (!(*rtol > 0)) throw fmbd::InputError(fmbd::msg("--rtol: expected a positive number, found ", *rtol));
+      scene.integrator.rtol = *rtol;
+    }
+    if (atol) {
+      if (!(*atol > 0)) throw fmbd::InputError(fmbd::msg("--atol: expected a positive number, found ", *atol));
+      scene.integrator.atol = *atol;
+    }
+    if (max_steps) {
+      if (*max_steps <= 0) throw fmbd::InputError(fmbd::msg("--max-steps: expected a positive count, found ", *max_steps));
+      scene.integrator.max_steps = *max_steps;
+    }
+    if (out_path.empty()) out_path = std::filesystem::path(scene_path).stem().string() + ".h5";
+    const std::string csv_path = std::filesystem::path(out_path).replace_extension(".csv").string();
+
+    // Resolved options: on stdout for the text summary, on stderr when stdout carries JSON.
+    std::ostream& info = json ? std::cerr : std::cout;
+    const auto options = mb::resolved_options(scene, linearize ? "" : out_path);
+    if (!quiet) {
+      info << "mbrun: " << (linearize ? "linearize" : "run");
+      for (const auto& [k, v] : options)
+        if (!v.empty() && (!linearize || (k != "output" && k != "integrator" && k != "rtol" && k != "atol")))
+          info << "\n  " << k << ": " << v;
+      info << std::endl;
+    }
+    const mb::System sys = mb::build_scene_system(scene);
+
+    if (linearize) {
+      const mb::Linearization lin = mb::linearize(sys, mb::initial_state(sys), scene.linearize_inputs);
+      if (json) {
+        auto j = mb::linearization_json(sys, lin);
+        j["options"] = options;
+        std::cout << j.dump(2) << std::endl;
+      } else {
+        std::cout << mb::linearization_text(sys, lin);
+      }
+      return 0;
+    }
+
+    auto progress = [&](double t, double te) {
+      if (!quiet) std::cerr << "mbrun: t = " << t << " / " << te << " (" << static_cast<int>(100 * t / te) << "%)" << std::endl;
+    };
+    const mb::RunReport rep = mb::run_scene(sys, scene, progress);
+    auto attrs = options;
+    attrs["terms"] = rep.terms;
+    mb::write_history_hdf5(out_path, rep.history, scene.units, rep.result.complete, rep.result.message, attrs);
+    if (csv) mb::write_history_csv(csv_path, rep.history, rep.result.complete);
+    if (json) {
+      auto j = mb::summary_json(scene, rep);
+      j["options"] = options;
+      j["output"] = out_path;
+      if (csv) j["csv"] = csv_path;
+      std::cout << j.dump(2) << std::endl;
+    } else {
+      std::cout << mb::summary_text(scene, rep) << "  written: " << out_path << (csv ? ", " + csv_path : "") << "\n";
+    }
+    if (!rep.result.complete) {
+      std::cerr << "mbrun: error: the run stopped early: " << rep.result.message << " (partial output written, complete = 0)"
+                << std::endl;
+      return 2;
+    }
+  } catch (const std::exception& e) {
+    std::string m = e.what();
+    for (char& c : m)
+      if (c == '\n') c = ' ';
+    std::cerr << "mbrun: error: " << m << std::endl;
+    return 1;
+  }
+  return 0;
+}
