@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numeric>
 
@@ -16,6 +17,11 @@ namespace fmbd::fem {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
+// Rigid-free models: keep the automatic shift unless it lies more than this
+// many lambda_1 below zero (then refactorise at -0.01 lambda_1).
+constexpr double kFarShift = 1e3;
+// Cutoff growth: ask for this many times the predicted count (plus a few).
+constexpr double kCountMargin = 1.15;
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -84,7 +90,8 @@ RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma
   using BOp = Spectra::SparseSymMatProd<double>;
   BOp bop(M);
   const int n = static_cast<int>(M.rows());
-  const int ncv = std::min(n, std::max(2 * nev + 1, nev + 20));
+  const double f_exp = std::getenv("FMBD_NCV_FACTOR") ? std::atof(std::getenv("FMBD_NCV_FACTOR")) : 1.0;  // EXPERIMENT
+  const int ncv = std::min(n, std::max(nev + 1 + static_cast<int>(f_exp * nev), nev + 20));
   if (req.progress) req.progress(msg("Lanczos: ", nev, " eigenpairs, ", ncv, " basis vectors"));
   Spectra::SymGEigsShiftSolver<ShiftInvertOp, BOp, Spectra::GEigsMode::ShiftInvert> solver(op, bop, nev, ncv, sigma);
   solver.init();
@@ -108,6 +115,34 @@ RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma
     sorted.X.col(k) = out.X.col(idx[k]);
   }
   return sorted;
+}
+
+// Elastic modes below lambda_cut predicted from the ascending pairs found
+// (the first `rigid` are rigid): the counting function N(lambda) = c lambda^p,
+// fitted by least squares in log-log over the elastic pairs,
+// extrapolated to lambda_cut. Weyl's law gives p = 1/4 for beam bending, 1/2
+// for plate bending, 1 for membranes; shells mix them, so p is measured and
+// clamped to that range. (The slope of the upper pairs alone overshoots: on the
+// SRMS tube it predicts 2.5 times the modes below 1000 Hz from those below 280.)
+int predicted_count_below(const Eigen::VectorXd& lambda, int rigid, double lambda_cut) {
+  const int m = static_cast<int>(lambda.size()) - rigid;
+  if (m < 4 || lambda(rigid) <= 0) return 2 * std::max(m, 1);
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int cnt = 0;
+  for (int j = 0; j < m; ++j) {
+    const double x = std::log(lambda(rigid + j)), y = std::log(j + 1.0);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    ++cnt;
+  }
+  const double var = sxx - sx * sx / cnt;
+  double p = var > 0 ? (sxy - sx * sy / cnt) / var : 1.0;
+  if (!std::isfinite(p)) p = 1.0;
+  p = std::clamp(p, 0.25, 1.0);
+  const double predicted = m * std::pow(lambda_cut / lambda(rigid + m - 1), p);
+  return static_cast<int>(std::ceil(std::min(predicted, 1e9)));
 }
 
 // Dense fallback for tiny problems where Lanczos needs more vectors than DOFs.
@@ -191,15 +226,27 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
       }
     }
     run(nev);
-    if (req.shift == 0 && rigid == 0 && raw.lambda(0) > 0 && std::abs(sigma) > 0.5 * raw.lambda(0)) {
-      sigma = -0.01 * raw.lambda(0);  // the scale estimate was far too high: converge faster
+    // Without rigid modes the scale estimate usually puts sigma some tens of
+    // lambda_1 below zero. That costs Lanczos nothing measurable (the 20 lowest
+    // modes of the SRMS shell tube converge in the same number of solves at
+    // sigma = -38 lambda_1 as at -0.01 lambda_1; tools/bench/README.md), while
+    // moving it costs a second factorisation: move it only when it is far off.
+    if (req.shift == 0 && rigid == 0 && raw.lambda(0) > 0 && std::abs(sigma) > kFarShift * raw.lambda(0)) {
+      sigma = -0.01 * raw.lambda(0);
       run(nev);
     }
-    // Cutoff: grow the request until the highest pair found lies above it.
+    // Cutoff: grow the request until the highest pair found lies above it,
+    // sizing each new request by the count the pairs found so far predict
+    // (Spectra cannot extend a converged basis, so each growth restarts).
     while (lambda_cut > 0 && raw.lambda(raw.lambda.size() - 1) < lambda_cut && nev < n - 1 &&
            nev - rigid - extra < cap) {
-      nev = std::min(n - 1, 2 * nev);
-      if (req.progress) req.progress(msg("cutoff ", req.cutoff_hz, " Hz not reached; asking for ", nev, " pairs"));
+      const int predicted = predicted_count_below(raw.lambda, rigid, lambda_cut);
+      const int grown = rigid + extra + static_cast<int>(std::ceil(kCountMargin * predicted)) + 5;
+      nev = std::min(n - 1, std::max(grown, static_cast<int>(std::ceil(1.5 * nev))));
+      if (req.progress)
+        req.progress(msg("cutoff ", req.cutoff_hz, " Hz not reached (highest pair ",
+                         std::sqrt(std::max(0.0, raw.lambda(raw.lambda.size() - 1))) / kTwoPi, " Hz); ",
+                         predicted, " elastic modes predicted below it; asking for ", nev, " pairs"));
       run(nev);
     }
   }

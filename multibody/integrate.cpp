@@ -85,20 +85,20 @@ const char* method_name(Method m) {
     case Method::CvodeBdf: return "cvode-bdf";
     case Method::ArkodeErk: return "arkode-erk";
     case Method::FixedErk: return "fixed-erk";
-    case Method::FixedBdf: return "fixed-bdf";
+    case Method::FixedDirk: return "fixed-dirk";
   }
   return "?";
 }
 
 Method method_from_name(const std::string& n) {
-  for (Method m : {Method::CvodeBdf, Method::ArkodeErk, Method::FixedErk, Method::FixedBdf})
+  for (Method m : {Method::CvodeBdf, Method::ArkodeErk, Method::FixedErk, Method::FixedDirk})
     if (n == method_name(m)) return m;
-  throw InputError(msg("integrator: expected one of cvode-bdf, arkode-erk, fixed-erk, fixed-bdf, found '", n, "'"));
+  throw InputError(msg("integrator: expected one of cvode-bdf, arkode-erk, fixed-erk, fixed-dirk, found '", n, "'"));
 }
 
 RunResult integrate(const System& sys, const State& x0, double t_end, const IntegratorOptions& opt,
                     const std::vector<double>& sample_times, const SampleCallback& on_sample) {
-  const bool fixed = opt.method == Method::FixedErk || opt.method == Method::FixedBdf;
+  const bool fixed = opt.method == Method::FixedErk || opt.method == Method::FixedDirk;
   if (fixed && !(opt.step > 0)) throw InputError(msg("integrator ", method_name(opt.method), ": expected step > 0"));
   if (!fixed && !(opt.rtol > 0 && opt.atol > 0))
     throw InputError(msg("integrator ", method_name(opt.method), ": expected rtol > 0 and atol > 0, found ", opt.rtol,
@@ -129,7 +129,7 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
       st.omega_max = 0;
     }
   }
-  if (opt.method == Method::CvodeBdf || opt.method == Method::FixedBdf) {
+  if (opt.method == Method::CvodeBdf) {
     S.cvode = true;
     S.mem = CVodeCreate(CV_BDF, S.ctx);
     check_flag(CVodeInit(S.mem, rhs, x0.t, S.y), "CVodeInit");
@@ -139,30 +139,29 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
     check_flag(CVodeSetLinearSolver(S.mem, S.LS, S.A), "CVodeSetLinearSolver");  // difference-quotient Jacobian
     check_flag(CVodeSetMaxNumSteps(S.mem, opt.max_steps), "CVodeSetMaxNumSteps");
     check_flag(CVodeSetStopTime(S.mem, t_end), "CVodeSetStopTime");
-    if (opt.method == Method::FixedBdf) {
-      // Held at step h: the error test is made inactive by wide tolerances, the
-      // Newton iteration kept tight by a small convergence coefficient.
-      check_flag(CVodeSStolerances(S.mem, 1e3, 1e3), "CVodeSStolerances");
-      check_flag(CVodeSetNonlinConvCoef(S.mem, 1e-13), "CVodeSetNonlinConvCoef");
-      check_flag(CVodeSetMaxNonlinIters(S.mem, 20), "CVodeSetMaxNonlinIters");
-      check_flag(CVodeSetMaxOrd(S.mem, opt.order > 0 ? opt.order : 2), "CVodeSetMaxOrd");
-      check_flag(CVodeSetInitStep(S.mem, opt.step), "CVodeSetInitStep");
-      check_flag(CVodeSetMinStep(S.mem, opt.step * (1 - 1e-12)), "CVodeSetMinStep");
-      check_flag(CVodeSetMaxStep(S.mem, opt.step), "CVodeSetMaxStep");
-    } else {
+    {
       check_flag(CVodeSStolerances(S.mem, opt.rtol, opt.atol), "CVodeSStolerances");
       if (opt.order > 0) check_flag(CVodeSetMaxOrd(S.mem, opt.order), "CVodeSetMaxOrd");
       if (opt.step > 0) check_flag(CVodeSetInitStep(S.mem, opt.step), "CVodeSetInitStep");
       if (opt.max_step > 0) check_flag(CVodeSetMaxStep(S.mem, opt.max_step), "CVodeSetMaxStep");
     }
   } else {
-    S.mem = ARKStepCreate(rhs, nullptr, x0.t, S.y, S.ctx);
+    const bool implicit = opt.method == Method::FixedDirk;
+    S.mem = implicit ? ARKStepCreate(nullptr, rhs, x0.t, S.y, S.ctx) : ARKStepCreate(rhs, nullptr, x0.t, S.y, S.ctx);
     if (!S.mem) throw InternalError("ARKStepCreate failed");
     check_flag(ARKStepSetUserData(S.mem, &c), "ARKStepSetUserData");
     check_flag(ARKStepSetMaxNumSteps(S.mem, opt.max_steps), "ARKStepSetMaxNumSteps");
     check_flag(ARKStepSetStopTime(S.mem, t_end), "ARKStepSetStopTime");
     if (opt.order > 0) check_flag(ARKStepSetOrder(S.mem, opt.order), "ARKStepSetOrder");
-    if (opt.method == Method::FixedErk) {
+    if (implicit) {
+      // Fixed step: no error test; the tolerances only stop the Newton iteration, kept tight.
+      S.A = SUNDenseMatrix(n, n, S.ctx);
+      S.LS = SUNLinSol_Dense(S.y, S.A, S.ctx);
+      check_flag(ARKStepSetLinearSolver(S.mem, S.LS, S.A), "ARKStepSetLinearSolver");
+      check_flag(ARKStepSStolerances(S.mem, 1e-10, 1e-12), "ARKStepSStolerances");
+      check_flag(ARKStepSetMaxNonlinIters(S.mem, 10), "ARKStepSetMaxNonlinIters");
+      check_flag(ARKStepSetFixedStep(S.mem, opt.step), "ARKStepSetFixedStep");
+    } else if (opt.method == Method::FixedErk) {
       check_flag(ARKStepSStolerances(S.mem, 1.0, 1.0), "ARKStepSStolerances");
       check_flag(ARKStepSetFixedStep(S.mem, opt.step), "ARKStepSetFixedStep");
     } else {
@@ -180,6 +179,10 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
   double t = x0.t;
   for (double tout : outs) {
     if (tout <= t) continue;
+    if (opt.land_on_outputs) {
+      if (S.cvode) check_flag(CVodeSetStopTime(S.mem, tout), "CVodeSetStopTime");
+      else check_flag(ARKStepSetStopTime(S.mem, tout), "ARKStepSetStopTime");
+    }
     const int flag = S.cvode ? CVode(S.mem, tout, S.y, &t, CV_NORMAL) : ARKStepEvolve(S.mem, tout, S.y, &t, ARK_NORMAL);
     if (flag < 0) {
       res.complete = false;
@@ -214,7 +217,13 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
     ARKStepGetNumRhsEvals(S.mem, &nfe, &nfi);
     ARKStepGetNumErrTestFails(S.mem, &netf);
     ARKStepGetLastStep(S.mem, &hlast);
-    st.rhs_evaluations = nfe + nfi;
+    if (opt.method == Method::FixedDirk) {
+      ARKStepGetNumJacEvals(S.mem, &nje);
+      ARKStepGetNumLinRhsEvals(S.mem, &nfeLS);
+      ARKStepGetNumNonlinSolvIters(S.mem, &nni);
+      ARKStepGetNumNonlinSolvConvFails(S.mem, &ncf);
+    }
+    st.rhs_evaluations = nfe + nfi + nfeLS;
   }
   st.rejected_steps = netf + ncf;
   st.jacobian_evaluations = nje;

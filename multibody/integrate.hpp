@@ -4,7 +4,8 @@
 //              (finite-difference Jacobian): for stiff sets (cantilever modes)
 //   ArkodeErk  ARKODE explicit Runge-Kutta, adaptive (default order 4, `order` 2..8)
 //   FixedErk   ARKODE explicit Runge-Kutta with a fixed step (`step`, `order`)
-//   FixedBdf   CVODE BDF held at a fixed step with max order `order` (1..5)
+//   FixedDirk  ARKODE diagonally implicit Runge-Kutta, fixed step (`order` 2..5,
+//              default 2), Newton with the dense solver: the fixed-step implicit option
 // Error control on rtol and atol (adaptive ones). Quaternions are normalised
 // at every output. A numerical failure (singular mass matrix, NaN) stops the
 // run: the result says when, why and holds the last good state.
@@ -16,7 +17,7 @@
 
 namespace fmbd::multibody {
 
-enum class Method { CvodeBdf, ArkodeErk, FixedErk, FixedBdf };
+enum class Method { CvodeBdf, ArkodeErk, FixedErk, FixedDirk };
 
 struct IntegratorOptions {
   Method method = Method::CvodeBdf;
@@ -26,6 +27,9 @@ struct IntegratorOptions {
   double max_step = 0;    ///< 0 = unlimited
   int order = 0;          ///< 0 = method default
   long max_steps = 10000000;
+  /// Step exactly to every sample time (the outputs carry the integrator's
+  /// accuracy); false = interpolate (cheaper for dense sampling, lower order).
+  bool land_on_outputs = true;
 };
 
 struct IntegratorStats {
@@ -51,7 +55,7 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
                     const std::vector<double>& sample_times = {}, const SampleCallback& on_sample = {});
 
 const char* method_name(Method m);
-/// "cvode-bdf", "arkode-erk", "fixed-erk", "fixed-bdf"; throws InputError otherwise.
+/// "cvode-bdf", "arkode-erk", "fixed-erk", "fixed-dirk"; throws InputError otherwise.
 Method method_from_name(const std::string& name);
 
 }  // namespace fmbd::multibody

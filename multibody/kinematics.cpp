@@ -237,25 +237,21 @@ void update_kinematics(const System& sys, Workspace& ws, double t, const VectorX
     }
     return;
   }
-  // q + eps q_dot: the eps part of J is dJ/dt along the motion.
+  // J from a double pass over the unit velocities; Jdot u from a dual pass
+  // with q + eps q_dot and the single column u (the eps part of J u at fixed u).
+  const auto pr = propagate<double>(sys, q, MatrixXd::Identity(nv, nv));
   Eigen::Matrix<Dual, Eigen::Dynamic, 1> qd(q.size());
   for (int k = 0; k < q.size(); ++k) qd(k) = Dual(q(k), ws.q_dot(k));
-  const Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> Ud =
-      MatrixXd::Identity(nv, nv).cast<Dual>();
-  const auto pr = propagate<Dual>(sys, qd, Ud);
-  auto val = [](const auto& A) {
-    return A.unaryExpr([](const Dual& d) { return d.a; }).eval();
-  };
-  auto der = [](const auto& A) {
-    return A.unaryExpr([](const Dual& d) { return d.b; }).eval();
-  };
+  const Eigen::Matrix<Dual, Eigen::Dynamic, Eigen::Dynamic> ud = u.cast<Dual>();
+  const auto pd = propagate<Dual>(sys, qd, ud);
   for (int i = 0; i < nb; ++i) {
-    const MatrixXd W = val(pr.W[i]), V = val(pr.V[i]);
-    fill(i, val(pr.R_WB[i]), val(pr.p_WB[i]), W, V);
+    fill(i, pr.R_WB[i], pr.p_WB[i], pr.W[i], pr.V[i]);
     VectorXd& b = ws.Jdot_u[i];
     b.setZero(6 + sys.bodies[i].nm);
-    b.head<3>() = der(pr.V[i]) * u;
-    b.segment<3>(3) = der(pr.W[i]) * u;
+    for (int r = 0; r < 3; ++r) {
+      b(r) = pd.V[i](r, 0).b;
+      b(3 + r) = pd.W[i](r, 0).b;
+    }
   }
 }
 

@@ -14,8 +14,8 @@
 //  - rigid mass, centre and inertia about q equal to direct sums over the
 //    model's elements and concentrated masses (to round-off);
 //  - two algorithms: the skew part of M_i is [h_i]x and tr P_ik / 2 is mu_ik,
-//    where h and mu come from the mass matrix and M, P from quadrature (equal
-//    up to the rotary terms, which a slender section makes negligible).
+//    where h and mu come from the mass matrix and M, P from quadrature, once
+//    the mass matrix's rotary part (computed exactly here) is taken out.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -26,6 +26,9 @@
 #include <vector>
 
 #include "fem/assembly.hpp"
+#include "fem/constraints.hpp"
+#include "fem/eigensolver.hpp"
+#include "modes/modal_integrals.hpp"
 #include "modes/mode_set.hpp"
 #include "uniform_beam.hpp"
 
@@ -37,7 +40,7 @@ using namespace uniform_beam;
 constexpr double kClosedFormTol = 1e-4;   // relative to m (Y, P) or sqrt(m) L (M), 200 elements, issue 4
 constexpr double kFrequencyTol = 1e-4;    // axial and torsion frequencies, 200 linear elements
 constexpr double kRoundoffTol = 1e-12;    // rigid totals vs direct sums, relative
-constexpr double kRotaryTol = 1e-6;       // quadrature vs mass matrix: rotary terms of Iz/A = 1e-8 neglected
+constexpr double kTwoAlgorithmsTol = 1e-10;  // quadrature vs mass matrix, rotary part removed exactly
 constexpr double kVanishTol = 1e-10;      // torsion's translational integrals
 constexpr int kElements = 200;
 
@@ -152,8 +155,9 @@ TEST(ModalIntegrals, AxialAndTorsionModesMatchClosedForms) {
   for (int i = 0; i < d.num_modes(); ++i) {
     if (c[i].kind == Kind::Axial && axial < 0) axial = i;
     if (c[i].kind == Kind::Torsion && torsion < 0) torsion = i;
-    // Bending modes 1-2 only: rotary inertia (r2 lambda^2) stays below 3e-5 there.
-    if ((c[i].kind == Kind::BendXY || c[i].kind == Kind::BendXZ) && c[i].n <= 2) use.push_back(i);
+    // Low bending modes only: the closed forms leave out rotary inertia, which
+    // moves mode n by about (I/A) lambda_n^2 = 2e-5 (x-y, n = 2; x-z, n = 1).
+    if ((c[i].kind == Kind::BendXY && c[i].n <= 2) || (c[i].kind == Kind::BendXZ && c[i].n == 1)) use.push_back(i);
   }
   ASSERT_GE(axial, 0) << "no axial mode among the first 28";
   ASSERT_GE(torsion, 0) << "no torsion mode among the first 28";
@@ -323,24 +327,67 @@ TEST(ModalIntegrals, RigidMassCentreAndInertiaEqualTheModelTotals) {
   }
 }
 
-TEST(ModalIntegrals, QuadratureAgreesWithTheMassMatrixUpToRotaryTerms) {
-  // No inertia on the masses and a slender section (Iz/A = 1e-8): the rotary
-  // terms that M holds and the quadrature leaves out are then below 1e-7.
-  const Assembly3D a = linked_model(false, 1e-8);
+// The rotary part of the mass matrix, exactly: Euler-Bernoulli beam mass is
+// rho A M_t + rho I M_r (section and torsion terms linear in Iy, Iz), so
+// M(Iy, Iz doubled) - M is the beams' rotary part; the masses add I_c.
+fem::SparseMatrix rotary_mass(const fem::Model& model, fem::MassFormulation form) {
+  fem::Model doubled = model;
+  doubled.masses.clear();
+  fem::Model single = doubled;
+  for (auto& set : doubled.sets) {
+    set.beam.Iy *= 2;
+    set.beam.Iz *= 2;
+    set.beam.J *= 2;
+  }
+  std::vector<fem::PointMass> inertias;
+  for (const auto& pm : model.masses) {
+    fem::PointMass r = pm;
+    r.M.setZero();  // I_c = (M about the node) - (the same mass without I_c)
+    const Vec3 c(pm.M(4, 2) / pm.M(0, 0), pm.M(2, 3) / pm.M(0, 0), pm.M(0, 4) / pm.M(0, 0));
+    r.M = pm.M - fem::point_mass_matrix(pm.M(0, 0), Mat3::Zero(), c);
+    inertias.push_back(r);
+  }
+  return fem::SparseMatrix(fem::assemble(doubled, form).M - fem::assemble(single, form).M +
+                           fem::assemble_point_masses(model, inertias));
+}
+
+TEST(ModalIntegrals, QuadratureAgreesWithTheMassMatrixBesideTheRotaryTerms) {
+  // Two algorithms for the same integrals of the linked model's free-free
+  // modes: h and mu from the mass matrix (rotary terms included) against
+  // M_i and P_ik by element quadrature (rotary terms left out):
+  //   vee(M_i - M_i^T) = int rho x phi_i dm = h_i - R^T M_rot phi_i,
+  //   tr(P_ik) / 2     = int phi_i . phi_k dm = mu_ik - phi_i^T M_rot phi_k.
+  const Assembly3D a = linked_model(true, 1e-6);
   for (auto form : {fem::MassFormulation::Consistent, fem::MassFormulation::Lumped}) {
-    const ModeSetResult res = free_free(a.model, 10, form);
-    const ModalData& d = res.data;
+    const fem::SystemMatrices KM = fem::assemble(a.model, form);
+    const fem::Reduction red = fem::build_reduction(a.model, {});
+    fem::EigenRequest req;
+    req.num_modes = 10;
+    req.expected_rigid = red.expected_rigid_modes;
+    const fem::EigenSolution sol = fem::solve_eigen(fem::SparseMatrix(red.T.transpose() * KM.K * red.T),
+                                                    fem::SparseMatrix(red.T.transpose() * KM.M * red.T), req);
+    const Eigen::MatrixXd Phi = red.T * sol.modes;
+    ModalData d;
+    compute_modal_integrals(a.model, KM.K, KM.M, form, Phi, 0, d);
+    const fem::SparseMatrix Mrot = rotary_mass(a.model, form);
+    const Eigen::MatrixXd h_rot = Phi.transpose() * (Mrot * fem::rigid_body_modes(a.model, a.xq)).rightCols(3);
+    const Eigen::MatrixXd mu_rot = Phi.transpose() * (Mrot * Phi);
     const double scale_h = std::sqrt(d.mass * d.I_q.trace());
-    double eh = 0, emu = 0;
+    double eh = 0, emu = 0, rot = 0;
     for (int i = 0; i < d.num_modes(); ++i) {
       const Mat3 S = d.M[i] - d.M[i].transpose();  // = [int rho x phi_i dm]x
-      eh = std::max(eh, (Vec3(S(2, 1), S(0, 2), S(1, 0)) - Vec3(d.h.row(i))).norm() / scale_h);
-      for (int k = 0; k < d.num_modes(); ++k) emu = std::max(emu, std::abs(0.5 * d.P[i][k].trace() - d.modal_mass(i, k)));
+      const Vec3 h_quad(S(2, 1), S(0, 2), S(1, 0));
+      eh = std::max(eh, (h_quad - (Vec3(d.h.row(i)) - Vec3(h_rot.row(i)))).norm() / scale_h);
+      rot = std::max(rot, mu_rot(i, i));
+      for (int k = 0; k < d.num_modes(); ++k)
+        emu = std::max(emu, std::abs(0.5 * d.P[i][k].trace() - (d.modal_mass(i, k) - mu_rot(i, k))));
     }
-    EXPECT_LT(eh, kRotaryTol);
-    EXPECT_LT(emu, kRotaryTol);
-    std::printf("  %s: |vee(M_i - M_i^T) - h_i| / sqrt(m tr I_q) %.1e, |tr P_ik / 2 - mu_ik| %.1e\n",
-                form == fem::MassFormulation::Lumped ? "lumped    " : "consistent", eh, emu);
+    EXPECT_LT(eh, kTwoAlgorithmsTol);
+    EXPECT_LT(emu, kTwoAlgorithmsTol);
+    EXPECT_GT(rot, 1e3 * kTwoAlgorithmsTol) << "the rotary share should be visible, or the test shows nothing";
+    std::printf("  %s: |vee(M_i - M_i^T) - h_i + h_rot| / sqrt(m tr I_q) %.1e, |tr P_ik / 2 - mu_ik + mu_rot| "
+                "%.1e (largest rotary share of mu_ii %.1e)\n",
+                form == fem::MassFormulation::Lumped ? "lumped    " : "consistent", eh, emu, rot);
   }
 }
 

@@ -13,6 +13,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -33,13 +34,13 @@ constexpr double kOrthogonalTol = 1e-8;   // momentum coefficients that vanish b
 constexpr int kElements = 200;
 constexpr int kModes = 12;  // holds the first six x-y and five x-z bending modes
 
-struct Run {
+struct BeamRun {
   fem::Model model;
   ModeSetResult res;
 };
 
-Run run(const ModeSetSpec& set, const JointSpec& joint, std::vector<AugmentationSpec> aug = {}) {
-  Run r{straight_beam(kElements), {}};
+BeamRun solve_set(const ModeSetSpec& set, const JointSpec& joint, std::vector<AugmentationSpec> aug = {}) {
+  BeamRun r{straight_beam(kElements), {}};
   ComponentSpec spec = beam_spec(kElements + 1, joint);
   ModeSetSpec s = set;
   s.augmentation = std::move(aug);
@@ -58,7 +59,7 @@ std::vector<int> xy_modes(const ModalData& d) {
 }
 
 TEST(ModeSetCantilever, MomentumCoefficientsTipValuesAndHughesSumsMatchTheClosedForm) {
-  const Run r = run(mode_set("cantilever", kModes, {{"root", fixed()}}), revolute_z());
+  const BeamRun r = solve_set(mode_set("cantilever", kModes, {{"root", fixed()}}), revolute_z());
   const ModalData& d = r.res.data;
   ASSERT_EQ(d.num_modes(), kModes);
   const std::vector<int> xy = xy_modes(d);
@@ -114,8 +115,8 @@ TEST(ModeSetCantilever, MomentumCoefficientsTipValuesAndHughesSumsMatchTheClosed
 }
 
 TEST(ModeSetPinned, AngularMomentumAboutThePinVanishes) {
-  const Run cant = run(mode_set("cantilever", kModes, {{"root", fixed()}}), revolute_z());
-  const Run pin = run(mode_set("pinned", kModes, {{"root", pinned_z()}}), revolute_z());
+  const BeamRun cant = solve_set(mode_set("cantilever", kModes, {{"root", fixed()}}), revolute_z());
+  const BeamRun pin = solve_set(mode_set("pinned", kModes, {{"root", pinned_z()}}), revolute_z());
   const ModalData& c = cant.res.data;
   const ModalData& p = pin.res.data;
   EXPECT_EQ(pin.res.report.rigid_frequency_hz.size(), 1);
@@ -139,7 +140,7 @@ TEST(ModeSetPinned, AngularMomentumAboutThePinVanishes) {
 TEST(ModeSetFreeFree, ModesCarryNoLinearOrAngularMomentum) {
   JointSpec free_joint;
   free_joint.type = "free";
-  const Run r = run(mode_set("free-free", 10, {}), free_joint);
+  const BeamRun r = solve_set(mode_set("free-free", 10, {}), free_joint);
   const ModalData& d = r.res.data;
   EXPECT_EQ(r.res.report.rigid_frequency_hz.size(), 6);
   ASSERT_EQ(d.num_modes(), 10);
@@ -163,7 +164,7 @@ TEST(ModeSetAugmented, PinnedModesWithEndMassDecoupleRigidAndElasticMotion) {
   AugmentationSpec a;
   a.interface = "tip";
   a.M = fem::point_mass_matrix(kMe, Mat3::Zero(), Vec3::Zero());
-  const Run r = run(mode_set("pinned-augmented", kModes, {{"root", pinned_z()}}), revolute_z(), {a});
+  const BeamRun r = solve_set(mode_set("pinned-augmented", kModes, {{"root", pinned_z()}}), revolute_z(), {a});
   const ModalData& d = r.res.data;
   const int nm = d.num_modes();
   ASSERT_EQ(nm, kModes);

@@ -172,7 +172,9 @@ TEST_F(GenmodesTest, CutoffThatKeepsNoModeExitsNonzeroWithoutFile) {
   const Result r = run("'" + (dir_ / "bad_cutoff.yaml").string() + "' -o '" + out.string() + "'");
   EXPECT_NE(r.status, 0);
   EXPECT_THAT(r.err, HasSubstr("no elastic mode below the cutoff"));
-  if (fs::exists(out)) EXPECT_TRUE(fs::is_empty(out));
+  if (fs::exists(out)) {
+    EXPECT_TRUE(fs::is_empty(out));
+  }
 }
 
 }  // namespace

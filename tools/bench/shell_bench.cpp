@@ -103,6 +103,7 @@ const Request kRequests[] = {{"modes20", 20, 0.0}, {"cutoff1000Hz", 0, 1000.0}};
 
 // --spec=PATH, else the spec beside this source file (CMake compiles it by its full path).
 std::string g_spec_path;
+double g_shift = 0;  // --shift=SIGMA: a fixed shift for the eigen stage (experiments); 0: automatic
 std::string default_spec_path() {
   const std::string here = __FILE__, tail = "tools/bench/shell_bench.cpp";
   const std::string root = here.size() > tail.size() ? here.substr(0, here.size() - tail.size()) : "";
@@ -164,6 +165,7 @@ void BM_ShellTube(benchmark::State& state, MeshSize size, Request request) {
       req.num_modes = request.num_modes;
       req.cutoff_hz = request.cutoff_hz;
       req.expected_rigid = red.expected_rigid_modes;
+      req.shift = g_shift;
       req.progress = [](const std::string& s) { std::cerr << "  " << s << "\n"; };
       double sigma = 0;
       row.eigen = run_stage([&] {
@@ -266,6 +268,8 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a.rfind("--spec=", 0) == 0)
       g_spec_path = a.substr(7);
+    else if (a.rfind("--shift=", 0) == 0)
+      g_shift = std::stod(a.substr(8));
     else
       argv[kept++] = argv[i];
   }
