@@ -21,7 +21,10 @@ constexpr double kTwoPi = 6.283185307179586;
 // many lambda_1 below zero (then refactorise at -0.01 lambda_1).
 constexpr double kFarShift = 1e3;
 // Cutoff growth: ask for this many times the predicted count (plus a few).
-constexpr double kCountMargin = 1.15;
+constexpr double kCountMargin = 1.1;
+// ... and at most this many times the previous request: the dense Lanczos work
+// grows as the square of the basis, so overshooting costs more than a round.
+constexpr int kMaxGrowth = 3;
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -119,17 +122,18 @@ RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma
 
 // Elastic modes below lambda_cut predicted from the ascending pairs found
 // (the first `rigid` are rigid): the counting function N(lambda) = c lambda^p,
-// fitted by least squares in log-log over the elastic pairs,
+// fitted by least squares in log-log over the upper half of the elastic pairs,
 // extrapolated to lambda_cut. Weyl's law gives p = 1/4 for beam bending, 1/2
 // for plate bending, 1 for membranes; shells mix them, so p is measured and
-// clamped to that range. (The slope of the upper pairs alone overshoots: on the
-// SRMS tube it predicts 2.5 times the modes below 1000 Hz from those below 280.)
+// clamped. The density of a shell's spectrum grows with frequency (ovalling
+// modes join the beam-like ones), so the local slope of the upper pairs is
+// used; far from the cutoff it overshoots, so the caller limits each growth.
 int predicted_count_below(const Eigen::VectorXd& lambda, int rigid, double lambda_cut) {
   const int m = static_cast<int>(lambda.size()) - rigid;
   if (m < 4 || lambda(rigid) <= 0) return 2 * std::max(m, 1);
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int cnt = 0;
-  for (int j = 0; j < m; ++j) {
+  for (int j = m / 2; j < m; ++j) {
     const double x = std::log(lambda(rigid + j)), y = std::log(j + 1.0);
     sx += x;
     sy += y;
@@ -140,7 +144,7 @@ int predicted_count_below(const Eigen::VectorXd& lambda, int rigid, double lambd
   const double var = sxx - sx * sx / cnt;
   double p = var > 0 ? (sxy - sx * sy / cnt) / var : 1.0;
   if (!std::isfinite(p)) p = 1.0;
-  p = std::clamp(p, 0.25, 1.0);
+  p = std::clamp(p, 0.25, 1.5);
   const double predicted = m * std::pow(lambda_cut / lambda(rigid + m - 1), p);
   return static_cast<int>(std::ceil(std::min(predicted, 1e9)));
 }
@@ -242,7 +246,7 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
            nev - rigid - extra < cap) {
       const int predicted = predicted_count_below(raw.lambda, rigid, lambda_cut);
       const int grown = rigid + extra + static_cast<int>(std::ceil(kCountMargin * predicted)) + 5;
-      nev = std::min(n - 1, std::max(grown, static_cast<int>(std::ceil(1.5 * nev))));
+      nev = std::min({n - 1, kMaxGrowth * nev, std::max(grown, static_cast<int>(std::ceil(1.5 * nev)))});
       if (req.progress)
         req.progress(msg("cutoff ", req.cutoff_hz, " Hz not reached (highest pair ",
                          std::sqrt(std::max(0.0, raw.lambda(raw.lambda.size() - 1))) / kTwoPi, " Hz); ",

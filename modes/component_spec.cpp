@@ -390,7 +390,13 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (const YAML::Node mo = root["mesh_options"]) {
     s.only(mo, "mesh_options", {"element_size", "recombine", "parameters"});
     if (mo["element_size"]) spec.mesh_options.element_size = s.positive(mo["element_size"], "mesh_options.element_size");
-    if (mo["recombine"]) spec.mesh_options.recombine = mo["recombine"].as<bool>();
+    if (mo["recombine"]) {
+      try {
+        spec.mesh_options.recombine = mo["recombine"].as<bool>();
+      } catch (const YAML::Exception&) {
+        s.fail(mo["recombine"], msg("mesh_options.recombine: expected true or false, got '", Spec::dump(mo["recombine"]), "'"));
+      }
+    }
     if (const YAML::Node p = mo["parameters"]) {
       if (!p.IsMap()) s.fail(p, "mesh_options.parameters: expected a map name: value");
       for (const auto& kv : p)

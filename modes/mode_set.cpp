@@ -90,7 +90,13 @@ void check_joint_match(const ComponentSpec& spec, const ModeSetSpec& set, ModeSe
 
 int interface_node(const fem::Model& model, const InterfaceSpec& i) {
   if (!i.node.group.empty()) {
-    const auto& nodes = model.node_set(i.node.group);
+    const std::vector<int>* found = nullptr;
+    try {
+      found = &model.node_set(i.node.group);
+    } catch (const InputError& e) {
+      throw InputError(msg("interface '", i.name, "': ", e.what()));
+    }
+    const auto& nodes = *found;
     if (nodes.size() != 1)
       throw InputError(msg(model.source, ": interface '", i.name, "': Physical group '", i.node.group, "' has ",
                            nodes.size(), " nodes, expected exactly one"));
@@ -160,6 +166,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       if (r.interface == a.interface) {
         r.augmented = true;
         r.augmentation = a.M;
+        d.attributes["augmentation_" + a.interface] = a.description;
       }
   }
   const fem::SparseMatrix Maug = aug.empty() ? KM.M : fem::SparseMatrix(KM.M + fem::assemble_point_masses(model, aug));
@@ -173,7 +180,14 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   req.progress = progress;
   req.dof_label = [&](int i) { return fem::dof_label(model, red.reduced_to_full[i]); };
   auto t0 = std::chrono::steady_clock::now();
-  const fem::EigenSolution sol = fem::solve_eigen(Kr, Mr, req);
+  fem::EigenSolution sol;
+  try {
+    sol = fem::solve_eigen(Kr, Mr, req);
+  } catch (const InputError& e) {
+    throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': ", e.what()));
+  } catch (const NumericalError& e) {
+    throw NumericalError(msg(spec.path, ": mode set '", set.name, "': ", e.what()));
+  }
   rep.seconds_eigen = seconds_since(t0);
   rep.warnings.insert(rep.warnings.end(), sol.warnings.begin(), sol.warnings.end());
   rep.frequency_hz = sol.frequency_hz();

@@ -214,10 +214,16 @@ struct TermReport {
   std::string text() const;  ///< one line per body
 };
 
-/// Threshold for `auto` first-order terms: the first-order terms of a body are
-/// "not negligible" when max_i ||M_i||_F / (||I_qR||_F / L_c) or
-/// max_ik |Y_ik| / (m) (scaled by the modal normalisation) exceeds this.
-constexpr double kFirstOrderAutoThreshold = 1e-6;
+/// Threshold for `auto` first-order terms (paper Secs. IV.A and VI, guideline 3).
+/// With A the span of the rotation axes of the body's chain to ground (at the
+/// initial state), the terms are kept when the chain rotates about two or more
+/// non-parallel directions AND the modes are non-planar with respect to A:
+///   max_i |A^T (M_i + M_i^T) A| / sqrt(|I_q| mu_ii)  or
+///   max_ik |A^T Y_ik| / sqrt(mu_ii mu_kk)
+/// exceeds this value. Both ratios are dimensionless (the modal mass carries
+/// the normalisation); 1e-3 means a first-order inertia change below 0.1% of
+/// the rigid inertia per unit of modal amplitude is treated as negligible.
+constexpr double kFirstOrderAutoThreshold = 1e-3;
 
 struct System {
   std::vector<BodyModel> bodies;   ///< tree order: bodies[i].parent < i

@@ -91,12 +91,15 @@ class ComponentSpecTest : public ::testing::Test {
     for (const auto& l : lines) out << l << "\n";
     return path;
   }
-  // The InputError message of reading the spec (empty when it reads).
+  // The InputError message of reading the spec (empty when it reads). Any
+  // other exception is a bug (the CLI would print it without file or field).
   std::string error(int line, const std::string& text) {
     try {
       read_component_spec(write(line, text));
     } catch (const InputError& e) {
       return e.what();
+    } catch (const std::exception& e) {
+      return std::string("not an InputError: ") + e.what();
     }
     return "";
   }
@@ -294,7 +297,7 @@ TEST_F(ComponentSpecTest, InterfaceNodeNotInTheMeshIsRefused) {
 }
 
 TEST_F(ComponentSpecTest, CutoffThatKeepsNoModeIsRefused) {
-  // The first pinned-free mode of this beam is near 2.5 Hz.
+  // The lowest elastic mode of this set (x-z bending, clamped there) is near 0.56 Hz.
   const std::string e = compute_error(18, "    cutoff_hz: 0.001", "pinned");
   EXPECT_THAT(e, HasSubstr("no elastic mode below the cutoff"));
   EXPECT_THAT(e, HasSubstr("mode set 'pinned'"));

@@ -337,13 +337,12 @@ fem::SparseMatrix rotary_mass(const fem::Model& model, fem::MassFormulation form
   for (auto& set : doubled.sets) {
     set.beam.Iy *= 2;
     set.beam.Iz *= 2;
-    set.beam.J *= 2;
   }
   std::vector<fem::PointMass> inertias;
   for (const auto& pm : model.masses) {
     fem::PointMass r = pm;
     r.M.setZero();  // I_c = (M about the node) - (the same mass without I_c)
-    const Vec3 c(pm.M(4, 2) / pm.M(0, 0), pm.M(2, 3) / pm.M(0, 0), pm.M(0, 4) / pm.M(0, 0));
+    const Vec3 c = Vec3(pm.M(5, 1), pm.M(3, 2), pm.M(4, 0)) / pm.M(0, 0);  // lower-left block m [c]x
     r.M = pm.M - fem::point_mass_matrix(pm.M(0, 0), Mat3::Zero(), c);
     inertias.push_back(r);
   }
@@ -373,13 +372,15 @@ TEST(ModalIntegrals, QuadratureAgreesWithTheMassMatrixBesideTheRotaryTerms) {
     const Eigen::MatrixXd h_rot = Phi.transpose() * (Mrot * fem::rigid_body_modes(a.model, a.xq)).rightCols(3);
     const Eigen::MatrixXd mu_rot = Phi.transpose() * (Mrot * Phi);
     const double scale_h = std::sqrt(d.mass * d.I_q.trace());
+    const int nm = static_cast<int>(Phi.cols());
+    ASSERT_EQ(d.M.size(), static_cast<size_t>(nm));
     double eh = 0, emu = 0, rot = 0;
-    for (int i = 0; i < d.num_modes(); ++i) {
+    for (int i = 0; i < nm; ++i) {
       const Mat3 S = d.M[i] - d.M[i].transpose();  // = [int rho x phi_i dm]x
       const Vec3 h_quad(S(2, 1), S(0, 2), S(1, 0));
       eh = std::max(eh, (h_quad - (Vec3(d.h.row(i)) - Vec3(h_rot.row(i)))).norm() / scale_h);
       rot = std::max(rot, mu_rot(i, i));
-      for (int k = 0; k < d.num_modes(); ++k)
+      for (int k = 0; k < nm; ++k)
         emu = std::max(emu, std::abs(0.5 * d.P[i][k].trace() - (d.modal_mass(i, k) - mu_rot(i, k))));
     }
     EXPECT_LT(eh, kTwoAlgorithmsTol);

@@ -71,7 +71,8 @@ TEST(ModeSetCantilever, MomentumCoefficientsTipValuesAndHughesSumsMatchTheClosed
     const double lambda = cantilever_lambda(n);
     const double H_ref = 2.0 / (lambda * lambda);                            // Eq. 31
     const double H_quad = integrate([n](double x) { return x * cantilever_psi(n, x); });  // int x psi dm
-    EXPECT_NEAR(std::abs(H_quad), H_ref, 1e-12) << "closed form of Eq. 31 itself, mode " << n;
+    // Eq. 31 against a quadrature of Eq. 29 (cosh - sinh cancels to ~1e-10 at lambda_5).
+    EXPECT_NEAR(std::abs(H_quad) / H_ref, 1.0, 1e-9) << "closed form of Eq. 31 itself, mode " << n;
     const double eh = std::abs(std::abs(d.h(i, 2)) - H_ref) / H_ref;
     EXPECT_LT(eh, kClosedFormTol) << "mode " << n << ": |b3 . h| = " << std::abs(d.h(i, 2)) << ", 2/lambda^2 = " << H_ref;
     // psi_i(sigma) = +-2 for the mass-normalised cantilever (and so for Eq. 29 itself).

@@ -24,6 +24,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -71,17 +72,27 @@ bool reset_peak() {
   return static_cast<bool>(out);
 }
 
-// A stage's wall time and resident peak.
+// CPU time of the process (all threads): robust where the 2 cores are shared
+// with other work, when wall times are not.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+// A stage's wall time, CPU time and resident peak.
 struct Stage {
   double seconds = 0;
+  double cpu = 0;
   double peak_mib = 0;
 };
 template <class F>
 Stage run_stage(F&& f) {
   reset_peak();
   const auto t0 = Clock::now();
+  const double c0 = cpu_seconds();
   f();
-  return {seconds_since(t0), hwm_mib()};
+  return {seconds_since(t0), cpu_seconds() - c0, hwm_mib()};
 }
 
 // ---- the tube ----------------------------------------------------------------
@@ -220,6 +231,9 @@ void BM_ShellTube(benchmark::State& state, MeshSize size, Request request) {
   state.counters["eigen_s"] = row.eigen.seconds;
   state.counters["floor_s"] = row.floor.seconds;
   state.counters["ratio"] = row.floor.seconds > 0 ? row.eigen.seconds / row.floor.seconds : 0;
+  state.counters["eigen_cpu_s"] = row.eigen.cpu;
+  state.counters["floor_cpu_s"] = row.floor.cpu;
+  state.counters["ratio_cpu"] = row.floor.cpu > 0 ? row.eigen.cpu / row.floor.cpu : 0;
   state.counters["peak_MiB"] = row.maxrss;
   g_rows.push_back(row);
 }
@@ -233,8 +247,8 @@ std::string fmt(double v, int digits = 2) {
 void print_table(std::ostream& out) {
   out << "\n| mesh | request | DOFs (reduced) | nnz K | nnz L | modes (f max Hz) | fact. | solves | restarts "
          "| assembly s (MiB) | reduction s (MiB) | eigen s (MiB) | = factor + Lanczos (solves) s "
-         "| floor s (MiB) | = factor + solves s | eigen / floor | ru_maxrss MiB |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "| floor s (MiB) | = factor + solves s | eigen / floor | CPU s: eigen / floor = ratio | ru_maxrss MiB |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : g_rows) {
     if (!r.error.empty()) {
       out << "| " << r.mesh << " | " << r.request << " | " << r.reduced << " | failed: " << r.error << " |\n";
@@ -247,7 +261,9 @@ void print_table(std::ostream& out) {
         << " (" << fmt(r.eigen.peak_mib, 0) << ") | " << fmt(r.eigen_factor_s) << " + " << fmt(r.eigen_lanczos_s)
         << " (" << fmt(r.eigen_solves_s) << ") | " << fmt(r.floor.seconds) << " (" << fmt(r.floor.peak_mib, 0)
         << ") | " << fmt(r.floor_factor_s) << " + " << fmt(r.floor_solves_s) << " | "
-        << fmt(r.floor.seconds > 0 ? r.eigen.seconds / r.floor.seconds : 0) << " | " << fmt(r.maxrss, 0)
+        << fmt(r.floor.seconds > 0 ? r.eigen.seconds / r.floor.seconds : 0) << " | " << fmt(r.eigen.cpu) << " / "
+        << fmt(r.floor.cpu) << " = " << fmt(r.floor.cpu > 0 ? r.eigen.cpu / r.floor.cpu : 0) << " | "
+        << fmt(r.maxrss, 0)
         << " |\n";
   }
 }

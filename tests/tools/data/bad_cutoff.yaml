@@ -1,4 +1,4 @@
-# genmodes bad input: a cutoff below the first elastic mode (about 2.5 Hz).
+# genmodes bad input: a cutoff below the first elastic mode (x-z bending, about 1.1 Hz).
 body: beam
 units: SI
 mesh: beam.geo

@@ -1,0 +1,419 @@
+// Scene parsing (multibody/scene.hpp) and time profiles (multibody/profiles.hpp).
+// References: the profiles' closed forms written out here, finite differences
+// and quadrature of the values (identities), the parallel-axis theorem, and
+// Euler-angle round trips. Bad input: each error checked with HasSubstr.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "beam_modes.hpp"
+#include "fem/check.hpp"
+#include "modes/modal_file.hpp"
+#include "multibody/profiles.hpp"
+#include "multibody/scene.hpp"
+
+namespace mb = fmbd::multibody;
+using ::testing::HasSubstr;
+
+namespace {
+
+constexpr double kClosedFormTolerance = 1e-12;    // relative to the amplitude
+constexpr double kRateTolerance = 1e-5;           // central differences of the value, h = 1e-5
+constexpr double kAccelTolerance = 1e-4;          // central differences of the rate, h = 1e-5
+constexpr double kQuadratureTolerance = 1e-6;     // composite Simpson, 20000 panels, across kinks
+constexpr double kRoundTripTolerance = 1e-12;     // radians
+
+const double kDeg = M_PI / 180;
+
+// The error message of parse_scene on `text` (empty when it parses).
+std::string scene_error(const std::string& text, const std::string& dir = ".") {
+  try {
+    mb::parse_scene(text, "s.yaml", dir);
+  } catch (const fmbd::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A folder with a 3-mode pinned-free beam modal file (units "nondimensional").
+std::string modal_folder() {
+  static std::string dir;
+  if (dir.empty()) {
+    dir = (std::filesystem::temp_directory_path() / ("scene_test_" + std::to_string(::getpid()))).string();
+    std::filesystem::create_directories(dir);
+    auto d = beamtest::beam_data(beamtest::planar_modes(beamtest::Bc::PinnedFree, 3), 1.0, 1.0, 1.0, 1e-3);
+    fmbd::modes::write_modal_file(dir + "/beam.h5", *d);
+  }
+  return dir;
+}
+
+const char* kPendulum = R"(units: SI
+gravity: [0, -9.81, 0]
+bodies:
+  - name: bar
+    type: rigid
+    mass: 2.0
+    centre: [0.5, 0, 0]
+    inertia: [0.01, 0.2, 0.3]
+    interfaces: {tip: [1, 0, 0]}
+joints:
+  - {name: pivot, type: revolute, parent: world, child: bar, axis: [0, 0, 2], q0: [30], u0: [90]}
+loads:
+  - {name: tau, joint: pivot, profile: {type: pulse, amplitude: 3, start: 0.1, duration: 0.2}}
+  - {name: push, body: bar, interface: tip, force: [0, 1, 0], frame: body}
+integrator: {method: arkode-erk, rtol: 1.0e-7, atol: 1.0e-9, max_steps: 500}
+t_end: 2.5
+output: {interval: 0.05, euler: "321", signals: [joints, energy, {body: bar, interface: tip}]}
+)";
+
+const char* kFlexible = R"(units: nondimensional
+bodies:
+  - {name: beam, type: flexible, modal_file: beam.h5, modes: 2, damping: 0.02, eta0: [0.1, 0]}
+joints:
+  - {name: pin, type: revolute, parent: world, child: beam, axis: [0, 0, 1]}
+)";
+
+}  // namespace
+
+// ------------------------------------------------------------------ profiles
+
+TEST(Profiles, ClosedFormValues) {
+  const double A = 2.5;
+  auto make = [&](mb::ProfileShape s, double start, double dur) {
+    mb::TimeProfile p;
+    p.shape = s;
+    p.amplitude = A;
+    p.start = start;
+    p.duration = dur;
+    return p;
+  };
+  const double tol = kClosedFormTolerance * A;
+  const auto pulse = make(mb::ProfileShape::Pulse, 1, 0.5);
+  EXPECT_EQ(pulse.value(0.99), 0);
+  EXPECT_NEAR(pulse.value(1.2), A, tol);
+  EXPECT_EQ(pulse.value(1.5), 0);
+  EXPECT_NEAR(pulse.integral(3), A * 0.5, tol);
+  const auto ramp = make(mb::ProfileShape::Ramp, 1, 2);
+  EXPECT_NEAR(ramp.value(2), A / 2, tol);
+  EXPECT_NEAR(ramp.value(5), A, tol);
+  EXPECT_NEAR(ramp.integral(5), A * (1.0 + 2.0), tol);  // A d/2 + A (t - s - d)
+  const auto half = make(mb::ProfileShape::HalfSine, 0.5, 1);
+  EXPECT_NEAR(half.value(1.0), A, tol);
+  EXPECT_NEAR(half.integral(2), 2 * A / M_PI, tol);
+  const auto vers = make(mb::ProfileShape::Versine, 0, 2);
+  EXPECT_NEAR(vers.value(1), A, tol);
+  EXPECT_NEAR(vers.integral(3), A, tol);  // mean A/2 over d = 2
+  // spin-up: omega(t) = (W/T)[t - (T/2pi) sin(2 pi t/T)], W after T; angle W T/2 at T
+  const double T = 4;
+  const auto spin = make(mb::ProfileShape::SpinUp, 0, T);
+  const double t = 1.3;
+  EXPECT_NEAR(spin.value(t), A / T * (t - T / (2 * M_PI) * std::sin(2 * M_PI * t / T)), tol);
+  EXPECT_NEAR(spin.value(T), A, tol);
+  EXPECT_NEAR(spin.rate(T / 2), 2 * A / T, tol);  // (W/T)(1 - cos pi)
+  EXPECT_NEAR(spin.integral(T), A * T / 2, tol);
+  EXPECT_NEAR(spin.integral(T + 1), A * T / 2 + A, tol);
+  mb::TimeProfile sine;
+  sine.shape = mb::ProfileShape::Sine;
+  sine.amplitude = A;
+  sine.frequency_hz = 2;
+  sine.phase = M_PI / 6;
+  sine.offset = 0.5;
+  EXPECT_NEAR(sine.value(0), 0.5 + A * 0.5, tol);
+  EXPECT_NEAR(sine.integral(0.5), 0.5 * 0.5, tol);  // a whole period of the sine
+  mb::TimeProfile pl;
+  pl.shape = mb::ProfileShape::PiecewiseLinear;
+  pl.points = {{0, 0}, {1, 2}, {3, -2}};
+  EXPECT_NEAR(pl.value(0.5), 1, tol);
+  EXPECT_NEAR(pl.value(2), 0, tol);
+  EXPECT_NEAR(pl.value(10), -2, tol);
+  EXPECT_NEAR(pl.integral(3), 1.0 + 0.0, tol);  // triangle 1, then +1 and -1 over [1, 3]
+}
+
+TEST(Profiles, DerivativesAndIntegralsAgreeWithTheValues) {
+  std::vector<mb::TimeProfile> ps;
+  for (auto s : {mb::ProfileShape::Ramp, mb::ProfileShape::Sine, mb::ProfileShape::HalfSine, mb::ProfileShape::Versine,
+                 mb::ProfileShape::SpinUp, mb::ProfileShape::PiecewiseLinear, mb::ProfileShape::Constant}) {
+    mb::TimeProfile p;
+    p.shape = s;
+    p.amplitude = 1.7;
+    p.start = 0.3;
+    p.duration = 1.1;
+    p.frequency_hz = 0.8;
+    p.phase = 0.4;
+    p.offset = -0.2;
+    p.points = {{-1, 1}, {0.5, 2}, {1.2, -1}};
+    ps.push_back(p);
+  }
+  const double h = 1e-5;
+  for (const auto& p : ps) {
+    SCOPED_TRACE(p.describe());
+    for (double t : {0.1, 0.7, 1.05, 2.3}) {  // away from the kinks
+      EXPECT_NEAR(p.rate(t), (p.value(t + h) - p.value(t - h)) / (2 * h), kRateTolerance) << "t = " << t;
+      EXPECT_NEAR(p.accel(t), (p.rate(t + h) - p.rate(t - h)) / (2 * h), kAccelTolerance) << "t = " << t;
+      // Simpson's rule on [0, t]
+      const int n = 20000;
+      double s = p.value(0) + p.value(t);
+      for (int k = 1; k < n; ++k) s += (k % 2 ? 4 : 2) * p.value(t * k / n);
+      EXPECT_NEAR(p.integral(t), s * t / (3 * n), kQuadratureTolerance) << "t = " << t;
+    }
+  }
+}
+
+TEST(Profiles, BadParameters) {
+  mb::TimeProfile p;
+  p.shape = mb::ProfileShape::Pulse;
+  try {
+    mb::validate_profile(p, "load 'x'");
+    FAIL() << "expected an error";
+  } catch (const fmbd::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("duration > 0"));
+  }
+  EXPECT_THROW(mb::profile_shape_from_name("square"), fmbd::InputError);
+}
+
+// -------------------------------------------------------------- Euler angles
+
+TEST(Euler, RoundTrip) {
+  const Eigen::Vector3d a(0.3, -0.7, 1.9);
+  for (std::string seq : {"123", "321", "231", "312", "132", "213"}) {
+    const Eigen::Matrix3d R = mb::euler_to_rotation(seq, a);
+    EXPECT_LT((mb::rotation_to_euler(seq, R) - a).norm(), kRoundTripTolerance) << seq;
+  }
+  const Eigen::Vector3d b(0.3, 0.7, -1.9);  // proper Euler: middle angle in [0, pi]
+  for (std::string seq : {"313", "121", "232", "131", "212", "323"}) {
+    const Eigen::Matrix3d R = mb::euler_to_rotation(seq, b);
+    EXPECT_LT((mb::rotation_to_euler(seq, R) - b).norm(), kRoundTripTolerance) << seq;
+  }
+  // "321": yaw about z first
+  const Eigen::Matrix3d Rz = mb::euler_to_rotation("321", Eigen::Vector3d(0.5, 0, 0));
+  EXPECT_NEAR(Rz(1, 0), std::sin(0.5), kRoundTripTolerance);
+  EXPECT_THROW(mb::euler_sequence_axes("112", "x"), fmbd::InputError);
+}
+
+// ------------------------------------------------------------- good scenes
+
+TEST(Scene, RigidPendulum) {
+  const mb::Scene sc = mb::parse_scene(kPendulum, "s.yaml", ".");
+  ASSERT_EQ(sc.spec.bodies.size(), 1u);
+  const auto& d = *sc.spec.bodies[0].data;
+  EXPECT_EQ(d.mass, 2.0);
+  // parallel axes: I_q = I_c + m (|c|^2 1 - c c^T), c = (0.5, 0, 0)
+  EXPECT_NEAR(d.I_q(0, 0), 0.01, 1e-15);
+  EXPECT_NEAR(d.I_q(1, 1), 0.2 + 2.0 * 0.25, 1e-15);
+  EXPECT_NEAR(d.I_q(2, 2), 0.3 + 2.0 * 0.25, 1e-15);
+  ASSERT_EQ(d.interfaces.size(), 2u);
+  EXPECT_EQ(d.interfaces[1].name, "tip");
+  EXPECT_EQ(d.interfaces[1].position, Eigen::Vector3d(1, 0, 0));
+  const auto& j = sc.spec.joints[0];
+  EXPECT_EQ(j.type, mb::JointType::Axes);
+  ASSERT_EQ(j.rotation_axes.size(), 1u);
+  EXPECT_NEAR(j.q0(0), 30 * kDeg, 1e-15);  // degrees in the file
+  EXPECT_NEAR(j.u0(0), 90 * kDeg, 1e-15);
+  EXPECT_EQ(sc.spec.gravity_W, Eigen::Vector3d(0, -9.81, 0));
+  ASSERT_EQ(sc.spec.joint_loads.size(), 1u);
+  EXPECT_EQ(sc.spec.joint_loads[0].profile(0.2), 3.0);
+  EXPECT_EQ(sc.spec.joint_loads[0].profile(0.35), 0.0);
+  ASSERT_EQ(sc.spec.node_loads.size(), 1u);
+  EXPECT_EQ(sc.spec.node_loads[0].frame, mb::LoadFrame::Body);
+  EXPECT_EQ(sc.spec.node_loads[0].profile(7.0), 1.0);  // default: constant 1
+  EXPECT_EQ(sc.integrator.method, mb::Method::ArkodeErk);
+  EXPECT_EQ(sc.integrator.rtol, 1e-7);
+  EXPECT_EQ(sc.integrator.max_steps, 500);
+  EXPECT_EQ(sc.t_end, 2.5);
+  EXPECT_EQ(sc.output.interval, 0.05);
+  ASSERT_EQ(sc.output.signals.size(), 3u);
+  EXPECT_EQ(sc.output.signals[2].kind, mb::SignalSpec::Kind::Node);
+  EXPECT_EQ(sc.output.signals[2].euler, "321");
+  const mb::System sys = mb::build_scene_system(sc);
+  EXPECT_EQ(sys.nv(), 1);
+}
+
+TEST(Scene, FlexibleBodyAndJointKinds) {
+  const std::string dir = modal_folder();
+  mb::Scene sc = mb::parse_scene(kFlexible, "s.yaml", dir);
+  ASSERT_EQ(sc.spec.bodies.size(), 1u);
+  const auto& b = sc.spec.bodies[0];
+  EXPECT_EQ(b.modes_kept, 2);
+  ASSERT_TRUE(b.damping_ratio.has_value());
+  EXPECT_EQ(b.damping_ratio->size(), 2);
+  EXPECT_EQ(b.eta0.size(), 2);
+  // cutoff between the 2nd and 3rd pinned-free frequencies keeps 2
+  const double f2 = b.data->frequency_hz(1), f3 = b.data->frequency_hz(2);
+  std::string cut = kFlexible;
+  cut.replace(cut.find("modes: 2"), 8, "cutoff_hz: " + std::to_string(0.5 * (f2 + f3)));
+  EXPECT_EQ(mb::parse_scene(cut, "s.yaml", dir).spec.bodies[0].modes_kept, 2);
+  EXPECT_EQ(mb::build_scene_system(sc).nv(), 3);
+
+  const char* kinds = R"(units: SI
+bodies:
+  - {name: a, type: rigid, mass: 1, inertia: [1, 1, 1], interfaces: {end: [1, 0, 0]}}
+  - {name: b, type: rigid, mass: 1, inertia_q: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], interfaces: {end: [1, 0, 0]}}
+  - {name: c, type: rigid, mass: 1, inertia: [1, 1, 1], interfaces: {end: [1, 0, 0]}}
+  - {name: d, type: rigid, mass: 1, inertia: [1, 1, 1]}
+  - {name: e, type: rigid, mass: 1, inertia: [1, 1, 1]}
+joints:
+  - {name: j1, type: free, child: a, position0: [1, 2, 3], orientation0: {sequence: "321", angles: [90, 0, 0]}, angular_velocity0: [0, 0, 180]}
+  - {name: j2, type: spherical, parent: a, interface: end, child: b, quaternion0: [2, 0, 0, 0]}
+  - {name: j3, type: euler, parent: b, interface: end, child: c, sequence: "321", q0: [10, 20, 30]}
+  - {name: j4, type: translation, parent: c, interface: end, child: d, translations: [[1, 0, 0], [0, 1, 0]]}
+  - name: j5
+    type: revolute
+    parent: c
+    interface: end
+    child: e
+    axis: [0, 0, 1]
+    prescribed: {rate: {type: spin_up, amplitude: 360, duration: 2}}
+)";
+  const mb::Scene k = mb::parse_scene(kinds, "s.yaml", ".");
+  const auto& j = k.spec.joints;
+  EXPECT_EQ(j[0].type, mb::JointType::Free);
+  ASSERT_EQ(j[0].q0.size(), 7);
+  EXPECT_NEAR(j[0].q0(3), std::cos(M_PI / 4), 1e-15);  // 90 deg about z: w = cos 45
+  EXPECT_NEAR(j[0].q0(6), std::sin(M_PI / 4), 1e-15);
+  EXPECT_NEAR(j[0].u0(5), M_PI, 1e-15);
+  EXPECT_EQ(j[1].type, mb::JointType::Spherical);
+  EXPECT_NEAR(j[1].q0(0), 1.0, 1e-15);  // normalised
+  ASSERT_EQ(j[2].rotation_axes.size(), 3u);
+  EXPECT_EQ(j[2].rotation_axes[0], Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(j[2].rotation_axes[2], Eigen::Vector3d::UnitX());
+  EXPECT_NEAR(j[2].q0(2), 30 * kDeg, 1e-15);
+  EXPECT_EQ(j[3].translation_axes.size(), 2u);
+  // prescribed spin-up, by rate: angle W T/2 at T, rate W, in radians
+  ASSERT_TRUE(j[4].prescribed);
+  const mb::JointMotion m = j[4].prescribed(2.0);
+  EXPECT_NEAR(m.q(0), 2 * M_PI * 2 / 2, 1e-12);
+  EXPECT_NEAR(m.v(0), 2 * M_PI, 1e-12);
+  EXPECT_NEAR(j[4].prescribed(1.0).vdot(0), 2 * M_PI / 2 * 0.0 + 0.0, 1e-9);  // sin(pi) = 0 at T/2
+  EXPECT_NEAR(j[4].prescribed(0.5).vdot(0), 2 * M_PI / 2 * (2 * M_PI / 2), 1e-9);  // (W/T)(2pi/T) sin(pi/2)
+  const mb::System sys = mb::build_scene_system(k);
+  EXPECT_EQ(sys.nv(), 6 + 3 + 3 + 2 + 1);
+}
+
+// --------------------------------------------------------------- bad input
+
+TEST(SceneErrors, UnknownFieldNamesFieldAndLine) {
+  std::string s = kPendulum;
+  s.replace(s.find("    mass: 2.0"), 13, "    mas: 2.0");
+  const std::string e = scene_error(s);
+  EXPECT_THAT(e, HasSubstr("s.yaml:6:"));
+  EXPECT_THAT(e, HasSubstr("unknown field 'mas'"));
+  EXPECT_THAT(scene_error(std::string(kPendulum) + "t_ned: 3\n"), HasSubstr("unknown field 't_ned'"));
+  std::string j = kPendulum;
+  j.replace(j.find("axis: [0, 0, 2]"), 15, "axes: [0, 0, 2]");
+  EXPECT_THAT(scene_error(j), HasSubstr("unknown field 'axes' for a revolute joint"));
+  std::string p = kPendulum;
+  p.replace(p.find("duration: 0.2"), 13, "duraton: 0.2");
+  EXPECT_THAT(scene_error(p), HasSubstr("unknown field 'duraton'"));
+}
+
+TEST(SceneErrors, UnknownBodyOrInterfaceInAJoint) {
+  const char* base = R"(units: SI
+bodies:
+  - {name: a, type: rigid, mass: 1, inertia: [1, 1, 1], interfaces: {end: [1, 0, 0]}}
+  - {name: b, type: rigid, mass: 1, inertia: [1, 1, 1]}
+joints:
+  - {name: j1, type: revolute, child: a, axis: [0, 0, 1]}
+  - {name: j2, type: revolute, parent: PARENT, interface: IFACE, child: b, axis: [0, 0, 1]}
+)";
+  auto with = [&](const std::string& parent, const std::string& iface) {
+    std::string s = base;
+    s.replace(s.find("PARENT"), 6, parent);
+    s.replace(s.find("IFACE"), 5, iface);
+    return scene_error(s);
+  };
+  EXPECT_EQ(with("a", "end"), "");
+  const std::string e1 = with("c", "end");
+  EXPECT_THAT(e1, HasSubstr("s.yaml:7:"));
+  EXPECT_THAT(e1, HasSubstr("unknown body 'c'"));
+  const std::string e2 = with("a", "middle");
+  EXPECT_THAT(e2, HasSubstr("s.yaml:7:"));
+  EXPECT_THAT(e2, HasSubstr("has no interface 'middle'"));
+  EXPECT_THAT(e2, HasSubstr("end"));  // lists what it has
+}
+
+TEST(SceneErrors, LoopInTheTree) {
+  const char* s = R"(units: SI
+bodies:
+  - {name: a, type: rigid, mass: 1, inertia: [1, 1, 1], interfaces: {end: [1, 0, 0]}}
+  - {name: b, type: rigid, mass: 1, inertia: [1, 1, 1], interfaces: {end: [1, 0, 0]}}
+joints:
+  - {name: j1, type: revolute, parent: b, interface: end, child: a, axis: [0, 0, 1]}
+  - {name: j2, type: revolute, parent: a, interface: end, child: b, axis: [0, 0, 1]}
+)";
+  const std::string e = scene_error(s);
+  EXPECT_THAT(e, HasSubstr("s.yaml:6:"));
+  EXPECT_THAT(e, HasSubstr("loop in the tree"));
+  const char* twice = R"(units: SI
+bodies:
+  - {name: a, type: rigid, mass: 1, inertia: [1, 1, 1]}
+joints:
+  - {name: j1, type: revolute, child: a, axis: [0, 0, 1]}
+  - {name: j2, type: locked, child: a}
+)";
+  EXPECT_THAT(scene_error(twice), HasSubstr("already has inboard joint 'j1'"));
+  const char* orphan = R"(units: SI
+bodies:
+  - {name: a, type: rigid, mass: 1, inertia: [1, 1, 1]}
+  - {name: b, type: rigid, mass: 1, inertia: [1, 1, 1]}
+joints:
+  - {name: j1, type: revolute, child: a, axis: [0, 0, 1]}
+)";
+  EXPECT_THAT(scene_error(orphan), HasSubstr("s.yaml:4: body 'b': no joint has it as child"));
+}
+
+TEST(SceneErrors, UnitsAndModes) {
+  const std::string dir = modal_folder();
+  std::string units = kFlexible;
+  units.replace(units.find("nondimensional"), 14, "SI");
+  const std::string e = scene_error(units, dir);
+  EXPECT_THAT(e, HasSubstr("s.yaml:3:"));
+  EXPECT_THAT(e, HasSubstr("units 'nondimensional'"));
+  EXPECT_THAT(e, HasSubstr("units 'SI'"));
+  std::string many = kFlexible;
+  many.replace(many.find("modes: 2"), 8, "modes: 5");
+  const std::string e2 = scene_error(many, dir);
+  EXPECT_THAT(e2, HasSubstr("modes: 5 asked for"));
+  EXPECT_THAT(e2, HasSubstr("has only 3 modes"));
+  std::string eta = kFlexible;
+  eta.replace(eta.find("eta0: [0.1, 0]"), 14, "eta0: [0.1]");
+  EXPECT_THAT(scene_error(eta, dir), HasSubstr("expected 2 values, found 1"));
+  std::string missing = kFlexible;
+  missing.replace(missing.find("beam.h5"), 7, "nothere.h5");
+  EXPECT_THAT(scene_error(missing, dir), HasSubstr("nothere.h5"));
+}
+
+TEST(SceneErrors, ValuesAndNames) {
+  std::string s = kPendulum;
+  s.replace(s.find("mass: 2.0"), 9, "mass: two");
+  EXPECT_THAT(scene_error(s), HasSubstr("mass: expected a number, found 'two'"));
+  std::string neg = kPendulum;
+  neg.replace(neg.find("mass: 2.0"), 9, "mass: -1");
+  EXPECT_THAT(scene_error(neg), HasSubstr("expected a positive number"));
+  std::string nan = kPendulum;
+  nan.replace(nan.find("mass: 2.0"), 9, "mass: .nan");
+  EXPECT_THAT(scene_error(nan), HasSubstr("finite"));
+  std::string type = kPendulum;
+  type.replace(type.find("type: revolute"), 14, "type: hinge");
+  EXPECT_THAT(scene_error(type), HasSubstr("type: expected one of locked, revolute"));
+  std::string prof = kPendulum;
+  prof.replace(prof.find("type: pulse"), 11, "type: square");
+  EXPECT_THAT(scene_error(prof), HasSubstr("found 'square'"));
+  std::string integ = kPendulum;
+  integ.replace(integ.find("arkode-erk"), 10, "rk45");
+  EXPECT_THAT(scene_error(integ), HasSubstr("found 'rk45'"));
+  std::string euler = kPendulum;
+  euler.replace(euler.find("euler: \"321\""), 12, "euler: \"331\"");
+  EXPECT_THAT(scene_error(euler), HasSubstr("Euler sequence"));
+  std::string load = kPendulum;
+  load.replace(load.find("joint: pivot,"), 13, "joint: pivt,");
+  EXPECT_THAT(scene_error(load), HasSubstr("unknown joint 'pivt'"));
+  std::string sig = kPendulum;
+  sig.replace(sig.find("{body: bar, interface: tip}"), 27, "{body: bar, interface: top}");
+  EXPECT_THAT(scene_error(sig), HasSubstr("has no interface 'top'"));
+  EXPECT_THAT(scene_error("units: SI\njoints: []\n"), HasSubstr("missing field 'bodies'"));
+  EXPECT_THAT(scene_error("units: [SI\n"), HasSubstr("not valid YAML"));
+}
