@@ -20,11 +20,16 @@ constexpr double kTwoPi = 6.283185307179586;
 // Rigid-free models: keep the automatic shift unless it lies more than this
 // many lambda_1 below zero (then refactorise at -0.01 lambda_1).
 constexpr double kFarShift = 1e3;
-// Cutoff growth: ask for this many times the predicted count (plus a few).
+// Cutoff batches: ask for this many times the predicted count (plus a few),
+// in a batch of at least kMinBatch and at most kMaxGrowth times the elastic
+// pairs found: the dense Lanczos work grows as the square of the basis, so a
+// far overshoot costs more than one more batch.
 constexpr double kCountMargin = 1.1;
-// ... and at most this many times the previous request: the dense Lanczos work
-// grows as the square of the basis, so overshooting costs more than a round.
-constexpr int kMaxGrowth = 3;
+constexpr int kMaxGrowth = 2;
+constexpr int kMinBatch = 20;
+// A new pair whose M-inner product with a locked vector exceeds this is a
+// locked pair leaking back, not a new one.
+constexpr double kLeakLimit = 1e-3;
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -32,6 +37,13 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // y = (K - sigma M)^{-1} x by one CHOLMOD factorisation per shift: the
 // operator Spectra's ShiftInvert mode needs. Factorises only when the shift
 // changes, so restarts with more vectors reuse the factor.
+//
+// With locked pairs X (M-orthonormal eigenvectors already found) the result
+// is projected, y <- (I - X X^T M) y: Spectra then iterates on
+// P (K - sigma M)^{-1} M, which is M-self-adjoint (P commutes with the
+// operator on its invariant subspace span X) and has the remaining pairs with
+// their own values and X at zero, so a further Lanczos run finds the next
+// pairs instead of recomputing the found ones (explicit deflation).
 class ShiftInvertOp {
  public:
   using Scalar = double;
@@ -67,8 +79,11 @@ class ShiftInvertOp {
     y = factor_.solve(x);
     ++stats_.operator_applications;
     stats_.seconds_solves += seconds_since(t0);
+    if (locked_ && locked_->cols() > 0) y.noalias() -= *locked_ * (locked_->transpose() * (M_ * y));
   }
   double shift() const { return sigma_; }
+  /// Deflate the M-orthonormal columns of X from now on (nullptr: none).
+  void lock(const Eigen::MatrixXd* X) { locked_ = X; }
 
  private:
   const SparseMatrix& K_;
@@ -78,6 +93,7 @@ class ShiftInvertOp {
   mutable CholmodFactor factor_;
   double sigma_ = 0;
   bool factored_ = false;
+  const Eigen::MatrixXd* locked_ = nullptr;
 };
 
 struct RawPairs {
@@ -147,6 +163,25 @@ int predicted_count_below(const Eigen::VectorXd& lambda, int rigid, double lambd
   p = std::clamp(p, 0.25, 1.5);
   const double predicted = m * std::pow(lambda_cut / lambda(rigid + m - 1), p);
   return static_cast<int>(std::ceil(std::min(predicted, 1e9)));
+}
+
+// The pairs of a and b, ascending; a pair of b that is not M-orthogonal to
+// a's vectors (a found pair leaking back through the deflation) is dropped.
+RawPairs merged(const RawPairs& a, const RawPairs& b, const SparseMatrix& M) {
+  std::vector<std::pair<double, const double*>> all;
+  for (int k = 0; k < a.lambda.size(); ++k) all.emplace_back(a.lambda(k), a.X.col(k).data());
+  for (int k = 0; k < b.lambda.size(); ++k) {
+    const Eigen::VectorXd Mx = M * b.X.col(k);
+    if ((a.X.transpose() * Mx).cwiseAbs().maxCoeff() < kLeakLimit) all.emplace_back(b.lambda(k), b.X.col(k).data());
+  }
+  std::sort(all.begin(), all.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+  const Eigen::Index n = a.X.rows();
+  RawPairs out{Eigen::VectorXd(all.size()), Eigen::MatrixXd(n, all.size())};
+  for (size_t k = 0; k < all.size(); ++k) {
+    out.lambda(k) = all[k].first;
+    out.X.col(k) = Eigen::Map<const Eigen::VectorXd>(all[k].second, n);
+  }
+  return out;
 }
 
 // Dense fallback for tiny problems where Lanczos needs more vectors than DOFs.
@@ -239,19 +274,28 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
       sigma = -0.01 * raw.lambda(0);
       run(nev);
     }
-    // Cutoff: grow the request until the highest pair found lies above it,
-    // sizing each new request by the count the pairs found so far predict
-    // (Spectra cannot extend a converged basis, so each growth restarts).
-    while (lambda_cut > 0 && raw.lambda(raw.lambda.size() - 1) < lambda_cut && nev < n - 1 &&
-           nev - rigid - extra < cap) {
+    // Cutoff: while the highest pair found lies below it, find the next batch
+    // of pairs with the found ones locked (deflated), so no Lanczos work is
+    // redone and the factor is reused. Each batch is sized by the count the
+    // pairs found so far predict.
+    while (lambda_cut > 0 && raw.lambda(raw.lambda.size() - 1) < lambda_cut &&
+           raw.lambda.size() - rigid - extra < cap) {
+      const int found = static_cast<int>(raw.lambda.size());
       const int predicted = predicted_count_below(raw.lambda, rigid, lambda_cut);
-      const int grown = rigid + extra + static_cast<int>(std::ceil(kCountMargin * predicted)) + 5;
-      nev = std::min({n - 1, kMaxGrowth * nev, std::max(grown, static_cast<int>(std::ceil(1.5 * nev)))});
+      const int wanted = rigid + extra + static_cast<int>(std::ceil(kCountMargin * predicted)) + 5 - found;
+      int batch = std::clamp(wanted, kMinBatch, std::max(kMinBatch, kMaxGrowth * (found - rigid)));
+      // The deflated operator has rank n - found; Lanczos needs about 2 batch + 1 of it.
+      batch = std::min(batch, (n - found) / 2 - 1);
+      if (batch < 1) break;
       if (req.progress)
         req.progress(msg("cutoff ", req.cutoff_hz, " Hz not reached (highest pair ",
-                         std::sqrt(std::max(0.0, raw.lambda(raw.lambda.size() - 1))) / kTwoPi, " Hz); ",
-                         predicted, " elastic modes predicted below it; asking for ", nev, " pairs"));
-      run(nev);
+                         std::sqrt(std::max(0.0, raw.lambda(found - 1))) / kTwoPi, " Hz); ", predicted,
+                         " elastic modes predicted below it; ", found, " pairs found, asking for ", batch, " more"));
+      op.lock(&raw.X);
+      RawPairs next = lanczos(op, M, batch, sigma, req.tolerance, req.max_iterations, sol, req);
+      op.lock(nullptr);
+      raw = merged(raw, next, M);
+      nev = static_cast<int>(raw.lambda.size());
     }
   }
   sol.shift = sigma;

@@ -30,7 +30,8 @@ struct EigenSolution {
   Eigen::VectorXd omega2;          ///< elastic eigenvalues w^2, ascending
   Eigen::MatrixXd modes;           ///< elastic modes (columns), mass-normalised
   Eigen::VectorXd residual;        ///< ||K x - w^2 M x|| / ||K x|| per elastic mode
-  Eigen::VectorXd rigid_omega2;    ///< eigenvalues classed as rigid
+  Eigen::VectorXd rigid_omega2;    ///< eigenvalues classed as rigid (see refine_rigid_eigenvalues)
+  Eigen::VectorXd rigid_omega2_lanczos;  ///< the Lanczos values, when refined
   Eigen::MatrixXd rigid_modes;     ///< rigid modes (mass-normalised)
   double shift = 0;                ///< sigma used
   double rigid_limit_omega2 = 0;   ///< |w^2| below this counted as rigid (tolerance or roundoff floor)

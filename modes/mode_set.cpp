@@ -7,6 +7,7 @@
 #include "fem/check.hpp"
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
+#include "fem/strain_energy.hpp"
 #include "modes/modal_integrals.hpp"
 
 namespace fmbd::modes {
@@ -188,6 +189,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   } catch (const NumericalError& e) {
     throw NumericalError(msg(spec.path, ": mode set '", set.name, "': ", e.what()));
   }
+  fem::refine_rigid_eigenvalues(model, red, Mr, sol);
   rep.seconds_eigen = seconds_since(t0);
   rep.warnings.insert(rep.warnings.end(), sol.warnings.begin(), sol.warnings.end());
   rep.frequency_hz = sol.frequency_hz();

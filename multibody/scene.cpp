@@ -333,13 +333,29 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
   std::vector<const char*> allowed(common);
   auto allow = [&](Keys more) { allowed.insert(allowed.end(), more.begin(), more.end()); };
   int nt = 0, nr = 0;
+  if (type == "revolute") allow({"axis", "q0", "u0", "prescribed"});
+  else if (type == "euler") allow({"sequence", "axes", "translations", "q0", "u0", "prescribed"});
+  else if (type == "translation") allow({"translations", "q0", "u0", "prescribed"});
+  else if (type == "spherical") allow({"orientation0", "quaternion0", "angular_velocity0"});
+  else if (type == "free") allow({"position0", "orientation0", "quaternion0", "velocity0", "angular_velocity0"});
+  else if (type != "locked")
+    rd.fail(n["type"], msg(w, ": type: expected one of locked, revolute, euler, translation, spherical, free, found '",
+                           type, "'"));
+  // unknown fields first, so that a mistyped name is reported as such
+  {
+    std::string list;
+    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+        rd.fail(it->first, msg(w, ": unknown field '", key, "' for a ", type, " joint (expected one of: ", list, ")"));
+    }
+  }
   if (type == "locked") {
     j.type = JointType::Locked;
   } else if (type == "revolute") {
-    allow({"axis", "q0", "u0", "prescribed"});
     j.rotation_axes = {rd.vec3(rd.required(n, "axis", w), w + ": axis")};
   } else if (type == "euler") {
-    allow({"sequence", "axes", "translations", "q0", "u0", "prescribed"});
     if (n["sequence"] && n["axes"]) rd.fail(n, w + ": give either 'sequence' or 'axes', not both");
     if (n["sequence"]) {
       j.rotation_axes = euler_sequence_axes(rd.text(n["sequence"], w + ": sequence"), rd.at(n["sequence"]) + ": " + w + ": sequence");
@@ -349,27 +365,11 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
       for (size_t k = 0; k < ax.size(); ++k) j.rotation_axes.push_back(rd.vec3(ax[k], msg(w, ": axes[", k, "]")));
     }
   } else if (type == "translation") {
-    allow({"translations", "q0", "u0", "prescribed"});
     rd.required(n, "translations", w);
   } else if (type == "spherical") {
     j.type = JointType::Spherical;
-    allow({"orientation0", "quaternion0", "angular_velocity0"});
   } else if (type == "free") {
     j.type = JointType::Free;
-    allow({"position0", "orientation0", "quaternion0", "velocity0", "angular_velocity0"});
-  } else {
-    rd.fail(n["type"], msg(w, ": type: expected one of locked, revolute, euler, translation, spherical, free, found '",
-                           type, "'"));
-  }
-  // unknown fields
-  {
-    std::string list;
-    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
-        rd.fail(it->first, msg(w, ": unknown field '", key, "' for a ", type, " joint (expected one of: ", list, ")"));
-    }
   }
   if (n["translations"]) {
     const YAML::Node ax = n["translations"];
@@ -541,9 +541,10 @@ void parse_load(const Reader& rd, const YAML::Node& n, int index, SystemSpec& sp
   if (!n.IsMap()) rd.fail(n, w0 + ": expected a map of fields, found " + Reader::found(n));
   const std::string name = rd.text(rd.required(n, "name", w0), w0 + ": name");
   const std::string w = quoted("load", name);
-  const TimeProfile prof = n["profile"] ? parse_profile(rd, n["profile"], w + ": profile") : TimeProfile{};
+  auto profile = [&]() { return n["profile"] ? parse_profile(rd, n["profile"], w + ": profile") : TimeProfile{}; };
   if (n["joint"]) {
     rd.only(n, w, {"name", "joint", "direction", "profile"});
+    const TimeProfile prof = profile();
     JointLoadSpec l;
     l.name = name;
     l.joint = rd.text(n["joint"], w + ": joint");
@@ -564,6 +565,7 @@ void parse_load(const Reader& rd, const YAML::Node& n, int index, SystemSpec& sp
     spec.joint_loads.push_back(l);
   } else if (n["body"]) {
     rd.only(n, w, {"name", "body", "interface", "force", "torque", "frame", "profile"});
+    const TimeProfile prof = profile();
     NodeLoadSpec l;
     l.name = name;
     l.body = rd.text(n["body"], w + ": body");

@@ -82,7 +82,14 @@ int main(int argc, char** argv) {
   app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
   app.add_flag("-f,--force", force, "recompute sets whose file is up to date");
   app.add_flag("-q,--quiet", quiet, "no progress lines");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // bad or missing arguments: say what, then the usage
+    std::cerr << "genmodes: error: " << e.what() << "\n\n" << app.help();
+    return 2;
+  }
 
   auto progress = [&](const std::string& line) {
     if (!quiet) std::cerr << "genmodes: " << line << std::endl;

@@ -35,7 +35,14 @@ int main(int argc, char** argv) {
   app.add_option("--atol", atol, "absolute tolerance");
   app.add_option("--max-steps", max_steps, "most integrator steps");
   app.add_flag("-q,--quiet", quiet, "no options or progress lines");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // bad or missing arguments: say what, then the usage
+    std::cerr << "mbrun: error: " << e.what() << "\n\n" << app.help();
+    return 2;
+  }
 
   try {
     mb::Scene scene = mb::read_scene(scene_path);

@@ -28,6 +28,7 @@
 #include "fem/beam_element.hpp"
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
+#include "fem/strain_energy.hpp"
 #include "fem/model.hpp"
 
 namespace fmbd::fem {
@@ -142,6 +143,7 @@ Modes solve(const Model& model, const std::vector<NodeCondition>& conds, int num
   req.num_modes = num_modes;
   req.expected_rigid = red.expected_rigid_modes;
   Modes out{solve_eigen(Kr, Mr, req), {}, {}};
+  refine_rigid_eigenvalues(model, red, Mr, out.sol);
   out.full = red.T * out.sol.modes;
   const Eigen::VectorXd f = out.sol.frequency_hz();
   for (int k = 0; k < f.size(); ++k)

@@ -287,8 +287,9 @@ joints:
   const mb::JointMotion m = j[4].prescribed(2.0);
   EXPECT_NEAR(m.q(0), 2 * M_PI * 2 / 2, 1e-12);
   EXPECT_NEAR(m.v(0), 2 * M_PI, 1e-12);
-  EXPECT_NEAR(j[4].prescribed(1.0).vdot(0), 2 * M_PI / 2 * 0.0 + 0.0, 1e-9);  // sin(pi) = 0 at T/2
-  EXPECT_NEAR(j[4].prescribed(0.5).vdot(0), 2 * M_PI / 2 * (2 * M_PI / 2), 1e-9);  // (W/T)(2pi/T) sin(pi/2)
+  // acceleration d omega/dt = (W/T)(1 - cos(2 pi t/T)): 2 W/T at T/2, W/T at T/4
+  EXPECT_NEAR(j[4].prescribed(1.0).vdot(0), 2 * (2 * M_PI) / 2, 1e-12);
+  EXPECT_NEAR(j[4].prescribed(0.5).vdot(0), (2 * M_PI) / 2, 1e-12);
   const mb::System sys = mb::build_scene_system(k);
   EXPECT_EQ(sys.nv(), 6 + 3 + 3 + 2 + 1);
 }
