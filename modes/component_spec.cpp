@@ -273,7 +273,24 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
 
 AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::string& name, const std::string& what,
                               std::vector<std::string>& sources) {
-  s.only(n, what, {"mass", "inertia", "offset", "matrix", "rigid_of", "masses"});
+  s.only(n, what, {"mass", "inertia", "offset", "matrix", "rigid_of", "masses", "from_scene"});
+  if (n["from_scene"]) {
+    if (n["mass"] || n["inertia"] || n["offset"] || n["matrix"] || n["rigid_of"] || n["masses"])
+      s.fail(n, what + ": give from_scene alone, not with rigid_of/masses/matrix/mass");
+    const YAML::Node f = n["from_scene"];
+    s.only(f, what + ".from_scene", {"scene", "body"});
+    AugmentationSpec a;
+    a.interface = name;
+    a.line = f.Mark().line + 1;
+    const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
+    a.scene_path = (dir / s.text(s.need(f, "scene", what + ".from_scene"), what + ".from_scene.scene")).string();
+    a.scene_body = s.text(s.need(f, "body", what + ".from_scene"), what + ".from_scene.body");
+    if (!std::filesystem::exists(a.scene_path))
+      s.fail(f, msg(what, ".from_scene: scene '", a.scene_path, "' does not exist"));
+    sources.push_back(a.scene_path);
+    a.description = msg("from scene ", a.scene_path, ", body ", a.scene_body, " (not yet resolved)");
+    return a;
+  }
   if (n["rigid_of"] || n["masses"]) {
     if (n["mass"] || n["inertia"] || n["offset"] || n["matrix"])
       s.fail(n, what + ": give rigid_of/masses, or matrix (6x6), or mass/inertia/offset, not several");

@@ -73,6 +73,13 @@ struct AugmentationSpec {
   std::string interface;
   Mat6 M = Mat6::Zero();  ///< 6x6 about the interface node, model axes
   std::string description;  ///< what it came from (for the file's /boundary record)
+  /// `from_scene: {scene: FILE, body: NAME}`: the 6x6 is the inertia outboard
+  /// of this interface in that scene (multibody/outboard_inertia.hpp), filled
+  /// in by genmodes before the set is computed (modes/ cannot read scenes).
+  std::string scene_path;   ///< resolved against the spec's folder; empty = M given
+  std::string scene_body;
+  int line = 0;             ///< of the augmentation in the spec, for messages
+  bool needs_scene() const { return !scene_path.empty() && M.isZero(0); }
 };
 
 struct ModeSetSpec {

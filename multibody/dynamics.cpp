@@ -3,6 +3,7 @@
 #include "multibody/dynamics.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "fem/check.hpp"
@@ -45,14 +46,21 @@ std::string likely_singularity_cause(const System& sys, const VectorXd& q) {
     const BodyModel& b = sys.bodies[i];
     if (b.nm == 0) continue;
     // The rotational-modal coupling H mu^-1 H^T against the rigid inertia
-    // (paper Sec. III.A: with cantilever modes H H^T -> I_0 as NM grows).
+    // (paper Sec. III.A: with cantilever modes H H^T -> I_0 as NM grows),
+    // about the worst axis: the largest eigenvalue of (H mu^-1 H^T, I_q), the
+    // fraction of the rigid inertia about that axis the modes span (a norm
+    // ratio of the full 3x3 matrices would dilute one axis, e.g. a pin's, by
+    // the others). Likewise alpha mu^-1 alpha^T against m.
     const MatrixXd Hmu = b.h.transpose() * b.mu.ldlt().solve(b.h);
-    const double ratio = (Hmu.norm()) / std::max(b.I_qR.norm(), 1e-300);
+    double ratio = Hmu.norm() / std::max(b.I_qR.norm(), 1e-300);
+    if (Eigen::LLT<Mat3>(b.I_qR).info() == Eigen::Success)
+      ratio = Eigen::GeneralizedSelfAdjointEigenSolver<Mat3>(Mat3(Hmu), b.I_qR, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
     const MatrixXd Amu = b.alpha.transpose() * b.mu.ldlt().solve(b.alpha);
-    const double ratio_t = Amu.norm() / (std::sqrt(3.0) * b.mass);
+    const double ratio_t = Eigen::SelfAdjointEigenSolver<Mat3>(Mat3(Amu), Eigen::EigenvaluesOnly).eigenvalues().maxCoeff() / b.mass;
     const double emax = eta(sys, q, static_cast<int>(i)).cwiseAbs().maxCoeff();
-    cause += msg("; body '", b.name, "': ", b.nm, " modes, |h mu^-1 h^T|/|I_q| = ", ratio,
-                 ", |alpha mu^-1 alpha^T|/(sqrt3 m) = ", ratio_t, ", max|eta| = ", emax);
+    cause += msg("; body '", b.name, "': ", b.nm, " modes span ", ratio, " of the rigid inertia and ", ratio_t,
+                 " of the mass along the worst axis (h mu^-1 h^T against I_q, alpha mu^-1 alpha^T against m), max|eta| = ",
+                 emax);
     if (ratio > 0.99 || ratio_t > 0.99)
       cause += " (modes clamped at the joint, e.g. many cantilever modes, nearly span the rigid motion "
                "the joint allows: use modes consistent with the joint, or fewer)";

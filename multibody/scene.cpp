@@ -823,13 +823,13 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
   return sc;
 }
 
-Scene read_scene(const std::string& path) {
+Scene read_scene(const std::string& path, const std::string& modal_dir) {
   std::ifstream f(path);
   if (!f) throw InputError(msg("scene ", path, ": cannot be opened"));
   std::stringstream ss;
   ss << f.rdbuf();
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(ss.str(), path, dir.empty() ? "." : dir);
+  return parse_scene(ss.str(), path, !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir);
 }
 
 System build_scene_system(const Scene& sc) {

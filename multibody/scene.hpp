@@ -63,8 +63,9 @@ struct Scene {
   std::vector<std::string> notes;
 };
 
-/// Reads and checks a scene file; modal files are read relative to its folder.
-Scene read_scene(const std::string& path);
+/// Reads and checks a scene file; relative modal-file names are read from
+/// `modal_dir` when given (mbrun --modal-dir), else from the scene's folder.
+Scene read_scene(const std::string& path, const std::string& modal_dir = "");
 /// The same from text: `name` is used in messages, `base_dir` to find modal files.
 Scene parse_scene(const std::string& yaml_text, const std::string& name, const std::string& base_dir);
 

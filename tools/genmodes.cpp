@@ -15,6 +15,7 @@
 #include "modes/component_spec.hpp"
 #include "modes/modal_file.hpp"
 #include "modes/mode_set.hpp"
+#include "multibody/outboard_inertia.hpp"
 
 namespace {
 
@@ -95,11 +96,30 @@ int main(int argc, char** argv) {
     if (!quiet) std::cerr << "genmodes: " << line << std::endl;
   };
   try {
-    const fmbd::modes::ComponentSpec spec = fmbd::modes::read_component_spec(spec_path);
+    fmbd::modes::ComponentSpec spec = fmbd::modes::read_component_spec(spec_path);
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
     if (ec || !std::filesystem::is_directory(out_dir))
       throw fmbd::InputError(fmbd::msg("output folder '", out_dir, "' cannot be created: ", ec.message()));
+    // Augmentations from a scene (issue 6 item 1): the inertia outboard of the
+    // node, the outboard bodies' modal files read from the output folder.
+    for (auto& set : spec.mode_sets) {
+      if (!set_name.empty() && set.name != set_name) continue;
+      for (auto& a : set.augmentation) {
+        if (!a.needs_scene()) continue;
+        fmbd::multibody::OutboardInertia oi;
+        try {
+          oi = fmbd::multibody::outboard_inertia(a.scene_path, a.scene_body, a.interface, out_dir);
+        } catch (const fmbd::InputError& e) {
+          throw fmbd::InputError(fmbd::msg(spec_path, ":", a.line, ": mode set '", set.name, "': augmentation at ",
+                                           a.interface, ": ", e.what()));
+        }
+        a.M = oi.M;
+        a.description = oi.description;
+        spec.sources.insert(spec.sources.end(), oi.sources.begin() + 1, oi.sources.end());
+        progress(fmbd::msg("mode set '", set.name, "': augmentation at ", a.interface, " ", oi.description));
+      }
+    }
     const std::string hash = fmbd::modes::source_sha256(spec);
     progress(fmbd::msg("spec ", spec_path, ", body '", spec.body, "', units ", spec.units, ", mesh ", spec.mesh_path,
                        ", output ", out_dir, force ? ", --force" : ""));

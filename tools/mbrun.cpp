@@ -1,7 +1,7 @@
 // mbrun: run an articulated flexible multibody scene (YAML), or linearise it.
 //
 //   mbrun SCENE.yaml [-o OUT.h5] [--linearize] [--json] [--csv] [--t-end T]
-//         [--integrator NAME] [--rtol X] [--atol X] [--max-steps N] [--quiet]
+//         [--integrator NAME] [--rtol X] [--atol X] [--max-steps N] [--modal-dir DIR] [--quiet]
 //
 // A run writes OUT.h5 (default: the scene's name with .h5, in the current
 // folder) and with --csv also OUT.csv; prints the resolved options at start,
@@ -20,7 +20,7 @@ namespace mb = fmbd::multibody;
 
 int main(int argc, char** argv) {
   CLI::App app{"mbrun: articulated flexible multibody dynamics of a scene"};
-  std::string scene_path, out_path, integrator;
+  std::string scene_path, out_path, integrator, modal_dir;
   bool linearize = false, json = false, csv = false, quiet = false;
   std::optional<double> t_end, rtol, atol;
   std::optional<long> max_steps;
@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--rtol", rtol, "relative tolerance");
   app.add_option("--atol", atol, "absolute tolerance");
   app.add_option("--max-steps", max_steps, "most integrator steps");
+  app.add_option("-m,--modal-dir", modal_dir, "folder of the scene's modal files (default: the scene's folder)");
   app.add_flag("-q,--quiet", quiet, "no options or progress lines");
   try {
     app.parse(argc, argv);
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    mb::Scene scene = mb::read_scene(scene_path);
+    mb::Scene scene = mb::read_scene(scene_path, modal_dir);
     if (t_end) {
       if (!(*t_end > 0)) throw fmbd::InputError(fmbd::msg("--t-end: expected a positive time, found ", *t_end));
       scene.t_end = *t_end;

@@ -13,6 +13,11 @@ if(TARGET genmodes_test)
   add_dependencies(genmodes_test genmodes)
   target_compile_definitions(genmodes_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>")
 endif()
+# mbsweep_test (tiny sweep of the pendulum scene) runs the mbsweep program.
+if(TARGET mbsweep_test AND TARGET mbsweep)
+  add_dependencies(mbsweep_test mbsweep)
+  target_compile_definitions(mbsweep_test PRIVATE MBSWEEP_EXE="$<TARGET_FILE:mbsweep>")
+endif()
 
 add_test(NAME genmodes.smoke
          COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/beam.yaml|-o|${out}/smoke|--force|--json" -DCLEAN=${out}/smoke
@@ -48,3 +53,10 @@ add_test(NAME genmodes.unknown_set
 set_tests_properties(genmodes.smoke genmodes.one_set genmodes.bad_flag genmodes.bad_flag_prints_usage
                      genmodes.missing_spec genmodes.unknown_field genmodes.cutoff_keeps_no_mode genmodes.unknown_set
                      PROPERTIES TIMEOUT 120)
+
+# The SRMS locked-joint comparison on the beam models (issue 6 item 4).
+if(TARGET srms_locked_test AND TARGET srms_compare)
+  add_dependencies(srms_locked_test genmodes srms_compare)
+  target_compile_definitions(srms_locked_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>"
+                                                      SRMS_COMPARE_EXE="$<TARGET_FILE:srms_compare>")
+endif()

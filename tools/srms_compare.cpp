@@ -1,0 +1,283 @@
+// srms_compare: the SRMS locked-joint comparison (issue 6, the paper's Sec. V
+// Example 1): runs the one-body truth scene and the non-augmented and
+// augmented three-body scenes at several modal cuts, and reports each
+// three-body model's error against the truth beside its run time.
+//
+//   srms_compare --scenes meshes/srms/scenes --modal-dir out/srms/beam -o out/srms/beam/report
+//                [--cuts 100,300,1000] [--t-end 0.5] [--label beam] [--plot]
+//
+// Signals, all at the same physical points of the two models:
+//   payload rotation   Euler 1-2-3 angles of the payload frame (the W node frame)
+//   payload position   the payload centre, W + R_WN (1.5, 0, 0), minus its start
+//   E, W displacement  the deformed E and W nodes' positions minus their start
+//   S rotation         Euler 1-2-3 angles of the shoulder node frame (reported, not gated)
+// Error of a signal: max_t |x(t) - x_truth(t)|_inf / max_t |x_truth(t)|_inf
+// over the window (the components of a signal share one scale, so a
+// component that stays near zero in a planar motion does not divide by zero).
+//
+// Writes into the output folder: comparison.json, comparison.md, histories.csv
+// (the three models at the finest cut, for the plot) and, with --plot,
+// comparison.png through tools/plot_srms_comparison.py.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fem/check.hpp"
+#include "multibody/run.hpp"
+#include "multibody/scene.hpp"
+
+namespace mb = fmbd::multibody;
+namespace fs = std::filesystem;
+using fmbd::msg;
+
+namespace {
+
+constexpr double kPayloadCentre = 1.5;  // ft from W along the payload's x (meshes/srms/srms_common.yaml)
+
+// The compared signals of one run, sampled at the run's output times.
+struct Signals {
+  std::vector<double> t;
+  // per signal: nt rows of 3
+  std::map<std::string, std::vector<Eigen::Vector3d>> x;
+  double wall_seconds = 0;
+  long steps = 0;
+  std::map<std::string, int> modes;  // kept per flexible body
+};
+
+const std::vector<std::string> kSignals = {"payload rotation", "payload position", "E displacement", "W displacement",
+                                           "S rotation"};
+const std::vector<std::string> kGated = {"payload rotation", "payload position", "E displacement", "W displacement"};
+
+const std::vector<double>& column_block(const mb::TimeHistory& h, const std::string& name, int& width) {
+  for (size_t k = 0; k < h.signals.size(); ++k)
+    if (h.signals[k].name == name) {
+      width = h.signals[k].width();
+      return h.values[k];
+    }
+  throw fmbd::InputError(msg("the run has no output signal '", name, "'; the scene must sample it"));
+}
+
+Eigen::Vector3d row3(const std::vector<double>& v, int width, int i, int offset = 0) {
+  return Eigen::Vector3d(v[i * width + offset], v[i * width + offset + 1], v[i * width + offset + 2]);
+}
+
+Eigen::Matrix3d quaternion_rotation(const std::vector<double>& v, int i) {
+  const Eigen::Quaterniond q(v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]);
+  return q.normalized().toRotationMatrix();
+}
+
+// Runs one scene with every flexible body cut at `cut_hz` (0 = as in the file).
+struct Tolerances {
+  double rtol = 0, atol = 0;  // 0 = the scene's
+};
+
+Signals run(const std::string& scene_path, const std::string& modal_dir, double cut_hz, double t_end,
+            const Tolerances& tol, const std::string& wbody, const std::string& ebody, const std::string& sbody) {
+  mb::Scene sc = mb::read_scene(scene_path, modal_dir);
+  sc.t_end = t_end;
+  if (tol.rtol > 0) sc.integrator.rtol = tol.rtol;
+  if (tol.atol > 0) sc.integrator.atol = tol.atol;
+  Signals s;
+  for (auto& b : sc.spec.bodies) {
+    if (b.data->num_modes() == 0 && b.source == "rigid") continue;
+    if (cut_hz > 0) {
+      int k = 0;
+      while (k < b.data->num_modes() && b.data->frequency_hz(k) <= cut_hz) ++k;
+      b.modes_kept = k;
+      if (b.damping_ratio) b.damping_ratio = b.damping_ratio->head(k).eval();
+    }
+    s.modes[b.name] = b.modes_kept < 0 ? b.data->num_modes() : b.modes_kept;
+  }
+  const mb::System sys = mb::build_scene_system(sc);
+  const auto t0 = std::chrono::steady_clock::now();
+  const mb::RunReport rep = mb::run_scene(sys, sc);
+  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!rep.result.complete)
+    throw fmbd::NumericalError(msg(scene_path, " (cut ", cut_hz, " Hz): the run stopped early: ", rep.result.message));
+  s.steps = rep.result.stats.steps;
+  const mb::TimeHistory& h = rep.history;
+  s.t = h.time;
+  int wq = 0, we = 0, wp = 0, ww = 0, ws = 0;
+  const auto& Wq = column_block(h, wbody + ".W.quaternion", wq);
+  const auto& We = column_block(h, wbody + ".W.euler123", we);
+  const auto& Wp = column_block(h, wbody + ".W.position", ww);
+  const auto& Ep = column_block(h, ebody + ".E.position", wp);
+  const auto& Se = column_block(h, sbody + ".S.euler123", ws);
+  const int nt = h.samples();
+  const Eigen::Vector3d c0 = row3(Wp, ww, 0) + quaternion_rotation(Wq, 0) * Eigen::Vector3d(kPayloadCentre, 0, 0);
+  for (int i = 0; i < nt; ++i) {
+    s.x["payload rotation"].push_back(row3(We, we, i) * (M_PI / 180));
+    s.x["payload position"].push_back(row3(Wp, ww, i) + quaternion_rotation(Wq, i) * Eigen::Vector3d(kPayloadCentre, 0, 0) - c0);
+    s.x["E displacement"].push_back(row3(Ep, wp, i) - row3(Ep, wp, 0));
+    s.x["W displacement"].push_back(row3(Wp, ww, i) - row3(Wp, ww, 0));
+    s.x["S rotation"].push_back(row3(Se, ws, i) * (M_PI / 180));
+  }
+  return s;
+}
+
+double error_of(const Signals& a, const Signals& truth, const std::string& name) {
+  FMBD_CHECK(a.t.size() == truth.t.size());
+  double diff = 0, peak = 0;
+  for (size_t i = 0; i < a.t.size(); ++i) {
+    diff = std::max(diff, (a.x.at(name)[i] - truth.x.at(name)[i]).cwiseAbs().maxCoeff());
+    peak = std::max(peak, truth.x.at(name)[i].cwiseAbs().maxCoeff());
+  }
+  return peak > 0 ? diff / peak : diff;
+}
+
+std::string fmt(double v, int prec = 3) {
+  std::ostringstream os;
+  os << std::setprecision(prec) << v;
+  return os.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"srms_compare: SRMS locked-joint comparison, three-body models against the one-body truth"};
+  std::string scenes = "meshes/srms/scenes", modal_dir, out_dir, label = "beam", cuts_text = "100,300,1000";
+  double t_end = 0.5;
+  Tolerances tol;
+  bool plot = false;
+  app.add_option("--scenes", scenes, "folder with truth.yaml, nonaugmented.yaml, augmented.yaml");
+  app.add_option("-m,--modal-dir", modal_dir, "folder of the modal files (genmodes output)")->required();
+  app.add_option("-o,--output", out_dir, "report folder")->required();
+  app.add_option("--cuts", cuts_text, "modal cuts in Hz, comma-separated (the last is the finest)");
+  app.add_option("-t,--t-end", t_end, "simulated time [s]");
+  app.add_option("--label", label, "model family in the report (beam, shell)");
+  app.add_option("--rtol", tol.rtol, "relative tolerance (default: the scenes')");
+  app.add_option("--atol", tol.atol, "absolute tolerance (default: the scenes')");
+  app.add_flag("--plot", plot, "write comparison.png (python3, matplotlib)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "srms_compare: error: " << e.what() << "\n\n" << app.help();
+    return 2;
+  }
+  try {
+    std::vector<double> cuts;
+    {
+      std::stringstream ss(cuts_text);
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        double c = 0;
+        try {
+          c = std::stod(item);
+        } catch (...) {
+          throw fmbd::InputError(msg("--cuts: expected numbers in Hz, found '", item, "'"));
+        }
+        if (!(c > 0)) throw fmbd::InputError(msg("--cuts: expected positive cuts, found ", c));
+        cuts.push_back(c);
+      }
+      if (cuts.empty()) throw fmbd::InputError("--cuts: expected at least one cut");
+    }
+    fs::create_directories(out_dir);
+    auto say = [](const std::string& s) { std::cerr << "srms_compare: " << s << std::endl; };
+
+    say(msg("truth (", label, "): ", scenes, "/truth.yaml, t_end ", t_end, " s"));
+    const Signals truth = run(scenes + "/truth.yaml", modal_dir, 0, t_end, tol, "arm", "arm", "arm");
+    say(msg("  ", truth.wall_seconds, " s, ", truth.steps, " steps, ", truth.modes.at("arm"), " modes"));
+
+    nlohmann::json J;
+    J["label"] = label;
+    J["t_end"] = t_end;
+    J["rtol"] = tol.rtol;  // 0: the scenes' own
+    J["atol"] = tol.atol;
+    J["truth"] = {{"wall_seconds", truth.wall_seconds}, {"steps", truth.steps}, {"modes", truth.modes}};
+    J["error_definition"] = "max_t |x - x_truth|_inf / max_t |x_truth|_inf over the window";
+    J["runs"] = nlohmann::json::array();
+    std::map<std::string, Signals> finest;
+    for (const std::string model : {"nonaugmented", "augmented"}) {
+      for (double cut : cuts) {
+        say(msg(model, " at ", cut, " Hz"));
+        const Signals s = run(scenes + "/" + model + ".yaml", modal_dir, cut, t_end, tol, "lower_arm", "upper_arm", "upper_arm");
+        nlohmann::json r{{"model", model}, {"cut_hz", cut}, {"wall_seconds", s.wall_seconds}, {"steps", s.steps},
+                         {"modes", s.modes}};
+        int total = 0;
+        for (const auto& [b, k] : s.modes) total += k;
+        r["modes_total"] = total;
+        for (const auto& name : kSignals) r["error"][name] = error_of(s, truth, name);
+        say(msg("  ", s.wall_seconds, " s, ", s.steps, " steps; payload rotation error ",
+                r["error"]["payload rotation"].get<double>()));
+        J["runs"].push_back(r);
+        if (cut == cuts.back()) finest[model] = s;
+      }
+    }
+
+    // comparison.json
+    {
+      std::ofstream f(out_dir + "/comparison.json.tmp");
+      f << J.dump(2) << "\n";
+      if (!f) throw fmbd::InputError(msg(out_dir, "/comparison.json: cannot be written"));
+    }
+    fs::rename(out_dir + "/comparison.json.tmp", out_dir + "/comparison.json");
+
+    // comparison.md
+    {
+      std::ostringstream md;
+      md << "### SRMS locked joints, " << label << " link models, " << t_end << " s\n\n"
+         << "Error = max over the window of |three-body - truth| / the truth's peak (per signal, components "
+            "sharing one scale). Truth: one flexible body, "
+         << truth.modes.at("arm") << " modes, " << fmt(truth.wall_seconds) << " s run time.\n\n"
+         << "| model | cut (Hz) | modes (upper+lower) | payload rotation | payload position | E displacement | "
+            "W displacement | S rotation (not gated) | run time (s) |\n"
+         << "|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto& r : J["runs"]) {
+        md << "| " << r["model"].get<std::string>() << " | " << r["cut_hz"].get<double>() << " | "
+           << r["modes"]["upper_arm"].get<int>() << "+" << r["modes"]["lower_arm"].get<int>();
+        for (const auto& name : kSignals) md << " | " << fmt(r["error"][name].get<double>());
+        md << " | " << fmt(r["wall_seconds"].get<double>()) << " |\n";
+      }
+      std::ofstream f(out_dir + "/comparison.md.tmp");
+      f << md.str();
+      f.close();
+      fs::rename(out_dir + "/comparison.md.tmp", out_dir + "/comparison.md");
+      std::cout << md.str();
+    }
+
+    // histories.csv: time, then per model (truth, nonaugmented, augmented) the 15 signal columns
+    {
+      std::ofstream f(out_dir + "/histories.csv.tmp");
+      f << "# SRMS locked-joint comparison, " << label << ", cut " << cuts.back() << " Hz; angles rad, lengths ft\n";
+      f << "time";
+      const std::vector<std::pair<std::string, const Signals*>> models{
+          {"truth", &truth}, {"nonaugmented", &finest.at("nonaugmented")}, {"augmented", &finest.at("augmented")}};
+      for (const auto& [m, s] : models)
+        for (const auto& name : kSignals)
+          for (const char* c : {"x", "y", "z"}) f << "," << m << ":" << name << ":" << c;
+      f << "\n" << std::setprecision(12);
+      for (size_t i = 0; i < truth.t.size(); ++i) {
+        f << truth.t[i];
+        for (const auto& [m, s] : models)
+          for (const auto& name : kSignals)
+            for (int c = 0; c < 3; ++c) f << "," << s->x.at(name)[i](c);
+        f << "\n";
+      }
+      f.close();
+      fs::rename(out_dir + "/histories.csv.tmp", out_dir + "/histories.csv");
+    }
+    if (plot) {
+      const fs::path script = fs::path(argv[0]).parent_path() / "plot_srms_comparison.py";
+      const fs::path src_script = fs::path(FMBD_SOURCE_DIR) / "tools" / "plot_srms_comparison.py";
+      const std::string py = fs::exists(script) ? script.string() : src_script.string();
+      // Debian's python3 (with python3-matplotlib from tools/setup-deps), not one earlier on PATH.
+      const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+      const std::string cmd = python + " '" + py + "' '" + out_dir + "/histories.csv' '" + out_dir + "/comparison.png' '" +
+                              label + "'";
+      if (std::system(cmd.c_str()) != 0) throw fmbd::InputError(msg("the plot failed: ", cmd));
+      say(msg("wrote ", out_dir, "/comparison.png"));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "srms_compare: error: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}
