@@ -109,8 +109,9 @@ RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma
   using BOp = Spectra::SparseSymMatProd<double>;
   BOp bop(M);
   const int n = static_cast<int>(M.rows());
-  const double f_exp = std::getenv("FMBD_NCV_FACTOR") ? std::atof(std::getenv("FMBD_NCV_FACTOR")) : 1.0;  // EXPERIMENT
-  const int ncv = std::min(n, std::max(nev + 1 + static_cast<int>(f_exp * nev), nev + 20));
+  // Basis of about twice the pairs wanted (ARPACK's advice); halving or
+  // doubling it changed neither the solve count nor the time (shell_bench).
+  const int ncv = std::min(n, std::max(2 * nev + 1, nev + 20));
   if (req.progress) req.progress(msg("Lanczos: ", nev, " eigenpairs, ", ncv, " basis vectors"));
   Spectra::SymGEigsShiftSolver<ShiftInvertOp, BOp, Spectra::GEigsMode::ShiftInvert> solver(op, bop, nev, ncv, sigma);
   solver.init();

@@ -58,6 +58,8 @@ RunReport run_scene(const System& sys, const Scene& sc, const ProgressCallback& 
   const double dt = sc.output.interval > 0 ? sc.output.interval : sc.t_end / 1000;
   Sampler sampler(sys, sc.output, sc.units);
   Workspace ws(sys);
+  const std::vector<double> times = sample_times(x0.t, sc.t_end, dt);
+  ValidityMonitor monitor(sys, sc.integrator, static_cast<int>(times.size()) + 2);
   // conserved quantities at every sample
   double e0 = 0, g0 = 0, e_scale = 0, e_dev = 0;
   Vec3 p0 = Vec3::Zero(), h0 = Vec3::Zero();
@@ -68,6 +70,7 @@ RunReport run_scene(const System& sys, const Scene& sc, const ProgressCallback& 
   auto last_report = start;
   auto on_sample = [&](const State& x) {
     sampler.sample(x);
+    monitor.check(x);
     last_t = x.t;
     const Energy e = energy(sys, ws, x.t, x.q, x.u);
     const Momentum m = momentum(sys, ws, x.t, x.q, x.u);
@@ -87,12 +90,13 @@ RunReport run_scene(const System& sys, const Scene& sc, const ProgressCallback& 
       last_report = now;
     }
   };
-  rep.result = integrate(sys, x0, sc.t_end, sc.integrator, sample_times(x0.t, sc.t_end, dt), on_sample);
+  rep.result = integrate(sys, x0, sc.t_end, sc.integrator, times, on_sample);
   if (!rep.result.complete && rep.result.final_state.t > last_t && rep.result.final_state.q.allFinite() &&
       rep.result.final_state.u.allFinite())
     on_sample(rep.result.final_state);  // the last good state, where the run stopped
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   rep.history = sampler.history();
+  rep.validity = monitor.report();
   rep.energy.value = e_scale > 0 ? e_dev / e_scale : 0;
   rep.linear_momentum.value = p_scale > 0 ? p_dev / p_scale : 0;
   rep.angular_momentum.value = h_scale > 0 ? h_dev / h_scale : 0;
@@ -132,7 +136,17 @@ std::string summary_text(const Scene& sc, const RunReport& r) {
   os << "mbrun: " << sc.path << ": "
      << (r.result.complete ? msg("complete to t = ", r.result.final_state.t)
                            : msg("STOPPED EARLY at t = ", r.result.final_state.t, ": ", r.result.message))
+     << (r.validity.valid() ? "" : msg("; RESULTS NOT VALID from t = ", r.validity.first_invalidating()->t, " (",
+                                       r.validity.warnings.size(), " warning", r.validity.warnings.size() > 1 ? "s" : "",
+                                       " below)"))
      << "\n";
+  for (const auto& w : r.validity.warnings)
+    os << "  WARNING (" << validity_kind_name(w.kind) << (w.invalidates ? "" : ", accuracy") << "): " << w.text << "\n";
+  os << "  validity: largest elastic deflection " << r.validity.max_deflection_ratio << " of the body length"
+     << (r.validity.max_deflection_body.empty() ? "" : msg(" (body '", r.validity.max_deflection_body, "', t = ",
+                                                          r.validity.max_deflection_time, ")"))
+     << ", limit " << kDeflectionLimit << "; largest mass-matrix condition " << r.validity.max_mass_condition << " ("
+     << r.validity.max_scaled_condition << " scaled, limit " << r.validity.condition_limit << ")\n";
   os << "  integrator " << method_name(sc.integrator.method) << ": steps " << s.steps << ", rejected "
      << s.rejected_steps << ", RHS evaluations " << s.rhs_evaluations << ", Jacobian evaluations "
      << s.jacobian_evaluations << ", nonlinear iterations " << s.nonlinear_iterations << " (" << s.nonlinear_failures
@@ -181,6 +195,25 @@ nlohmann::json summary_json(const Scene& sc, const RunReport& r) {
   j["energy_drift"] = drift(r.energy);
   j["linear_momentum_drift"] = drift(r.linear_momentum);
   j["angular_momentum_drift"] = drift(r.angular_momentum);
+  j["valid"] = r.validity.valid();
+  j["warnings"] = nlohmann::json::array();
+  for (const auto& w : r.validity.warnings)
+    j["warnings"].push_back({{"kind", validity_kind_name(w.kind)},
+                             {"body", w.body},
+                             {"interface", w.interface},
+                             {"t", w.t},
+                             {"value", w.value},
+                             {"limit", w.limit},
+                             {"text", w.text},
+                             {"invalidates", w.invalidates}});
+  j["validity"] = {{"max_deflection_ratio", r.validity.max_deflection_ratio},
+                   {"max_deflection_body", r.validity.max_deflection_body},
+                   {"max_deflection_time", r.validity.max_deflection_time},
+                   {"deflection_limit", kDeflectionLimit},
+                   {"max_mass_condition", r.validity.max_mass_condition},
+                   {"max_scaled_mass_condition", r.validity.max_scaled_condition},
+                   {"condition_limit", r.validity.condition_limit},
+                   {"checks", r.validity.checks}};
   j["options"] = resolved_options(sc, "");
   return j;
 }

@@ -10,6 +10,10 @@
 //   no gravity and every root joint is free, or spherical at W's origin.
 // Drifts are max_t |X(t) - X(0)| / scale, scale = max_t |X(t)| (energy: the
 // largest of kinetic, strain and |gravity| over the run).
+// Every run also carries the validity monitor's report (validity_monitor.hpp):
+// deflection beyond the linear model, modal softening instability, mass-matrix
+// conditioning. The summaries state its warnings first, with the time and
+// body, so that such results are never shown as if they were fine.
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -20,6 +24,7 @@
 #include "multibody/linearize.hpp"
 #include "multibody/output.hpp"
 #include "multibody/scene.hpp"
+#include "multibody/validity_monitor.hpp"
 
 namespace fmbd::multibody {
 
@@ -35,6 +40,7 @@ struct RunReport {
   double wall_seconds = 0;
   Drift energy, linear_momentum, angular_momentum;
   std::string terms;  ///< System::terms.text()
+  ValidityReport validity;
 };
 
 /// Called with (t, t_end) at most about once a second of wall time.
@@ -50,7 +56,10 @@ std::map<std::string, std::string> resolved_options(const Scene& scene, const st
 
 /// The one-screen summary.
 std::string summary_text(const Scene& scene, const RunReport& r);
-/// The same as JSON: integrator statistics, run time, terms, drifts, complete, message.
+/// The same as JSON: integrator statistics, run time, terms, drifts, complete, message,
+/// valid (no validity warning), warnings [{kind, body, interface, t, value, limit, text}],
+/// validity {max_deflection_ratio, max_deflection_body, max_deflection_time,
+/// max_mass_condition, max_scaled_mass_condition, condition_limit, checks}.
 nlohmann::json summary_json(const Scene& scene, const RunReport& r);
 
 /// --linearize: frequencies_hz, influence {input: [Phi^T B per mode]},

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fem/assembly.hpp"
+#include "tools/cli_parse.hpp"
 #include "fem/check.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
@@ -83,14 +84,7 @@ int main(int argc, char** argv) {
   app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
   app.add_flag("-f,--force", force, "recompute sets whose file is up to date");
   app.add_flag("-q,--quiet", quiet, "no progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {  // bad or missing arguments: say what, then the usage
-    std::cerr << "genmodes: error: " << e.what() << "\n\n" << app.help();
-    return 2;
-  }
+  if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "genmodes")) return *status;
 
   auto progress = [&](const std::string& line) {
     if (!quiet) std::cerr << "genmodes: " << line << std::endl;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "tools/cli_parse.hpp"
 #include "fem/check.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
@@ -36,14 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-steps", max_steps, "most integrator steps");
   app.add_option("-m,--modal-dir", modal_dir, "folder of the scene's modal files (default: the scene's folder)");
   app.add_flag("-q,--quiet", quiet, "no options or progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {  // bad or missing arguments: say what, then the usage
-    std::cerr << "mbrun: error: " << e.what() << "\n\n" << app.help();
-    return 2;
-  }
+  if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "mbrun")) return *status;
 
   try {
     mb::Scene scene = mb::read_scene(scene_path, modal_dir);

@@ -17,7 +17,8 @@
 //
 // Writes into the output folder: comparison.json, comparison.md, histories.csv
 // (the three models at the finest cut, for the plot) and, with --plot,
-// comparison.png through tools/plot_srms_comparison.py.
+// comparison.png (tools/plot_srms_comparison.py) and, for several cuts,
+// work-precision.png, error against run time (tools/plot_srms_work_precision.py).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -28,6 +29,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tools/cli_parse.hpp"
 #include "fem/check.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
@@ -154,14 +156,7 @@ int main(int argc, char** argv) {
   app.add_option("--rtol", tol.rtol, "relative tolerance (default: the scenes')");
   app.add_option("--atol", tol.atol, "absolute tolerance (default: the scenes')");
   app.add_flag("--plot", plot, "write comparison.png (python3, matplotlib)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "srms_compare: error: " << e.what() << "\n\n" << app.help();
-    return 2;
-  }
+  if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "srms_compare")) return *status;
   try {
     std::vector<double> cuts;
     {
@@ -274,6 +269,13 @@ int main(int argc, char** argv) {
                               label + "'";
       if (std::system(cmd.c_str()) != 0) throw fmbd::InputError(msg("the plot failed: ", cmd));
       say(msg("wrote ", out_dir, "/comparison.png"));
+      if (cuts.size() > 1) {  // error against run time across the cuts
+        const std::string wp = (fs::path(py).parent_path() / "plot_srms_work_precision.py").string();
+        const std::string cmd2 = python + " '" + wp + "' '" + out_dir + "/comparison.json' '" + out_dir +
+                                 "/work-precision.png'";
+        if (std::system(cmd2.c_str()) != 0) throw fmbd::InputError(msg("the plot failed: ", cmd2));
+        say(msg("wrote ", out_dir, "/work-precision.png"));
+      }
     }
   } catch (const std::exception& e) {
     std::cerr << "srms_compare: error: " << e.what() << std::endl;

@@ -4,6 +4,7 @@
 // and every modal integral of modal-file.md computed from them by Gauss
 // quadrature. Independent of the engine: the references of the multibody tests.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -48,7 +49,12 @@ struct Shape {
     const double s = std::sin(z), c = std::cos(z), sh = std::sinh(z), ch = std::cosh(z);
     if (bc == Bc::Cantilever) {  // Eqs. 29-30
       const double A = (std::sinh(lam) - std::sin(lam)) / (std::cos(lam) + std::cosh(lam));
-      return d == 0 ? ch - c + A * (s - sh) : b * (sh + s + A * (c - ch));
+      // cosh z - A sinh z = ((1 - A) e^z + (1 + A) e^-z)/2 with 1 - A in closed form: no
+      // cancellation of cosh(lambda) ~ 1e26 at high modes (NM = 20, issue 7)
+      const double em = std::exp(-lam);
+      const double gz = (std::cos(lam) + std::sin(lam) + em) * 2 * std::exp(z - lam) / (1 + 2 * std::cos(lam) * em + em * em);
+      const double ez = std::exp(-z);
+      return d == 0 ? 0.5 * (gz + (1 + A) * ez) - c + A * s : b * (0.5 * (gz - (1 + A) * ez) + s + A * c);
     }
     if (bc == Bc::PinnedFree) {
       const double R = std::sin(lam) / std::sinh(lam);
@@ -71,8 +77,9 @@ inline void quadrature(double L, int panels, std::vector<double>& x, std::vector
     for (int k = 0; k < 8; ++k) { x.push_back(h * (p + 0.5 + 0.5 * gx[k])); w.push_back(0.5 * h * gw[k]); }
 }
 
-/// A beam mode: shape, bending direction (1 = y, 2 = z).
-struct BeamMode { Shape shape; int dir; };
+/// A beam mode: shape, bending direction (1 = y, 2 = z), turned about x by
+/// `angle` (rad; y -> (0, cos, sin), z -> (0, -sin, cos)): a basis of a repeated pair.
+struct BeamMode { Shape shape; int dir; double angle = 0; };
 
 /// The modal data of a uniform beam along x with the given modes, each
 /// mass-normalised over the line mass. polar_inertia: rigid I_xx added (a
@@ -91,16 +98,14 @@ inline std::shared_ptr<fmbd::modes::ModalData> beam_data(const std::vector<BeamM
     for (size_t k = 0; k < x.size(); ++k) s += w[k] * rho * std::pow(modes[i].shape.value(x[k]), 2);
     scale[i] = 1 / std::sqrt(s);
   }
-  auto phi = [&](int i, double xx) {
-    Vector3d v = Vector3d::Zero();
-    v(modes[i].dir) = scale[i] * modes[i].shape.value(xx);
-    return v;
+  auto dir = [&](int i) {  // unit deflection direction
+    Vector3d e = Vector3d::Zero();
+    e(modes[i].dir) = 1;
+    return Vector3d(Eigen::AngleAxisd(modes[i].angle, Vector3d::UnitX()) * e);
   };
-  auto phir = [&](int i, double xx) {  // small rotation: y-bending about +z, z-bending about -y
-    Vector3d v = Vector3d::Zero();
-    const double s = scale[i] * modes[i].shape.slope(xx);
-    if (modes[i].dir == 1) v(2) = s; else v(1) = -s;
-    return v;
+  auto phi = [&](int i, double xx) -> Vector3d { return scale[i] * modes[i].shape.value(xx) * dir(i); };
+  auto phir = [&](int i, double xx) -> Vector3d {  // small rotation x cross dir: y-bending about +z, z-bending about -y
+    return scale[i] * modes[i].shape.slope(xx) * Vector3d::UnitX().cross(dir(i));
   };
   d->units = "nondimensional";
   d->body = "beam";
@@ -135,7 +140,8 @@ inline std::shared_ptr<fmbd::modes::ModalData> beam_data(const std::vector<BeamM
     }
   }
   for (int i = 0; i < nm; ++i) {
-    // Phi^T K Phi = lam^4 EI / (rho L^4) for mass-normalised modes (Eq. 33), exact for modes of one direction
+    // Phi^T K Phi = lam^4 EI / (rho L^4) for mass-normalised modes (Eq. 33), exact for modes of one
+    // direction and for a pair sharing lam in any basis (an isotropic section)
     const double lam = modes[i].shape.lam;
     d->modal_stiffness(i, i) = std::pow(lam, 4) * EI / (rho * std::pow(L, 4));
     d->frequency_hz(i) = std::sqrt(d->modal_stiffness(i, i)) / (2 * M_PI);

@@ -69,6 +69,7 @@ struct Problem {
   Reduction red;
   SparseMatrix K, M;  // reduced
   double sigma = 0;
+  EigenSolution sol;  // solve_eigen once, end to end, with its own stage timings
 };
 
 Problem& problem() {
@@ -85,12 +86,23 @@ Problem& problem() {
     // The shift solve_eigen picks for this model, so the factor timed is the one it uses.
     EigenRequest req;
     req.num_modes = kModes;
-    p->sigma = solve_eigen(p->K, p->M, req).shift;
+    p->sol = solve_eigen(p->K, p->M, req);
+    p->sigma = p->sol.shift;
     std::printf("lattice %d x %d x %d nodes: %d beams, %d DOFs (%d after clamping the base), "
                 "K nonzeros %ld (full), reduced K nonzeros %ld, M nonzeros %ld, shift sigma %.4g\n",
                 g_nx, g_ny, g_nz, static_cast<int>(p->model.beams.size()), p->model.num_dofs(),
                 p->red.num_reduced, static_cast<long>(p->sys.K.nonZeros()), static_cast<long>(p->K.nonZeros()),
                 static_cast<long>(p->M.nonZeros()), p->sigma);
+    // The stage split as solve_eigen measures it (wall s), so one factorisation
+    // suffices when the benchmarks below are filtered out on a busy machine.
+    const EigenSolution& s = p->sol;
+    std::printf("solve_eigen (%d modes): %d factorisation(s) %.2f s (L nonzeros %ld), Lanczos %.2f s of which "
+                "%d forward-backward solves %.2f s, %d restarts; f1 %.4g Hz, f%d %.4g Hz, max residual %.2g; "
+                "peak resident %.1f MB\n",
+                kModes, s.factorizations, s.seconds_factorization, s.factor_nonzeros, s.seconds_lanczos,
+                s.operator_applications, s.seconds_solves, s.lanczos_iterations, s.frequency_hz()(0),
+                static_cast<int>(s.omega2.size()), s.frequency_hz()(s.omega2.size() - 1), s.residual.maxCoeff(),
+                peak_rss_mb());
     std::fflush(stdout);
   }
   return *p;
@@ -203,8 +215,10 @@ void BM_SolveEigen(benchmark::State& state) {
 
 BENCHMARK(BM_Assemble)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Reduce)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_Factorise)->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(BM_Lanczos)->Unit(benchmark::kMillisecond)->Iterations(2);
+// One iteration each: a factorisation of the lattice takes minutes with the
+// reference BLAS (nested-dissection separators of a 3D lattice are dense).
+BENCHMARK(BM_Factorise)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Lanczos)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SolveEigen)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -1,0 +1,279 @@
+// stiff_report: runs the stiff and extreme cases of issue 7 item 2 and writes
+// a markdown report of what happened in each (the tests
+// tests/multibody/stiff_*_test.cpp check the same cases; this tool records
+// the figures, over wider sweeps). Not a CTest case: it takes about a minute.
+//
+//   stiff_report [-o out/stiff-report.md] [--long-periods N]
+//
+// The models are those of tests/multibody/stiff_cases.hpp (closed-form beam modes).
+#include <CLI/CLI.hpp>
+#include <Eigen/LU>
+#include <cfloat>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "fem/check.hpp"
+#include "multibody/dynamics.hpp"
+#include "multibody/energy.hpp"
+#include "multibody/integrate.hpp"
+#include "multibody/kinematics.hpp"
+#include "multibody/linearize.hpp"
+#include "multibody/run.hpp"
+#include "tests/multibody/stiff_cases.hpp"
+
+namespace mb = fmbd::multibody;
+namespace sc = stiffcases;
+using beamtest::Bc;
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+mb::IntegratorOptions adaptive(mb::Method m, double rtol) {
+  mb::IntegratorOptions o;
+  o.method = m;
+  o.rtol = rtol;
+  o.atol = rtol / 100;
+  return o;
+}
+
+void cantilever(std::ostream& os) {
+  os << "## 1. Cantilever modes on the pinned beam (paper Example 1), NM = 1..20\n\n"
+     << "Torque bump (versine, 0.5 s) on the pin, runs to t = 2 s at rtol 1e-8. cond(M): engine (linearize) "
+        "against the closed form of Eq. 32 (two eigenvalues of [[I0, |H|], [|H|, 1]], the rest 1). "
+        "omega_max = lambda_NM^2. The angular momentum about the pin must equal the torque impulse 0.25. Last columns: "
+        "cvode-bdf with max order 2 (A-stable) at rtol 1e-5, arkode-erk at rtol 1e-4.\n\n"
+     << "| NM | HH^T/I0 | cond(M) | closed form | omega_max | bdf steps | bdf H_z err | erk steps | erk stiff | erk H_z err "
+        "| bdf2 1e-5 steps | erk 1e-4 steps | erk 1e-4 stiff |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (int nm = 1; nm <= 20; ++nm) {
+    const mb::System sys = mb::build_system(sc::pinned_beam(Bc::Cantilever, nm));
+    const mb::Linearization lin = mb::linearize(sys, mb::initial_state(sys), {"tau"});
+    os << "| " << nm << " | " << fmt("%.6f", sc::hh_over_i0(nm)) << " | " << fmt("%.4g", lin.mass_condition) << " | "
+       << fmt("%.4g", sc::example1_condition(nm)) << " | " << fmt("%.0f", std::pow(beamtest::beam_root(Bc::Cantilever, nm), 2));
+    for (mb::Method m : {mb::Method::CvodeBdf, mb::Method::ArkodeErk}) {
+      const auto res = mb::integrate(sys, mb::initial_state(sys), 2.0, adaptive(m, 1e-8));
+      mb::Workspace ws(sys);
+      const double hz = mb::momentum(sys, ws, 2.0, res.final_state.q, res.final_state.u).angular_W.z();
+      os << " | " << (res.complete ? std::to_string(res.stats.steps) : "STOPPED: " + res.message);
+      if (m == mb::Method::ArkodeErk) os << " | " << (res.stats.stiff ? "yes" : "no");
+      os << " | " << fmt("%.1e", std::abs(hz - 0.25) / 0.25);
+    }
+    mb::IntegratorOptions b2 = adaptive(mb::Method::CvodeBdf, 1e-5);
+    b2.order = 2;
+    const auto rb = mb::integrate(sys, mb::initial_state(sys), 2.0, b2);
+    const auto re = mb::integrate(sys, mb::initial_state(sys), 2.0, adaptive(mb::Method::ArkodeErk, 1e-4));
+    os << " | " << rb.stats.steps << " | " << re.stats.steps << " | " << (re.stats.stiff ? "yes" : "no") << " |\n";
+  }
+  os << "\n";
+}
+
+void mass_ratio(std::ostream& os) {
+  os << "## 2. Payload-to-arm mass ratio, planar SRMS-like arm (shoulder, 2 flexible booms, wrist, rigid payload)\n\n"
+     << "Accelerations against a long-double solve of the same M, f; energy drift over 1 s (no loads, rtol 1e-10); "
+        "the monitor's conditioning limit is 0.1 rtol / eps = "
+     << fmt("%.3g", 0.1 * 1e-10 / DBL_EPSILON) << ".\n\n"
+     << "| ratio | cond(M) | accel. error | cond eps | energy drift | steps | warnings |\n|---|---|---|---|---|---|---|\n";
+  for (double ratio : {1e-3, 1e-2, 1e-1, 1.0, 1e1, 1e2, 1e3, 1e4}) {
+    const mb::System sys = mb::build_system(sc::srms_like(ratio));
+    mb::State x = mb::initial_state(sys);
+    for (int k = 0; k < sys.nv(); ++k) x.u(k) += 0.01 * (k + 1);
+    mb::Workspace ws(sys);
+    Eigen::VectorXd a;
+    mb::forward_dynamics(sys, ws, 0, x.q, x.u, a);
+    using LMat = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+    const Eigen::Matrix<long double, Eigen::Dynamic, 1> ar = LMat(ws.M.cast<long double>()).partialPivLu().solve(ws.f.cast<long double>());
+    const double err = static_cast<double>((a.cast<long double>() - ar).norm() / ar.norm());
+    const double cond = mb::linearize(sys, x).mass_condition;
+    const mb::Scene scene = sc::scene_of(sc::srms_like(ratio), 1.0, adaptive(mb::Method::CvodeBdf, 1e-10), 0.01, "srms-like");
+    const mb::RunReport r = mb::run_scene(sys, scene);
+    std::string warn;
+    for (const auto& w : r.validity.warnings) warn += std::string(warn.empty() ? "" : "; ") + mb::validity_kind_name(w.kind) + fmt(" at t = %.2f", w.t);
+    os << "| " << fmt("%.0e", ratio) << " | " << fmt("%.3e", cond) << " | " << fmt("%.1e", err) << " | "
+       << fmt("%.1e", cond * DBL_EPSILON) << " | " << fmt("%.1e", r.energy.value) << " | " << r.result.stats.steps << " | "
+       << (warn.empty() ? "none" : warn) << " |\n";
+  }
+  os << "\n";
+}
+
+void tube(std::ostream& os) {
+  os << "## 3. Repeated bending frequencies of a circular tube: basis of each pair turned\n\n"
+     << "Two cantilever pairs on a two-axis joint, torque bumps and an oblique tip force, first- and second-order "
+        "terms on, rtol 1e-10, t = 2 s. Largest difference of the tip position in W, joint angles and energy over "
+        "the run, relative to each signal's range, against the unturned basis.\n\n| angles (rad) | max rel. difference |\n|---|---|\n";
+  auto run = [](const std::vector<double>& ang) {
+    const mb::System sys = mb::build_system(sc::tube(ang));
+    std::vector<Eigen::VectorXd> out;
+    mb::Workspace ws(sys);
+    std::vector<double> times;
+    for (int k = 1; k < 40; ++k) times.push_back(2.0 * k / 40);
+    mb::integrate(sys, mb::initial_state(sys), 2.0, adaptive(mb::Method::CvodeBdf, 1e-10), times, [&](const mb::State& x) {
+      mb::update_kinematics(sys, ws, x.t, x.q, x.u, false);
+      Eigen::VectorXd p(6);
+      p << mb::interface_frame(sys, ws, x.q, x.u, 0, 1).p_WN, mb::joint_q(sys, x.q, 0), mb::energy(sys, ws, x.t, x.q, x.u).total();
+      out.push_back(p);
+    });
+    return out;
+  };
+  const auto ref = run({0, 0});
+  for (const auto& ang : std::vector<std::vector<double>>{{0.7, -1.1}, {M_PI / 4, M_PI / 2}, {2.0, 0.3}}) {
+    const auto h = run(ang);
+    double worst = 0;
+    for (int c = 0; c < 6; ++c) {
+      double lo = INFINITY, hi = -INFINITY, d = 0;
+      for (size_t k = 0; k < ref.size() && k < h.size(); ++k) {
+        lo = std::min(lo, ref[k](c));
+        hi = std::max(hi, ref[k](c));
+        d = std::max(d, std::abs(ref[k](c) - h[k](c)));
+      }
+      worst = std::max(worst, d / std::max(hi - lo, 1e-12));
+    }
+    os << "| " << fmt("%.3f", ang[0]) << ", " << fmt("%.3f", ang[1]) << " | " << fmt("%.1e", worst) << " |\n";
+  }
+  os << "\n";
+}
+
+void long_run(std::ostream& os, double periods) {
+  const mb::System sys = mb::build_system(sc::free_beam());
+  const double T = sc::free_beam_period();
+  os << "## 4. Long run: free flexible body (tumbling free-free beam, first bending pair, first-order terms)\n\n"
+     << "Energy drift max |E - E0|/E0 over " << periods << " periods of the lowest mode (T = " << fmt("%.4f", T)
+     << " s), sampled 100 times.\n\n| integrator | settings | drift | steps | RHS evaluations | wall s |\n|---|---|---|---|---|---|\n";
+  const mb::State x0 = mb::initial_state(sys);
+  mb::Workspace ws(sys);
+  const double E0 = mb::energy(sys, ws, 0, x0.q, x0.u).total();
+  struct C { mb::Method m; double rtol, step; int order; };
+  for (const C& c : std::vector<C>{{mb::Method::CvodeBdf, 1e-9, 0, 0}, {mb::Method::CvodeBdf, 1e-6, 0, 0},
+                                   {mb::Method::ArkodeErk, 1e-9, 0, 0}, {mb::Method::ArkodeErk, 1e-6, 0, 0},
+                                   {mb::Method::FixedErk, 0, 1.0 / 20, 4}, {mb::Method::FixedErk, 0, 1.0 / 80, 4}, {mb::Method::FixedDirk, 0, 1.0 / 20, 4},
+                                   {mb::Method::FixedDirk, 0, 1.0 / 20, 2}}) {
+    mb::IntegratorOptions o = c.rtol > 0 ? adaptive(c.m, c.rtol) : mb::IntegratorOptions{};
+    o.method = c.m;
+    o.order = c.order;
+    o.step = c.step * T;
+    o.land_on_outputs = false;
+    std::vector<double> times;
+    for (int k = 1; k < 100; ++k) times.push_back(periods * T * k / 100);
+    double drift = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto res = mb::integrate(sys, x0, periods * T, o, times, [&](const mb::State& x) {
+      drift = std::max(drift, std::abs(mb::energy(sys, ws, x.t, x.q, x.u).total() - E0) / std::abs(E0));
+    });
+    const std::string settings = c.rtol > 0 ? fmt("rtol %.0e", c.rtol) : fmt("step T/%.0f", 1 / c.step) + fmt(", order %.0f", c.order);
+    os << "| " << mb::method_name(c.m) << " | " << settings << " | "
+       << (res.complete ? fmt("%.2e", drift) : "STOPPED: " + res.message) << " | " << res.stats.steps << " | "
+       << res.stats.rhs_evaluations << " | " << fmt("%.2f", seconds_since(t0)) << " |\n";
+  }
+  os << "\n";
+}
+
+void kane(std::ostream& os) {
+  const double w1 = sc::kane_omega1();
+  os << "## 5. Spin-up (Kane, Ryan and Banerjee 1987)\n\n"
+     << "L = 10 m, rho A = 1.2 kg/m, EI = 14000 N m^2, 3 in-plane cantilever modes, hub rate prescribed "
+        "(spin_up, T = 15 s), run to 30 s at rtol 1e-8. omega_1 = lambda_1^2 sqrt(EI/(rho A L^4)) = "
+     << fmt("%.4f", w1) << " rad/s (lambda_1 = 1.87510; the brief's 3.757 was an arithmetic slip: 1.875^2 x 1.0801 = 3.797). "
+        "t* = time at which omega(t) = omega_1. 'softening' = second-order terms kept without geometric stiffening; "
+        "'zeroth' = the default (second order off).\n\n"
+     << "| Omega_s | model | t* | softening warning t | deflection warning t | max deflection / L | complete | summary line |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (double Os : {2.0, 3.5, 4.0, 6.0, 8.0})
+    for (mb::TermChoice m : {mb::TermChoice::On, mb::TermChoice::Off}) {
+      const mb::Scene scene = sc::scene_of(sc::kane_spin_up(Os, 3, m), 30.0, adaptive(mb::Method::CvodeBdf, 1e-8), 0.05, "kane");
+      const mb::System sys = mb::build_system(scene.spec);
+      const mb::RunReport r = mb::run_scene(sys, scene);
+      double ts = NAN;
+      if (Os > w1) {
+        double a = 0, b = sc::kKaneT;
+        for (int i = 0; i < 100; ++i) ((sc::kane_rate(Os, 0.5 * (a + b)) < w1) ? a : b) = 0.5 * (a + b);
+        ts = a;
+      }
+      const auto* s = r.validity.first(mb::ValidityKind::Softening);
+      const auto* d = r.validity.first(mb::ValidityKind::Deflection);
+      std::string first_line = mb::summary_text(scene, r);
+      first_line = first_line.substr(0, first_line.find('\n'));
+      os << "| " << Os << " | " << (m == mb::TermChoice::On ? "softening" : "zeroth") << " | "
+         << (std::isnan(ts) ? "-" : fmt("%.2f", ts)) << " | " << (s ? fmt("%.2f", s->t) : "none") << " | "
+         << (d ? fmt("%.2f", d->t) : "none") << " | " << fmt("%.3g", r.validity.max_deflection_ratio) << " | "
+         << (r.result.complete ? "yes" : "no") << " | `" << first_line << "` |\n";
+    }
+  os << "\n";
+}
+
+void monitor(std::ostream& os) {
+  os << "## 6. Linear-validity monitor (every run)\n\n"
+     << "Clamped beam (EI = L = 1, 4 modes, 5% damping), tip force ramped to Fmax over 20 s, run 12 s. Deflection limit "
+     << mb::kDeflectionLimit << " L; quasi-static crossing t_c = 0.1 x 3 EI x 20 / Fmax.\n\n"
+     << "| Fmax | t_c | warning t | max deflection / L | F(12) L^2/(3EI) |\n|---|---|---|---|---|\n";
+  for (double F : {0.3, 0.6, 1.2}) {
+    const mb::Scene scene = sc::scene_of(sc::clamped_beam(F, 20), 12.0, adaptive(mb::Method::CvodeBdf, 1e-8), 0.02, "clamped");
+    const mb::System sys = mb::build_system(scene.spec);
+    const mb::RunReport r = mb::run_scene(sys, scene);
+    const auto* w = r.validity.first(mb::ValidityKind::Deflection);
+    const double tc = 0.1 * 3 * 20 / F;
+    os << "| " << F << " | " << (tc <= 12 ? fmt("%.3f", tc) : "-") << " | " << (w ? fmt("%.3f", w->t) : "none") << " | "
+       << fmt("%.4f", r.validity.max_deflection_ratio) << " | " << fmt("%.4f", F * 12 / 20 / 3) << " |\n";
+  }
+  os << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"stiff_report: the stiff and extreme cases of issue 7 item 2, as a markdown report"};
+  std::string out = "out/stiff-report.md";
+  double periods = 1e4;
+  app.add_option("-o,--output", out, "report file (markdown)");
+  app.add_option("-p,--long-periods", periods, "periods of the lowest mode in the long run")->check(CLI::PositiveNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "stiff_report: error: " << e.what() << "\n\n" << app.help();
+    return 2;
+  }
+  try {
+    std::cout << "stiff_report: output " << out << ", long-run periods " << periods << std::endl;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::ostringstream os;
+    os << "# Stiff and extreme cases (issue 7 item 2)\n\nWritten by tools/stiff_report; the same cases are checked by "
+          "tests/multibody/stiff_*_test.cpp.\n\n";
+    const std::vector<std::pair<const char*, std::function<void(std::ostream&)>>> parts = {
+        {"cantilever modes", cantilever}, {"mass ratios", mass_ratio}, {"tube", tube},
+        {"long run", [&](std::ostream& s) { long_run(s, periods); }}, {"spin-up", kane}, {"monitor", monitor}};
+    for (const auto& [name, f] : parts) {
+      const auto t = std::chrono::steady_clock::now();
+      f(os);
+      std::cout << "stiff_report: " << name << " done (" << fmt("%.1f", seconds_since(t)) << " s)" << std::endl;
+    }
+    os << "Total run time " << fmt("%.1f", seconds_since(t0)) << " s.\n";
+    const std::filesystem::path p(out);
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    const std::string tmp = out + ".tmp-" + std::to_string(::getpid());
+    {
+      std::ofstream f(tmp);
+      f << os.str();
+      if (!f) throw fmbd::InputError(fmbd::msg(out, ": cannot write the report"));
+    }
+    std::filesystem::rename(tmp, out);
+    std::cout << "stiff_report: written " << out << std::endl;
+  } catch (const std::exception& e) {
+    std::cerr << "stiff_report: error: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}
