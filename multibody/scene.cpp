@@ -792,7 +792,16 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
     if (in["atol"]) sc.integrator.atol = rd.positive(in["atol"], "integrator: atol");
     if (in["step"]) sc.integrator.step = rd.positive(in["step"], "integrator: step");
     if (in["max_step"]) sc.integrator.max_step = rd.positive(in["max_step"], "integrator: max_step");
-    if (in["order"]) sc.integrator.order = static_cast<int>(rd.integer(in["order"], "integrator: order"));
+    if (in["order"]) {
+      // The orders SUNDIALS provides: CVODE BDF 1..5, ARKODE ERK tables 2..8, DIRK 2..5.
+      const long order = rd.integer(in["order"], "integrator: order");
+      const Method m = sc.integrator.method;
+      const long lo = m == Method::CvodeBdf ? 1 : 2, hi = m == Method::CvodeBdf || m == Method::FixedDirk ? 5 : 8;
+      if (order < lo || order > hi)
+        rd.fail(in["order"], msg("integrator: order: ", method_name(m), " takes an order from ", lo, " to ", hi,
+                                 ", found ", order));
+      sc.integrator.order = static_cast<int>(order);
+    }
     if (in["max_steps"]) sc.integrator.max_steps = rd.integer(in["max_steps"], "integrator: max_steps");
     if (sc.integrator.max_steps <= 0) rd.fail(in["max_steps"], "integrator: max_steps: expected a positive count");
   }

@@ -62,6 +62,7 @@
 #include <optional>
 #include <sstream>
 
+#include "tools/cli_parse.hpp"
 #include "fem/check.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
@@ -619,14 +620,7 @@ int main(int argc, char** argv) {
   app.add_option("--python", python, "python3 with matplotlib (default: /usr/bin/python3 when present, else python3)");
   app.add_flag("--no-plot", no_plot, "write no PNG");
   app.add_flag("-q,--quiet", quiet, "no options or progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "mbsweep: error: " << e.what() << "\n\n" << app.help();
-    return 2;
-  }
+  if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "mbsweep")) return *status;
 
   try {
     Sweep sw = read_sweep(sweep_path, modal_dir);

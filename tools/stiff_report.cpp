@@ -17,6 +17,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "tools/cli_parse.hpp"
 #include "fem/check.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/energy.hpp"
@@ -84,8 +85,9 @@ void cantilever(std::ostream& os) {
 void mass_ratio(std::ostream& os) {
   os << "## 2. Payload-to-arm mass ratio, planar SRMS-like arm (shoulder, 2 flexible booms, wrist, rigid payload)\n\n"
      << "Accelerations against a long-double solve of the same M, f; energy drift over 1 s (no loads, rtol 1e-10); "
-        "the monitor's conditioning limit is 0.1 rtol / eps = "
-     << fmt("%.3g", 0.1 * 1e-10 / DBL_EPSILON) << ".\n\n"
+        "the monitor warns (accuracy) when the scaled cond(M) exceeds rtol / eps = "
+     << fmt("%.3g", std::min(mb::kMassConditionLimit, mb::kConditionRtolFraction * 1e-10 / DBL_EPSILON))
+     << " and declares the results not valid above " << fmt("%.3g", mb::kMassConditionLimit) << ".\n\n"
      << "| ratio | cond(M) | accel. error | cond eps | energy drift | steps | warnings |\n|---|---|---|---|---|---|---|\n";
   for (double ratio : {1e-3, 1e-2, 1e-1, 1.0, 1e1, 1e2, 1e3, 1e4}) {
     const mb::System sys = mb::build_system(sc::srms_like(ratio));
@@ -238,14 +240,7 @@ int main(int argc, char** argv) {
   double periods = 1e4;
   app.add_option("-o,--output", out, "report file (markdown)");
   app.add_option("-p,--long-periods", periods, "periods of the lowest mode in the long run")->check(CLI::PositiveNumber);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "stiff_report: error: " << e.what() << "\n\n" << app.help();
-    return 2;
-  }
+  if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "stiff_report")) return *status;
   try {
     std::cout << "stiff_report: output " << out << ", long-run periods " << periods << std::endl;
     const auto t0 = std::chrono::steady_clock::now();

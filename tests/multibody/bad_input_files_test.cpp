@@ -119,6 +119,20 @@ joints:
   EXPECT_THAT(scene_error(g, dir), HasSubstr("gravity"));
 }
 
+TEST(BadScene, IntegratorOrderOutsideTheMethodsRangeIsNamed) {
+  const std::string dir = temp_folder("order");
+  const std::string s = R"(units: SI
+bodies:
+  - {name: a, type: rigid, mass: 1, inertia: [1, 1, 1]}
+joints:
+  - {name: j1, type: revolute, child: a, axis: [0, 0, 1]}
+integrator: {method: cvode-bdf, order: 6}
+)";
+  const std::string e = scene_error(s, dir);
+  EXPECT_THAT(e, HasSubstr("s.yaml:6:"));
+  EXPECT_THAT(e, HasSubstr("cvode-bdf takes an order from 1 to 5, found 6"));
+}
+
 namespace {
 
 // A pinned body (I_q = diag(1e-3, 1/3, 1/3), a slender bar) with one mode whose
