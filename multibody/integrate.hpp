@@ -6,6 +6,11 @@
 //   FixedErk   ARKODE explicit Runge-Kutta with a fixed step (`step`, `order`)
 //   FixedDirk  ARKODE diagonally implicit Runge-Kutta, fixed step (`order` 2..5,
 //              default 2), Newton with the dense solver: the fixed-step implicit option
+// For stiff undamped sets (many cantilever modes, paper Sec. IV) give CvodeBdf
+// `order: 2`: BDF orders 3-5 are not A-stable, so at the default maximum order
+// the step shrinks with the highest modal frequency (pinned beam, NM 1 -> 20
+// cantilever modes: 938 -> 32971 steps), at order 2 it does not (2784 -> 4241;
+// tests/multibody/stiff_cantilever_modes_test.cpp).
 // Error control on rtol and atol (adaptive ones). Quaternions are normalised
 // at every output. A numerical failure (singular mass matrix, NaN) stops the
 // run: the result says when, why and holds the last good state.

@@ -42,7 +42,9 @@
 //       second_order: off
 //       scene: other.yaml                 # optional, another scene for this variant
 //   reference: {bodies: {beam: {modal_file: planar_beam.pinned.h5, modes: 20}},
-//               integrator: {method: cvode-bdf, rtol: 1e-12, atol: 1e-14}}
+//               integrator: {method: cvode-bdf, rtol: 1e-12, atol: 1e-14},
+//               scene: truth.yaml, signals: [arm.W.euler123]}   # a truth model's names
+//                                                               # for the same signals
 // Errors: one line on stderr naming the file and field, exit 1; a run that
 // stops early is a row with complete = 0 and an empty error, and the exit is 2.
 #include <unistd.h>
@@ -150,6 +152,7 @@ struct Sweep {
   std::string ref_scene_path;  // "" = none named
   YAML::Node ref_bodies;
   std::optional<IntegratorSetting> ref_integrator;
+  std::vector<std::string> ref_signals;  // the signals' names in the reference (a truth model's bodies); "" = same
 };
 
 std::string resolve(const std::string& dir, const std::string& p) {
@@ -308,7 +311,15 @@ Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
   }
   if (root["reference"]) {
     const YAML::Node r = root["reference"];
-    w.only(r, "reference", {"scene", "bodies", "integrator"});
+    w.only(r, "reference", {"scene", "bodies", "integrator", "signals"});
+    if (r["signals"]) {
+      // The same physical signals under the truth model's names (e.g. arm.W.euler123
+      // for lower_arm.W.euler123), one per entry of `signals`.
+      if (!r["signals"].IsSequence() || r["signals"].size() != s.signals.size())
+        w.fail(r["signals"], msg("reference.signals: expected a list of ", s.signals.size(),
+                                 " names, one per entry of 'signals'"));
+      for (const auto& e : r["signals"]) s.ref_signals.push_back(e.as<std::string>());
+    }
     if (r["scene"]) s.ref_scene_path = resolve(s.dir, r["scene"].as<std::string>());
     if (r["bodies"]) {
       s.ref_bodies = YAML::Clone(r["bodies"]);
@@ -716,7 +727,9 @@ int main(int argc, char** argv) {
     const double t0 = sw.window ? sw.window->first : ref.history.time.front();
     const double t1 = sw.window ? sw.window->second : ref.history.time.back();
     std::vector<SignalRef> ref_sigs;
-    for (const auto& s : sw.signals) ref_sigs.push_back(find_signal(ref.history, s, sw.path + " (reference)"));
+    for (size_t k = 0; k < sw.signals.size(); ++k)
+      ref_sigs.push_back(find_signal(ref.history, sw.ref_signals.empty() ? sw.signals[k] : sw.ref_signals[k],
+                                     sw.path + " (reference)"));
 
     std::vector<Row> rows;
     const size_t total = built.size() * sw.settings.size();
