@@ -133,6 +133,31 @@ double error_of(const Signals& a, const Signals& truth, const std::string& name)
   return peak > 0 ? diff / peak : diff;
 }
 
+// Writes `text` to "<path>.tmp" and renames it: nothing half-written under the final name.
+void write_file(const std::string& path, const std::string& text) {
+  {
+    std::ofstream f(path + ".tmp", std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) {
+      std::error_code ec;
+      fs::remove(path + ".tmp", ec);
+      throw fmbd::InputError(msg(path, ": cannot be written"));
+    }
+  }
+  fs::rename(path + ".tmp", path);
+}
+
+// Runs a plotting command that writes `tmp`, then renames it to `path`.
+void plot_to(const std::string& cmd, const std::string& tmp, const std::string& path) {
+  if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp)) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw fmbd::InputError(msg("the plot failed (python3 with matplotlib, from tools/setup-deps): ", cmd));
+  }
+  fs::rename(tmp, path);
+}
+
 std::string fmt(double v, int prec = 3) {
   std::ostringstream os;
   os << std::setprecision(prec) << v;
@@ -208,12 +233,7 @@ int main(int argc, char** argv) {
     }
 
     // comparison.json
-    {
-      std::ofstream f(out_dir + "/comparison.json.tmp");
-      f << J.dump(2) << "\n";
-      if (!f) throw fmbd::InputError(msg(out_dir, "/comparison.json: cannot be written"));
-    }
-    fs::rename(out_dir + "/comparison.json.tmp", out_dir + "/comparison.json");
+    write_file(out_dir + "/comparison.json", J.dump(2) + "\n");
 
     // comparison.md
     {
@@ -231,16 +251,13 @@ int main(int argc, char** argv) {
         for (const auto& name : kSignals) md << " | " << fmt(r["error"][name].get<double>());
         md << " | " << fmt(r["wall_seconds"].get<double>()) << " |\n";
       }
-      std::ofstream f(out_dir + "/comparison.md.tmp");
-      f << md.str();
-      f.close();
-      fs::rename(out_dir + "/comparison.md.tmp", out_dir + "/comparison.md");
+      write_file(out_dir + "/comparison.md", md.str());
       std::cout << md.str();
     }
 
     // histories.csv: time, then per model (truth, nonaugmented, augmented) the 15 signal columns
     {
-      std::ofstream f(out_dir + "/histories.csv.tmp");
+      std::ostringstream f;
       f << "# SRMS locked-joint comparison, " << label << ", cut " << cuts.back() << " Hz; angles rad, lengths ft\n";
       f << "time";
       const std::vector<std::pair<std::string, const Signals*>> models{
@@ -256,8 +273,7 @@ int main(int argc, char** argv) {
             for (int c = 0; c < 3; ++c) f << "," << s->x.at(name)[i](c);
         f << "\n";
       }
-      f.close();
-      fs::rename(out_dir + "/histories.csv.tmp", out_dir + "/histories.csv");
+      write_file(out_dir + "/histories.csv", f.str());
     }
     if (plot) {
       const fs::path script = fs::path(argv[0]).parent_path() / "plot_srms_comparison.py";
@@ -265,15 +281,15 @@ int main(int argc, char** argv) {
       const std::string py = fs::exists(script) ? script.string() : src_script.string();
       // Debian's python3 (with python3-matplotlib from tools/setup-deps), not one earlier on PATH.
       const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-      const std::string cmd = python + " '" + py + "' '" + out_dir + "/histories.csv' '" + out_dir + "/comparison.png' '" +
-                              label + "'";
-      if (std::system(cmd.c_str()) != 0) throw fmbd::InputError(msg("the plot failed: ", cmd));
+      const std::string cmd = python + " '" + py + "' '" + out_dir + "/histories.csv' '" + out_dir +
+                              "/comparison.tmp.png' '" + label + "'";
+      plot_to(cmd, out_dir + "/comparison.tmp.png", out_dir + "/comparison.png");
       say(msg("wrote ", out_dir, "/comparison.png"));
       if (cuts.size() > 1) {  // error against run time across the cuts
         const std::string wp = (fs::path(py).parent_path() / "plot_srms_work_precision.py").string();
         const std::string cmd2 = python + " '" + wp + "' '" + out_dir + "/comparison.json' '" + out_dir +
-                                 "/work-precision.png'";
-        if (std::system(cmd2.c_str()) != 0) throw fmbd::InputError(msg("the plot failed: ", cmd2));
+                                 "/work-precision.tmp.png'";
+        plot_to(cmd2, out_dir + "/work-precision.tmp.png", out_dir + "/work-precision.png");
         say(msg("wrote ", out_dir, "/work-precision.png"));
       }
     }

@@ -24,6 +24,7 @@
 #include <sstream>
 
 #include "beam_modes.hpp"
+#include "pinned_beam_example.hpp"
 #include "modes/modal_file.hpp"
 #include "multibody/linearize.hpp"
 #include "multibody/system.hpp"
@@ -110,40 +111,9 @@ std::shared_ptr<fmbd::modes::ModalData> GenmodesTables::cantilever_, GenmodesTab
 
 // The beam pinned about z at its root node, NM modes kept, the pin torque tau.
 mb::System pinned_beam(const std::shared_ptr<fmbd::modes::ModalData>& data, int nm) {
-  mb::SystemSpec spec;
-  spec.units = data->units;
-  mb::BodySpec b;
-  b.name = "beam";
-  b.data = data;
-  b.modes_kept = nm;
-  spec.bodies.push_back(b);
-  mb::JointSpec j;
-  j.name = "pin";
-  j.type = mb::JointType::Axes;
-  j.rotation_axes = {mb::Vec3::UnitZ()};
-  j.child_body = "beam";
-  spec.joints.push_back(j);
-  mb::JointLoadSpec tau;
-  tau.name = "tau";
-  tau.joint = "pin";
-  tau.direction = Eigen::VectorXd::Ones(1);
-  spec.joint_loads.push_back(tau);
-  return mb::build_system(spec);
+  return mb::build_system(pinned_beam_spec(data, nm));
 }
 
-// Eq. 32 with the closed forms (Eqs. 31, 33): gamma_i = Omega_i^(1/2), |Phi^T B|.
-void continuum(int nm, Eigen::VectorXd& gamma, Eigen::VectorXd& influence) {
-  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(nm + 1, nm + 1), K = Eigen::MatrixXd::Zero(nm + 1, nm + 1);
-  M(0, 0) = 1.0 / 3.0;
-  for (int i = 1; i <= nm; ++i) {
-    const double lam = beam_root(Bc::Cantilever, i);
-    M(0, i) = M(i, 0) = 2.0 / (lam * lam);
-    K(i, i) = std::pow(lam, 4);
-  }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ge(K, M);
-  gamma = ge.eigenvalues().cwiseMax(0.0).cwiseSqrt().cwiseSqrt();
-  influence = ge.eigenvectors().row(0).transpose().cwiseAbs();  // Phi^T B with B = e_0
-}
 
 // |psi_i'(0)| of the mass-normalised closed-form pinned-free mode (the
 // continuum Phi^T B of Table 2's last column, paper Sec. III.A).
@@ -177,7 +147,7 @@ TEST_F(GenmodesTables, Table1And2AgainstContinuum) {
     const mb::System sys = pinned_beam(cantilever_, nm);
     const mb::Linearization lin = mb::linearize(sys, mb::initial_state(sys), {"tau"});
     Eigen::VectorXd g_ref, infl_ref;
-    continuum(nm, g_ref, infl_ref);
+    example1_continuum(nm, g_ref, infl_ref);
     ASSERT_EQ(lin.omega2.size(), nm + 1);
     EXPECT_LT(std::abs(lin.omega2(0)), 1e-8) << "rigid mode, NM = " << nm;
     std::printf("NM = %d: gamma", nm);

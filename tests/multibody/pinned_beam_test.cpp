@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "beam_modes.hpp"
+#include "pinned_beam_example.hpp"
 #include "multibody/linearize.hpp"
 #include "multibody/system.hpp"
 
@@ -30,40 +31,9 @@ const std::vector<std::vector<double>> kTable2 = {
 const std::vector<double> kPinnedFreeSlopes = {5.4004, 10.0085, 14.4386, 18.8823, 23.3251};  // Table 2, last column
 
 mb::System pinned_beam(Bc bc, int nm) {
-  mb::SystemSpec spec;
-  mb::BodySpec b;
-  b.name = "beam";
-  b.data = beam_data(planar_modes(bc, nm), 1.0, 1.0, 1.0);
-  spec.bodies.push_back(b);
-  mb::JointSpec j;
-  j.name = "pin";
-  j.type = mb::JointType::Axes;
-  j.rotation_axes = {mb::Vec3::UnitZ()};
-  j.child_body = "beam";
-  spec.joints.push_back(j);
-  mb::JointLoadSpec tau;
-  tau.name = "tau";
-  tau.joint = "pin";
-  tau.direction = Eigen::VectorXd::Ones(1);
-  spec.joint_loads.push_back(tau);
-  return mb::build_system(spec);
+  return mb::build_system(pinned_beam_spec(beam_data(planar_modes(bc, nm), 1.0, 1.0, 1.0)));
 }
 
-// Eq. 32 with the closed forms: gamma_i = Omega_i^(1/2) and |Phi^T B|.
-void continuum(int nm, Eigen::VectorXd& gamma, Eigen::VectorXd& influence) {
-  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(nm + 1, nm + 1), K = Eigen::MatrixXd::Zero(nm + 1, nm + 1);
-  M(0, 0) = 1.0 / 3.0;
-  for (int i = 1; i <= nm; ++i) {
-    const double lam = beam_root(Bc::Cantilever, i);
-    M(0, i) = M(i, 0) = 2.0 / (lam * lam);  // Eq. 31
-    K(i, i) = std::pow(lam, 4);             // Eq. 33
-  }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ge(K, M);
-  gamma = ge.eigenvalues().cwiseMax(0.0).cwiseSqrt().cwiseSqrt();
-  Eigen::VectorXd B = Eigen::VectorXd::Zero(nm + 1);
-  B(0) = 1;
-  influence = (ge.eigenvectors().transpose() * B).cwiseAbs();
-}
 
 }  // namespace
 
@@ -80,7 +50,7 @@ TEST(PinnedBeam, Table1And2AgainstContinuum) {
     const mb::System sys = pinned_beam(Bc::Cantilever, nm);
     const mb::Linearization lin = mb::linearize(sys, mb::initial_state(sys), {"tau"});
     Eigen::VectorXd g_ref, infl_ref;
-    continuum(nm, g_ref, infl_ref);
+    example1_continuum(nm, g_ref, infl_ref);
     ASSERT_EQ(lin.omega2.size(), nm + 1);
     EXPECT_LT(std::abs(lin.omega2(0)), 1e-8) << "rigid mode, NM = " << nm;
     for (int i = 1; i <= nm; ++i) {
