@@ -208,15 +208,22 @@ void forward_dynamics(const System& sys, Workspace& ws, double t, const VectorXd
   }
   if (!Mff.allFinite() || !bf.allFinite())
     throw NumericalError(msg("t = ", t, ": the equations of motion hold NaN or Inf (state diverged)"));
-  Eigen::LLT<MatrixXd> llt(Mff);
+  // Singularity is judged on the diagonally scaled matrix S M S, S = diag(M_ii)^-1/2:
+  // its condition is independent of the units of the coordinates (a 100 slug
+  // payload against modal masses of 1), and it is what Cholesky's accuracy
+  // follows (van der Sluis); the raw condition would flag well-posed systems.
+  VectorXd s(nf);
+  for (int a = 0; a < nf; ++a) s(a) = Mff(a, a) > 0 ? 1.0 / std::sqrt(Mff(a, a)) : 1.0;
+  const MatrixXd Ms = s.asDiagonal() * Mff * s.asDiagonal();
+  Eigen::LLT<MatrixXd> llt(Ms);
   const double rc = llt.info() == Eigen::Success ? llt.rcond() : 0.0;
   ws.last_condition = rc > 0 ? 1.0 / rc : INFINITY;
   if (llt.info() != Eigen::Success || rc < 1.0 / kMaxMassCondition)
     throw NumericalError(msg("t = ", t, ": the mass matrix is ",
                              llt.info() != Eigen::Success ? "not positive definite" : "singular",
-                             " (condition ~ ", ws.last_condition, " > ", kMaxMassCondition, ")",
+                             " (scaled condition ~ ", ws.last_condition, " > ", kMaxMassCondition, ")",
                              likely_singularity_cause(sys, q)));
-  const VectorXd af = llt.solve(bf);
+  const VectorXd af = s.asDiagonal() * llt.solve(s.asDiagonal() * bf);
   for (int a = 0; a < nf; ++a) u_dot(F[a]) = af(a);
   if (!u_dot.allFinite()) throw NumericalError(msg("t = ", t, ": accelerations are NaN or Inf"));
 }

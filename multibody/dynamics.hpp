@@ -25,7 +25,8 @@ void equations_of_motion(const System& sys, Workspace& ws, double t, const Vecto
 
 /// u_dot [nv]: solves the free DOFs (Cholesky), prescribed DOFs take their
 /// accelerations. Throws NumericalError naming the time and the likely cause
-/// when M is not positive definite or its condition exceeds kMaxMassCondition,
+/// when M is not positive definite or the condition of diag(M)^-1/2 M diag(M)^-1/2
+/// exceeds kMaxMassCondition,
 /// and when any number is NaN/Inf.
 void forward_dynamics(const System& sys, Workspace& ws, double t, const VectorXd& q,
                       const VectorXd& u, VectorXd& u_dot);

@@ -22,7 +22,7 @@ struct Workspace {
   MatrixXd M;                      ///< [nv, nv]
   VectorXd f;                      ///< [nv]
   long rhs_evaluations = 0;
-  double last_condition = 0;       ///< 1-norm condition estimate of the last mass matrix
+  double last_condition = 0;       ///< 1-norm condition estimate of the last mass matrix, diagonally scaled
 };
 
 }  // namespace fmbd::multibody

@@ -30,6 +30,7 @@
 #include <sstream>
 
 #include "tools/cli_parse.hpp"
+#include "tools/report_files.hpp"
 #include "fem/check.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
@@ -37,6 +38,8 @@
 namespace mb = fmbd::multibody;
 namespace fs = std::filesystem;
 using fmbd::msg;
+using fmbd::tools::plot_to;
+using fmbd::tools::write_file;
 
 namespace {
 
@@ -131,31 +134,6 @@ double error_of(const Signals& a, const Signals& truth, const std::string& name)
     peak = std::max(peak, truth.x.at(name)[i].cwiseAbs().maxCoeff());
   }
   return peak > 0 ? diff / peak : diff;
-}
-
-// Writes `text` to "<path>.tmp" and renames it: nothing half-written under the final name.
-void write_file(const std::string& path, const std::string& text) {
-  {
-    std::ofstream f(path + ".tmp", std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(path + ".tmp", ec);
-      throw fmbd::InputError(msg(path, ": cannot be written"));
-    }
-  }
-  fs::rename(path + ".tmp", path);
-}
-
-// Runs a plotting command that writes `tmp`, then renames it to `path`.
-void plot_to(const std::string& cmd, const std::string& tmp, const std::string& path) {
-  if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp)) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw fmbd::InputError(msg("the plot failed (python3 with matplotlib, from tools/setup-deps): ", cmd));
-  }
-  fs::rename(tmp, path);
 }
 
 std::string fmt(double v, int prec = 3) {
@@ -276,11 +254,8 @@ int main(int argc, char** argv) {
       write_file(out_dir + "/histories.csv", f.str());
     }
     if (plot) {
-      const fs::path script = fs::path(argv[0]).parent_path() / "plot_srms_comparison.py";
-      const fs::path src_script = fs::path(FMBD_SOURCE_DIR) / "tools" / "plot_srms_comparison.py";
-      const std::string py = fs::exists(script) ? script.string() : src_script.string();
-      // Debian's python3 (with python3-matplotlib from tools/setup-deps), not one earlier on PATH.
-      const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+      const std::string py = fmbd::tools::plot_script(argv[0], "plot_srms_comparison.py");
+      const std::string python = fmbd::tools::plot_python();
       const std::string cmd = python + " '" + py + "' '" + out_dir + "/histories.csv' '" + out_dir +
                               "/comparison.tmp.png' '" + label + "'";
       plot_to(cmd, out_dir + "/comparison.tmp.png", out_dir + "/comparison.png");

@@ -60,3 +60,19 @@ if(TARGET srms_locked_test AND TARGET srms_compare)
   target_compile_definitions(srms_locked_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>"
                                                       SRMS_COMPARE_EXE="$<TARGET_FILE:srms_compare>")
 endif()
+
+# SRMS Example 2, the first-order study, on the beam models (issue 6 item 5),
+# and first_order_study's bad input (exit status, message, nothing written).
+if(TARGET first_order_study_test AND TARGET first_order_study)
+  add_dependencies(first_order_study_test genmodes first_order_study)
+  target_compile_definitions(first_order_study_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>"
+                                                           FIRST_ORDER_STUDY_EXE="$<TARGET_FILE:first_order_study>")
+endif()
+if(TARGET first_order_study)
+  add_test(NAME first_order_study.missing_case
+           COMMAND ${CMAKE_COMMAND}
+                   "-DCMD=$<TARGET_FILE:first_order_study>|--scenes|${PROJECT_SOURCE_DIR}/meshes/srms/example2|-m|${out}/none|-o|${out}/fos_missing|--cases|huge"
+                   -DEXPECT=nonzero -DCLEAN=${out}/fos_missing -DNO_FILES=${out}/fos_missing
+                   "-DREGEX=--cases: no scene '.*example2/huge\\.yaml'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  set_tests_properties(first_order_study.missing_case PROPERTIES TIMEOUT 60)
+endif()

@@ -1,0 +1,75 @@
+// SRMS Example 2 in CI (issue 6 item 5): the arm on a rigid spherical base,
+// pitch joints at S and E, pinned-about-y mode sets augmented from the scene,
+// run by first_order_study with the first-order terms on and off, at a modal
+// cut of 20 Hz (3 + 5 modes) to keep CI short, sampled every 2 ms.
+// Independent checks of every run:
+//   - the work-energy balance E(t) - E(0) = work of the joint torques (the
+//     model is exactly Lagrangian whatever terms it keeps);
+//   - the integration's own share of the on/off difference (the same model at
+//     1/100 of the tolerances) is small against that difference, so the
+//     difference is the terms' and not the integrator's;
+//   - the validity monitor accepts every run.
+// And the paper's finding for the large maneuver (Sec. V, Fig. 5): with the
+// base turning by thousands of degrees the first-order terms change the upper
+// arm's y deflection at E by more than 10 % RMS. The small case is reported,
+// not gated (see meshes/srms/report/first-order.md for why its relative
+// difference is not small in this model).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = FMBD_SOURCE_DIR;
+
+int run(const std::string& cmd) {
+  std::cerr << "+ " << cmd << std::endl;
+  return std::system(cmd.c_str());
+}
+
+// One test: CTest runs each gtest case in its own process, and the study (six
+// 90 s runs) should run once.
+TEST(FirstOrderStudy, Example2TermsEnergyAndNoise) {
+  const fs::path dir = fs::path(FMBD_BINARY_DIR) / "first-order-study";
+  fs::create_directories(dir);
+  const std::string modes = (dir / "modes").string();
+  for (const char* spec : {"lower_arm_pitch_beam", "upper_arm_pitch_beam"})  // lower first: E's augmentation needs it
+    ASSERT_EQ(run(std::string(GENMODES_EXE) + " " + kSource + "/meshes/srms/" + spec + ".yaml -q -o " + modes), 0);
+  ASSERT_EQ(run(std::string(FIRST_ORDER_STUDY_EXE) + " --scenes " + kSource + "/meshes/srms/example2 -m " + modes +
+                " -o " + (dir / "report").string() + " --cut 20 --interval 0.002 > /dev/null"),
+            0);
+  std::ifstream f(dir / "report" / "first_order.json");
+  const nlohmann::json report = nlohmann::json::parse(f);
+
+  // Every run: work-energy balance and validity.
+  for (const char* c : {"large", "small"})
+    for (const char* r : {"first_order_on", "first_order_off", "first_order_on_tight"}) {
+      const auto& one = report["cases"][c][r];
+      std::printf("  %-5s %-22s energy balance %.2e  base turn %7.1f deg  elbow %6.1f deg  max deflection %.3f L\n", c,
+                  r, one["energy_balance"].get<double>(), one["base_turn_deg"].get<double>(),
+                  one["elbow_max_deg"].get<double>(), one["max_deflection_ratio"].get<double>());
+      // The work is the trapezoidal rule on the 2 ms samples (--interval): at
+      // 10 ms the large case's balance is 2.3e-5 at both tolerances, the
+      // quadrature's h^2 error; 2 ms divides that by 25.
+      EXPECT_LT(one["energy_balance"].get<double>(), 5e-6) << c << " " << r;
+      EXPECT_TRUE(one["valid"].get<bool>()) << c << " " << r;
+    }
+  // The on/off difference is the terms', not the integrator's.
+  for (const char* c : {"large", "small"}) {
+    const auto& k = report["cases"][c];
+    std::printf("  %-5s relative RMS difference %.3e  noise floor %.2e\n", c, k["relative_rms_difference"].get<double>(),
+                k["noise_floor"].get<double>());
+    EXPECT_LT(k["noise_floor"].get<double>(), 0.1 * k["relative_rms_difference"].get<double>()) << c;
+  }
+  // Large rotations make the first-order terms matter (paper Fig. 5).
+  const auto& large = report["cases"]["large"];
+  EXPECT_GT(large["first_order_on"]["base_turn_deg"].get<double>(), 1000.0);
+  EXPECT_GT(large["relative_rms_difference"].get<double>(), 0.10);
+}
+
+}  // namespace

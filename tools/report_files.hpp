@@ -1,0 +1,52 @@
+#pragma once
+// Writing report files so that nothing half-written ever sits under a final
+// name: text goes to "<path>.tmp" and is renamed; plots are made by Debian's
+// python3 (python3-matplotlib from tools/setup-deps) into a temporary name
+// and renamed. Shared by srms_compare and first_order_study.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "fem/check.hpp"
+
+namespace fmbd::tools {
+
+/// Writes `text` to "<path>.tmp" and renames it; throws InputError when it cannot.
+inline void write_file(const std::string& path, const std::string& text) {
+  {
+    std::ofstream f(path + ".tmp", std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) {
+      std::error_code ec;
+      std::filesystem::remove(path + ".tmp", ec);
+      throw InputError(msg(path, ": cannot be written"));
+    }
+  }
+  std::filesystem::rename(path + ".tmp", path);
+}
+
+/// Debian's python3 (with matplotlib), not an earlier one on PATH.
+inline std::string plot_python() {
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
+/// The plot script `name` beside the program (installed) or in the source tree.
+inline std::string plot_script(const char* argv0, const std::string& name) {
+  const std::filesystem::path beside = std::filesystem::path(argv0).parent_path() / name;
+  return std::filesystem::exists(beside) ? beside.string()
+                                         : (std::filesystem::path(FMBD_SOURCE_DIR) / "tools" / name).string();
+}
+
+/// Runs a plotting command that writes `tmp`, then renames it to `path`.
+inline void plot_to(const std::string& cmd, const std::string& tmp, const std::string& path) {
+  if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(tmp)) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw InputError(msg("the plot failed (python3 with matplotlib, from tools/setup-deps): ", cmd));
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace fmbd::tools
