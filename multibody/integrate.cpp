@@ -1,5 +1,5 @@
 // SUNDIALS drivers (CVODE BDF + dense Newton, ARKODE ERK adaptive/fixed,
-// CVODE BDF at a fixed step) over x = (q, u).
+// ARKODE DIRK at a fixed step) over x = (q, u).
 #include "multibody/integrate.hpp"
 
 #include <arkode/arkode_arkstep.h>
@@ -11,10 +11,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fem/check.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/linearize.hpp"
+#include "multibody/rhs_jacobian.hpp"
 
 namespace fmbd::multibody {
 namespace {
@@ -22,26 +24,58 @@ namespace {
 struct Context {
   const System& sys;
   Workspace ws;
-  VectorXd q, u, ud;
+  VectorXd x, xd, inc;
+  MatrixXd J;
+  void* mem = nullptr;       // for the error weights and step of the Jacobian's increments
+  bool cvode = false;
+  long jacobian_evaluations_of_f = 0;  // F evaluations inside the modal Jacobian
   std::string error;
   explicit Context(const System& s) : sys(s), ws(s) {}
 };
 
 int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* c = static_cast<Context*>(user);
-  const int nq = c->sys.nq(), nv = c->sys.nv();
-  const double* Y = N_VGetArrayPointer(y);
-  double* Yd = N_VGetArrayPointer(ydot);
-  c->q = Eigen::Map<const VectorXd>(Y, nq);
-  c->u = Eigen::Map<const VectorXd>(Y + nq, nv);
+  const int n = c->sys.nq() + c->sys.nv();
+  c->x = Eigen::Map<const VectorXd>(N_VGetArrayPointer(y), n);
   try {
-    forward_dynamics(c->sys, c->ws, t, c->q, c->u, c->ud);
+    state_derivative(c->sys, c->ws, t, c->x, c->xd);
   } catch (const std::exception& e) {
     c->error = e.what();
     return -1;  // unrecoverable: stop the run
   }
-  Eigen::Map<VectorXd>(Yd, nq) = c->ws.q_dot;
-  Eigen::Map<VectorXd>(Yd + nq, nv) = c->ud;
+  Eigen::Map<VectorXd>(N_VGetArrayPointer(ydot), n) = c->xd;
+  return 0;
+}
+
+// The modal Jacobian (rhs_jacobian.hpp) with the joint columns' increments
+// chosen as SUNDIALS' own dense difference quotient chooses them
+// (cvLsDenseDQJac: sqrt(uround) |y_j|, at least 1000 uround |h| n |fy|_wrms / w_j),
+// so that those columns are the ones the difference-quotient option would form.
+int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, void* user, N_Vector tmp1, N_Vector, N_Vector) {
+  auto* c = static_cast<Context*>(user);
+  const int n = c->sys.nq() + c->sys.nv();
+  realtype h = 0;
+  const int f1 = c->cvode ? CVodeGetErrWeights(c->mem, tmp1) : ARKStepGetErrWeights(c->mem, tmp1);
+  const int f2 = c->cvode ? CVodeGetCurrentStep(c->mem, &h) : ARKStepGetCurrentStep(c->mem, &h);
+  if (f1 < 0 || f2 < 0) {
+    c->error = msg("SUNDIALS error weights or step unavailable (flags ", f1, ", ", f2, ")");
+    return -1;
+  }
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double fnorm = N_VWrmsNorm(fy, tmp1);
+  const double min_inc = fnorm != 0 ? 1000 * std::abs(h) * eps * n * fnorm : 1.0;
+  const Eigen::Map<const VectorXd> Y(N_VGetArrayPointer(y), n), W(N_VGetArrayPointer(tmp1), n);
+  c->x = Y;
+  c->inc.resize(n);
+  for (int k = 0; k < n; ++k) c->inc(k) = std::max(std::sqrt(eps) * std::abs(Y(k)), min_inc / W(k));
+  try {
+    c->jacobian_evaluations_of_f +=
+        modal_jacobian(c->sys, c->ws, t, c->x, Eigen::Map<const VectorXd>(N_VGetArrayPointer(fy), n), c->inc, c->J);
+  } catch (const std::exception& e) {
+    c->error = e.what();
+    return -1;
+  }
+  Eigen::Map<MatrixXd>(SUNDenseMatrix_Data(A), n, n) = c->J;
   return 0;
 }
 
@@ -96,6 +130,16 @@ Method method_from_name(const std::string& n) {
   throw InputError(msg("integrator: expected one of cvode-bdf, arkode-erk, fixed-erk, fixed-dirk, found '", n, "'"));
 }
 
+const char* jacobian_name(Jacobian j) {
+  return j == Jacobian::Modal ? "modal" : "difference-quotient";
+}
+
+Jacobian jacobian_from_name(const std::string& n) {
+  for (Jacobian j : {Jacobian::Modal, Jacobian::DifferenceQuotient})
+    if (n == jacobian_name(j)) return j;
+  throw InputError(msg("integrator: jacobian: expected modal or difference-quotient, found '", n, "'"));
+}
+
 RunResult integrate(const System& sys, const State& x0, double t_end, const IntegratorOptions& opt,
                     const std::vector<double>& sample_times, const SampleCallback& on_sample) {
   const bool fixed = opt.method == Method::FixedErk || opt.method == Method::FixedDirk;
@@ -134,9 +178,12 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
     S.mem = CVodeCreate(CV_BDF, S.ctx);
     check_flag(CVodeInit(S.mem, rhs, x0.t, S.y), "CVodeInit");
     check_flag(CVodeSetUserData(S.mem, &c), "CVodeSetUserData");
+    c.mem = S.mem;
+    c.cvode = true;
     S.A = SUNDenseMatrix(n, n, S.ctx);
     S.LS = SUNLinSol_Dense(S.y, S.A, S.ctx);
-    check_flag(CVodeSetLinearSolver(S.mem, S.LS, S.A), "CVodeSetLinearSolver");  // difference-quotient Jacobian
+    check_flag(CVodeSetLinearSolver(S.mem, S.LS, S.A), "CVodeSetLinearSolver");  // difference quotient unless:
+    if (opt.jacobian == Jacobian::Modal) check_flag(CVodeSetJacFn(S.mem, jacobian), "CVodeSetJacFn");
     check_flag(CVodeSetMaxNumSteps(S.mem, opt.max_steps), "CVodeSetMaxNumSteps");
     check_flag(CVodeSetStopTime(S.mem, t_end), "CVodeSetStopTime");
     {
@@ -150,6 +197,7 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
     S.mem = implicit ? ARKStepCreate(nullptr, rhs, x0.t, S.y, S.ctx) : ARKStepCreate(rhs, nullptr, x0.t, S.y, S.ctx);
     if (!S.mem) throw InternalError("ARKStepCreate failed");
     check_flag(ARKStepSetUserData(S.mem, &c), "ARKStepSetUserData");
+    c.mem = S.mem;
     check_flag(ARKStepSetMaxNumSteps(S.mem, opt.max_steps), "ARKStepSetMaxNumSteps");
     check_flag(ARKStepSetStopTime(S.mem, t_end), "ARKStepSetStopTime");
     if (opt.order > 0) check_flag(ARKStepSetOrder(S.mem, opt.order), "ARKStepSetOrder");
@@ -158,6 +206,7 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
       S.A = SUNDenseMatrix(n, n, S.ctx);
       S.LS = SUNLinSol_Dense(S.y, S.A, S.ctx);
       check_flag(ARKStepSetLinearSolver(S.mem, S.LS, S.A), "ARKStepSetLinearSolver");
+      if (opt.jacobian == Jacobian::Modal) check_flag(ARKStepSetJacFn(S.mem, jacobian), "ARKStepSetJacFn");
       check_flag(ARKStepSStolerances(S.mem, 1e-10, 1e-12), "ARKStepSStolerances");
       check_flag(ARKStepSetMaxNonlinIters(S.mem, 10), "ARKStepSetMaxNonlinIters");
       check_flag(ARKStepSetFixedStep(S.mem, opt.step), "ARKStepSetFixedStep");
@@ -211,7 +260,7 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
     CVodeGetNumNonlinSolvIters(S.mem, &nni);
     CVodeGetNumNonlinSolvConvFails(S.mem, &ncf);
     CVodeGetLastStep(S.mem, &hlast);
-    st.rhs_evaluations = nfe + nfeLS;
+    st.rhs_evaluations = nfe + nfeLS + c.jacobian_evaluations_of_f;
   } else {
     ARKStepGetNumSteps(S.mem, &st.steps);
     ARKStepGetNumRhsEvals(S.mem, &nfe, &nfi);
@@ -223,10 +272,11 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
       ARKStepGetNumNonlinSolvIters(S.mem, &nni);
       ARKStepGetNumNonlinSolvConvFails(S.mem, &ncf);
     }
-    st.rhs_evaluations = nfe + nfi + nfeLS;
+    st.rhs_evaluations = nfe + nfi + nfeLS + c.jacobian_evaluations_of_f;
   }
   st.rejected_steps = netf + ncf;
   st.jacobian_evaluations = nje;
+  st.jacobian_rhs_evaluations = nfeLS + c.jacobian_evaluations_of_f;
   st.nonlinear_iterations = nni;
   st.nonlinear_failures = ncf;
   st.last_step = hlast;

@@ -1,11 +1,20 @@
 #pragma once
 // Time integration of x = (q, u), x_dot = (q_dot(q, u), u_dot) with SUNDIALS:
-//   CvodeBdf   CVODE variable-order BDF, Newton with a dense direct solver
-//              (finite-difference Jacobian): for stiff sets (cantilever modes)
+//   CvodeBdf   CVODE variable-order BDF, Newton with a dense direct solver:
+//              for stiff sets (cantilever modes)
 //   ArkodeErk  ARKODE explicit Runge-Kutta, adaptive (default order 4, `order` 2..8)
 //   FixedErk   ARKODE explicit Runge-Kutta with a fixed step (`step`, `order`)
 //   FixedDirk  ARKODE diagonally implicit Runge-Kutta, fixed step (`order` 2..5,
 //              default 2), Newton with the dense solver: the fixed-step implicit option
+// Newton Jacobian of the implicit methods (`jacobian`):
+//   Modal               (default) differences over the joint columns only and
+//                       -M^-1 K, -M^-1 D analytic over the modal columns
+//                       (rhs_jacobian.hpp): one F per joint DOF plus one mass
+//                       matrix per Jacobian, whatever the number of modes
+//   DifferenceQuotient  SUNDIALS' dense difference quotient: one F per state
+//                       component (n = nq + nv), exact to rounding
+// The Jacobian only sets how fast Newton converges, not what it converges to.
+// The counts in IntegratorStats include the Jacobian's own F evaluations.
 // For stiff undamped sets (many cantilever modes, paper Sec. IV) give CvodeBdf
 // `order: 2`: BDF orders 3-5 are not A-stable, so at the default maximum order
 // the step shrinks with the highest modal frequency (pinned beam, NM 1 -> 20
@@ -23,6 +32,7 @@
 namespace fmbd::multibody {
 
 enum class Method { CvodeBdf, ArkodeErk, FixedErk, FixedDirk };
+enum class Jacobian { Modal, DifferenceQuotient };
 
 struct IntegratorOptions {
   Method method = Method::CvodeBdf;
@@ -32,6 +42,7 @@ struct IntegratorOptions {
   double max_step = 0;    ///< 0 = unlimited
   int order = 0;          ///< 0 = method default
   long max_steps = 10000000;
+  Jacobian jacobian = Jacobian::Modal;  ///< implicit methods' Newton matrix (ignored by explicit ones)
   /// Step exactly to every sample time (the outputs carry the integrator's
   /// accuracy); false = interpolate (cheaper for dense sampling, lower order).
   bool land_on_outputs = true;
@@ -39,6 +50,7 @@ struct IntegratorOptions {
 
 struct IntegratorStats {
   long steps = 0, rejected_steps = 0, rhs_evaluations = 0, jacobian_evaluations = 0;
+  long jacobian_rhs_evaluations = 0;  ///< of rhs_evaluations, those spent forming Jacobians
   long nonlinear_iterations = 0, nonlinear_failures = 0;
   double mean_step = 0, last_step = 0;
   double omega_max = 0;          ///< highest linearised frequency at t0 [rad/s] (explicit methods)
@@ -62,5 +74,8 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
 const char* method_name(Method m);
 /// "cvode-bdf", "arkode-erk", "fixed-erk", "fixed-dirk"; throws InputError otherwise.
 Method method_from_name(const std::string& name);
+const char* jacobian_name(Jacobian j);
+/// "modal", "difference-quotient"; throws InputError otherwise.
+Jacobian jacobian_from_name(const std::string& name);
 
 }  // namespace fmbd::multibody

@@ -117,6 +117,7 @@ std::map<std::string, std::string> resolved_options(const Scene& sc, const std::
   a["max_step"] = num(o.max_step);
   a["order"] = num(o.order);
   a["max_steps"] = num(static_cast<double>(o.max_steps));
+  a["jacobian"] = jacobian_name(o.jacobian);
   a["sample_interval"] = num(sc.output.interval > 0 ? sc.output.interval : sc.t_end / 1000);
   a["euler"] = sc.output.euler;
   a["first_order"] = term_name(sc.spec.first_order);
@@ -148,7 +149,8 @@ std::string summary_text(const Scene& sc, const RunReport& r) {
      << ", limit " << kDeflectionLimit << "; largest mass-matrix condition " << r.validity.max_mass_condition << " ("
      << r.validity.max_scaled_condition << " scaled, limit " << r.validity.condition_limit << ")\n";
   os << "  integrator " << method_name(sc.integrator.method) << ": steps " << s.steps << ", rejected "
-     << s.rejected_steps << ", RHS evaluations " << s.rhs_evaluations << ", Jacobian evaluations "
+     << s.rejected_steps << ", RHS evaluations " << s.rhs_evaluations << " (" << s.jacobian_rhs_evaluations
+     << " for Jacobians), Jacobian evaluations "
      << s.jacobian_evaluations << ", nonlinear iterations " << s.nonlinear_iterations << " (" << s.nonlinear_failures
      << " failed), mean step " << s.mean_step << ", last step " << s.last_step << "\n";
   if (!s.note.empty()) os << "  note: " << s.note << "\n";
@@ -180,6 +182,8 @@ nlohmann::json summary_json(const Scene& sc, const RunReport& r) {
                      {"rejected_steps", s.rejected_steps},
                      {"rhs_evaluations", s.rhs_evaluations},
                      {"jacobian_evaluations", s.jacobian_evaluations},
+                     {"jacobian_rhs_evaluations", s.jacobian_rhs_evaluations},
+                     {"jacobian", jacobian_name(sc.integrator.jacobian)},
                      {"nonlinear_iterations", s.nonlinear_iterations},
                      {"nonlinear_failures", s.nonlinear_failures},
                      {"mean_step", s.mean_step},

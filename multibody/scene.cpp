@@ -780,7 +780,7 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
   // integrator
   if (root["integrator"]) {
     const YAML::Node in = root["integrator"];
-    rd.only(in, "integrator", {"method", "rtol", "atol", "step", "max_step", "order", "max_steps"});
+    rd.only(in, "integrator", {"method", "rtol", "atol", "step", "max_step", "order", "max_steps", "jacobian"});
     if (in["method"]) {
       try {
         sc.integrator.method = method_from_name(rd.text(in["method"], "integrator: method"));
@@ -801,6 +801,17 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
         rd.fail(in["order"], msg("integrator: order: ", method_name(m), " takes an order from ", lo, " to ", hi,
                                  ", found ", order));
       sc.integrator.order = static_cast<int>(order);
+    }
+    if (in["jacobian"]) {
+      try {
+        sc.integrator.jacobian = jacobian_from_name(rd.text(in["jacobian"], "integrator: jacobian"));
+      } catch (const InputError& e) {
+        rd.fail(in["jacobian"], e.what());
+      }
+      const Method m = sc.integrator.method;
+      if (m != Method::CvodeBdf && m != Method::FixedDirk)
+        rd.fail(in["jacobian"], msg("integrator: jacobian: ", method_name(m),
+                                    " is explicit and uses no Jacobian (only cvode-bdf and fixed-dirk do)"));
     }
     if (in["max_steps"]) sc.integrator.max_steps = rd.integer(in["max_steps"], "integrator: max_steps");
     if (sc.integrator.max_steps <= 0) rd.fail(in["max_steps"], "integrator: max_steps: expected a positive count");

@@ -16,7 +16,8 @@
 //   loads:
 //     - {name: tau, joint: pin, profile: {type: pulse, amplitude: 1, start: 0, duration: 0.1}}
 //     - {name: push, body: link, interface: tip, force: [0, 1, 0], frame: world}
-//   integrator: {method: cvode-bdf, rtol: 1e-8, atol: 1e-10}
+//   integrator: {method: cvode-bdf, rtol: 1e-8, atol: 1e-10}   # also step, max_step, order,
+//                                   # max_steps, jacobian: modal | difference-quotient (integrate.hpp)
 //   t_end: 10
 //   output: {interval: 0.01, euler: "123", signals: [joints, modal, energy, momentum]}
 //

@@ -1,7 +1,8 @@
 // mbrun: run an articulated flexible multibody scene (YAML), or linearise it.
 //
 //   mbrun SCENE.yaml [-o OUT.h5] [--linearize] [--json] [--csv] [--t-end T]
-//         [--integrator NAME] [--rtol X] [--atol X] [--max-steps N] [--modal-dir DIR] [--quiet]
+//         [--integrator NAME] [--jacobian modal|difference-quotient] [--rtol X] [--atol X]
+//         [--max-steps N] [--modal-dir DIR] [--quiet]
 //
 // A run writes OUT.h5 (default: the scene's name with .h5, in the current
 // folder) and with --csv also OUT.csv; prints the resolved options at start,
@@ -21,7 +22,7 @@ namespace mb = fmbd::multibody;
 
 int main(int argc, char** argv) {
   CLI::App app{"mbrun: articulated flexible multibody dynamics of a scene"};
-  std::string scene_path, out_path, integrator, modal_dir;
+  std::string scene_path, out_path, integrator, jacobian, modal_dir;
   bool linearize = false, json = false, csv = false, quiet = false;
   std::optional<double> t_end, rtol, atol;
   std::optional<long> max_steps;
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   app.add_flag("-c,--csv", csv, "also write the time histories as CSV (<output>.csv)");
   app.add_option("-t,--t-end", t_end, "end time (overrides the scene's t_end)");
   app.add_option("-i,--integrator", integrator, "cvode-bdf, arkode-erk, fixed-erk or fixed-bdf");
+  app.add_option("--jacobian", jacobian, "Newton Jacobian of the implicit methods: modal or difference-quotient");
   app.add_option("--rtol", rtol, "relative tolerance");
   app.add_option("--atol", atol, "absolute tolerance");
   app.add_option("--max-steps", max_steps, "most integrator steps");
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
       scene.t_end = *t_end;
     }
     if (!integrator.empty()) scene.integrator.method = mb::method_from_name(integrator);
+    if (!jacobian.empty()) scene.integrator.jacobian = mb::jacobian_from_name(jacobian);
     if (rtol) {
       if (!(*rtol > 0)) throw fmbd::InputError(fmbd::msg("--rtol: expected a positive number, found ", *rtol));
       scene.integrator.rtol = *rtol;
