@@ -418,3 +418,19 @@ TEST(SceneErrors, ValuesAndNames) {
   EXPECT_THAT(scene_error("units: SI\njoints: []\n"), HasSubstr("missing field 'bodies'"));
   EXPECT_THAT(scene_error("units: [SI\n"), HasSubstr("not valid YAML"));
 }
+
+TEST(SceneErrors, IntegratorJacobian) {
+  const std::string head = std::string(kPendulum).substr(0, std::string(kPendulum).find("integrator:"));
+  const std::string tail = std::string(kPendulum).substr(std::string(kPendulum).find("t_end:"));
+  auto with = [&](const std::string& integrator) { return head + "integrator: " + integrator + "\n" + tail; };
+  EXPECT_EQ(mb::parse_scene(with("{method: cvode-bdf}"), "s.yaml", ".").integrator.jacobian, mb::Jacobian::Modal);
+  EXPECT_EQ(mb::parse_scene(with("{method: fixed-dirk, step: 0.01, jacobian: difference-quotient}"), "s.yaml", ".")
+                .integrator.jacobian,
+            mb::Jacobian::DifferenceQuotient);
+  const std::string bad = scene_error(with("{method: cvode-bdf, jacobian: exact}"));
+  EXPECT_THAT(bad, HasSubstr("s.yaml:15:"));
+  EXPECT_THAT(bad, HasSubstr("jacobian: expected modal or difference-quotient, found 'exact'"));
+  const std::string explicit_method = scene_error(with("{method: arkode-erk, jacobian: modal}"));
+  EXPECT_THAT(explicit_method, HasSubstr("s.yaml:15:"));
+  EXPECT_THAT(explicit_method, HasSubstr("arkode-erk is explicit and uses no Jacobian"));
+}
