@@ -5,6 +5,7 @@
 //
 //   srms_compare --scenes meshes/srms/scenes --modal-dir out/srms/beam -o out/srms/beam/report
 //                [--cuts 100,300,1000] [--t-end 0.5] [--label beam] [--plot]
+//                [--jacobian modal|difference-quotient]
 //
 // Signals, all at the same physical points of the two models:
 //   payload rotation   Euler 1-2-3 angles of the payload frame (the W node frame)
@@ -48,7 +49,8 @@ struct Signals {
   // per signal: nt rows of 3
   std::map<std::string, std::vector<Eigen::Vector3d>> x;
   double wall_seconds = 0;
-  long steps = 0;
+  long steps = 0, rhs_evaluations = 0, jacobian_evaluations = 0, jacobian_rhs_evaluations = 0;
+  std::string jacobian;              // the Newton Jacobian used
   std::map<std::string, int> modes;  // kept per flexible body
 };
 
@@ -77,6 +79,7 @@ Eigen::Matrix3d quaternion_rotation(const std::vector<double>& v, int i) {
 // Runs one scene with every flexible body cut at `cut_hz` (0 = as in the file).
 struct Tolerances {
   double rtol = 0, atol = 0;  // 0 = the scene's
+  std::string jacobian;       // "" = the scene's
 };
 
 Signals run(const std::string& scene_path, const std::string& modal_dir, double cut_hz, double t_end,
@@ -85,7 +88,9 @@ Signals run(const std::string& scene_path, const std::string& modal_dir, double 
   sc.t_end = t_end;
   if (tol.rtol > 0) sc.integrator.rtol = tol.rtol;
   if (tol.atol > 0) sc.integrator.atol = tol.atol;
+  if (!tol.jacobian.empty()) sc.integrator.jacobian = mb::jacobian_from_name(tol.jacobian);
   Signals s;
+  s.jacobian = mb::jacobian_name(sc.integrator.jacobian);
   for (auto& b : sc.spec.bodies) {
     if (b.data->num_modes() == 0 && b.source == "rigid") continue;
     if (cut_hz > 0) {
@@ -103,6 +108,9 @@ Signals run(const std::string& scene_path, const std::string& modal_dir, double 
   if (!rep.result.complete)
     throw fmbd::NumericalError(msg(scene_path, " (cut ", cut_hz, " Hz): the run stopped early: ", rep.result.message));
   s.steps = rep.result.stats.steps;
+  s.rhs_evaluations = rep.result.stats.rhs_evaluations;
+  s.jacobian_evaluations = rep.result.stats.jacobian_evaluations;
+  s.jacobian_rhs_evaluations = rep.result.stats.jacobian_rhs_evaluations;
   const mb::TimeHistory& h = rep.history;
   s.t = h.time;
   int wq = 0, we = 0, wp = 0, ww = 0, ws = 0;
@@ -180,6 +188,7 @@ int main(int argc, char** argv) {
   app.add_option("--label", label, "model family in the report (beam, shell)");
   app.add_option("--rtol", tol.rtol, "relative tolerance (default: the scenes')");
   app.add_option("--atol", tol.atol, "absolute tolerance (default: the scenes')");
+  app.add_option("--jacobian", tol.jacobian, "Newton Jacobian: modal or difference-quotient (default: the scenes')");
   app.add_flag("--plot", plot, "write comparison.png (python3, matplotlib)");
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "srms_compare")) return *status;
   try {
@@ -202,16 +211,21 @@ int main(int argc, char** argv) {
     fs::create_directories(out_dir);
     auto say = [](const std::string& s) { std::cerr << "srms_compare: " << s << std::endl; };
 
-    say(msg("truth (", label, "): ", scenes, "/truth.yaml, t_end ", t_end, " s"));
+    say(msg("truth (", label, "): ", scenes, "/truth.yaml, t_end ", t_end, " s",
+            tol.jacobian.empty() ? "" : ", Jacobian " + tol.jacobian));
     const Signals truth = run(scenes + "/truth.yaml", modal_dir, 0, t_end, tol, "arm", "arm", "arm");
-    say(msg("  ", truth.wall_seconds, " s, ", truth.steps, " steps, ", truth.modes.at("arm"), " modes"));
+    say(msg("  ", truth.wall_seconds, " s, ", truth.steps, " steps, ", truth.rhs_evaluations, " RHS, ",
+            truth.jacobian_evaluations, " Jacobians, ", truth.modes.at("arm"), " modes"));
 
     nlohmann::json J;
     J["label"] = label;
     J["t_end"] = t_end;
     J["rtol"] = tol.rtol;  // 0: the scenes' own
     J["atol"] = tol.atol;
-    J["truth"] = {{"wall_seconds", truth.wall_seconds}, {"steps", truth.steps}, {"modes", truth.modes}};
+    J["jacobian"] = truth.jacobian;
+    J["truth"] = {{"wall_seconds", truth.wall_seconds}, {"steps", truth.steps}, {"rhs_evaluations", truth.rhs_evaluations},
+                  {"jacobian_evaluations", truth.jacobian_evaluations},
+                  {"jacobian_rhs_evaluations", truth.jacobian_rhs_evaluations}, {"modes", truth.modes}};
     J["error_definition"] = "max_t |x - x_truth|_inf / max_t |x_truth|_inf over the window";
     J["runs"] = nlohmann::json::array();
     std::map<std::string, Signals> finest;
@@ -220,12 +234,15 @@ int main(int argc, char** argv) {
         say(msg(model, " at ", cut, " Hz"));
         const Signals s = run(scenes + "/" + model + ".yaml", modal_dir, cut, t_end, tol, "lower_arm", "upper_arm", "upper_arm");
         nlohmann::json r{{"model", model}, {"cut_hz", cut}, {"wall_seconds", s.wall_seconds}, {"steps", s.steps},
+                         {"rhs_evaluations", s.rhs_evaluations}, {"jacobian_evaluations", s.jacobian_evaluations},
+                         {"jacobian_rhs_evaluations", s.jacobian_rhs_evaluations},
                          {"modes", s.modes}};
         int total = 0;
         for (const auto& [b, k] : s.modes) total += k;
         r["modes_total"] = total;
         for (const auto& name : kSignals) r["error"][name] = error_of(s, truth, name);
-        say(msg("  ", s.wall_seconds, " s, ", s.steps, " steps; payload rotation error ",
+        say(msg("  ", s.wall_seconds, " s, ", s.steps, " steps, ", s.rhs_evaluations, " RHS, ", s.jacobian_evaluations,
+                " Jacobians; payload rotation error ",
                 r["error"]["payload rotation"].get<double>()));
         J["runs"].push_back(r);
         if (cut == cuts.back()) finest[model] = s;
@@ -241,15 +258,18 @@ int main(int argc, char** argv) {
       md << "### SRMS locked joints, " << label << " link models, " << t_end << " s\n\n"
          << "Error = max over the window of |three-body - truth| / the truth's peak (per signal, components "
             "sharing one scale). Truth: one flexible body, "
-         << truth.modes.at("arm") << " modes, " << fmt(truth.wall_seconds) << " s run time.\n\n"
+         << truth.modes.at("arm") << " modes, " << fmt(truth.wall_seconds) << " s run time, " << truth.steps
+         << " steps, " << truth.rhs_evaluations << " RHS evaluations (with the Jacobians'). Newton Jacobian: "
+         << truth.jacobian << ".\n\n"
          << "| model | cut (Hz) | modes (upper+lower) | payload rotation | payload position | E displacement | "
-            "W displacement | S rotation (not gated) | run time (s) |\n"
-         << "|---|---|---|---|---|---|---|---|---|\n";
+            "W displacement | S rotation (not gated) | run time (s) | steps | RHS evaluations |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& r : J["runs"]) {
         md << "| " << r["model"].get<std::string>() << " | " << r["cut_hz"].get<double>() << " | "
            << r["modes"]["upper_arm"].get<int>() << "+" << r["modes"]["lower_arm"].get<int>();
         for (const auto& name : kSignals) md << " | " << fmt(r["error"][name].get<double>());
-        md << " | " << fmt(r["wall_seconds"].get<double>()) << " |\n";
+        md << " | " << fmt(r["wall_seconds"].get<double>()) << " | " << r["steps"].get<long>() << " | "
+           << r["rhs_evaluations"].get<long>() << " |\n";
       }
       write_file(out_dir + "/comparison.md", md.str());
       std::cout << md.str();
