@@ -18,7 +18,8 @@
 // For stiff undamped sets (many cantilever modes, paper Sec. IV) give CvodeBdf
 // `order: 2`: BDF orders 3-5 are not A-stable, so at the default maximum order
 // the step shrinks with the highest modal frequency (pinned beam, NM 1 -> 20
-// cantilever modes: 938 -> 32971 steps), at order 2 it does not (2784 -> 4241;
+// cantilever modes: 921 -> 32344 steps), at order 2 it does not (2774 -> 4010;
+// modal Jacobian; the difference quotient's, in stiff-report.md, are within 3%;
 // tests/multibody/stiff_cantilever_modes_test.cpp).
 // Error control on rtol and atol (adaptive ones). Quaternions are normalised
 // at every output. A numerical failure (singular mass matrix, NaN) stops the
