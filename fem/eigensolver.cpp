@@ -7,11 +7,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <limits>
 #include <numeric>
 
 #include "fem/check.hpp"
 #include "fem/cholmod_factor.hpp"
+#include "fem/cutoff_lanczos.hpp"
+#include "fem/sturm_count.hpp"
 
 namespace fmbd::fem {
 namespace {
@@ -20,30 +23,21 @@ constexpr double kTwoPi = 6.283185307179586;
 // Rigid-free models: keep the automatic shift unless it lies more than this
 // many lambda_1 below zero (then refactorise at -0.01 lambda_1).
 constexpr double kFarShift = 1e3;
-// Cutoff batches: ask for this many times the predicted count (plus a few),
-// in a batch of at least kMinBatch and at most kMaxGrowth times the elastic
-// pairs found: the dense Lanczos work grows as the square of the basis, so a
-// far overshoot costs more than one more batch.
-constexpr double kCountMargin = 1.1;
-constexpr int kMaxGrowth = 2;
-constexpr int kMinBatch = 20;
-// A new pair whose M-inner product with a locked vector exceeds this is a
-// locked pair leaking back, not a new one.
-constexpr double kLeakLimit = 1e-3;
+// Cutoff requests: Lanczos runs with the found pairs locked, at most this many
+// (the first run finds them all unless a multiple eigenvalue hides a vector).
+constexpr int kMaxCutoffRuns = 20;
+// |D_jj| / |A_jj| of the Sturm count's factor below this: the cutoff lies
+// within rounding of an eigenvalue.
+constexpr double kSturmPivotWarning = 1e-12;
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// CPU time of the process (all threads).
+double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // y = (K - sigma M)^{-1} x by one CHOLMOD factorisation per shift: the
-// operator Spectra's ShiftInvert mode needs. Factorises only when the shift
-// changes, so restarts with more vectors reuse the factor.
-//
-// With locked pairs X (M-orthonormal eigenvectors already found) the result
-// is projected, y <- (I - X X^T M) y: Spectra then iterates on
-// P (K - sigma M)^{-1} M, which is M-self-adjoint (P commutes with the
-// operator on its invariant subspace span X) and has the remaining pairs with
-// their own values and X at zero, so a further Lanczos run finds the next
-// pairs instead of recomputing the found ones (explicit deflation).
+// operator Spectra's ShiftInvert mode needs, and the solve of cutoff_lanczos.
+// Factorises only when the shift changes, so further runs reuse the factor.
 class ShiftInvertOp {
  public:
   using Scalar = double;
@@ -58,10 +52,12 @@ class ShiftInvertOp {
       req_.progress(msg("factorising K - sigma M, sigma = ", sigma, " (", K_.rows(), " DOFs, ", K_.nonZeros(),
                         " stiffness nonzeros)"));
     const auto t0 = Clock::now();
+    const double c0 = cpu_now();
     const SparseMatrix A = K_ - sigma * M_;
     const int bad = factor_.factor(A);
     ++stats_.factorizations;
     stats_.seconds_factorization += seconds_since(t0);
+    stats_.cpu_seconds_factorization += cpu_now() - c0;
     if (bad >= 0) {
       const std::string dof = req_.dof_label ? req_.dof_label(bad) : msg("reduced DOF ", bad);
       throw NumericalError(msg("eigensolver: K - sigma M (sigma = ", sigma,
@@ -79,11 +75,8 @@ class ShiftInvertOp {
     y = factor_.solve(x);
     ++stats_.operator_applications;
     stats_.seconds_solves += seconds_since(t0);
-    if (locked_ && locked_->cols() > 0) y.noalias() -= *locked_ * (locked_->transpose() * (M_ * y));
   }
   double shift() const { return sigma_; }
-  /// Deflate the M-orthonormal columns of X from now on (nullptr: none).
-  void lock(const Eigen::MatrixXd* X) { locked_ = X; }
 
  private:
   const SparseMatrix& K_;
@@ -93,7 +86,6 @@ class ShiftInvertOp {
   mutable CholmodFactor factor_;
   double sigma_ = 0;
   bool factored_ = false;
-  const Eigen::MatrixXd* locked_ = nullptr;
 };
 
 struct RawPairs {
@@ -105,7 +97,8 @@ struct RawPairs {
 RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma, double tol, int maxit,
                  EigenSolution& stats, const EigenRequest& req) {
   const auto t0 = Clock::now();
-  const double factor_before = stats.seconds_factorization;
+  const double c0 = cpu_now();
+  const double factor_before = stats.seconds_factorization, cpu_factor_before = stats.cpu_seconds_factorization;
   using BOp = Spectra::SparseSymMatProd<double>;
   BOp bop(M);
   const int n = static_cast<int>(M.rows());
@@ -125,6 +118,7 @@ RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma
   }
   RawPairs out{solver.eigenvalues(), solver.eigenvectors()};
   stats.seconds_lanczos += seconds_since(t0) - (stats.seconds_factorization - factor_before);
+  stats.cpu_seconds_lanczos += cpu_now() - c0 - (stats.cpu_seconds_factorization - cpu_factor_before);
   // Ascending order (SmallestAlge sort already ascends; keep it explicit).
   std::vector<int> idx(out.lambda.size());
   std::iota(idx.begin(), idx.end(), 0);
@@ -135,54 +129,6 @@ RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma
     sorted.X.col(k) = out.X.col(idx[k]);
   }
   return sorted;
-}
-
-// Elastic modes below lambda_cut predicted from the ascending pairs found
-// (the first `rigid` are rigid): the counting function N(lambda) = c lambda^p,
-// fitted by least squares in log-log over the upper half of the elastic pairs,
-// extrapolated to lambda_cut. Weyl's law gives p = 1/4 for beam bending, 1/2
-// for plate bending, 1 for membranes; shells mix them, so p is measured and
-// clamped. The density of a shell's spectrum grows with frequency (ovalling
-// modes join the beam-like ones), so the local slope of the upper pairs is
-// used; far from the cutoff it overshoots, so the caller limits each growth.
-int predicted_count_below(const Eigen::VectorXd& lambda, int rigid, double lambda_cut) {
-  const int m = static_cast<int>(lambda.size()) - rigid;
-  if (m < 4 || lambda(rigid) <= 0) return 2 * std::max(m, 1);
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int cnt = 0;
-  for (int j = m / 2; j < m; ++j) {
-    const double x = std::log(lambda(rigid + j)), y = std::log(j + 1.0);
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-    ++cnt;
-  }
-  const double var = sxx - sx * sx / cnt;
-  double p = var > 0 ? (sxy - sx * sy / cnt) / var : 1.0;
-  if (!std::isfinite(p)) p = 1.0;
-  p = std::clamp(p, 0.25, 1.5);
-  const double predicted = m * std::pow(lambda_cut / lambda(rigid + m - 1), p);
-  return static_cast<int>(std::ceil(std::min(predicted, 1e9)));
-}
-
-// The pairs of a and b, ascending; a pair of b that is not M-orthogonal to
-// a's vectors (a found pair leaking back through the deflation) is dropped.
-RawPairs merged(const RawPairs& a, const RawPairs& b, const SparseMatrix& M) {
-  std::vector<std::pair<double, const double*>> all;
-  for (int k = 0; k < a.lambda.size(); ++k) all.emplace_back(a.lambda(k), a.X.col(k).data());
-  for (int k = 0; k < b.lambda.size(); ++k) {
-    const Eigen::VectorXd Mx = M * b.X.col(k);
-    if ((a.X.transpose() * Mx).cwiseAbs().maxCoeff() < kLeakLimit) all.emplace_back(b.lambda(k), b.X.col(k).data());
-  }
-  std::sort(all.begin(), all.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
-  const Eigen::Index n = a.X.rows();
-  RawPairs out{Eigen::VectorXd(all.size()), Eigen::MatrixXd(n, all.size())};
-  for (size_t k = 0; k < all.size(); ++k) {
-    out.lambda(k) = all[k].first;
-    out.X.col(k) = Eigen::Map<const Eigen::VectorXd>(all[k].second, n);
-  }
-  return out;
 }
 
 // Dense fallback for tiny problems where Lanczos needs more vectors than DOFs.
@@ -243,20 +189,44 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
   RawPairs raw;
   const bool tiny = n <= 12;
   double sigma = req.shift;
+  // Pairs found beyond the request and not reported (see `extra`); none when
+  // the cutoff path finds exactly the Sturm count.
+  int guard = 0;
   if (tiny) {
     raw = dense_pairs(K, M);
     sigma = 0;
   } else {
+    // Cutoff: the Sturm count of K - lambda_cut M says how many eigenvalues
+    // (rigid ones included) lie below the cutoff. Computed first, so its
+    // factor is freed before the operator's is made.
+    int below_cut = -1;
+    if (lambda_cut > 0) {
+      if (req.progress) req.progress(msg("Sturm count below ", req.cutoff_hz, " Hz: LDL^T of K - lambda_cut M"));
+      const double c0 = cpu_now();
+      const SturmCount sc = sturm_count(K, M, lambda_cut);
+      sol.cpu_seconds_sturm = cpu_now() - c0;
+      below_cut = sc.below;
+      sol.sturm_count = sc.below;
+      sol.seconds_sturm = sc.seconds;
+      if (sc.min_relative_pivot < kSturmPivotWarning)
+        sol.warnings.push_back(msg("WARNING: the cutoff ", req.cutoff_hz, " Hz lies within rounding of an eigenvalue "
+                                   "(smallest relative pivot of K - lambda_cut M ", sc.min_relative_pivot,
+                                   "); a mode at the cutoff may be kept or dropped; move the cutoff slightly"));
+      if (req.progress) req.progress(msg("Sturm count: ", below_cut, " eigenvalues below the cutoff"));
+    }
+    // By count when there is no cutoff, when the count cap binds before the
+    // cutoff does, or when no elastic mode lies below it (the error below
+    // then names the lowest one).
+    const bool by_count = lambda_cut <= 0 || below_cut <= rigid ||
+                          (req.num_modes > 0 && below_cut - rigid > req.num_modes);
+    if (lambda_cut > 0 && below_cut <= rigid) nev = rigid + 1 + extra;
+
     // The shift: small against the lowest elastic eigenvalue (accuracy of the
     // rigid eigenvalues, convergence), yet far enough from zero that K - sigma M
     // is safely positive definite. Without a user shift, start from a scale
     // estimate and move the shift once the lowest elastic eigenvalue is known.
     const double scale = diagonal_ratio_max(K, M);
     if (sigma == 0) sigma = -1e-9 * scale;
-    auto run = [&](int want) {
-      want = std::min(want, n - 1);
-      raw = lanczos(op, M, want, sigma, req.tolerance, req.max_iterations, sol, req);
-    };
     if (req.shift == 0 && rigid > 0) {
       // Cheap first look at the bottom of the spectrum to place the shift.
       RawPairs probe = lanczos(op, M, std::min(rigid + 1, n - 1), sigma, 1e-6, req.max_iterations, sol, req);
@@ -265,6 +235,41 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
         sigma = -1e-3 * lam1;
       }
     }
+    auto run = [&](int want) {
+      if (by_count) {
+        want = std::min(want, n - 1);
+        raw = lanczos(op, M, want, sigma, req.tolerance, req.max_iterations, sol, req);
+        return;
+      }
+      op.set_shift(sigma);
+      const auto t0 = Clock::now();
+      const double c0 = cpu_now();
+      CutoffLanczosOptions opt;
+      opt.theta_cut = 1.0 / (lambda_cut - sigma);
+      opt.count = below_cut;
+      opt.tolerance = req.tolerance;
+      opt.max_runs = std::clamp(req.max_iterations, 1, kMaxCutoffRuns);
+      opt.progress = req.progress;
+      CutoffLanczosResult res = cutoff_lanczos(
+          [&](const Eigen::VectorXd& p, Eigen::VectorXd& y) { op.perform_op(p.data(), y.data()); }, M, opt);
+      sol.lanczos_iterations += res.runs;
+      sol.seconds_lanczos += seconds_since(t0);
+      sol.cpu_seconds_lanczos += cpu_now() - c0;
+      raw.lambda = (sigma + res.theta.array().inverse()).matrix();  // ascending: theta descends
+      raw.X = std::move(res.X);
+      if (raw.lambda.size() != static_cast<Eigen::Index>(below_cut)) {
+        std::string nearest;
+        if (raw.lambda.size() > 0)
+          nearest = msg("; the highest found is ", std::sqrt(std::max(0.0, raw.lambda(raw.lambda.size() - 1))) / kTwoPi,
+                        " Hz");
+        throw NumericalError(msg(
+            "eigensolver: shift-invert Lanczos found ", raw.lambda.size(), " eigenvalues below the cutoff of ",
+            req.cutoff_hz, " Hz but the Sturm count of K - lambda_cut M gives ", below_cut, " (rigid included; ",
+            res.runs, " Lanczos runs, ", res.steps, " basis vectors, tolerance ", req.tolerance, nearest,
+            "). Likely causes: an eigenvalue within the tolerance of the cutoff (move the cutoff slightly) or an "
+            "eigenvalue of high multiplicity"));
+      }
+    };
     run(nev);
     // Without rigid modes the scale estimate usually puts sigma some tens of
     // lambda_1 below zero. That costs Lanczos nothing measurable (the 20 lowest
@@ -275,36 +280,20 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
       sigma = -0.01 * raw.lambda(0);
       run(nev);
     }
-    // Cutoff: while the highest pair found lies below it, find the next batch
-    // of pairs with the found ones locked (deflated), so no Lanczos work is
-    // redone and the factor is reused. Each batch is sized by the count the
-    // pairs found so far predict.
-    while (lambda_cut > 0 && raw.lambda(raw.lambda.size() - 1) < lambda_cut &&
-           raw.lambda.size() - rigid - extra < cap) {
-      const int found = static_cast<int>(raw.lambda.size());
-      const int predicted = predicted_count_below(raw.lambda, rigid, lambda_cut);
-      const int wanted = rigid + extra + static_cast<int>(std::ceil(kCountMargin * predicted)) + 5 - found;
-      int batch = std::clamp(wanted, kMinBatch, std::max(kMinBatch, kMaxGrowth * (found - rigid)));
-      // The deflated operator has rank n - found; Lanczos needs about 2 batch + 1 of it.
-      batch = std::min(batch, (n - found) / 2 - 1);
-      if (batch < 1) break;
-      if (req.progress)
-        req.progress(msg("cutoff ", req.cutoff_hz, " Hz not reached (highest pair ",
-                         std::sqrt(std::max(0.0, raw.lambda(found - 1))) / kTwoPi, " Hz); ", predicted,
-                         " elastic modes predicted below it; ", found, " pairs found, asking for ", batch, " more"));
-      op.lock(&raw.X);
-      RawPairs next = lanczos(op, M, batch, sigma, req.tolerance, req.max_iterations, sol, req);
-      op.lock(nullptr);
-      raw = merged(raw, next, M);
-      nev = static_cast<int>(raw.lambda.size());
-    }
+    if (by_count) guard = extra;
   }
   sol.shift = sigma;
 
-  // Mass-normalise (Spectra returns M-orthonormal vectors; make it exact).
+  // Mass-normalise (the Lanczos vectors are M-orthonormal; make it exact),
+  // and the residual ||K x - lambda M x|| / ||K x|| of every pair, which the
+  // scaling leaves alone.
+  Eigen::VectorXd residual_all(raw.X.cols()), Mx(n), Kx(n);
   for (int k = 0; k < raw.X.cols(); ++k) {
-    const double mk = raw.X.col(k).dot(M * raw.X.col(k));
+    Mx.noalias() = M * raw.X.col(k);
+    Kx.noalias() = K * raw.X.col(k);
+    const double mk = raw.X.col(k).dot(Mx);
     FMBD_CHECK(mk > 0, "mode ", k, " has non-positive modal mass ", mk);
+    residual_all(k) = (Kx - raw.lambda(k) * Mx).norm() / std::max(Kx.norm(), 1e-300);
     raw.X.col(k) /= std::sqrt(mk);
   }
 
@@ -354,7 +343,7 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
   sol.rigid_omega2 = raw.lambda.head(num_zero);
   sol.rigid_modes = raw.X.leftCols(num_zero);
   int num_elastic = found - num_zero;
-  if (!tiny) num_elastic = std::max(0, num_elastic - extra);  // the guard pairs are not reported
+  num_elastic = std::max(0, num_elastic - guard);  // the guard pairs are not reported
   // Apply cap and cutoff.
   int keep = 0;
   for (int k = 0; k < num_elastic && keep < cap; ++k) {
@@ -369,13 +358,13 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
                          num_elastic > 0 ? std::sqrt(raw.lambda(num_zero)) / kTwoPi : 0.0,
                          " Hz); raise the cutoff"));
   sol.omega2 = raw.lambda.segment(num_zero, keep);
-  sol.modes = raw.X.middleCols(num_zero, keep);
-  sol.residual.resize(keep);
-  for (int k = 0; k < keep; ++k) {
-    const Eigen::VectorXd Kx = K * sol.modes.col(k);
-    const Eigen::VectorXd r = Kx - sol.omega2(k) * (M * sol.modes.col(k));
-    sol.residual(k) = r.norm() / std::max(Kx.norm(), 1e-300);
-  }
+  // The elastic columns moved to the front of raw.X, which then becomes
+  // sol.modes: no copy of the largest matrix of the stage.
+  for (int k = 0; k < keep; ++k)
+    if (num_zero > 0) raw.X.col(k) = raw.X.col(num_zero + k);
+  raw.X.conservativeResize(raw.X.rows(), keep);
+  sol.modes = std::move(raw.X);
+  sol.residual = residual_all.segment(num_zero, keep);
   if (req.progress)
     req.progress(msg("eigensolver: ", num_zero, " rigid and ", keep, " elastic modes, max residual ",
                      keep ? sol.residual.maxCoeff() : 0.0));

@@ -1,8 +1,15 @@
 #pragma once
-// Lowest modes of K x = w^2 M x by Spectra's shift-invert Lanczos
-// (SymGEigsShiftSolver, ShiftInvert mode) over a CHOLMOD factorisation of
-// K - sigma M with sigma < 0, so the factor is positive definite for free-free
-// and pinned sets as well. Modes are mass-normalised (x^T M x = 1).
+// Lowest modes of K x = w^2 M x by shift-invert Lanczos over a CHOLMOD
+// factorisation of K - sigma M with sigma < 0, so the factor is positive
+// definite for free-free and pinned sets as well. Modes are mass-normalised
+// (x^T M x = 1).
+//
+// A number of modes: Spectra's SymGEigsShiftSolver (ShiftInvert mode).
+// All modes below a cutoff: first the Sturm count of K - lambda_cut M (the
+// number of eigenvalues below the cutoff, fem/sturm_count.hpp), then one
+// Lanczos run that stops when exactly that many pairs have converged
+// (fem/cutoff_lanczos.hpp); finding a different number is an error, so no
+// mode below the cutoff is missed or duplicated.
 #include <functional>
 #include <string>
 #include <vector>
@@ -17,7 +24,7 @@ struct EigenRequest {
   int expected_rigid = 0;    ///< rigid-body modes the constraints imply
   double shift = 0;          ///< sigma (< 0); 0 selects it automatically
   double tolerance = 1e-10;  ///< Lanczos relative tolerance
-  int max_iterations = 2000; ///< Lanczos restarts
+  int max_iterations = 2000; ///< Lanczos restarts (cutoff path: runs with the found pairs locked, at most 20)
   /// |f| below this times the first elastic f counts as rigid, or below the
   /// roundoff floor sqrt(100 eps max K_ii/M_ii) when that is larger (it is for
   /// most refined meshes: rigid eigenvalues are computed to about eps lambda_max).
@@ -35,20 +42,26 @@ struct EigenSolution {
   Eigen::MatrixXd rigid_modes;     ///< rigid modes (mass-normalised)
   double shift = 0;                ///< sigma used
   double rigid_limit_omega2 = 0;   ///< |w^2| below this counted as rigid (tolerance or roundoff floor)
-  int lanczos_iterations = 0;
-  int operator_applications = 0;   ///< forward-backward solves
+  int lanczos_iterations = 0;      ///< Spectra restarts; on the cutoff path, Lanczos runs
+  int operator_applications = 0;   ///< forward-backward solves (= Lanczos basis vectors built)
+  int sturm_count = -1;            ///< eigenvalues below the cutoff by inertia, rigid included (-1: not computed)
   int factorizations = 0;
   long factor_nonzeros = 0;        ///< nonzeros of the (last) Cholesky factor L
-  // Wall time of the stage's parts (for benchmarks and progress reports).
+  // Wall and CPU (process) time of the stage's parts (for benchmarks and progress reports).
   double seconds_factorization = 0;  ///< CHOLMOD analysis and factorisation(s)
   double seconds_lanczos = 0;        ///< Lanczos iterations, forward-backward solves included
   double seconds_solves = 0;         ///< the part of seconds_lanczos spent in forward-backward solves
+  double seconds_sturm = 0;          ///< the Sturm count's LDL^T analysis and factorisation
+  double cpu_seconds_factorization = 0;
+  double cpu_seconds_lanczos = 0;
+  double cpu_seconds_sturm = 0;
   std::vector<std::string> warnings;
   Eigen::VectorXd frequency_hz() const;
 };
 
 /// Throws NumericalError when the factorisation fails (naming the DOF where the
-/// pivot failed), Lanczos does not converge, or when more near-zero modes are
+/// pivot failed), Lanczos does not converge, a cutoff request finds another
+/// number of modes than the Sturm count, or when more near-zero modes are
 /// found than `expected_rigid` (a mechanism; the DOFs that move most are named).
 /// Fewer near-zero modes than expected is a loud warning in `warnings`.
 EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const EigenRequest& request);

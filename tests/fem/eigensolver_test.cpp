@@ -78,7 +78,78 @@ TEST(Eigensolver, CutoffKeepsEveryModeBelowIt) {
   const double cut_omega2 = 2.0 - 2.0 * std::cos(30.5 * kPi / (n + 1));  // between modes 30 and 31
   req.cutoff_hz = std::sqrt(cut_omega2) / (2 * kPi);
   const auto sol = solve_eigen(chain_stiffness(n, true), identity(n), req);
-  EXPECT_EQ(sol.omega2.size(), 30);
+  EXPECT_EQ(sol.sturm_count, 30);
+  ASSERT_EQ(sol.omega2.size(), 30);
+  for (int k = 1; k <= 30; ++k) {
+    const double exact = 2.0 - 2.0 * std::cos(k * kPi / (n + 1));
+    EXPECT_NEAR(sol.omega2(k - 1), exact, kFreqTol * exact) << "mode " << k;
+    EXPECT_LT(sol.residual(k - 1), kResidualTol);
+  }
+}
+
+// `copies` identical, unconnected fixed chains: every eigenvalue has that
+// multiplicity.
+SparseMatrix repeated_chains(int n, int copies) {
+  const SparseMatrix Kc = chain_stiffness(n, true);
+  std::vector<Eigen::Triplet<double, int>> t;
+  for (int c = 0; c < copies; ++c)
+    for (int j = 0; j < Kc.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(Kc, j); it; ++it) t.emplace_back(it.row() + c * n, it.col() + c * n, it.value());
+  SparseMatrix K(copies * n, copies * n);
+  K.setFromTriplets(t.begin(), t.end());
+  return K;
+}
+
+TEST(Eigensolver, CutoffFindsEveryCopyOfATripleEigenvalue) {
+  // One Krylov space holds one vector per eigenspace in exact arithmetic; the
+  // other copies enter through rounding (or, failing that, are found by the
+  // restarts with the found pairs locked): every copy must be there, once.
+  const int n = 150, copies = 3, below = 12;
+  EigenRequest req;
+  const double cut_omega2 = 2.0 - 2.0 * std::cos((below + 0.5) * kPi / (n + 1));
+  req.cutoff_hz = std::sqrt(cut_omega2) / (2 * kPi);
+  const SparseMatrix M = identity(copies * n);
+  const auto sol = solve_eigen(repeated_chains(n, copies), M, req);
+  EXPECT_EQ(sol.sturm_count, copies * below);
+  ASSERT_EQ(sol.omega2.size(), copies * below);
+  for (int k = 0; k < copies * below; ++k) {
+    const int mode = k / copies + 1;
+    const double exact = 2.0 - 2.0 * std::cos(mode * kPi / (n + 1));
+    EXPECT_NEAR(sol.omega2(k), exact, kFreqTol * exact) << "pair " << k;
+    EXPECT_LT(sol.residual(k), kResidualTol);
+  }
+  const Eigen::MatrixXd G = sol.modes.transpose() * M * sol.modes;
+  EXPECT_LT((G - Eigen::MatrixXd::Identity(G.rows(), G.cols())).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+TEST(Eigensolver, CutoffCountsTheRigidModeAndReportsTheElasticOnes) {
+  const int n = 300;
+  EigenRequest req;
+  req.expected_rigid = 1;
+  const double cut_omega2 = 2.0 - 2.0 * std::cos(20.5 * kPi / n);  // between elastic modes 20 and 21
+  req.cutoff_hz = std::sqrt(cut_omega2) / (2 * kPi);
+  const auto sol = solve_eigen(chain_stiffness(n, false), identity(n), req);
+  EXPECT_EQ(sol.sturm_count, 21);
+  ASSERT_EQ(sol.rigid_omega2.size(), 1);
+  ASSERT_EQ(sol.omega2.size(), 20);
+  for (int k = 1; k <= 20; ++k) {
+    const double exact = 2.0 - 2.0 * std::cos(k * kPi / n);
+    EXPECT_NEAR(sol.omega2(k - 1), exact, kFreqTol * exact) << "mode " << k;
+  }
+}
+
+TEST(Eigensolver, CutoffWithABindingCountCapKeepsTheLowest) {
+  const int n = 200;
+  EigenRequest req;
+  req.num_modes = 10;
+  req.cutoff_hz = std::sqrt(2.0 - 2.0 * std::cos(30.5 * kPi / (n + 1))) / (2 * kPi);  // 30 below
+  const auto sol = solve_eigen(chain_stiffness(n, true), identity(n), req);
+  EXPECT_EQ(sol.sturm_count, 30);
+  ASSERT_EQ(sol.omega2.size(), 10);
+  for (int k = 1; k <= 10; ++k) {
+    const double exact = 2.0 - 2.0 * std::cos(k * kPi / (n + 1));
+    EXPECT_NEAR(sol.omega2(k - 1), exact, kFreqTol * exact) << "mode " << k;
+  }
 }
 
 TEST(Eigensolver, CutoffBelowTheFirstModeIsAnError) {
