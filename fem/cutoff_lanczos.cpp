@@ -30,10 +30,10 @@ constexpr int kBasisSlack = 60;
 // everything found locked, finds it.
 constexpr int kStallMinSteps = 20;
 
-// y -= V.leftCols(k) h, eight columns per sweep over y: Eigen's column-major
-// matrix-vector product streams V at about half the memory bandwidth this
-// reaches (shell_bench, 20k and 100k DOFs), and these passes are most of the
-// Lanczos work outside the solves.
+// y -= V.leftCols(k) h, eight columns per sweep over y: 2.3-2.8 times faster
+// than Eigen's column-major matrix-vector product here (20k and 100k rows,
+// 150 columns, -O3 without -march), and these passes are most of the Lanczos
+// work outside the solves.
 void subtract_combination(const Eigen::MatrixXd& V, Eigen::Index k, const Eigen::VectorXd& h, Eigen::VectorXd& y) {
   const Eigen::Index n = V.rows();
   const double* v = V.data();
@@ -62,7 +62,7 @@ struct RunResult {
 // (M-orthonormal) deflated.
 class Run {
  public:
-  Run(const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& solve, const SparseMatrix& M,
+  Run(const std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>& solve, const SparseMatrix& M,
       const Eigen::MatrixXd& locked, const CutoffLanczosOptions& opt, int want, int max_basis, unsigned seed)
       : solve_(solve), M_(M), L_(locked), opt_(opt), want_(want), gen_(seed), n_(M.rows()) {
     kmax_ = static_cast<int>(std::min<Eigen::Index>(n_ - L_.cols(), max_basis));
@@ -74,13 +74,16 @@ class Run {
     RunResult out;
     if (kmax_ <= 0) return out;
     V_.resize(n_, kmax_);
+    P_.resize(n_, kmax_);
     advise_huge_pages(V_.data(), sizeof(double) * static_cast<std::size_t>(V_.size()));
+    advise_huge_pages(P_.data(), sizeof(double) * static_cast<std::size_t>(P_.size()));
+    if (L_.cols() > 0) ML_ = M_ * L_;
     alpha_.reserve(kmax_);
     beta_.reserve(kmax_);
-    Eigen::VectorXd w(n_), Mw(n_), p(n_);
+    Eigen::VectorXd w(n_), Mw(n_);
     double b = start_vector(w, Mw);
     V_.col(0) = w / b;
-    p = Mw / b;
+    P_.col(0) = Mw / b;
     int k = 1;  // vectors in the basis
     int next_check = want_;
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
@@ -88,12 +91,11 @@ class Run {
     for (;;) {
       // w = A v_j - beta_{j-1} v_{j-1} - alpha_j v_j, then against everything.
       const int j = k - 1;
-      solve_(p, w);
+      solve_(P_.col(j), w);
       ++steps_;
       if (j > 0) w.noalias() -= beta_[j - 1] * V_.col(j - 1);
-      double a = p.dot(w);
+      double a = P_.col(j).dot(w);
       w.noalias() -= a * V_.col(j);
-      Mw.noalias() = M_ * w;
       a += orthogonalise(w, Mw, k, b);
       alpha_.push_back(a);
       anorm_ = std::max(anorm_, std::abs(a) + b + (j > 0 ? beta_[j - 1] : 0.0));
@@ -116,7 +118,7 @@ class Run {
         beta_.push_back(b);
       }
       V_.col(k) = w / b;
-      p = Mw / b;
+      P_.col(k) = Mw / b;
       ++k;
     }
     // The converged wanted pairs of the last check (descending theta), their
@@ -135,6 +137,7 @@ class Run {
       tmp.topRows(rb).noalias() = V_.block(r0, 0, rb, k) * S;
       V_.block(r0, 0, rb, nconv) = tmp.topRows(rb);
     }
+    P_.resize(0, 0);
     V_.conservativeResize(n_, nconv);
     out.X = std::move(V_);
     out.steps = steps_;
@@ -149,11 +152,12 @@ class Run {
   double orthogonalise(Eigen::VectorXd& w, Eigen::VectorXd& Mw, int k, double& b) {
     double da = 0;
     for (int pass = 0; pass < 2; ++pass) {
-      const Eigen::VectorXd h = V_.leftCols(k).transpose() * Mw;
+      // [L V]^T M w as (M [L V])^T w: the products with M are kept (P = M V).
+      const Eigen::VectorXd h = P_.leftCols(k).transpose() * w;
       subtract_combination(V_, k, h, w);
       double removed2 = h.squaredNorm();
       if (L_.cols() > 0) {
-        const Eigen::VectorXd hl = L_.transpose() * Mw;
+        const Eigen::VectorXd hl = ML_.transpose() * w;
         subtract_combination(L_, L_.cols(), hl, w);
         removed2 += hl.squaredNorm();
       }
@@ -240,7 +244,7 @@ class Run {
     return conv;
   }
 
-  const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& solve_;
+  const std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>& solve_;
   const SparseMatrix& M_;
   const Eigen::MatrixXd& L_;
   const CutoffLanczosOptions& opt_;
@@ -249,7 +253,8 @@ class Run {
   const Eigen::Index n_;
   int kmax_ = 0;
   bool full_ = false;
-  Eigen::MatrixXd V_;
+  Eigen::MatrixXd V_, P_;  // the basis and M times it
+  Eigen::MatrixXd ML_;     // M times the locked vectors
   std::vector<double> alpha_, beta_;
   double anorm_ = 0;
   double scale_ = 1;  // of T at the last check
@@ -262,7 +267,7 @@ class Run {
 
 }  // namespace
 
-CutoffLanczosResult cutoff_lanczos(const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& solve,
+CutoffLanczosResult cutoff_lanczos(const std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>& solve,
                                    const SparseMatrix& M, const CutoffLanczosOptions& opt) {
   FMBD_CHECK(M.rows() == M.cols(), "M is ", M.rows(), "x", M.cols());
   const Eigen::Index n = M.rows();

@@ -14,10 +14,12 @@
 // the orthogonality to the converged low modes is lost by a factor
 // theta_1 / beta_j (~1e4 for the SRMS tube) per step: partial
 // reorthogonalisation would reorthogonalise at nearly every step anyway.
-// Per step that is one solve, two sparse products with M and two passes over
-// V; the tridiagonal Ritz problem is solved every few steps once the basis
-// holds `count` vectors. Convergence: the Ritz estimate |beta_k s_ki| is at
-// most tolerance * |theta_i| (Spectra's test).
+// Per step that is one solve, one sparse product with M (M V is kept, P, so
+// the coefficients V^T M w are P^T w) and one pass each over P and V; the
+// Ritz values of the tridiagonal matrix are computed every few steps once the
+// basis holds `count` vectors, the vectors only when the run could stop.
+// Convergence: the Ritz estimate |beta_k s_ki| is at most tolerance *
+// |theta_i| (Spectra's test).
 //
 // Multiple eigenvalues: one Krylov space holds one vector of each eigenspace
 // in exact arithmetic; the others enter through rounding and converge later
@@ -56,7 +58,7 @@ struct CutoffLanczosResult {
 /// positive semi-definite. Returns what was found: fewer than opt.count
 /// pairs when the runs ran out (the caller reports that against its Sturm
 /// count), never a pair at or below theta_cut.
-CutoffLanczosResult cutoff_lanczos(const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>& solve,
+CutoffLanczosResult cutoff_lanczos(const std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>& solve,
                                    const SparseMatrix& M, const CutoffLanczosOptions& opt);
 
 }  // namespace fmbd::fem

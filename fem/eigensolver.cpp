@@ -251,7 +251,7 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
       opt.max_runs = std::clamp(req.max_iterations, 1, kMaxCutoffRuns);
       opt.progress = req.progress;
       CutoffLanczosResult res = cutoff_lanczos(
-          [&](const Eigen::VectorXd& p, Eigen::VectorXd& y) { op.perform_op(p.data(), y.data()); }, M, opt);
+          [&](const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::VectorXd& y) { op.perform_op(p.data(), y.data()); }, M, opt);
       sol.lanczos_iterations += res.runs;
       sol.seconds_lanczos += seconds_since(t0);
       sol.cpu_seconds_lanczos += cpu_now() - c0;

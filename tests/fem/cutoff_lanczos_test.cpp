@@ -63,7 +63,7 @@ CutoffLanczosResult run(const Chain& c, double sigma, int count, int max_basis) 
   opt.theta_cut = 0.5 * (1.0 / (c.lambda(count) - sigma) + 1.0 / (c.lambda(count + 1) - sigma));
   opt.count = count;
   opt.max_basis = max_basis;
-  return cutoff_lanczos([&](const Eigen::VectorXd& p, Eigen::VectorXd& y) { y = factor.solve(p); }, c.M, opt);
+  return cutoff_lanczos([&](const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::VectorXd& y) { y = factor.solve(p); }, c.M, opt);
 }
 
 TEST(CutoffLanczos, FindsEveryPairAboveTheThresholdInOneRun) {
@@ -93,7 +93,7 @@ TEST(CutoffLanczos, StopsWithoutAPairWhenNoneIsAboveTheThreshold) {
   opt.count = 3;                                  // a wrong count: nothing can be found
   opt.max_runs = 5;
   const CutoffLanczosResult r =
-      cutoff_lanczos([&](const Eigen::VectorXd& p, Eigen::VectorXd& y) { y = factor.solve(p); }, c.M, opt);
+      cutoff_lanczos([&](const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::VectorXd& y) { y = factor.solve(p); }, c.M, opt);
   EXPECT_EQ(r.theta.size(), 0);
   // A second run with twice the basis (here the whole space), then it gives up.
   EXPECT_EQ(r.runs, 2);
