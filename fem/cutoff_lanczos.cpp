@@ -24,6 +24,10 @@ constexpr double kReorthRatio = 0.7071067811865476;
 // reaches it hands its converged pairs to the next run, which locks them.
 constexpr double kBasisPerPair = 3.0;
 constexpr int kBasisSlack = 60;
+// ... and at most this much memory for V and M V together (then the restarts
+// with locking take over; 670 vectors at 400k DOFs), but at least kMinBasis.
+constexpr double kMaxBasisBytes = 4.0 * (1 << 30);
+constexpr int kMinBasis = 40;
 // A run whose every wanted Ritz value has converged, yet fewer than wanted,
 // and no new one has appeared for this many steps (or a quarter of the pairs
 // wanted) is missing a vector of a multiple eigenvalue: the next run, with
@@ -65,7 +69,8 @@ class Run {
   Run(const std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>& solve, const SparseMatrix& M,
       const Eigen::MatrixXd& locked, const CutoffLanczosOptions& opt, int want, int max_basis, unsigned seed)
       : solve_(solve), M_(M), L_(locked), opt_(opt), want_(want), gen_(seed), n_(M.rows()) {
-    kmax_ = static_cast<int>(std::min<Eigen::Index>(n_ - L_.cols(), max_basis));
+    const double memory_cap = std::max<double>(kMinBasis, kMaxBasisBytes / (2.0 * sizeof(double) * n_));
+    kmax_ = static_cast<int>(std::min<double>(static_cast<double>(n_ - L_.cols()), std::min<double>(max_basis, memory_cap)));
     stall_window_ = std::max(kStallMinSteps, want / 4);
   }
   bool basis_full() const { return full_; }
@@ -274,7 +279,7 @@ CutoffLanczosResult cutoff_lanczos(const std::function<void(const Eigen::Ref<con
   CutoffLanczosResult res;
   res.X.resize(n, 0);
   std::vector<double> theta;
-  int doublings = 0;
+  int doublings = 0, failed_basis = 0;
   while (static_cast<int>(theta.size()) < opt.count && res.runs < opt.max_runs) {
     const int want = opt.count - static_cast<int>(theta.size());
     if (opt.progress && res.runs > 0)
@@ -292,7 +297,8 @@ CutoffLanczosResult cutoff_lanczos(const std::function<void(const Eigen::Ref<con
       // Nothing converged: with the basis full, try again with twice the
       // basis; otherwise (a stall with nothing wanted) give up, and the
       // caller reports the shortfall.
-      if (!lanczos.basis_full() || r.basis >= n - res.X.cols()) break;
+      if (!lanczos.basis_full() || r.basis >= n - res.X.cols() || r.basis <= failed_basis) break;
+      failed_basis = r.basis;  // the next may not be larger (memory cap): then give up
       ++doublings;
       continue;
     }

@@ -42,7 +42,9 @@ struct CutoffLanczosOptions {
   int count = 0;         ///< how many eigenvalues lie above theta_cut (the Sturm count)
   double tolerance = 1e-10;
   int max_runs = 20;     ///< the first run and the restarts with the found pairs locked
-  int max_basis = 0;     ///< basis vectors per run (0: 3 x the pairs still wanted + 60), doubled after a run without progress
+  /// Basis vectors per run (0: 3 x the pairs still wanted + 60), doubled after a run
+  /// without progress; never more than 4 GiB for the basis and M times it.
+  int max_basis = 0;
   std::function<void(const std::string&)> progress;
 };
 
