@@ -2,8 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -46,8 +46,8 @@ void subtract_combination(const Eigen::MatrixXd& V, Eigen::Index k, const Eigen:
   for (; c + 8 <= k; c += 8) {
     const double* v0 = v + c * n;
     const double *v1 = v0 + n, *v2 = v1 + n, *v3 = v2 + n, *v4 = v3 + n, *v5 = v4 + n, *v6 = v5 + n, *v7 = v6 + n;
-    const double h0 = h(c), h1 = h(c + 1), h2 = h(c + 2), h3 = h(c + 3), h4 = h(c + 4), h5 = h(c + 5),
-                 h6 = h(c + 6), h7 = h(c + 7);
+    const double h0 = h(c), h1 = h(c + 1), h2 = h(c + 2), h3 = h(c + 3), h4 = h(c + 4), h5 = h(c + 5), h6 = h(c + 6),
+                 h7 = h(c + 7);
     for (Eigen::Index i = 0; i < n; ++i)
       out[i] -= ((v0[i] * h0 + v1[i] * h1) + (v2[i] * h2 + v3[i] * h3)) +
                 ((v4[i] * h4 + v5[i] * h5) + (v6[i] * h6 + v7[i] * h7));
@@ -66,11 +66,12 @@ struct RunResult {
 // (M-orthonormal) deflated.
 class Run {
  public:
-  Run(const std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>& solve, const SparseMatrix& M,
-      const Eigen::MatrixXd& locked, const CutoffLanczosOptions& opt, int want, int max_basis, unsigned seed)
+  Run(const ShiftInvertSolve& solve, const SparseMatrix& M, const Eigen::MatrixXd& locked,
+      const CutoffLanczosOptions& opt, int want, int max_basis, unsigned seed)
       : solve_(solve), M_(M), L_(locked), opt_(opt), want_(want), gen_(seed), n_(M.rows()) {
     const double memory_cap = std::max<double>(kMinBasis, kMaxBasisBytes / (2.0 * sizeof(double) * n_));
-    kmax_ = static_cast<int>(std::min<double>(static_cast<double>(n_ - L_.cols()), std::min<double>(max_basis, memory_cap)));
+    kmax_ = static_cast<int>(
+        std::min<double>(static_cast<double>(n_ - L_.cols()), std::min<double>(max_basis, memory_cap)));
     stall_window_ = std::max(kStallMinSteps, want / 4);
   }
   bool basis_full() const { return full_; }
@@ -201,8 +202,9 @@ class Run {
       }
       if (b > 1e-8 * b0) return b;
     }
-    throw NumericalError("eigensolver: Lanczos cannot find a new direction orthogonal to the basis "
-                         "(the mass matrix has too few positive directions for the modes asked)");
+    throw NumericalError(
+        "eigensolver: Lanczos cannot find a new direction orthogonal to the basis "
+        "(the mass matrix has too few positive directions for the modes asked)");
   }
 
   // Ritz values of T_k: the indices (descending theta) of the wanted
@@ -219,8 +221,8 @@ class Run {
     auto solve_tridiagonal = [&](int options) {
       es.computeFromTridiagonal(d / scale, e / scale, options);
       if (es.info() != Eigen::Success)
-        throw NumericalError(msg("eigensolver: the QR iteration on the ", k, " x ", k,
-                                 " Lanczos tridiagonal matrix did not converge"));
+        throw NumericalError(
+            msg("eigensolver: the QR iteration on the ", k, " x ", k, " Lanczos tridiagonal matrix did not converge"));
     };
     // The Ritz values first (O(k^2)); the vectors (O(k^3)), for the
     // convergence estimates, only when the run could stop here.
@@ -244,12 +246,13 @@ class Run {
     }
     const int conv = static_cast<int>(done.size());
     if (opt_.progress)
-      opt_.progress(msg("Lanczos: ", k, " basis vectors, ", wanted_ritz_, " Ritz values above the cutoff, ",
-                        may_stop ? msg(conv, " of ", want_, " wanted pairs converged") : std::string("not yet checked")));
+      opt_.progress(
+          msg("Lanczos: ", k, " basis vectors, ", wanted_ritz_, " Ritz values above the cutoff, ",
+              may_stop ? msg(conv, " of ", want_, " wanted pairs converged") : std::string("not yet checked")));
     return conv;
   }
 
-  const std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>& solve_;
+  const ShiftInvertSolve& solve_;
   const SparseMatrix& M_;
   const Eigen::MatrixXd& L_;
   const CutoffLanczosOptions& opt_;
@@ -264,16 +267,16 @@ class Run {
   double anorm_ = 0;
   double scale_ = 1;  // of T at the last check
   int steps_ = 0;
-  int wanted_ritz_ = 0;     // Ritz values above theta_cut at the last check
+  int wanted_ritz_ = 0;  // Ritz values above theta_cut at the last check
   int wanted_before_ = 0;
-  int last_growth_ = 0;     // basis size at the last check where wanted_ritz_ grew
+  int last_growth_ = 0;  // basis size at the last check where wanted_ritz_ grew
   int stall_window_ = 0;
 };
 
 }  // namespace
 
-CutoffLanczosResult cutoff_lanczos(const std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>& solve,
-                                   const SparseMatrix& M, const CutoffLanczosOptions& opt) {
+CutoffLanczosResult cutoff_lanczos(const ShiftInvertSolve& solve, const SparseMatrix& M,
+                                   const CutoffLanczosOptions& opt) {
   FMBD_CHECK(M.rows() == M.cols(), "M is ", M.rows(), "x", M.cols());
   const Eigen::Index n = M.rows();
   CutoffLanczosResult res;

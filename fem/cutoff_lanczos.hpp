@@ -37,11 +37,14 @@
 
 namespace fmbd::fem {
 
+/// solve(p, y) sets y = (K - sigma M)^{-1} p.
+using ShiftInvertSolve = std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>;
+
 struct CutoffLanczosOptions {
   double theta_cut = 0;  ///< wanted: theta > theta_cut
   int count = 0;         ///< how many eigenvalues lie above theta_cut (the Sturm count)
   double tolerance = 1e-10;
-  int max_runs = 20;     ///< the first run and the restarts with the found pairs locked
+  int max_runs = 20;  ///< the first run and the restarts with the found pairs locked
   /// Basis vectors per run (0: 3 x the pairs still wanted + 60), doubled after a run
   /// without progress; never more than 4 GiB for the basis and M times it.
   int max_basis = 0;
@@ -56,11 +59,10 @@ struct CutoffLanczosResult {
   int largest_basis = 0;  ///< vectors in the largest run's basis
 };
 
-/// `solve(p, y)` sets y = (K - sigma M)^{-1} p; M is n x n, symmetric
-/// positive semi-definite. Returns what was found: fewer than opt.count
+/// M is n x n, symmetric positive semi-definite. Returns what was found: fewer than opt.count
 /// pairs when the runs ran out (the caller reports that against its Sturm
 /// count), never a pair at or below theta_cut.
-CutoffLanczosResult cutoff_lanczos(const std::function<void(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd&)>& solve,
-                                   const SparseMatrix& M, const CutoffLanczosOptions& opt);
+CutoffLanczosResult cutoff_lanczos(const ShiftInvertSolve& solve, const SparseMatrix& M,
+                                   const CutoffLanczosOptions& opt);
 
 }  // namespace fmbd::fem

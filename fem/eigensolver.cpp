@@ -250,8 +250,10 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
       opt.tolerance = req.tolerance;
       opt.max_runs = std::clamp(req.max_iterations, 1, kMaxCutoffRuns);
       opt.progress = req.progress;
-      CutoffLanczosResult res = cutoff_lanczos(
-          [&](const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::VectorXd& y) { op.perform_op(p.data(), y.data()); }, M, opt);
+      const ShiftInvertSolve solve = [&](const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::VectorXd& y) {
+        op.perform_op(p.data(), y.data());
+      };
+      CutoffLanczosResult res = cutoff_lanczos(solve, M, opt);
       sol.lanczos_iterations += res.runs;
       sol.seconds_lanczos += seconds_since(t0);
       sol.cpu_seconds_lanczos += cpu_now() - c0;

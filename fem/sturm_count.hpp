@@ -23,12 +23,12 @@
 namespace fmbd::fem {
 
 struct SturmCount {
-  int below = 0;                 ///< eigenvalues below lambda (negative pivots of D)
+  int below = 0;  ///< eigenvalues below lambda (negative pivots of D)
   /// min over j of |D_jj| / |A_jj| (A = K - lambda M): about eps or below when
   /// lambda is within rounding of an eigenvalue (the count is then uncertain by
   /// the multiplicity of that eigenvalue).
   double min_relative_pivot = 0;
-  double seconds = 0;            ///< wall time of analysis and factorisation
+  double seconds = 0;  ///< wall time of analysis and factorisation
 };
 
 /// Sturm count below `lambda` (in the units of K / M, rad^2/s^2 for

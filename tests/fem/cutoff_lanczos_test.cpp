@@ -16,8 +16,8 @@
 namespace fmbd::fem {
 namespace {
 
-constexpr double kThetaTol = 1e-9;        // relative, well-separated chain eigenvalues
-constexpr double kResidualTol = 1e-8;     // ||K x - lambda M x|| / ||K x||
+constexpr double kThetaTol = 1e-9;     // relative, well-separated chain eigenvalues
+constexpr double kResidualTol = 1e-8;  // ||K x - lambda M x|| / ||K x||
 constexpr double kOrthonormalTol = 1e-10;
 constexpr double kPi = std::numbers::pi;
 
@@ -63,7 +63,8 @@ CutoffLanczosResult run(const Chain& c, double sigma, int count, int max_basis) 
   opt.theta_cut = 0.5 * (1.0 / (c.lambda(count) - sigma) + 1.0 / (c.lambda(count + 1) - sigma));
   opt.count = count;
   opt.max_basis = max_basis;
-  return cutoff_lanczos([&](const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::VectorXd& y) { y = factor.solve(p); }, c.M, opt);
+  return cutoff_lanczos([&](const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::VectorXd& y) { y = factor.solve(p); },
+                        c.M, opt);
 }
 
 TEST(CutoffLanczos, FindsEveryPairAboveTheThresholdInOneRun) {
@@ -90,10 +91,10 @@ TEST(CutoffLanczos, StopsWithoutAPairWhenNoneIsAboveTheThreshold) {
   ASSERT_LT(factor.factor(SparseMatrix(c.K - sigma * c.M)), 0);
   CutoffLanczosOptions opt;
   opt.theta_cut = 2.0 / (c.lambda(1) - sigma);  // above every theta
-  opt.count = 3;                                  // a wrong count: nothing can be found
+  opt.count = 3;                                // a wrong count: nothing can be found
   opt.max_runs = 5;
-  const CutoffLanczosResult r =
-      cutoff_lanczos([&](const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::VectorXd& y) { y = factor.solve(p); }, c.M, opt);
+  const CutoffLanczosResult r = cutoff_lanczos(
+      [&](const Eigen::Ref<const Eigen::VectorXd>& p, Eigen::VectorXd& y) { y = factor.solve(p); }, c.M, opt);
   EXPECT_EQ(r.theta.size(), 0);
   // A second run with twice the basis (here the whole space), then it gives up.
   EXPECT_EQ(r.runs, 2);

@@ -94,7 +94,8 @@ SparseMatrix repeated_chains(int n, int copies) {
   std::vector<Eigen::Triplet<double, int>> t;
   for (int c = 0; c < copies; ++c)
     for (int j = 0; j < Kc.outerSize(); ++j)
-      for (SparseMatrix::InnerIterator it(Kc, j); it; ++it) t.emplace_back(it.row() + c * n, it.col() + c * n, it.value());
+      for (SparseMatrix::InnerIterator it(Kc, j); it; ++it)
+        t.emplace_back(it.row() + c * n, it.col() + c * n, it.value());
   SparseMatrix K(copies * n, copies * n);
   K.setFromTriplets(t.begin(), t.end());
   return K;

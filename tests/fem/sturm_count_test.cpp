@@ -33,9 +33,9 @@
 namespace fmbd::fem {
 namespace {
 
-constexpr double kMinGap = 0.15;        // relative gap of omega^2 between closed-form modes around a cutoff
+constexpr double kMinGap = 0.15;             // relative gap of omega^2 between closed-form modes around a cutoff
 constexpr double kPlateFrequencyTol = 0.03;  // relative, FE against Navier, the six lowest plate modes at 24 x 24
-constexpr double kResidualTol = 1e-6;   // eigenpair residual of the cutoff solve
+constexpr double kResidualTol = 1e-6;        // eigenpair residual of the cutoff solve
 constexpr double kOrthonormalTol = 1e-10;
 constexpr double kPi = std::numbers::pi;
 
@@ -71,8 +71,8 @@ const Material kSteel{"steel", 2.1e11, 0.3, 7800};
 
 Pencil simply_supported_plate(int n) {
   const test::Grid g{n, n};
-  Model m = test::grid_model(g, [](double s, double t) { return Vec3(kPlateSide * s, kPlateSide * t, 0); }, kSteel,
-                             kPlateThickness);
+  Model m = test::grid_model(
+      g, [](double s, double t) { return Vec3(kPlateSide * s, kPlateSide * t, 0); }, kSteel, kPlateThickness);
   test::Supports s(m.num_nodes());
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
@@ -174,8 +174,8 @@ std::vector<double> two_plane_omega2(const std::vector<double>& bl, int rigid) {
   const BeamSection s = two_plane_section();
   std::vector<double> out(rigid, 0.0);
   for (double l : bl)
-    for (double I : {s.Iz, s.Iy}) out.push_back(std::pow(l * l / (kLength * kLength), 2) * kAluminium.E * I /
-                                                (kAluminium.rho * s.A));
+    for (double I : {s.Iz, s.Iy})
+      out.push_back(std::pow(l * l / (kLength * kLength), 2) * kAluminium.E * I / (kAluminium.rho * s.A));
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -335,7 +335,8 @@ int main(int argc, char** argv) {
   }
   argc = kept;
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  std::cerr << "spec: " << g_spec_path << ", shift: " << (g_shift == 0 ? std::string("automatic") : std::to_string(g_shift))
+  std::cerr << "spec: " << g_spec_path
+            << ", shift: " << (g_shift == 0 ? std::string("automatic") : std::to_string(g_shift))
             << ", reps: " << g_reps << "\n";
   if (!reset_peak()) std::cerr << "warning: cannot reset VmHWM; stage peaks are process peaks so far\n";
   benchmark::RunSpecifiedBenchmarks();
