@@ -15,6 +15,16 @@
 #include "multibody/kinematics.hpp"
 
 namespace fmbd::multibody {
+
+const std::vector<double>& TimeHistory::values_of(const std::string& name, int& width) const {
+  for (size_t k = 0; k < signals.size(); ++k)
+    if (signals[k].name == name) {
+      width = signals[k].width();
+      return values[k];
+    }
+  throw InputError(msg("the run has no output signal '", name, "'; the scene must sample it"));
+}
+
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;

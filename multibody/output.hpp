@@ -39,6 +39,9 @@ struct TimeHistory {
   std::vector<double> time;
   std::vector<std::vector<double>> values;  ///< per signal, row-major [nt, k]
   int samples() const { return static_cast<int>(time.size()); }
+  /// The values [nt, k] (row-major) of the signal `name` and its width k;
+  /// throws InputError naming the signal when the run did not sample it.
+  const std::vector<double>& values_of(const std::string& name, int& width) const;
 };
 
 /// Expands the requested signals for `sys` (names checked by the scene layer;

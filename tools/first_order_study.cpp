@@ -56,18 +56,9 @@ struct Run {
   std::map<std::string, int> modes;
 };
 
-const std::vector<double>& signal(const mb::TimeHistory& h, const std::string& name, int& width) {
-  for (size_t k = 0; k < h.signals.size(); ++k)
-    if (h.signals[k].name == name) {
-      width = h.signals[k].width();
-      return h.values[k];
-    }
-  throw fmbd::InputError(msg("the run has no output signal '", name, "'; the scene must sample it"));
-}
-
 std::vector<double> column(const mb::TimeHistory& h, const std::string& name, int c) {
   int w = 0;
-  const auto& v = signal(h, name, w);
+  const auto& v = h.values_of(name, w);
   FMBD_CHECK(c < w);
   std::vector<double> out(h.samples());
   for (int i = 0; i < h.samples(); ++i) out[i] = v[i * w + c];
@@ -85,6 +76,8 @@ struct Options {
   double tolerance_factor = 1;  // rtol, atol multiplied by it
   double interval = 0;          // output sampling; 0 = the scenes'
 };
+
+void extract(const mb::Scene& sc, const mb::RunReport& rep, Run& r);
 
 Run run(const std::string& path, const std::string& modal_dir, mb::TermChoice first_order, const Options& o) {
   mb::Scene sc = mb::read_scene(path, modal_dir);
@@ -116,6 +109,17 @@ Run run(const std::string& path, const std::string& modal_dir, mb::TermChoice fi
                                    "): the run stopped early: ", rep.result.message));
   r.wall_seconds = rep.wall_seconds;
   r.steps = rep.result.stats.steps;
+  try {
+    extract(sc, rep, r);
+  } catch (const fmbd::InputError& e) {
+    throw fmbd::InputError(msg(path, ": ", e.what()));
+  }
+  return r;
+}
+
+// The study's quantities from one run's histories (throws InputError for a
+// signal the scene does not sample).
+void extract(const mb::Scene& sc, const mb::RunReport& rep, Run& r) {
   const mb::TimeHistory& h = rep.history;
   r.t = h.time;
   r.y = column(h, "upper_arm.E.deflection", 1);
@@ -157,7 +161,6 @@ Run run(const std::string& path, const std::string& modal_dir, mb::TermChoice fi
   r.max_deflection_body = rep.validity.max_deflection_body;
   r.valid = rep.validity.valid();
   for (const auto& w : rep.validity.warnings) r.warnings.push_back(w.text);
-  return r;
 }
 
 double relative_rms_difference(const Run& a, const Run& ref) {
@@ -211,6 +214,8 @@ int main(int argc, char** argv) {
   app.add_flag("--plot", plot, "write first_order.png (python3, matplotlib)");
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "first_order_study")) return *status;
   try {
+    if (opt.cut_hz < 0) throw fmbd::InputError(msg("--cut: expected a frequency >= 0 Hz, found ", opt.cut_hz));
+    if (opt.interval < 0) throw fmbd::InputError(msg("--interval: expected a time >= 0 s, found ", opt.interval));
     std::vector<std::string> cases;
     {
       std::stringstream ss(cases_text);

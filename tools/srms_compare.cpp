@@ -61,15 +61,6 @@ const std::vector<std::string> kSignals = {"payload rotation", "payload position
                                            "S rotation"};
 const std::vector<std::string> kGated = {"payload rotation", "payload position", "E displacement", "W displacement"};
 
-const std::vector<double>& column_block(const mb::TimeHistory& h, const std::string& name, int& width) {
-  for (size_t k = 0; k < h.signals.size(); ++k)
-    if (h.signals[k].name == name) {
-      width = h.signals[k].width();
-      return h.values[k];
-    }
-  throw fmbd::InputError(msg("the run has no output signal '", name, "'; the scene must sample it"));
-}
-
 Eigen::Vector3d row3(const std::vector<double>& v, int width, int i, int offset = 0) {
   return Eigen::Vector3d(v[i * width + offset], v[i * width + offset + 1], v[i * width + offset + 2]);
 }
@@ -117,11 +108,11 @@ Signals run(const std::string& scene_path, const std::string& modal_dir, double 
   const mb::TimeHistory& h = rep.history;
   s.t = h.time;
   int wq = 0, we = 0, wp = 0, ww = 0, ws = 0;
-  const auto& Wq = column_block(h, wbody + ".W.quaternion", wq);
-  const auto& We = column_block(h, wbody + ".W.euler123", we);
-  const auto& Wp = column_block(h, wbody + ".W.position", ww);
-  const auto& Ep = column_block(h, ebody + ".E.position", wp);
-  const auto& Se = column_block(h, sbody + ".S.euler123", ws);
+  const auto& Wq = h.values_of(wbody + ".W.quaternion", wq);
+  const auto& We = h.values_of(wbody + ".W.euler123", we);
+  const auto& Wp = h.values_of(wbody + ".W.position", ww);
+  const auto& Ep = h.values_of(ebody + ".E.position", wp);
+  const auto& Se = h.values_of(sbody + ".S.euler123", ws);
   const int nt = h.samples();
   const Eigen::Vector3d c0 = row3(Wp, ww, 0) + quaternion_rotation(Wq, 0) * Eigen::Vector3d(kPayloadCentre, 0, 0);
   for (int i = 0; i < nt; ++i) {

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "beam_modes.hpp"
+#include "pinned_beam_example.hpp"
 #include "multibody/integrate.hpp"
 #include "multibody/kinematics.hpp"
 #include "multibody/system.hpp"
@@ -116,22 +117,9 @@ TEST(Integrators, AdaptiveErrorFollowsTolerance) {
 // Cantilever modes on the pinned beam make the set stiff (paper Table 1: the
 // highest system frequency grows as gamma_{NM+1}^2): the explicit method says so.
 TEST(Integrators, ExplicitMethodReportsStiffness) {
-  mb::SystemSpec spec;
-  mb::BodySpec b;
-  b.name = "beam";
-  b.data = beamtest::beam_data(beamtest::planar_modes(beamtest::Bc::Cantilever, 5), 1.0, 1.0, 1.0);
-  spec.bodies.push_back(b);
-  mb::JointSpec j;
-  j.name = "pin";
-  j.rotation_axes = {Vec3::UnitZ()};
-  j.child_body = "beam";
-  spec.joints.push_back(j);
-  mb::JointLoadSpec tau;
-  tau.name = "tau";
-  tau.joint = "pin";
-  tau.direction = Eigen::VectorXd::Ones(1);
-  tau.profile = [](double t) { return 1.0 - std::cos(t); };  // smooth: the stiff modes follow quasi-statically
-  spec.joint_loads.push_back(tau);
+  mb::SystemSpec spec =
+      beamtest::pinned_beam_spec(beamtest::beam_data(beamtest::planar_modes(beamtest::Bc::Cantilever, 5), 1.0, 1.0, 1.0));
+  spec.joint_loads[0].profile = [](double t) { return 1.0 - std::cos(t); };  // smooth: the stiff modes follow quasi-statically
   const mb::System sys = mb::build_system(spec);
   mb::IntegratorOptions opt;
   opt.method = mb::Method::ArkodeErk;

@@ -74,5 +74,10 @@ if(TARGET first_order_study)
                    "-DCMD=$<TARGET_FILE:first_order_study>|--scenes|${PROJECT_SOURCE_DIR}/meshes/srms/example2|-m|${out}/none|-o|${out}/fos_missing|--cases|huge"
                    -DEXPECT=nonzero -DCLEAN=${out}/fos_missing -DNO_FILES=${out}/fos_missing
                    "-DREGEX=--cases: no scene '.*example2/huge\\.yaml'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(first_order_study.missing_case PROPERTIES TIMEOUT 60)
+  add_test(NAME first_order_study.negative_cut
+           COMMAND ${CMAKE_COMMAND}
+                   "-DCMD=$<TARGET_FILE:first_order_study>|-m|${out}/none|-o|${out}/fos_cut|--cut|-5"
+                   -DEXPECT=nonzero -DCLEAN=${out}/fos_cut -DNO_FILES=${out}/fos_cut
+                   "-DREGEX=--cut: expected a frequency >= 0 Hz, found -5" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  set_tests_properties(first_order_study.missing_case first_order_study.negative_cut PROPERTIES TIMEOUT 60)
 endif()
