@@ -54,6 +54,39 @@ struct BoundaryRecord {
   Eigen::Matrix<double, 6, 6> augmentation = Eigen::Matrix<double, 6, 6>::Zero();
 };
 
+/// One unit load case of the optional group /geometric_stiffness (paper Sec.
+/// IV.C and its refs. 6 and 17): K = Phi^T K_G(sigma_c) Phi [NM,NM], symmetric,
+/// with sigma_c the static stress field of the body alone under the unit load
+/// (the set's boundary conditions; the rigid motions they leave free relieved by
+/// the body's own inertia). A body whose load factors are lambda_c has the
+/// modal stiffness  K + sum_c lambda_c K_c. The unit loads, in body axes, with
+/// rho the undeformed position from q (d'Alembert: the inertial cases are the
+/// body forces per unit mass of a unit value of the factor):
+///   AngularVelocityProduct (a, b), a <= b, factor w_a w_b:
+///       body force -d[w x (w x rho)]/d(w_a w_b): rho - e_a rho_a (a = b),
+///       -(e_a rho_b + e_b rho_a) (a != b); names omega_xx omega_yy omega_zz
+///       omega_xy omega_yz omega_xz
+///   AngularAcceleration a, factor wdot_a: body force -(e_a x rho); alpha_x ..
+///   LinearAcceleration a, factor (a_q - g)_a, the acceleration of the frame
+///       origin minus gravity: body force -e_a; accel_x ..
+///   InterfaceForce a at node `interface`: a unit force e_a applied to the
+///       body there, factor the force on the body; <interface>:force_x ..
+///   InterfaceMoment a: a unit moment about e_a; <interface>:moment_x ..
+/// In the file: one dataset /geometric_stiffness/<name> [NM,NM] per case with
+/// string attributes `kind` ("angular_velocity_product", "angular_acceleration",
+/// "linear_acceleration", "interface_force", "interface_moment"), `axes` ("x"
+/// or "xy") and, for interface cases, `interface`; the group's string attribute
+/// `load_cases` lists the names in order, comma-separated; `relief` says how
+/// the free rigid motions were relieved.
+struct GeometricStiffnessCase {
+  enum class Kind { AngularVelocityProduct, AngularAcceleration, LinearAcceleration, InterfaceForce, InterfaceMoment };
+  std::string name;       ///< dataset name (see above)
+  Kind kind = Kind::LinearAcceleration;
+  int a = 0, b = 0;       ///< axes 0..2 (b only for products, a <= b)
+  std::string interface;  ///< interface cases: the node's interface name
+  MatrixXd K;             ///< [NM,NM]
+};
+
 struct ModalData {
   // root attributes
   std::string format = kModalFormat;
@@ -90,6 +123,10 @@ struct ModalData {
 
   std::vector<Interface> interfaces;
   std::vector<BoundaryRecord> boundary;
+
+  // optional /geometric_stiffness (empty when absent)
+  std::vector<GeometricStiffnessCase> geometric_stiffness;
+  std::string geometric_stiffness_relief;  ///< group attribute `relief`
 
   // optional /mesh
   MatrixXd mesh_nodes;                   ///< [NN,3], empty when absent
