@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "fem/check.hpp"
+#include "multibody/body_inertia.hpp"
 #include "multibody/kinematics.hpp"
 
 namespace fmbd::multibody {
@@ -31,10 +32,9 @@ void add_node_load(const System& sys, const Workspace& ws, const VectorXd& q, co
   }
   Vec3 r = itf.position;
   if (b.nm > 0) {
-    const auto e = eta(sys, q, l.body);
-    r += itf.phi.transpose() * e;
-    const Vec3 th = itf.phi_rot.transpose() * e;
-    F.segment(6, b.nm) += itf.phi * f + itf.phi_rot * (left_jacobian(th).transpose() * tau);
+    const NodeDeflection d = node_deflection(b, l.interface, eta(sys, q, l.body));
+    r += d.u;
+    F.segment(6, b.nm) += d.du.transpose() * f + d.dtheta.transpose() * (left_jacobian(d.theta).transpose() * tau);
   }
   F.head<3>() += f;
   F.segment<3>(3) += r.cross(f) + tau;
@@ -72,30 +72,17 @@ std::string likely_singularity_cause(const System& sys, const VectorXd& q) {
 
 MatrixXd body_mass_matrix(const BodyModel& b, const VectorXd& e) {
   const int n = 6 + b.nm;
+  const BodyInertia in = body_inertia(b, e);
   MatrixXd Mb = MatrixXd::Zero(n, n);
-  Vec3 s = b.mass * b.r_qc;
-  Mat3 I = b.I_qR;
-  MatrixXd H = b.h.transpose();  // [3, NM]
-  if (b.nm > 0) {
-    s += b.alpha.transpose() * e;
-    if (b.first_order)
-      for (int i = 0; i < b.nm; ++i) {
-        I += (b.M[i] + b.M[i].transpose()) * e(i);
-        for (int k = 0; k < b.nm; ++k) H.col(k) += b.Y[i][k] * e(i);
-      }
-    if (b.second_order)
-      for (int i = 0; i < b.nm; ++i)
-        for (int k = 0; k < b.nm; ++k) I += b.P[i][k] * (e(i) * e(k));
-  }
   Mb.topLeftCorner<3, 3>() = b.mass * Mat3::Identity();
-  Mb.block<3, 3>(0, 3) = -skew(s);
-  Mb.block<3, 3>(3, 0) = skew(s);
-  Mb.block<3, 3>(3, 3) = 0.5 * (I + I.transpose());
+  Mb.block<3, 3>(0, 3) = -skew(in.s);
+  Mb.block<3, 3>(3, 0) = skew(in.s);
+  Mb.block<3, 3>(3, 3) = in.I;
   if (b.nm > 0) {
-    Mb.block(0, 6, 3, b.nm) = b.alpha.transpose();
-    Mb.block(6, 0, b.nm, 3) = b.alpha;
-    Mb.block(3, 6, 3, b.nm) = H;
-    Mb.block(6, 3, b.nm, 3) = H.transpose();
+    Mb.block(0, 6, 3, b.nm) = in.A;
+    Mb.block(6, 0, b.nm, 3) = in.A.transpose();
+    Mb.block(3, 6, 3, b.nm) = in.H;
+    Mb.block(6, 3, b.nm, 3) = in.H.transpose();
     Mb.bottomRightCorner(b.nm, b.nm) = b.mu;
   }
   return Mb;
@@ -132,50 +119,25 @@ void equations_of_motion(const System& sys, Workspace& ws, double t, const Vecto
     const VectorXd p = Mb * x;
     const Vec3 pv = p.head<3>(), pw = p.segment<3>(3);
     VectorXd r = VectorXd::Zero(6 + nm);  // F_b - (E_b without M_b x_dot's J u_dot part)
-    // Mdot_b x
-    Vec3 sd = Vec3::Zero();
-    Mat3 Id = Mat3::Zero();
-    MatrixXd Hd = MatrixXd::Zero(3, nm);
-    if (nm > 0) {
-      sd = b.alpha.transpose() * ed;
-      if (b.first_order)
-        for (int k = 0; k < nm; ++k) {
-          Id += (b.M[k] + b.M[k].transpose()) * ed(k);
-          for (int l = 0; l < nm; ++l) Hd.col(l) += b.Y[k][l] * ed(k);
-        }
-      if (b.second_order)
-        for (int k = 0; k < nm; ++k)
-          for (int l = 0; l < nm; ++l) Id += b.P[k][l] * (ed(k) * e(l) + e(k) * ed(l));
-      Id = 0.5 * (Id + Id.transpose());
-    }
+    // Mdot_b x (body_inertia.hpp: s_dot = A eta_dot)
+    const BodyInertiaRate rate = body_inertia_rate(b, e, ed);
     VectorXd Mdx = VectorXd::Zero(6 + nm);
-    Mdx.head<3>() = w.cross(sd);
-    Mdx.segment<3>(3) = sd.cross(v) + Id * w + Hd * ed;
-    if (nm > 0) Mdx.tail(nm) = Hd.transpose() * w;
+    Mdx.head<3>() = w.cross(rate.s) + rate.A * ed;
+    Mdx.segment<3>(3) = rate.s.cross(v) + rate.I * w + rate.H * ed;
+    if (nm > 0) Mdx.tail(nm) = rate.A.transpose() * v + rate.H.transpose() * w;
     r -= Mb * ws.Jdot_u[i] + Mdx;
     // gyroscopic (Hamel) terms
     r.head<3>() -= w.cross(pv);
     r.segment<3>(3) -= w.cross(pw) + v.cross(pv);
     // dT/deta, elastic and damping forces
-    if (nm > 0) {
-      VectorXd dT = b.alpha * v.cross(w);  // d/deta_i of v.(w x s): v.(w x alpha_i) = alpha_i.(v x w)
-      if (b.first_order)
-        for (int k = 0; k < nm; ++k) {
-          dT(k) += w.dot(b.M[k] * w);  // 1/2 w.(M+M^T)w
-          for (int l = 0; l < nm; ++l) dT(k) += w.dot(b.Y[k][l]) * ed(l);
-        }
-      if (b.second_order)
-        for (int k = 0; k < nm; ++k)
-          for (int l = 0; l < nm; ++l) dT(k) += 0.5 * w.dot((b.P[k][l] + b.P[l][k]) * w) * e(l);
-      r.tail(nm) += dT - b.K * e - b.D * ed;
-    }
-    // gravity: the gradient of -g.(m p_WB + R_WB s)
+    if (nm > 0) r.tail(nm) += kinetic_energy_gradient(b, e, v, w, ed) - b.K * e - b.D * ed;
+    // gravity: the gradient of -g.(m p_WB + R_WB s(eta)), ds/deta = A
     if (sys.gravity_W.squaredNorm() > 0) {
       const Vec3 gB = ws.frames[i].R_WB.transpose() * sys.gravity_W;
-      const Vec3 s = b.mass * b.r_qc + (nm > 0 ? Vec3(b.alpha.transpose() * e) : Vec3::Zero());
+      const BodyInertia in = body_inertia(b, e);
       r.head<3>() += b.mass * gB;
-      r.segment<3>(3) += s.cross(gB);
-      if (nm > 0) r.tail(nm) += b.alpha * gB;
+      r.segment<3>(3) += in.s.cross(gB);
+      if (nm > 0) r.tail(nm) += in.A.transpose() * gB;
     }
     for (const NodeLoadModel& l : sys.node_loads)
       if (l.body == i) add_node_load(sys, ws, q, l, l.profile(t), r);

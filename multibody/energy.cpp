@@ -1,6 +1,7 @@
 // Energy and momentum of the model with its kept terms (see energy.hpp).
 #include "multibody/energy.hpp"
 
+#include "multibody/body_inertia.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/kinematics.hpp"
 
@@ -18,7 +19,7 @@ Energy energy(const System& sys, Workspace& ws, double t, const VectorXd& q_in, 
     const VectorXd& x = ws.x[i];
     E.kinetic += 0.5 * x.dot(body_mass_matrix(b, e) * x);
     if (b.nm > 0) E.strain += 0.5 * e.dot(b.K * e);
-    const Vec3 s = b.mass * b.r_qc + (b.nm > 0 ? Vec3(b.alpha.transpose() * e) : Vec3::Zero());
+    const Vec3 s = body_inertia(b, e).s;  // first moment with its kept terms
     E.gravity -= sys.gravity_W.dot(b.mass * ws.frames[i].p_WB + ws.frames[i].R_WB * s);
   }
   return E;

@@ -108,6 +108,19 @@ void joint_transform(const JointModel& j, const T* qj, M3<T>& R, V3<T>& p, MX<T>
   }
 }
 
+// The stiffening's second-order node displacement (body_inertia.hpp):
+// x_a += -1/2 e^T K_a e and its rate xd_a += -(K_a e)^T ed.
+template <class T>
+void add_node_quadratic(const std::vector<MatrixXd>& Ks, const VX<T>& e, const MX<T>& ed, V3<T>& x, MX<T>& xd) {
+  for (int a = 0; a < static_cast<int>(Ks.size()); ++a) {
+    const VX<T> Ke = Ks[a].template cast<T>() * e;
+    T q = T(0);
+    for (int k = 0; k < e.size(); ++k) q += e(k) * Ke(k);
+    x(a) -= T(0.5) * q;
+    xd.row(a) -= Ke.transpose() * ed;
+  }
+}
+
 template <class T>
 struct Propagated {
   std::vector<M3<T>> R_WB;
@@ -150,6 +163,10 @@ Propagated<T> propagate(const System& sys, const VX<T>& q, const MX<T>& U) {
         u = ph * e;
         thd = phr * ed;
         ud = ph * ed;
+        if (pb.geometric_stiffness && itf.has_stiffening()) {
+          add_node_quadratic<T>(itf.KG_force, e, ed, u, ud);
+          add_node_quadratic<T>(itf.KG_moment, e, ed, th, thd);
+        }
       }
       const M3<T> R_PF = exp_so3(th) * j.R_PF.template cast<T>();
       const V3<T> p_PF = itf.position.template cast<T>() + u;
@@ -186,6 +203,10 @@ Propagated<T> propagate(const System& sys, const VX<T>& q, const MX<T>& U) {
       uq = ph * e;
       thd = phr * ed;
       uqd = ph * ed;
+      if (b.geometric_stiffness && qi.has_stiffening()) {
+        add_node_quadratic<T>(qi.KG_force, e, ed, uq, uqd);
+        add_node_quadratic<T>(qi.KG_moment, e, ed, th, thd);
+      }
     }
     const M3<T> R_BM = exp_so3(th) * j.R_BM.template cast<T>();
     out.R_WB[i] = R_WM * R_BM.transpose();
@@ -255,6 +276,22 @@ void update_kinematics(const System& sys, Workspace& ws, double t, const VectorX
   }
 }
 
+NodeDeflection node_deflection(const BodyModel& b, int iface, const VectorXd& e) {
+  FMBD_CHECK(iface >= 0 && iface < static_cast<int>(b.interfaces.size()), "interface index");
+  const InterfaceModel& itf = b.interfaces[iface];
+  NodeDeflection d;
+  d.du = itf.phi.transpose();
+  d.dtheta = itf.phi_rot.transpose();
+  if (b.nm == 0) return d;
+  d.u = d.du * e;
+  d.theta = d.dtheta * e;
+  if (b.geometric_stiffness && itf.has_stiffening()) {
+    add_node_quadratic<double>(itf.KG_force, e, MatrixXd::Identity(b.nm, b.nm), d.u, d.du);
+    add_node_quadratic<double>(itf.KG_moment, e, MatrixXd::Identity(b.nm, b.nm), d.theta, d.dtheta);
+  }
+  return d;
+}
+
 NodeFrame interface_frame(const System& sys, const Workspace& ws, const VectorXd& q,
                           const VectorXd& u, int body, int iface) {
   const BodyModel& b = sys.bodies[body];
@@ -264,10 +301,11 @@ NodeFrame interface_frame(const System& sys, const Workspace& ws, const VectorXd
   NodeFrame n;
   Vec3 thd = Vec3::Zero(), ud = Vec3::Zero();
   if (b.nm > 0) {
-    n.deflection_B = itf.phi.transpose() * eta(sys, q, body);
-    n.rotation_B = itf.phi_rot.transpose() * eta(sys, q, body);
-    ud = itf.phi.transpose() * eta_dot(sys, u, body);
-    thd = itf.phi_rot.transpose() * eta_dot(sys, u, body);
+    const NodeDeflection d = node_deflection(b, iface, eta(sys, q, body));
+    n.deflection_B = d.u;
+    n.rotation_B = d.theta;
+    ud = d.du * eta_dot(sys, u, body);
+    thd = d.dtheta * eta_dot(sys, u, body);
   }
   const Vec3 r = itf.position + n.deflection_B;
   n.R_WN = f.R_WB * rotation_exp(n.rotation_B);

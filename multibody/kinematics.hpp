@@ -4,6 +4,8 @@
 // For body b with parent P and joint frames F (on P's deformed node p) and M
 // (on b's deformed inboard node q):
 //   R_PF' = exp([phi_rot_p^T eta_P]) R_PF,  p_PF' = r_p + phi_p^T eta_P
+//   (with geometric stiffening each node also carries its second-order part
+//   -1/2 eta^T K eta per axis, body_inertia.hpp; node_deflection below)
 //   X_FM(q_j) from the joint (translations, then the rotation sequence)
 //   R_BM' = exp([phi_rot_q^T eta_b]) R_BM,  p_BM' = phi_q^T eta_b
 //   X_WB = X_WP X_PF' X_FM X_BM'^{-1}
@@ -19,6 +21,15 @@ namespace fmbd::multibody {
 /// (t, q, u). Prescribed joints take their values at t (q, u are not changed).
 void update_kinematics(const System& sys, Workspace& ws, double t, const VectorXd& q,
                        const VectorXd& u, bool with_bias = true);
+
+/// Elastic translation u and small rotation theta of interface `iface` of body
+/// b at eta (body axes, the stiffening's second-order part included when kept),
+/// and their Jacobians du/deta, dtheta/deta [3, NM].
+struct NodeDeflection {
+  Vec3 u = Vec3::Zero(), theta = Vec3::Zero();
+  MatrixXd du, dtheta;
+};
+NodeDeflection node_deflection(const BodyModel& b, int iface, const VectorXd& eta);
 
 /// Pose and velocity of the deformed interface node `iface` of `body`; needs
 /// update_kinematics at the same q, u.

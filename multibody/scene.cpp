@@ -241,8 +241,8 @@ BodySpec parse_rigid(const Reader& rd, const YAML::Node& n, const std::string& n
 BodySpec parse_flexible(const Reader& rd, const YAML::Node& n, const std::string& name, const std::string& base_dir,
                         const std::string& units, BodyInfo& info, std::vector<std::string>& notes) {
   const std::string w = quoted("body", name);
-  rd.only(n, w, {"name", "type", "modal_file", "modes", "cutoff_hz", "damping", "first_order", "second_order", "eta0",
-                 "eta_dot0"});
+  rd.only(n, w, {"name", "type", "modal_file", "modes", "cutoff_hz", "damping", "first_order", "second_order",
+                 "geometric_stiffness", "eta0", "eta_dot0"});
   const YAML::Node fn = rd.required(n, "modal_file", w);
   const std::string file = rd.text(fn, w + ": modal_file");
   const std::filesystem::path p = std::filesystem::path(file).is_absolute()
@@ -291,6 +291,7 @@ BodySpec parse_flexible(const Reader& rd, const YAML::Node& n, const std::string
   }
   if (n["first_order"]) b.first_order = rd.term(n["first_order"], w + ": first_order");
   if (n["second_order"]) b.second_order = rd.term(n["second_order"], w + ": second_order");
+  if (n["geometric_stiffness"]) b.geometric_stiffness = rd.term(n["geometric_stiffness"], w + ": geometric_stiffness");
   if (n["eta0"]) b.eta0 = rd.vector(n["eta0"], w + ": eta0 (one per kept mode)", kept);
   if (n["eta_dot0"]) b.eta_dot0 = rd.vector(n["eta_dot0"], w + ": eta_dot0 (one per kept mode)", kept);
   info.flexible = true;
@@ -728,7 +729,9 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
   sc.spec.units = sc.units;
   if (root["gravity"]) sc.spec.gravity_W = rd.vec3(root["gravity"], "gravity");
   if (root["terms"]) {
-    rd.only(root["terms"], "terms", {"first_order", "second_order"});
+    rd.only(root["terms"], "terms", {"first_order", "second_order", "geometric_stiffness"});
+    if (root["terms"]["geometric_stiffness"])
+      sc.spec.geometric_stiffness = rd.term(root["terms"]["geometric_stiffness"], "terms: geometric_stiffness");
     if (root["terms"]["first_order"]) sc.spec.first_order = rd.term(root["terms"]["first_order"], "terms: first_order");
     if (root["terms"]["second_order"]) sc.spec.second_order = rd.term(root["terms"]["second_order"], "terms: second_order");
   }
@@ -854,7 +857,9 @@ Scene read_scene(const std::string& path, const std::string& modal_dir) {
 
 System build_scene_system(const Scene& sc) {
   try {
-    return build_system(sc.spec);
+    SystemSpec spec = sc.spec;
+    spec.horizon = sc.t_end;  // the auto rules weigh the prescribed rates over the run
+    return build_system(spec);
   } catch (const InputError& e) {
     // Locate the first "kind 'name'" the engine's message names.
     const std::string m = e.what();

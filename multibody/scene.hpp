@@ -4,7 +4,7 @@
 //
 //   units: SI                       # every modal file must say the same
 //   gravity: [0, -9.81, 0]          # in W (length/s^2), default 0
-//   terms: {first_order: auto, second_order: auto}
+//   terms: {first_order: auto, second_order: auto, geometric_stiffness: auto}   # also per body
 //   bodies:
 //     - {name: link, type: rigid, mass: 1, centre: [0.5, 0, 0], inertia: [..],
 //        interfaces: {tip: [1, 0, 0]}}                    # the inboard node is "q"

@@ -8,7 +8,11 @@
 #include <map>
 
 #include "fem/check.hpp"
+#include "multibody/body_inertia.hpp"
+#include "multibody/dynamics.hpp"
+#include "multibody/effective_stiffness.hpp"
 #include "multibody/kinematics.hpp"
+#include "multibody/workspace.hpp"
 
 namespace fmbd::multibody {
 namespace {
@@ -36,6 +40,44 @@ int joint_nv(JointType t, int nt, int nr) {
     case JointType::Free: return 6;
   }
   return 0;
+}
+
+// The file's /geometric_stiffness cases for the kept modes (body_inertia.hpp).
+// Inertial cases the file lacks are zero; interface cases go to their interface.
+void load_geometric_stiffness(const modes::ModalData& d, const std::string& where, BodyModel& b) {
+  const int nm = b.nm;
+  if (nm == 0 || d.geometric_stiffness.empty()) return;
+  b.KG_omega.assign(6, MatrixXd::Zero(nm, nm));
+  b.KG_angular.assign(3, MatrixXd::Zero(nm, nm));
+  b.KG_linear.assign(3, MatrixXd::Zero(nm, nm));
+  using Kind = modes::GeometricStiffnessCase::Kind;
+  for (const auto& c : d.geometric_stiffness) {
+    const std::string ds = where + ": /geometric_stiffness/" + c.name;
+    if (c.K.rows() < nm || c.K.cols() < nm)
+      throw InputError(msg(ds, ": expected [", d.num_modes(), ",", d.num_modes(), "], found [", c.K.rows(), ",",
+                           c.K.cols(), "]"));
+    const MatrixXd K = c.K.topLeftCorner(nm, nm);
+    require_finite(K, ds);
+    const MatrixXd Ks = 0.5 * (K + K.transpose());
+    if (c.a < 0 || c.a > 2 || c.b < 0 || c.b > 2) throw InputError(msg(ds, ": axes out of range"));
+    switch (c.kind) {
+      case Kind::AngularVelocityProduct: b.KG_omega[omega_pair_index(c.a, c.b)] = Ks; break;
+      case Kind::AngularAcceleration: b.KG_angular[c.a] = Ks; break;
+      case Kind::LinearAcceleration: b.KG_linear[c.a] = Ks; break;
+      case Kind::InterfaceForce:
+      case Kind::InterfaceMoment: {
+        const int k = b.interface_index(c.interface);
+        if (k < 0) throw InputError(msg(ds, ": interface '", c.interface, "' is not an interface of the file"));
+        InterfaceModel& itf = b.interfaces[k];
+        if (itf.KG_force.empty()) {
+          itf.KG_force.assign(3, MatrixXd::Zero(nm, nm));
+          itf.KG_moment.assign(3, MatrixXd::Zero(nm, nm));
+        }
+        (c.kind == Kind::InterfaceForce ? itf.KG_force : itf.KG_moment)[c.a] = Ks;
+        break;
+      }
+    }
+  }
 }
 
 // Keeps the first nm modes of the body's data.
@@ -89,8 +131,15 @@ BodyModel make_body(const BodySpec& s, const std::string& units) {
                            s.damping_ratio->size()));
     require_finite(*s.damping_ratio, where + ": damping_ratio");
     b.D.setZero(nm, nm);
-    for (int i = 0; i < nm; ++i)
-      b.D(i, i) = 2.0 * (*s.damping_ratio)(i) * std::sqrt(std::max(0.0, b.K(i, i) * b.mu(i, i)));
+    // 2 zeta_i omega_i in the modes' own normalisation (Phi^T M_aug Phi = I, the
+    // frequencies as generated), as genmodes writes /modes/modal_damping: for
+    // augmented sets mu_ii < 1 (the outboard bodies carry the rest of the modal
+    // mass), and 2 zeta sqrt(k_ii mu_ii) would give a ratio of about zeta sqrt(mu_ii).
+    for (int i = 0; i < nm; ++i) {
+      const double w = d.frequency_hz.size() > i && d.frequency_hz(i) > 0 ? 2 * M_PI * d.frequency_hz(i)
+                                                                          : std::sqrt(std::max(0.0, b.K(i, i) / b.mu(i, i)));
+      b.D(i, i) = 2.0 * (*s.damping_ratio)(i) * w;
+    }
   }
   if (nm > 0 && static_cast<int>(d.M.size()) >= nm) {
     b.M.assign(d.M.begin(), d.M.begin() + nm);
@@ -129,6 +178,9 @@ BodyModel make_body(const BodySpec& s, const std::string& units) {
   }
   if (inboard < 0) throw InputError(msg(where, ": no interface with role 'inboard' (the node q)"));
   b.inboard = inboard;
+  b.rotary_first = d.first_includes_rotary;
+  b.rotary_second = d.second_includes_rotary;
+  load_geometric_stiffness(d, where, b);
   double Lc = b.r_qc.norm();
   for (const auto& itf : b.interfaces) Lc = std::max(Lc, itf.position.norm());
   b.characteristic_length = Lc;
@@ -202,60 +254,202 @@ double first_order_measure(const BodyModel& b, const MatrixXd& A) {
   return m;
 }
 
+// The state at which the auto rules weigh the rates (kFirstOrderRateThreshold):
+// the initial state, or the sample of [0, horizon] where the prescribed joint
+// rates are largest. `known` is false when every rate is zero there.
+State rate_state(const System& sys, double horizon, bool& known) {
+  State x{0.0, sys.initial_q, sys.initial_u};
+  apply_prescribed(sys, x.t, x.q, x.u);
+  auto prescribed_rate = [&](const State& s) {
+    double r = 0;
+    for (size_t j = 0; j < sys.joints.size(); ++j)
+      if (sys.joints[j].prescribed) r += s.u.segment(sys.layout.u_joint[j], sys.joints[j].nv).cwiseAbs().sum();
+    return r;
+  };
+  double best = prescribed_rate(x);
+  if (horizon > 0)
+    for (int k = 1; k <= 200; ++k) {
+      State y{horizon * k / 200.0, sys.initial_q, sys.initial_u};
+      apply_prescribed(sys, y.t, y.q, y.u);
+      const double r = prescribed_rate(y);
+      if (r > best) best = r, x = y;
+    }
+  known = x.u.cwiseAbs().maxCoeff() > 0;
+  return x;
+}
+
+double first_modal_frequency(const BodyModel& b) {
+  Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(0.5 * (b.K + b.K.transpose()), 0.5 * (b.mu + b.mu.transpose()),
+                                                        Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(es.eigenvalues()(0), 0.0));
+}
+
+std::string children_of(const System& sys, int i) {
+  std::string names;
+  for (const JointModel& j : sys.joints)
+    if (j.parent == i) names += (names.empty() ? "" : ", ") + sys.bodies[j.child].name;
+  return names;
+}
+
+// Term selection (issue 11): first order by geometry and rates (guideline 3),
+// second order kept with first order or with stiffening (the softening of P
+// and the stiffening pair; first order alone leaves I_q(eta) linear in eta,
+// indefinite for slender bodies), geometric stiffening when the softening or
+// stiffening at the largest known rates is not negligible.
 void resolve_terms(System& sys, const SystemSpec& spec, const std::vector<int>& spec_of) {
-  for (size_t i = 0; i < sys.bodies.size(); ++i) {
+  const int nb = static_cast<int>(sys.bodies.size());
+  bool rates_known = false;
+  const State xr = rate_state(sys, spec.horizon, rates_known);
+  Workspace ws(sys);
+  update_kinematics(sys, ws, xr.t, xr.q, xr.u, false);
+  std::vector<std::string> why(nb), why_stiff(nb);
+  std::vector<TermChoice> sc(nb), gc(nb);
+  std::vector<bool> has_second(nb);
+  std::vector<double> w1(nb, 0.0);
+  for (int i = 0; i < nb; ++i) {
     BodyModel& b = sys.bodies[i];
     const BodySpec& s = spec.bodies[spec_of[i]];
+    const TermChoice fc = s.first_order.value_or(spec.first_order);
+    sc[i] = s.second_order.value_or(spec.second_order);
+    gc[i] = s.geometric_stiffness.value_or(spec.geometric_stiffness);
+    const bool has_first = b.nm > 0 && !b.M.empty() && !b.Y.empty();
+    has_second[i] = b.nm > 0 && !b.P.empty();
+    if (b.nm == 0) {
+      why[i] = "rigid (no modes)";
+      continue;
+    }
+    w1[i] = first_modal_frequency(b);
+    const double w_max = std::max(ws.frames[i].w_WB_B.norm(), 0.0);
+    const double rate_ratio = w1[i] > 0 ? std::pow(w_max / w1[i], 2) : 0.0;
+    if (fc == TermChoice::On) {
+      if (!has_first) throw InputError(msg("body '", b.name, "': first-order terms asked for, but the data have no /first/M and /first/Y"));
+      b.first_order = true;
+      why[i] += "first order on (asked)";
+    } else if (fc == TermChoice::Off) {
+      why[i] += "first order off (asked)";
+    } else if (!has_first) {
+      why[i] += "first order off (auto: the data have none)";
+    } else {
+      const MatrixXd A = span_basis(chain_rotation_axes(sys, i));
+      const double meas = first_order_measure(b, A);
+      if (A.cols() < 2) {
+        why[i] += msg("first order off (auto: the chain to ground rotates about ", A.cols() == 0 ? "no axis" : "one axis",
+                      ", planar motion, Eqs. 37-38");
+        if (meas > kFirstOrderAutoThreshold) why[i] += msg("; note: coupling about that axis is ", meas, ", set on to keep it");
+        why[i] += ")";
+      } else if (meas <= kFirstOrderAutoThreshold) {
+        why[i] += msg("first order off (auto: nonplanar rotation but planar modes, coupling ", meas, " <= ",
+                      kFirstOrderAutoThreshold, ")");
+      } else if (!rates_known) {
+        b.first_order = true;
+        why[i] += msg("first order on (auto: rotation about non-parallel axes and nonplanar modes, coupling ", meas, " > ",
+                      kFirstOrderAutoThreshold, "; the rates are not known ahead, the run starts at rest with no "
+                      "prescribed motion, so the geometric rule alone decides)");
+      } else if (rate_ratio <= kFirstOrderRateThreshold) {
+        why[i] += msg("first order off (auto: nonplanar rotation and modes, coupling ", meas, ", but slow: (w_max/w_1)^2 = ",
+                      rate_ratio, " <= ", kFirstOrderRateThreshold, ", guideline 3)");
+      } else {
+        b.first_order = true;
+        why[i] += msg("first order on (auto: rotation about non-parallel axes, nonplanar modes, coupling ", meas, " > ",
+                      kFirstOrderAutoThreshold, ", and (w_max/w_1)^2 = ", rate_ratio, " > ", kFirstOrderRateThreshold, ")");
+      }
+    }
+    if (gc[i] == TermChoice::On && !b.has_geometric_data())
+      throw InputError(msg("body '", b.name, "': geometric stiffness asked for, but ",
+                           b.source.empty() ? "the data have" : b.source + " has",
+                           " no /geometric_stiffness; regenerate it with genmodes (mode set option geometric_stiffness: true)"));
+  }
+  // Geometric stiffening: explicit choices, then the auto candidates measured
+  // at the rate state with their second-order terms on (the softening is real).
+  std::vector<int> candidates;
+  for (int i = 0; i < nb; ++i) {
+    BodyModel& b = sys.bodies[i];
+    if (b.nm == 0) continue;
+    if (gc[i] == TermChoice::On) {
+      b.geometric_stiffness = true;
+      why_stiff[i] = "geometric stiffening on (asked)";
+    } else if (gc[i] == TermChoice::Off) {
+      why_stiff[i] = "geometric stiffening off (asked)";
+    } else if (!b.has_geometric_data()) {
+      why_stiff[i] = "geometric stiffening off (auto: the data have no /geometric_stiffness)";
+    } else if (!rates_known && sys.gravity_W.squaredNorm() == 0) {
+      why_stiff[i] = "geometric stiffening off (auto: at rest, no prescribed motion, no gravity: no inertial load at the "
+                     "start; the validity monitor checks the stiffness margin during the run)";
+    } else {
+      candidates.push_back(i);
+    }
+  }
+  if (!candidates.empty()) {
+    System off = sys, on = sys;
+    for (int i : candidates) {
+      off.bodies[i].second_order = on.bodies[i].second_order = has_second[i];
+      on.bodies[i].geometric_stiffness = true;
+    }
+    Workspace w_off(off), w_on(on);
+    for (int i : candidates) {
+      const MatrixXd K_off = effective_modal_stiffness(off, w_off, i, xr.t, xr.q, xr.u);
+      const MatrixXd K_on = effective_modal_stiffness(on, w_on, i, xr.t, xr.q, xr.u);
+      const BodyModel& b = sys.bodies[i];
+      const double soft = relative_to_first_stiffness(b, K_off - b.K);
+      const double stiff = relative_to_first_stiffness(b, K_on - K_off);
+      const std::string at = rates_known ? msg("at t = ", xr.t, ", the largest known rates") : "at the initial state (gravity)";
+      if (std::max(soft, stiff) > kStiffeningAutoFraction) {
+        sys.bodies[i].geometric_stiffness = true;
+        why_stiff[i] = msg("geometric stiffening on (auto: ", at, ", softening ", soft, " and stiffening ", stiff,
+                           " of the first modal stiffness, > ", kStiffeningAutoFraction, ")");
+      } else {
+        why_stiff[i] = msg("geometric stiffening off (auto: ", at, ", softening ", soft, " and stiffening ", stiff,
+                           " of the first modal stiffness, <= ", kStiffeningAutoFraction, ")");
+      }
+    }
+  }
+  for (int i = 0; i < nb; ++i) {
+    BodyModel& b = sys.bodies[i];
     TermReport::Entry e;
     e.body = b.name;
-    std::string why;
-    const TermChoice fc = s.first_order.value_or(spec.first_order);
-    const TermChoice sc = s.second_order.value_or(spec.second_order);
-    const bool has_first = b.nm > 0 && !b.M.empty() && !b.Y.empty();
-    const bool has_second = b.nm > 0 && !b.P.empty();
-    if (b.nm == 0) {
-      why = "rigid (no modes)";
-    } else {
-      if (fc == TermChoice::On) {
-        if (!has_first) throw InputError(msg("body '", b.name, "': first-order terms asked for, but the data have no /first/M and /first/Y"));
-        b.first_order = true;
-        why += "first order on (asked)";
-      } else if (fc == TermChoice::Off) {
-        why += "first order off (asked)";
-      } else if (!has_first) {
-        why += "first order off (auto: the data have none)";
-      } else {
-        const MatrixXd A = span_basis(chain_rotation_axes(sys, static_cast<int>(i)));
-        const double meas = first_order_measure(b, A);
-        if (A.cols() < 2) {
-          why += msg("first order off (auto: the chain to ground rotates about ", A.cols() == 0 ? "no axis" : "one axis",
-                     ", planar motion, Eqs. 37-38");
-          if (meas > kFirstOrderAutoThreshold) why += msg("; note: coupling about that axis is ", meas, ", set on to keep it");
-          why += ")";
-        } else if (meas <= kFirstOrderAutoThreshold) {
-          why += msg("first order off (auto: nonplanar rotation but planar modes, coupling ", meas, " <= ",
-                     kFirstOrderAutoThreshold, ")");
-        } else {
-          b.first_order = true;
-          why += msg("first order on (auto: rotation about non-parallel axes and nonplanar modes, coupling ", meas,
-                     " > ", kFirstOrderAutoThreshold, ")");
-        }
-      }
-      if (sc == TermChoice::On) {
-        if (!has_second) throw InputError(msg("body '", b.name, "': second-order terms asked for, but the data have no /second/P"));
+    if (b.nm > 0) {
+      if (sc[i] == TermChoice::On) {
+        if (!has_second[i]) throw InputError(msg("body '", b.name, "': second-order terms asked for, but the data have no /second/P"));
         b.second_order = true;
-        why += "; second order on (asked)";
-      } else if (sc == TermChoice::Off) {
-        why += "; second order off (asked)";
+        why[i] += "; second order on (asked)";
+      } else if (sc[i] == TermChoice::Off) {
+        why[i] += "; second order off (asked)";
+      } else if (!has_second[i]) {
+        why[i] += "; second order off (auto: the data have none)";
+      } else if (b.geometric_stiffness) {
+        b.second_order = true;
+        why[i] += "; second order on (auto: paired with the geometric stiffening, softening and stiffening together, Sec. IV.C)";
+      } else if (b.first_order) {
+        b.second_order = true;
+        why[i] += "; second order on (auto: kept with the first-order terms, without which I_q(eta) is linear in eta and "
+                  "turns indefinite for slender bodies)";
       } else {
-        why += "; second order off (auto: softening terms left out until geometric stiffening is paired with them, Sec. IV.B-C)";
+        why[i] += "; second order off (auto: the body's own softening terms left out until geometric stiffening is "
+                  "paired with them, Sec. IV.B-C)";
       }
+      why[i] += "; " + why_stiff[i];
+      if (b.first_order && !b.second_order)
+        sys.terms.warnings.push_back(msg(
+            "WARNING: body '", b.name, "': first-order terms without second-order ones: I_q(eta) = I_qR + sum (M_i + "
+            "M_i^T) eta_i is then linear in eta, and for a slender body its smallest eigenvalue (about the long axis) "
+            "turns negative at modest deflections, making the mass matrix indefinite; keep second order on"));
+      if (b.geometric_stiffness && !b.second_order)
+        sys.terms.warnings.push_back(msg("WARNING: body '", b.name, "': geometric stiffening without the second-order "
+                                         "(softening) terms overestimates the stiffness of rotating bodies"));
+      const std::string kids = children_of(sys, i);
+      if (!kids.empty() && !chain_rotation_axes(sys, i).empty())
+        why[i] += msg("; softening from the outboard bodies (", kids, ") is present whatever the second-order setting: ",
+                      "they ride the deformed nodes, so their inertial loads soften the modes",
+                      b.geometric_stiffness ? ", and the stiffening they cause is kept" : ", with no stiffening to balance it");
+      why[i] += msg("; rotary terms in first/second-order integrals: ", b.rotary_first ? "yes" : "no", "/",
+                    b.rotary_second ? "yes" : "no", " (the file's includes_rotary_terms)");
     }
     if (!b.first_order) { b.M.clear(); b.Y.clear(); }
     if (!b.second_order) b.P.clear();
     e.first_order = b.first_order;
     e.second_order = b.second_order;
-    e.reason = why;
+    e.geometric_stiffness = b.geometric_stiffness;
+    e.reason = why[i];
     sys.terms.entries.push_back(e);
   }
 }
@@ -281,6 +475,7 @@ int System::joint_index(const std::string& n) const {
 std::string TermReport::text() const {
   std::string s;
   for (const auto& e : entries) s += e.body + ": " + e.reason + "\n";
+  for (const auto& w : warnings) s += w + "\n";
   return s;
 }
 

@@ -92,6 +92,7 @@ struct BodySpec {
   std::optional<VectorXd> damping_ratio;  ///< override: D = diag(2 zeta_i sqrt(k_ii mu_ii))
   std::optional<TermChoice> first_order;  ///< unset = SystemSpec::first_order
   std::optional<TermChoice> second_order; ///< unset = SystemSpec::second_order
+  std::optional<TermChoice> geometric_stiffness; ///< unset = SystemSpec::geometric_stiffness
   VectorXd eta0, eta_dot0;                ///< initial modal coordinates/rates (empty = zero)
 };
 
@@ -129,7 +130,14 @@ struct SystemSpec {
   std::vector<NodeLoadSpec> node_loads;
   Vec3 gravity_W = Vec3::Zero();
   TermChoice first_order = TermChoice::Auto;
-  TermChoice second_order = TermChoice::Auto;  ///< Auto = off (softening without stiffening)
+  TermChoice second_order = TermChoice::Auto;  ///< Auto: on with first order or stiffening, else off
+  /// Geometric stiffening from the modal file's /geometric_stiffness (body_inertia.hpp).
+  /// Auto: on when the softening or the stiffening at the largest known rates
+  /// exceeds kStiffeningAutoFraction of the body's first modal stiffness.
+  TermChoice geometric_stiffness = TermChoice::Auto;
+  /// The time span the run will cover (the scene's t_end): the auto rules look
+  /// at the prescribed joint rates over [0, horizon]. 0 = the initial state only.
+  double horizon = 0;
   std::string units;                           ///< when set, every modal file must match
 };
 
@@ -140,6 +148,12 @@ struct InterfaceModel {
   Vec3 position = Vec3::Zero();  ///< undeformed, from q, body axes
   MatrixXd phi;                  ///< [NM,3]
   MatrixXd phi_rot;              ///< [NM,3]
+  /// Geometric stiffness of unit forces / moments along body axis a at the
+  /// node ([NM,NM] each; empty = no such case, e.g. a clamped node): used when
+  /// the body's geometric_stiffness is on, as the node's second-order
+  /// displacement -1/2 eta^T K eta (body_inertia.hpp, kinematics.hpp).
+  std::vector<MatrixXd> KG_force, KG_moment;
+  bool has_stiffening() const { return !KG_force.empty(); }
 };
 
 struct BodyModel {
@@ -159,6 +173,14 @@ struct BodyModel {
   std::vector<Mat3> M;                   ///< [NM] (14)
   std::vector<std::vector<Vec3>> Y;      ///< [NM][NM] (21)
   std::vector<std::vector<Mat3>> P;      ///< [NM][NM] (16)
+  bool rotary_first = false, rotary_second = false;  ///< the file's includes_rotary_terms on /first, /second
+  // geometric stiffening (body_inertia.hpp): the file's load cases (zero
+  // matrices for cases the file lacks, empty when it has none), used when on
+  bool geometric_stiffness = false;
+  bool has_geometric_data() const { return !KG_omega.empty(); }
+  std::vector<MatrixXd> KG_omega;    ///< [6] of [NM,NM]: w_a w_b products xx yy zz xy yz xz
+  std::vector<MatrixXd> KG_angular;  ///< [3]: angular accelerations
+  std::vector<MatrixXd> KG_linear;   ///< [3]: frame acceleration minus gravity
   std::vector<InterfaceModel> interfaces;
   int inboard = 0;                       ///< index of q in interfaces
   double characteristic_length = 0;      ///< largest interface/centre distance from q
@@ -207,11 +229,12 @@ struct Layout {
 struct TermReport {
   struct Entry {
     std::string body;
-    bool first_order = false, second_order = false;
+    bool first_order = false, second_order = false, geometric_stiffness = false;
     std::string reason;
   };
   std::vector<Entry> entries;
-  std::string text() const;  ///< one line per body
+  std::vector<std::string> warnings;  ///< inconsistent choices, with the reason
+  std::string text() const;  ///< one line per body, then the warnings
 };
 
 /// Threshold for `auto` first-order terms (paper Secs. IV.A and VI, guideline 3).
@@ -224,6 +247,19 @@ struct TermReport {
 /// the normalisation); 1e-3 means a first-order inertia change below 0.1% of
 /// the rigid inertia per unit of modal amplitude is treated as negligible.
 constexpr double kFirstOrderAutoThreshold = 1e-3;
+/// The rates the auto rules weigh (guideline 3: first-order terms "when the
+/// rotational rates are considerably large"): w_max, the largest angular rate
+/// of the body at the initial state and over the prescribed joint motions in
+/// [0, horizon]; first order is kept only when also (w_max / w_1)^2 exceeds
+/// this, w_1 the body's first modal frequency (the ratio of the centrifugal
+/// to the elastic modal force). When nothing is known of the rates (a run from
+/// rest driven by loads) the geometric rule alone decides, and the report says so.
+constexpr double kFirstOrderRateThreshold = 1e-3;
+/// Auto geometric stiffening: kept when the change of the body's effective
+/// modal stiffness by softening (second-order terms, outboard bodies riding
+/// its nodes) or by stiffening, at the largest known rates, exceeds this
+/// fraction of its smallest modal stiffness (1% changes frequencies by 0.5%).
+constexpr double kStiffeningAutoFraction = 1e-2;
 
 struct System {
   std::vector<BodyModel> bodies;   ///< tree order: bodies[i].parent < i

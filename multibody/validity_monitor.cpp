@@ -8,6 +8,7 @@
 
 #include "fem/check.hpp"
 #include "multibody/dynamics.hpp"
+#include "multibody/effective_stiffness.hpp"
 #include "multibody/kinematics.hpp"
 #include "multibody/linearize.hpp"
 
@@ -33,28 +34,19 @@ const ValidityWarning* ValidityReport::first(ValidityKind k, const std::string& 
 
 double softening_measure(const System& sys, Workspace& ws, int b, double t, const VectorXd& q, const VectorXd& u) {
   const BodyModel& body = sys.bodies[b];
-  const int nm = body.nm, qe = sys.layout.q_eta[b], ue = sys.layout.u_eta[b];
-  if (nm == 0) return 0;
-  MatrixXd K(nm, nm);
-  VectorXd qp = q, qm = q;
-  for (int k = 0; k < nm; ++k) {
-    const double h = kFiniteDifferenceStep * std::max(1.0, std::abs(q(qe + k)));
-    qp(qe + k) += h;
-    qm(qe + k) -= h;
-    equations_of_motion(sys, ws, t, qp, u);
-    const VectorXd fp = ws.f.segment(ue, nm);
-    equations_of_motion(sys, ws, t, qm, u);
-    K.col(k) = -(fp - ws.f.segment(ue, nm)) / (2 * h);
-    qp(qe + k) = qm(qe + k) = q(qe + k);
-  }
-  const MatrixXd Ks = 0.5 * (K + K.transpose());
+  if (body.nm == 0) return 0;
+  const MatrixXd Ks = effective_modal_stiffness(sys, ws, b, t, q, u);
   Eigen::SelfAdjointEigenSolver<MatrixXd> es(Ks, Eigen::EigenvaluesOnly);
   const double scale = std::max(body.K.diagonal().cwiseAbs().maxCoeff(), 1e-300);
   return es.eigenvalues()(0) / scale;
 }
 
 ValidityMonitor::ValidityMonitor(const System& sys, const IntegratorOptions& opt, int expected_samples, int max_checks)
-    : sys_(sys), ws_(sys) {
+    : sys_(sys), ws_(sys), alt_(sys), ws_alt_(alt_) {
+  // The same system with each body's geometric stiffening toggled, where the
+  // data allow: the stiffness margin is checked with and without it.
+  for (BodyModel& b : alt_.bodies)
+    if (b.has_geometric_data()) b.geometric_stiffness = !b.geometric_stiffness;
   every_ = std::max(1, (expected_samples + max_checks - 1) / std::max(1, max_checks));
   const bool adaptive = opt.method == Method::CvodeBdf || opt.method == Method::ArkodeErk;
   rep_.condition_limit = kMassConditionLimit;
@@ -106,27 +98,49 @@ void ValidityMonitor::check_deflection(const State& x) {
   }
 }
 
+// Check 2 for every flexible body: the effective modal stiffness with the
+// kept terms (softening from the second-order terms and from outboard bodies
+// riding the nodes, stiffening when kept), and with the stiffening toggled.
 void ValidityMonitor::check_softening(const State& x) {
   for (size_t ib = 0; ib < sys_.bodies.size(); ++ib) {
+    const int i = static_cast<int>(ib);
     const BodyModel& b = sys_.bodies[ib];
-    // Only the second-order terms soften a body's own modes (Kane et al.); other bodies'
-    // blocks also hold the rigid coupling of free joints, which is not an instability.
-    if (b.nm == 0 || !b.second_order || warned(ValidityKind::Softening, b.name)) continue;
-    double s = 0;
+    if (b.nm == 0 || warned(ValidityKind::Softening, b.name)) continue;
+    StiffnessMargin kept, other;
+    bool have_other = false;
     try {
-      s = softening_measure(sys_, ws_, static_cast<int>(ib), x.t, x.q, x.u);
+      kept = stiffness_margin(b, effective_modal_stiffness(sys_, ws_, i, x.t, x.q, x.u));
+      if (b.has_geometric_data()) {
+        other = stiffness_margin(b, effective_modal_stiffness(alt_, ws_alt_, i, x.t, x.q, x.u));
+        have_other = true;
+      }
     } catch (const std::exception&) {
       continue;  // the integrator reports numerical failures itself
     }
-    if (s < -kSofteningTolerance) {
-      ValidityWarning w{ValidityKind::Softening, b.name, "", x.t, s, -kSofteningTolerance, ""};
-      w.text = msg("t = ", x.t, ": body '", b.name, "': the effective modal stiffness K - d2T/deta2 has a negative eigenvalue (",
-                   s, " of max K_ii): the centrifugal softening", b.second_order ? " of the second-order terms" : "",
-                   " exceeds the elastic stiffness and no geometric stiffening is modelled, so the linear model is "
-                   "unstable and diverges from here (unless gyroscopic coupling holds it); results are not valid. "
-                   "Model geometric stiffening, or leave the second-order terms out");
-      rep_.warnings.push_back(w);
-    }
+    rep_.min_stiffness_ratio = std::min(rep_.min_stiffness_ratio, kept.ratio);
+    if (!(kept.ratio < -kSofteningTolerance)) continue;
+    ValidityWarning w{ValidityKind::Softening, b.name, "", x.t, kept.ratio, -kSofteningTolerance, ""};
+    w.mode = kept.mode;
+    const double f = b.K(kept.mode, kept.mode) > 0 && b.mu(kept.mode, kept.mode) > 0
+                         ? std::sqrt(b.K(kept.mode, kept.mode) / b.mu(kept.mode, kept.mode)) / (2 * M_PI)
+                         : 0.0;
+    std::string fix;
+    if (b.geometric_stiffness)
+      fix = have_other ? msg(" even with geometric stiffening (without it: ", other.ratio, ")") : "";
+    else if (have_other)
+      fix = msg(other.ratio >= -kSofteningTolerance
+                    ? msg("; with geometric stiffening it stays positive (", other.ratio, "): set geometric_stiffness: on")
+                    : msg("; with geometric stiffening it is ", other.ratio, " as well"));
+    else
+      fix = "; no geometric stiffness in the modal file to pair with it: regenerate the modes with "
+            "geometric_stiffness: true and set geometric_stiffness: on";
+    w.text = msg("t = ", x.t, ": body '", b.name, "': the effective modal stiffness turns negative, mode ",
+                 kept.mode + 1, " (", f, " Hz) dominating: smallest eigenvalue ", kept.ratio,
+                 " of the first modal stiffness", fix,
+                 ". The inertial softening (second-order terms, outboard bodies riding the deformed nodes) exceeds "
+                 "the elastic stiffness, so the modal equations are statically unstable and diverge from here unless "
+                 "gyroscopic coupling holds them; results are not valid");
+    rep_.warnings.push_back(w);
   }
 }
 

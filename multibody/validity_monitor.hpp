@@ -9,15 +9,16 @@
 //    the elastic small rotation |phi_rot(r_I)^T eta| against kRotationLimit.
 //    Beyond them the neglected geometric nonlinearity (foreshortening, the
 //    geometric stiffening of Sec. IV.B-C of the paper) is no longer small.
-// 2. Static stability of the modal equations: K_eff = -d f_eta / d eta
-//    (central differences in eta, velocities held; f as in dynamics.hpp),
-//    symmetrised, per body. A negative eigenvalue means the inertial
-//    (centrifugal) softening kept by the second-order terms exceeds the elastic
-//    stiffness: a model without geometric stiffening then diverges
-//    exponentially (Kane, Ryan and Banerjee 1987), unless gyroscopic coupling
-//    holds it. Checked for the bodies that keep second-order terms: only they
-//    soften this way (with free joints the block also holds the rigid
-//    coupling, e.g. a heavy payload's centrifugal load, which is not an instability).
+// 2. Static stability of the modal equations: K_eff = -d f_eta / d eta of
+//    every flexible body (effective_stiffness.hpp), with the kept terms and,
+//    where the modal file has geometric stiffness, with the stiffening
+//    toggled. A negative eigenvalue means the inertial (centrifugal) softening
+//    of the second-order terms and of the outboard bodies riding the deformed
+//    nodes exceeds the elastic stiffness plus any stiffening: the model then
+//    diverges exponentially (Kane, Ryan and Banerjee 1987), unless gyroscopic
+//    coupling holds it. The warning names the body, the mode dominating the
+//    unstable direction and the first sample where it held, and says whether
+//    stiffening would (or does) hold it.
 // 3. Conditioning: the 2-norm condition number kappa_s of the free-DOF mass
 //    matrix after diagonal scaling, D^-1/2 M D^-1/2 (D = diag M). The Cholesky
 //    solve of M u_dot = f loses at most about kappa_s * eps (eps = DBL_EPSILON)
@@ -45,7 +46,7 @@ constexpr double kMassConditionLimit = 1e8;
 /// Below that, a warning (results still valid) when cond(M) eps exceeds this
 /// fraction of rtol: tighter tolerances would not buy accuracy.
 constexpr double kConditionRtolFraction = 1.0;
-constexpr double kSofteningTolerance = 1e-8;   ///< negative eigenvalue relative to max |K_ii|
+constexpr double kSofteningTolerance = 1e-8;   ///< negative eigenvalue relative to the first modal stiffness
 
 enum class ValidityKind { Deflection, Rotation, Softening, Conditioning };
 const char* validity_kind_name(ValidityKind k);  ///< "deflection", "rotation", "softening", "conditioning"
@@ -55,10 +56,11 @@ struct ValidityWarning {
   std::string body;       ///< "" for conditioning (the whole system)
   std::string interface;  ///< deflection and rotation
   double t = 0;           ///< first sample where it held
-  double value = 0;       ///< deflection / L_b, rotation [rad], min eig(K_eff) / max K_ii, or scaled cond(M)
+  double value = 0;       ///< deflection / L_b, rotation [rad], min eig(K_eff) / min eig(K), or scaled cond(M)
   double limit = 0;
   std::string text;       ///< one line, saying what it means and what to do
   bool invalidates = true; ///< false: an accuracy warning, the results stand
+  int mode = -1;           ///< softening: the mode (0-based) dominating the unstable direction
 };
 
 struct ValidityReport {
@@ -70,6 +72,7 @@ struct ValidityReport {
   double max_scaled_condition = 0;  ///< of D^-1/2 M D^-1/2, over the checks
   double condition_limit = 0;       ///< the limit used
   int checks = 0;                   ///< samples where checks 2 and 3 ran
+  double min_stiffness_ratio = 1;   ///< smallest min eig(K_eff) / min eig(K) over bodies and checks
   bool valid() const {
     for (const auto& w : warnings)
       if (w.invalidates) return false;
@@ -102,6 +105,8 @@ class ValidityMonitor {
   bool warned(ValidityKind k, const std::string& body) const;
   const System& sys_;
   Workspace ws_;
+  System alt_;        ///< sys_ with the geometric stiffening toggled where the data allow
+  Workspace ws_alt_;
   int every_ = 1, count_ = 0;
   ValidityReport rep_;
 };

@@ -1,6 +1,8 @@
-// `auto` modal terms (issue 5 item 3, paper Secs. IV and VI): first order only
-// for bodies rotating about non-parallel axes with non-negligible first-order
-// coupling over those rotations; second order off; the report says why.
+// `auto` modal terms (issue 5 item 3, issue 11, paper Secs. IV and VI): first
+// order only for bodies rotating about non-parallel axes with non-negligible
+// first-order coupling over those rotations (and fast enough where the rates
+// are known); second order kept with first order (else I_q(eta) turns
+// indefinite), otherwise off; the report says why.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -45,8 +47,10 @@ TEST(AutoTerms, NonplanarRotationWithNonplanarModesKeepsFirstOrder) {
                              {Shape{Bc::FreeFree, beam_root(Bc::FreeFree, 1), 1.0}, 2}};
   const mb::System sys = beam_on(mb::JointType::Spherical, m);
   EXPECT_TRUE(sys.bodies[0].first_order);
-  EXPECT_FALSE(sys.bodies[0].second_order);
+  EXPECT_TRUE(sys.bodies[0].second_order);  // kept together (issue 11 item 4)
   EXPECT_THAT(sys.terms.text(), HasSubstr("non-parallel"));
+  EXPECT_THAT(sys.terms.text(), HasSubstr("not known ahead"));
+  EXPECT_THAT(sys.terms.text(), HasSubstr("kept with the first-order terms"));
 }
 
 TEST(AutoTerms, ExplicitChoicesOverrideAuto) {
