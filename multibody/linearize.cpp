@@ -90,7 +90,8 @@ Linearization linearize(const System& sys, const State& x_in, const std::vector<
     }
   }
   lin.method = msg("M exact; K = -df/dq and C = -df/du by central differences (step ", kFiniteDifferenceStep,
-                   ", q in its tangent space), at the given state; M(q) u_dot terms neglected (u_dot = 0 assumed)");
+                   ", q in its tangent space), at the given state with prescribed joints at their values and rates there, held ",
+                   "(a steady spin: rotating-body frequencies directly); M(q) u_dot terms neglected (u_dot = 0 assumed)");
   const double kn = lin.K.norm();
   lin.stiffness_asymmetry = kn > 0 ? (lin.K - lin.K.transpose()).norm() / kn : 0.0;
   if (n > 0) {

@@ -75,6 +75,10 @@ struct Options {
   double cut_hz = 0, t_end = 0, rtol = 0, atol = 0;
   double tolerance_factor = 1;  // rtol, atol multiplied by it
   double interval = 0;          // output sampling; 0 = the scenes'
+  // Geometric stiffening in every run (issue 11: "first order on" against
+  // "first order off" as the paper means them, both with the consistent
+  // second-order and stiffening terms); auto = the scenes' rule.
+  mb::TermChoice stiffening = mb::TermChoice::On;
 };
 
 void extract(const mb::Scene& sc, const mb::RunReport& rep, Run& r);
@@ -88,9 +92,11 @@ Run run(const std::string& path, const std::string& modal_dir, mb::TermChoice fi
   sc.integrator.rtol *= o.tolerance_factor;
   sc.integrator.atol *= o.tolerance_factor;
   sc.spec.first_order = first_order;
+  sc.spec.geometric_stiffness = o.stiffening;
   Run r;
   for (auto& b : sc.spec.bodies) {
-    b.first_order.reset();  // the system-wide choice rules
+    b.first_order.reset();  // the system-wide choices rule
+    b.geometric_stiffness.reset();
     if (b.source == "rigid") continue;
     if (o.cut_hz > 0) {
       int k = 0;
@@ -212,6 +218,9 @@ int main(int argc, char** argv) {
   app.add_option("--rtol", opt.rtol, "relative tolerance (default: the scenes')");
   app.add_option("--atol", opt.atol, "absolute tolerance (default: the scenes')");
   app.add_flag("--plot", plot, "write first_order.png (python3, matplotlib)");
+  std::string stiffening = "on";
+  app.add_option("--stiffening", stiffening, "geometric stiffening in every run: on (default), off or auto")
+      ->check(CLI::IsMember({"on", "off", "auto"}));
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "first_order_study")) return *status;
   try {
     if (opt.cut_hz < 0) throw fmbd::InputError(msg("--cut: expected a frequency >= 0 Hz, found ", opt.cut_hz));
@@ -230,8 +239,10 @@ int main(int argc, char** argv) {
     fs::create_directories(out_dir);
     auto say = [](const std::string& s) { std::cerr << "first_order_study: " << s << std::endl; };
 
+    opt.stiffening = stiffening == "on" ? mb::TermChoice::On : stiffening == "off" ? mb::TermChoice::Off : mb::TermChoice::Auto;
     nlohmann::json J;
     J["cut_hz"] = opt.cut_hz;
+    J["geometric_stiffness"] = stiffening;
     J["definition"] = "rms(y_on - y_off) / rms(y_on), y = upper arm's elastic deflection at E along its y axis";
     J["noise_definition"] = "rms(y_on - y_on at tolerances / 100) / rms(y_on)";
     J["energy_balance_definition"] = "max_t |E - E0 - W| / max_t |E - E0|, W = work of the joint torques";

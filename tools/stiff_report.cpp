@@ -188,14 +188,26 @@ void kane(std::ostream& os) {
      << "L = 10 m, rho A = 1.2 kg/m, EI = 14000 N m^2, 3 in-plane cantilever modes, hub rate prescribed "
         "(spin_up, T = 15 s), run to 30 s at rtol 1e-8. omega_1 = lambda_1^2 sqrt(EI/(rho A L^4)) = "
      << fmt("%.4f", w1) << " rad/s (lambda_1 = 1.87510; the brief's 3.757 was an arithmetic slip: 1.875^2 x 1.0801 = 3.797). "
-        "t* = time at which omega(t) = omega_1. 'softening' = second-order terms kept without geometric stiffening; "
-        "'zeroth' = the default (second order off).\n\n"
+        "t* = time at which omega(t) = omega_1. 'softening' = second-order terms kept without geometric stiffening "
+        "(the conventional linear model, which Kane et al. showed to diverge); 'zeroth' = second order and "
+        "stiffening off; 'stiffened' = geometric stiffening on (issue 11, multibody/body_inertia.hpp) with the "
+        "second-order terms it pairs with: the consistent model, bounded at every speed (its peak tip deflection "
+        "and residual vibration agree with an independent linear stiffened Ritz model to 1e-4, "
+        "tests/multibody/geometric_stiffening_test.cpp).\n\n"
      << "| Omega_s | model | t* | softening warning t | deflection warning t | max deflection / L | complete | summary line |\n"
      << "|---|---|---|---|---|---|---|---|\n";
-  for (double Os : {2.0, 3.5, 4.0, 6.0, 8.0})
-    for (mb::TermChoice m : {mb::TermChoice::On, mb::TermChoice::Off}) {
-      const mb::Scene scene = sc::scene_of(sc::kane_spin_up(Os, 3, m), 30.0, adaptive(mb::Method::CvodeBdf, 1e-8), 0.05, "kane");
-      const mb::System sys = mb::build_system(scene.spec);
+  struct Model {
+    const char* name;
+    mb::TermChoice second, stiffening;
+  };
+  const Model models[] = {{"softening", mb::TermChoice::On, mb::TermChoice::Off},
+                          {"zeroth", mb::TermChoice::Off, mb::TermChoice::Off},
+                          {"stiffened", mb::TermChoice::Auto, mb::TermChoice::On}};
+  for (double Os : {2.0, 3.5, 4.0, 6.0, 8.0, 10.0})
+    for (const Model& m : models) {
+      const mb::Scene scene = sc::scene_of(sc::kane_spin_up(Os, 3, m.second, m.stiffening), 30.0,
+                                           adaptive(mb::Method::CvodeBdf, 1e-8), 0.05, "kane");
+      const mb::System sys = mb::build_scene_system(scene);
       const mb::RunReport r = mb::run_scene(sys, scene);
       double ts = NAN;
       if (Os > w1) {
@@ -207,16 +219,63 @@ void kane(std::ostream& os) {
       const auto* d = r.validity.first(mb::ValidityKind::Deflection);
       std::string first_line = mb::summary_text(scene, r);
       first_line = first_line.substr(0, first_line.find('\n'));
-      os << "| " << Os << " | " << (m == mb::TermChoice::On ? "softening" : "zeroth") << " | "
-         << (std::isnan(ts) ? "-" : fmt("%.2f", ts)) << " | " << (s ? fmt("%.2f", s->t) : "none") << " | "
-         << (d ? fmt("%.2f", d->t) : "none") << " | " << fmt("%.3g", r.validity.max_deflection_ratio) << " | "
-         << (r.result.complete ? "yes" : "no") << " | `" << first_line << "` |\n";
+      os << "| " << Os << " | " << m.name << " | " << (std::isnan(ts) ? "-" : fmt("%.2f", ts)) << " | "
+         << (s ? fmt("%.2f", s->t) : "none") << " | " << (d ? fmt("%.2f", d->t) : "none") << " | "
+         << fmt("%.3g", r.validity.max_deflection_ratio) << " | " << (r.result.complete ? "yes" : "no") << " | `"
+         << first_line << "` |\n";
     }
   os << "\n";
 }
 
+// Wright, Smith, Thresher and Wang (1982), J. Appl. Mech. 49: the first two
+// flapwise frequencies of the rotating uniform cantilever, hub radius 0,
+// nondimensional (omega sqrt(rho A L^4 / EI)) at Omega_bar = 0..12.
+constexpr double kWrightFlap[13][2] = {{3.5160, 22.0345}, {3.6816, 22.1810}, {4.1373, 22.6149}, {4.7973, 23.3203},
+                                       {5.5850, 24.2734}, {6.4495, 25.4461}, {7.3604, 26.8091}, {8.2996, 28.3341},
+                                       {9.2568, 29.9954}, {10.2257, 31.7705}, {11.2023, 33.6404}, {12.1843, 35.5887},
+                                       {13.1702, 37.6031}};
+
+Eigen::VectorXd rotor_frequencies(const sc::Rotor& r) {
+  const mb::System sys = mb::build_system(sc::rotor_spec(r));
+  return mb::linearize(sys, mb::initial_state(sys)).omega2.cwiseMax(0.0).cwiseSqrt();
+}
+
+void rotating_cantilever(std::ostream& os) {
+  os << "## 6. Rotating cantilever (geometric stiffening)\n\n"
+     << "Uniform cantilever (EI = rho A = L = 1), 12 closed-form cantilever modes per plane with the closed-form load "
+        "cases (tests/multibody/beam_stiffening.hpp), hub spun at a constant rate, `mbrun --linearize` about the steady "
+        "spin (prescribed rate held). Flapwise (modes out of the plane of rotation) against the published values of "
+        "Wright et al. (1982; the second at Omega = 11 is printed 35.5887 where two converged computations give "
+        "35.58897); lead-lag (in the plane) follows omega_lag^2 = omega_flap^2 - Omega^2 for this model.\n\n"
+     << "| Omega | flap 1 | Wright | rel. diff | flap 2 | Wright | rel. diff | lag 1 | sqrt(flap1^2 - Omega^2) |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (int W : {0, 1, 2, 4, 6, 8, 10, 12}) {
+    sc::Rotor flap;
+    flap.dir = 2;
+    flap.stiffening = mb::TermChoice::On;
+    flap.spin = sc::constant_spin(W);
+    sc::Rotor lag = flap;
+    lag.dir = 1;
+    const Eigen::VectorXd f = rotor_frequencies(flap), l = rotor_frequencies(lag);
+    os << "| " << W << " | " << fmt("%.5f", f(0)) << " | " << kWrightFlap[W][0] << " | "
+       << fmt("%.1e", f(0) / kWrightFlap[W][0] - 1) << " | " << fmt("%.4f", f(1)) << " | " << kWrightFlap[W][1]
+       << " | " << fmt("%.1e", f(1) / kWrightFlap[W][1] - 1) << " | " << fmt("%.5f", l(0)) << " | "
+       << fmt("%.5f", std::sqrt(f(0) * f(0) - W * W)) << " |\n";
+  }
+  os << "\nWhat `auto` chose for the issue's scene (unit cantilever, 1 kg tip body, hub spun at 3 rad/s about the "
+        "normal of the bending plane), from the term report:\n\n";
+  sc::Rotor r;
+  r.tip_mass = 1;
+  r.modes = 4;
+  r.spin = sc::constant_spin(3.0);
+  const mb::System sys = mb::build_system(sc::rotor_spec(r));
+  std::istringstream text(sys.terms.text());
+  for (std::string line; std::getline(text, line);) os << "- `" << line << "`\n";
+  os << "\n";
+}
+
 void monitor(std::ostream& os) {
-  os << "## 6. Linear-validity monitor (every run)\n\n"
+  os << "## 7. Linear-validity monitor (every run)\n\n"
      << "Clamped beam (EI = L = 1, 4 modes, 5% damping), tip force ramped to Fmax over 20 s, run 12 s. Deflection limit "
      << mb::kDeflectionLimit << " L; quasi-static crossing t_c = 0.1 x 3 EI x 20 / Fmax.\n\n"
      << "| Fmax | t_c | warning t | max deflection / L | F(12) L^2/(3EI) |\n|---|---|---|---|---|\n";
@@ -249,7 +308,7 @@ int main(int argc, char** argv) {
           "tests/multibody/stiff_*_test.cpp.\n\n";
     const std::vector<std::pair<const char*, std::function<void(std::ostream&)>>> parts = {
         {"cantilever modes", cantilever}, {"mass ratios", mass_ratio}, {"tube", tube},
-        {"long run", [&](std::ostream& s) { long_run(s, periods); }}, {"spin-up", kane}, {"monitor", monitor}};
+        {"long run", [&](std::ostream& s) { long_run(s, periods); }}, {"spin-up", kane}, {"rotating cantilever", rotating_cantilever}, {"monitor", monitor}};
     for (const auto& [name, f] : parts) {
       const auto t = std::chrono::steady_clock::now();
       f(os);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "beam_stiffening.hpp"
+#include "stiff_cases.hpp"
 #include "multibody/energy.hpp"
 #include "multibody/integrate.hpp"
 #include "multibody/kinematics.hpp"
@@ -28,10 +29,11 @@ namespace {
 constexpr double kFrequencyTolerance = 1e-3;   // issue 11: 0.1% against the rotating-beam tables
 constexpr double kSpinUpTolerance = 1e-2;      // issue 11: 1% on the peak and the residual vibration
 constexpr double kConservationTolerance = 1e-7;
-constexpr int kModes = 12;  // cantilever modes per plane in the engine (Ritz, converging from above)
 
-// Cantilever modes bending in y (dir 1: in the plane of a spin about z, lead-lag)
-// or z (dir 2: out of it, flapwise).
+using stiffcases::constant_spin;
+using stiffcases::Rotor;
+
+// Cantilever modes bending in y (dir 1) or z (dir 2).
 std::vector<BeamMode> cantilever(int n, int dir, double L) {
   std::vector<BeamMode> m;
   for (int i = 1; i <= n; ++i) m.push_back({Shape{Bc::Cantilever, beam_root(Bc::Cantilever, i), L}, dir});
@@ -45,61 +47,7 @@ std::shared_ptr<fmbd::modes::ModalData> stiffened_beam(const std::vector<BeamMod
   return d;
 }
 
-struct Rotor {
-  double L = 1, rho = 1, EI = 1, hub = 0, tip_mass = 0;
-  int dir = 1;  // bending direction of the modes
-  int modes = kModes;
-  mb::TermChoice stiffening = mb::TermChoice::Auto;
-  mb::PrescribedMotion spin;
-};
-
-mb::PrescribedMotion constant_spin(double W) {
-  return [W](double t) { return mb::JointMotion{Eigen::VectorXd::Constant(1, W * t), Eigen::VectorXd::Constant(1, W),
-                                                Eigen::VectorXd::Zero(1)}; };
-}
-
-// A hub (rigid, on a prescribed revolute joint about z at W) carrying the beam
-// clamped at radius `hub` along x, and optionally a point-like tip body locked at the tip.
-mb::System rotor(const Rotor& r, double horizon = 0) {
-  mb::SystemSpec spec;
-  spec.horizon = horizon;
-  mb::BodySpec hub;
-  hub.name = "hub";
-  hub.data = mb::rigid_body_data("hub", 1.0, Vec3::Zero(), Eigen::Matrix3d::Identity(), {{"rim", Vec3(r.hub, 0, 0)}});
-  spec.bodies.push_back(hub);
-  mb::BodySpec beam;
-  beam.name = "beam";
-  beam.data = stiffened_beam(cantilever(r.modes, r.dir, r.L), r.rho, r.L, r.EI);
-  beam.geometric_stiffness = r.stiffening;
-  spec.bodies.push_back(beam);
-  mb::JointSpec spin;
-  spin.name = "spin";
-  spin.rotation_axes = {Vec3::UnitZ()};
-  spin.child_body = "hub";
-  spin.prescribed = r.spin;
-  spec.joints.push_back(spin);
-  mb::JointSpec root;
-  root.name = "root";
-  root.type = mb::JointType::Locked;
-  root.parent_body = "hub";
-  root.parent_interface = "rim";
-  root.child_body = "beam";
-  spec.joints.push_back(root);
-  if (r.tip_mass > 0) {
-    mb::BodySpec tip;
-    tip.name = "tip_body";
-    tip.data = mb::rigid_body_data("tip_body", r.tip_mass, Vec3::Zero(), 1e-9 * Eigen::Matrix3d::Identity());
-    spec.bodies.push_back(tip);
-    mb::JointSpec lock;
-    lock.name = "tip_lock";
-    lock.type = mb::JointType::Locked;
-    lock.parent_body = "beam";
-    lock.parent_interface = "tip";
-    lock.child_body = "tip_body";
-    spec.joints.push_back(lock);
-  }
-  return mb::build_system(spec);
-}
+mb::System rotor(const Rotor& r, double horizon = 0) { return mb::build_system(stiffcases::rotor_spec(r, horizon)); }
 
 // Linearised frequencies (rad/s) about the steady spin, ascending.
 Eigen::VectorXd engine_frequencies(const mb::System& sys) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "beam_modes.hpp"
+#include "beam_stiffening.hpp"
 #include "multibody/profiles.hpp"
 #include "multibody/scene.hpp"
 #include "multibody/system.hpp"
@@ -195,13 +196,20 @@ inline double kane_rate(double Os, double t) {
 }
 /// The beam (nm in-plane cantilever modes, root on the spin axis z), hub
 /// rate prescribed by the spin_up profile. second_order On = the conventional
-/// linear model that keeps the centrifugal softening but no geometric stiffening.
-inline mb::SystemSpec kane_spin_up(double Os, int nm, mb::TermChoice second_order) {
+/// linear model that keeps the centrifugal softening but no geometric
+/// stiffening; `stiffening` On adds the closed-form load cases of
+/// beam_stiffening.hpp and keeps them (the consistent model of issue 11).
+inline mb::SystemSpec kane_spin_up(double Os, int nm, mb::TermChoice second_order,
+                                   mb::TermChoice stiffening = mb::TermChoice::Off) {
   mb::SystemSpec spec;
   spec.second_order = second_order;
+  spec.geometric_stiffness = stiffening;
   mb::BodySpec b;
   b.name = "beam";
-  b.data = beamtest::beam_data(beamtest::planar_modes(Bc::Cantilever, nm, kKaneL), kKaneRhoA, kKaneL, kKaneEI);
+  const auto modes = beamtest::planar_modes(Bc::Cantilever, nm, kKaneL);
+  auto data = beamtest::beam_data(modes, kKaneRhoA, kKaneL, kKaneEI);
+  if (stiffening != mb::TermChoice::Off) beamtest::add_beam_geometric_stiffness(*data, modes, kKaneRhoA, kKaneL);
+  b.data = data;
   spec.bodies.push_back(b);
   mb::JointSpec j;
   j.name = "hub";
@@ -219,6 +227,72 @@ inline mb::SystemSpec kane_spin_up(double Os, int nm, mb::TermChoice second_orde
     return m;
   };
   spec.joints.push_back(j);
+  return spec;
+}
+
+// ---------------------------------------------------------------- rotating cantilever
+/// A rigid hub on a revolute joint about z at W, its rate prescribed by
+/// `spin`, carrying a uniform cantilever (nm closed-form modes bending in y,
+/// dir 1: in the plane of rotation, lead-lag; or z, dir 2: flapwise) clamped
+/// at radius `hub` along x, with the closed-form load cases of
+/// beam_stiffening.hpp, and optionally a point-like tip body locked at the tip.
+struct Rotor {
+  double L = 1, rho = 1, EI = 1, hub = 0, tip_mass = 0;
+  int dir = 1;
+  int modes = 12;
+  mb::TermChoice stiffening = mb::TermChoice::Auto;
+  mb::PrescribedMotion spin;
+};
+
+inline mb::PrescribedMotion constant_spin(double W) {
+  return [W](double t) {
+    return mb::JointMotion{Eigen::VectorXd::Constant(1, W * t), Eigen::VectorXd::Constant(1, W), Eigen::VectorXd::Zero(1)};
+  };
+}
+
+inline mb::SystemSpec rotor_spec(const Rotor& r, double horizon = 0) {
+  mb::SystemSpec spec;
+  spec.horizon = horizon;
+  mb::BodySpec hub;
+  hub.name = "hub";
+  hub.data = mb::rigid_body_data("hub", 1.0, Vec3::Zero(), Eigen::Matrix3d::Identity(), {{"rim", Vec3(r.hub, 0, 0)}});
+  spec.bodies.push_back(hub);
+  std::vector<beamtest::BeamMode> modes;
+  for (int i = 1; i <= r.modes; ++i)
+    modes.push_back({beamtest::Shape{Bc::Cantilever, beamtest::beam_root(Bc::Cantilever, i), r.L}, r.dir});
+  auto data = beamtest::beam_data(modes, r.rho, r.L, r.EI, 0.0, 80);
+  beamtest::add_beam_geometric_stiffness(*data, modes, r.rho, r.L, 80);
+  mb::BodySpec beam;
+  beam.name = "beam";
+  beam.data = data;
+  beam.geometric_stiffness = r.stiffening;
+  spec.bodies.push_back(beam);
+  mb::JointSpec spin;
+  spin.name = "spin";
+  spin.rotation_axes = {Vec3::UnitZ()};
+  spin.child_body = "hub";
+  spin.prescribed = r.spin;
+  spec.joints.push_back(spin);
+  mb::JointSpec root;
+  root.name = "root";
+  root.type = mb::JointType::Locked;
+  root.parent_body = "hub";
+  root.parent_interface = "rim";
+  root.child_body = "beam";
+  spec.joints.push_back(root);
+  if (r.tip_mass > 0) {
+    mb::BodySpec tip;
+    tip.name = "tip_body";
+    tip.data = mb::rigid_body_data("tip_body", r.tip_mass, Vec3::Zero(), 1e-9 * Eigen::Matrix3d::Identity());
+    spec.bodies.push_back(tip);
+    mb::JointSpec lock;
+    lock.name = "tip_lock";
+    lock.type = mb::JointType::Locked;
+    lock.parent_body = "beam";
+    lock.parent_interface = "tip";
+    lock.child_body = "tip_body";
+    spec.joints.push_back(lock);
+  }
   return spec;
 }
 
