@@ -1,27 +1,98 @@
 #include "modes/modal_integrals.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 
 #include "fem/beam_element.hpp"
 #include "fem/check.hpp"
 #include "fem/constraints.hpp"
+#include "fem/shell_common.hpp"
 #include "fem/shell_element.hpp"
 
 namespace fmbd::modes {
 namespace {
+
+using Field = Eigen::Matrix<double, 3, Eigen::Dynamic>;  // 3 x NM, one column per mode
 
 // Mass points of the translational field: position from q, mass, and the
 // field of every mode there (3 x NM).
 struct MassPoints {
   std::vector<Vec3> rho;
   std::vector<double> w;
-  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> u;
-  void add(const Vec3& r, double m, Eigen::Matrix<double, 3, Eigen::Dynamic> field) {
+  std::vector<Field> u;
+  void add(const Vec3& r, double m, Field field) {
     rho.push_back(r);
     w.push_back(m);
     u.push_back(std::move(field));
   }
 };
+
+// Rotary points: inertia J about the element's own centre (body axes,
+// quadrature weight included) and the small rotation of every mode there.
+struct RotaryPoints {
+  std::vector<Mat3> J;
+  std::vector<Field> theta;
+  void add(const Mat3& j, Field th) {
+    J.push_back(j);
+    theta.push_back(std::move(th));
+  }
+};
+
+Mat3 skew3(const Vec3& a) {
+  Mat3 S;
+  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return S;
+}
+
+// The rotary integrands of the header, per element of inertia J, for rotation
+// fields x = theta_i, y = theta_k. One place for each formula.
+Mat3 rotary_M(const Mat3& J, const Vec3& x) {  // M_i: 1/2([x]J - J[x]) + 1/2 [J x]x
+  return 0.5 * (skew3(x) * J - J * skew3(x)) + 0.5 * skew3(J * x);
+}
+Vec3 rotary_Y(const Mat3& J, const Vec3& x, const Vec3& y) {  // Y_ik: x x (J y) - 1/2 J (x x y)
+  return x.cross(J * y) - 0.5 * J * x.cross(y);
+}
+Mat3 rotary_P(const Mat3& J, const Vec3& x, const Vec3& y) {  // P_ik: 1/2([x][y]J + J[y][x]) - [x]J[y]
+  return 0.5 * (skew3(x) * skew3(y) * J + J * skew3(y) * skew3(x)) - skew3(x) * J * skew3(y);
+}
+
+// Rotation field of a beam element at xi in [0, 1], 3 x 12 in model axes: the
+// interpolation whose rho I int N^T N dx is the consistent beam mass's rotary
+// part (fem/beam_element.cpp: linear torsion; bending rotations of the exact
+// static Timoshenko solution, Przemieniecki eq. 11.42, the derivatives of the
+// Hermite cubics when Phi = 0). Bending in x-y: theta_z = s(v1, tz1, v2, tz2);
+// in x-z: theta_y = -s(w1, -ty1, w2, -ty2) (theta_y = -dw/dx).
+// TODO(fem): belongs next to fem::beam_translation_shape; kept here because
+// this change may not touch fem/. rotary_integrals_test checks it against
+// fem::beam_mass.
+Eigen::Matrix<double, 3, 12> beam_rotation_shape(const Vec3& x1, const Vec3& x2, const fem::Material& mat,
+                                                 const fem::BeamSection& sec, double xi) {
+  const Mat3 R = fem::beam_axes(x1, x2, sec.orientation);  // rows e_x, e_y, e_z
+  const double L = (x2 - x1).norm();
+  const bool timo = sec.theory == fem::BeamTheory::Timoshenko;
+  const double Py = timo ? 12.0 * mat.E * sec.Iz / (sec.ky * mat.G() * sec.A * L * L) : 0.0;
+  const double Pz = timo ? 12.0 * mat.E * sec.Iy / (sec.kz * mat.G() * sec.A * L * L) : 0.0;
+  auto slope = [&](double P) {  // s over (v1, s1, v2, s2)
+    Eigen::RowVector4d N;
+    N << 6 * (xi * xi - xi) / L, 1 - 4 * xi + 3 * xi * xi + P * (1 - xi), -6 * (xi * xi - xi) / L,
+        -2 * xi + 3 * xi * xi + P * xi;
+    return Eigen::RowVector4d(N / (1 + P));
+  };
+  const Eigen::RowVector4d Sy = slope(Py), Sz = slope(Pz);
+  Eigen::Matrix<double, 3, 12> N = Eigen::Matrix<double, 3, 12>::Zero();  // local rotations of local DOFs
+  N(0, 3) = 1 - xi;
+  N(0, 9) = xi;
+  const int xy[4] = {1, 5, 7, 11}, xz[4] = {2, 4, 8, 10};
+  const double sxz[4] = {1, -1, 1, -1};
+  for (int j = 0; j < 4; ++j) {
+    N(2, xy[j]) = Sy(j);
+    N(1, xz[j]) = -sxz[j] * Sz(j);
+  }
+  Eigen::Matrix<double, 12, 12> T = Eigen::Matrix<double, 12, 12>::Zero();  // d_local = T d_model
+  for (int b = 0; b < 4; ++b) T.block<3, 3>(3 * b, 3 * b) = R;
+  return R.transpose() * N * T;
+}
 
 Eigen::MatrixXd element_dofs(const Eigen::MatrixXd& Phi, const int* nodes, int n) {
   Eigen::MatrixXd d(6 * n, Phi.cols());
@@ -36,27 +107,35 @@ Vec3 centre_offset(const fem::Mat6& M) {
   return Vec3(C(2, 1), C(0, 2), C(1, 0));
 }
 
-MassPoints mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen::MatrixXd& Phi,
-                       const Vec3& xq) {
-  MassPoints pts;
+void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen::MatrixXd& Phi, const Vec3& xq,
+                 MassPoints& pts, RotaryPoints& rot) {
   // 4-point Gauss-Legendre on [0, 1]: exact for the degree-7 integrands
-  // (position x cubic x cubic) of a two-node beam.
+  // (position x cubic x cubic) of a two-node beam, and for the degree-4
+  // rotary ones (quadratic x quadratic rotations).
   static const double gx[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263};
   static const double gw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269};
   for (const auto& e : model.beams) {
     const auto& set = model.sets[e.set];
     const Vec3& x1 = model.nodes[e.nodes[0]];
     const Vec3& x2 = model.nodes[e.nodes[1]];
-    const double mass = set.material.rho * set.beam.A * (x2 - x1).norm();
+    const double L = (x2 - x1).norm();
+    const double mass = set.material.rho * set.beam.A * L;
+    // Section inertia per length, element axes -> model axes.
+    const Mat3 Re = fem::beam_axes(x1, x2, set.beam.orientation);
+    const Mat3 J_len = set.material.rho * Re.transpose() *
+                       Vec3(set.beam.Iy + set.beam.Iz, set.beam.Iy, set.beam.Iz).asDiagonal() * Re;
     const Eigen::MatrixXd d = element_dofs(Phi, e.nodes.data(), 2);
     if (form == fem::MassFormulation::Lumped) {
-      pts.add(x1 - xq, 0.5 * mass, Phi.middleRows(6 * e.nodes[0], 3));
-      pts.add(x2 - xq, 0.5 * mass, Phi.middleRows(6 * e.nodes[1], 3));
+      for (int n = 0; n < 2; ++n) {
+        pts.add(model.nodes[e.nodes[n]] - xq, 0.5 * mass, Phi.middleRows(6 * e.nodes[n], 3));
+        rot.add(0.5 * L * J_len, Phi.middleRows(6 * e.nodes[n] + 3, 3));
+      }
       continue;
     }
     for (int g = 0; g < 4; ++g) {
       const auto N = fem::beam_translation_shape(x1, x2, set.material, set.beam, gx[g]);
       pts.add(x1 + gx[g] * (x2 - x1) - xq, mass * gw[g], N * d);
+      rot.add((L * gw[g]) * J_len, beam_rotation_shape(x1, x2, set.material, set.beam, gx[g]) * d);
     }
   }
   std::vector<Vec3> xs;
@@ -65,35 +144,98 @@ MassPoints mass_points(const fem::Model& model, fem::MassFormulation form, const
     xs.clear();
     for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
     const double rho_t = set.material.rho * set.shell.thickness;
-    if (form == fem::MassFormulation::Lumped) {
-      const fem::ShellQuadrature q = fem::shell_mass_quadrature(xs);
-      double area = 0;
-      for (double w : q.weights) area += w;
-      for (int a = 0; a < e.num_nodes; ++a)
-        pts.add(xs[a] - xq, rho_t * area / e.num_nodes, Phi.middleRows(6 * e.nodes[a], 3));
-      continue;
-    }
+    // Fibre inertia per area: rho t^3/12 about the in-plane axes, none about the normal.
+    const Vec3 e3 = fem::shell::shell_frame(xs, e.tag).R.row(2).transpose();
+    const Mat3 J_area = rho_t * set.shell.thickness * set.shell.thickness / 12.0 * (Mat3::Identity() - e3 * e3.transpose());
     const Eigen::MatrixXd d = element_dofs(Phi, e.nodes.data(), e.num_nodes);
     const fem::ShellQuadrature q = fem::shell_mass_quadrature(xs);
+    if (form == fem::MassFormulation::Lumped) {
+      // Row sums of the consistent mass, as the lumped shell mass: rho t int N_a dA.
+      Eigen::VectorXd m = Eigen::VectorXd::Zero(e.num_nodes);
+      for (size_t g = 0; g < q.weights.size(); ++g) {
+        const Eigen::MatrixXd N = fem::shell_translation_shape(xs, q.points[g][0], q.points[g][1]);
+        for (int a = 0; a < e.num_nodes; ++a) m(a) += rho_t * q.weights[g] * N(0, 6 * a);
+      }
+      for (int a = 0; a < e.num_nodes; ++a) {
+        pts.add(xs[a] - xq, m(a), Phi.middleRows(6 * e.nodes[a], 3));
+        rot.add(m(a) / rho_t * J_area, Phi.middleRows(6 * e.nodes[a] + 3, 3));
+      }
+      continue;
+    }
     for (size_t g = 0; g < q.weights.size(); ++g) {
       const Eigen::MatrixXd N = fem::shell_translation_shape(xs, q.points[g][0], q.points[g][1]);
-      // Position by the same bilinear/linear interpolation of the node coordinates.
+      // Position by the same bilinear/linear interpolation of the node coordinates;
+      // rotations by the same N_a (the identity blocks of N) as in the shell mass.
       Eigen::MatrixXd X(6 * e.num_nodes, 1);
       X.setZero();
-      for (int a = 0; a < e.num_nodes; ++a) X.block<3, 1>(6 * a, 0) = xs[a];
+      Field th = Field::Zero(3, Phi.cols());
+      for (int a = 0; a < e.num_nodes; ++a) {
+        X.block<3, 1>(6 * a, 0) = xs[a];
+        th += N(0, 6 * a) * Phi.middleRows(6 * e.nodes[a] + 3, 3);
+      }
       const Vec3 x = N * X;
       pts.add(x - xq, rho_t * q.weights[g], N * d);
+      rot.add(q.weights[g] * J_area, std::move(th));
     }
   }
   for (const auto& pm : model.masses) {
     const Vec3 c = centre_offset(pm.M);
-    // Translation of the centre: u + theta x c.
-    Eigen::Matrix<double, 3, Eigen::Dynamic> u = Phi.middleRows(6 * pm.node, 3);
-    const Eigen::MatrixXd th = Phi.middleRows(6 * pm.node + 3, 3);
+    const double m = pm.M(0, 0);
+    // Translation of the centre: u + theta x c (a point of the linear field).
+    Field u = Phi.middleRows(6 * pm.node, 3);
+    const Field th = Phi.middleRows(6 * pm.node + 3, 3);
     for (int i = 0; i < Phi.cols(); ++i) u.col(i) += Vec3(th.col(i)).cross(c);
-    pts.add(model.nodes[pm.node] + c - xq, pm.M(0, 0), u);
+    pts.add(model.nodes[pm.node] + c - xq, m, u);
+    // Inertia about the centre: the rotation block is I_c - m [c]x[c]x.
+    const Mat3 C = skew3(c);
+    rot.add(pm.M.block<3, 3>(3, 3) + m * C * C, th);
   }
-  return pts;
+}
+
+// Adds the rotary part of the header to M, Y, P. Bilinear forms over points
+// as products of stacked (3 np x NM) rotation fields, in blocks of points.
+void add_rotary_terms(const RotaryPoints& rot, int nm, ModalData& out) {
+  const int np = static_cast<int>(rot.J.size());
+  constexpr int kBlock = 2048;
+  Eigen::MatrixXd Pab[3][3], Ya[3];
+  for (int a = 0; a < 3; ++a) {
+    Ya[a] = Eigen::MatrixXd::Zero(nm, nm);
+    for (int b = 0; b < 3; ++b) Pab[a][b] = Eigen::MatrixXd::Zero(nm, nm);
+  }
+  for (int p0 = 0; p0 < np; p0 += kBlock) {
+    const int nb = std::min(kBlock, np - p0);
+    Eigen::MatrixXd Th(3 * nb, nm);
+    for (int p = 0; p < nb; ++p) Th.middleRows(3 * p, 3) = rot.theta[p0 + p];
+    // K^{ab}_p(c, d) = rotary_P(J_p, e_c, e_d)(a, b): P^{ab} = sum_p Th_p^T K^{ab}_p Th_p;
+    // likewise Y^a with rotary_Y. The unit-vector forms are made once per point.
+    std::vector<std::array<Mat3, 9>> F(nb);
+    std::vector<std::array<Vec3, 9>> G(nb);
+    for (int p = 0; p < nb; ++p)
+      for (int c = 0; c < 3; ++c)
+        for (int dd = 0; dd < 3; ++dd) {
+          F[p][3 * c + dd] = rotary_P(rot.J[p0 + p], Vec3::Unit(c), Vec3::Unit(dd));
+          G[p][3 * c + dd] = rotary_Y(rot.J[p0 + p], Vec3::Unit(c), Vec3::Unit(dd));
+        }
+    Eigen::MatrixXd Z(3 * nb, nm);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b <= 3; ++b) {  // b == 3: Y^a
+        for (int p = 0; p < nb; ++p) {
+          Mat3 K;
+          for (int c = 0; c < 3; ++c)
+            for (int dd = 0; dd < 3; ++dd) K(c, dd) = b < 3 ? F[p][3 * c + dd](a, b) : G[p][3 * c + dd](a);
+          Z.middleRows(3 * p, 3) = K * Th.middleRows(3 * p, 3);
+        }
+        (b < 3 ? Pab[a][b] : Ya[a]).noalias() += Th.transpose() * Z;
+      }
+    for (int p = 0; p < nb; ++p)
+      for (int i = 0; i < nm; ++i) out.M[i] += rotary_M(rot.J[p0 + p], Th.block<3, 1>(3 * p, i));
+  }
+  for (int i = 0; i < nm; ++i)
+    for (int k = 0; k < nm; ++k) {
+      out.Y[i][k] += Vec3(Ya[0](i, k), Ya[1](i, k), Ya[2](i, k));
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) out.P[i][k](a, b) += Pab[a][b](i, k);
+    }
 }
 
 }  // namespace
@@ -124,7 +266,9 @@ void compute_modal_integrals(const fem::Model& model, const fem::SparseMatrix& K
 
   // First and second order by quadrature: stack sqrt(w)-weighted fields so
   // that every sum over points is one matrix product.
-  const MassPoints pts = mass_points(model, form, Phi, xq);
+  MassPoints pts;
+  RotaryPoints rot;
+  mass_points(model, form, Phi, xq, pts, rot);
   const int np = static_cast<int>(pts.w.size());
   std::array<Eigen::MatrixXd, 3> W;   // np x NM, component a of every mode
   std::array<Eigen::VectorXd, 3> Rw;  // np, component a of rho
@@ -160,8 +304,9 @@ void compute_modal_integrals(const fem::Model& model, const fem::SparseMatrix& K
         for (int b = 0; b < 3; ++b) out.P[i][k](a, b) = (a == b ? dot : 0.0) - A[a][b](i, k);
     }
   }
-  out.first_includes_rotary = false;
-  out.second_includes_rotary = false;
+  add_rotary_terms(rot, nm, out);
+  out.first_includes_rotary = true;
+  out.second_includes_rotary = true;
 }
 
 Interface interface_record(const fem::Model& model, const Eigen::MatrixXd& Phi, int node, int q_node,

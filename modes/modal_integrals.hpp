@@ -8,13 +8,60 @@
 // alpha = Phi^T M T, h = Phi^T M R, modal mass Phi^T M Phi, stiffness Phi^T K Phi.
 // Rotary inertia of sections, shells and concentrated masses enters through M.
 //
-// First and second order by element quadrature of the translational field the
-// mass matrix interpolates (4-point Gauss per beam, the shell's own rule;
-// concentrated masses as points at their centres; lumped masses at nodes):
+// First and second order by element quadrature of the fields the mass matrix
+// interpolates (4-point Gauss per beam, the shell's own rule; concentrated
+// masses at their centres; lumped masses at nodes), as two parts.
+//
+// Translational part, of the field u = sum phi_i eta_i (Eq. 9):
 //   M_i  = int [ (rho . phi_i) U - rho phi_i ] dm        (14)
 //   Y_ik = int phi_i x phi_k dm                          (21)
 //   P_ik = int [ (phi_i . phi_k) U - phi_i phi_k ] dm    (16)
-// Rotary (section, shell and mass-inertia) terms are not in these three.
+// The centre of a concentrated mass is a point of this field: it moves with
+// u_n + theta_n x d (d its offset from node n), as in fem::point_mass_matrix.
+//
+// Rotary part. A material element with inertia J about its own centre (3x3,
+// body axes) turns by the small rotation theta(r) = sum theta_i(r) eta_i of the
+// element's own rotation interpolation (theta_i = phi_rot,i): beam sections
+// J = R_e^T rho diag(Iy + Iz, Iy, Iz) R_e per length with the rotations the
+// consistent beam mass interpolates (linear torsion, the Timoshenko/Hermite
+// bending rotations of Przemieniecki eq. 11.42); shell fibres
+// J = rho t^3/12 (U - e3 e3^T) per area with the nodal rotations bilinear
+// (linear) as in the shell mass; concentrated masses J = I_c with theta_n;
+// lumped: the nodal inertias of the lumped mass with the nodal rotations. So
+// int theta_i^T J theta_k is exactly the rotary part of Phi^T M Phi.
+// With R = exp([theta]), [theta] = A, its inertia in body axes is
+//   R J R^T = J + (A J - J A) + 1/2 (A^2 J + J A^2) - A J A + O(eta^3),
+// and its angular velocity in body axes is w + J_l(theta) theta_dot with the
+// left Jacobian J_l = U + A/2 + O(eta^2). Its kinetic energy
+//   1/2 (w + J_l theta_dot) . R J R^T (w + J_l theta_dot)
+// holds three kinds of terms:
+//  * 1/2 w . R J R^T w adds to I_q(eta) (12). First order: (M_i + M_i^T) must
+//    gain [theta_i] J - J [theta_i] (symmetric); second order, summed over i, k:
+//      P_ik += int { 1/2 ([theta_i][theta_k] J + J [theta_k][theta_i]) - [theta_i] J [theta_k] }
+//    (so P_ik^T = P_ki, as for the translational part, and tr P_ik gains 0:
+//    tr P_ik / 2 stays the translational int phi_i . phi_k dm).
+//    The skew part of M_i never enters I_q; it is chosen so that, as for the
+//    translational part, vee(M_i - M_i^T) is the whole h_i (20):
+//      M_i += int { 1/2 ([theta_i] J - J [theta_i]) + 1/2 [J theta_i]x }.
+//  * w . R J R^T J_l theta_dot adds to H(eta) (Eq. 22's h and Y). Zeroth order
+//    int J theta_k is in h_k through M; first order, (J + A J - J A/2) theta_dot:
+//      Y_ik += int { theta_i x (J theta_k) - 1/2 J (theta_i x theta_k) }.
+//  * 1/2 theta_dot . J_l^T R J R^T J_l theta_dot = 1/2 theta_dot . (J + (A J - J A)/2
+//    + O(eta^2)) theta_dot: the modal mass depends on eta at first order. It is
+//    neglected, consistent with the format's constant mu (17): that term is
+//    cubic in the elastic coordinates alone (eta eta_dot eta_dot) and does not
+//    involve the body's rotation w, the same order as the cubic strain energy
+//    (geometric nonlinearity) that the linear modal stiffness already leaves
+//    out; keeping one without the other would not raise the order of the
+//    elastic equations.
+// Also neglected: O(eta^3) in I_q and O(eta^2) in H (the format stops at P and
+// Y), and the second-order displacement 1/2 theta_n x (theta_n x d) of a
+// concentrated mass's centre on a rigid attachment, which is the
+// foreshortening every point of the linear field (9) leaves out (it would
+// need an eta-dependent alpha and first moment, which Eq. 22 does not have).
+// Exactness: with these, I_q(eta) equals int [(p.p) U - p p^T] dm + sum R J R^T
+// (p = rho + u, u linear in eta) to O(eta^3), and H(eta) eta_dot its angular
+// momentum coupling to O(eta^2 eta_dot) (tests/modes/rotary_integrals_test.cpp).
 #include <Eigen/Core>
 
 #include "fem/assembly.hpp"
@@ -26,6 +73,7 @@ namespace fmbd::modes {
 /// Fills /rigid, /modes (modal_mass, modal_stiffness), /zeroth, /first, /second
 /// of `out` from full-DOF modes Phi (num_dofs x NM). K and M are the body's
 /// own matrices (no augmentation). q_node is the inboard node index.
+/// /first and /second include the rotary terms (first/second_includes_rotary).
 void compute_modal_integrals(const fem::Model& model, const fem::SparseMatrix& K, const fem::SparseMatrix& M,
                              fem::MassFormulation form, const Eigen::MatrixXd& Phi, int q_node, ModalData& out);
 

@@ -40,8 +40,7 @@ using namespace uniform_beam;
 constexpr double kClosedFormTol = 1e-4;   // relative to m (Y, P) or sqrt(m) L (M), 200 elements, issue 4
 constexpr double kFrequencyTol = 1e-4;    // axial and torsion frequencies, 200 linear elements
 constexpr double kRoundoffTol = 1e-12;    // rigid totals vs direct sums, relative
-constexpr double kTwoAlgorithmsTol = 1e-10;  // quadrature vs mass matrix, rotary part removed exactly
-constexpr double kVanishTol = 1e-10;      // torsion's translational integrals
+constexpr double kTwoAlgorithmsTol = 1e-10;  // quadrature vs mass matrix (round-off)
 constexpr int kElements = 200;
 
 ModeSetResult cantilever(const fem::Model& model, int modes, fem::MassFormulation form) {
@@ -180,13 +179,30 @@ TEST(ModalIntegrals, AxialAndTorsionModesMatchClosedForms) {
   EXPECT_LT((c[axial].s * d.M[axial] - 4 * std::sqrt(2.0) / (M_PI * M_PI) * Ux).norm(), kClosedFormTol);
   EXPECT_LT((d.P[axial][axial] - Ux).norm(), kClosedFormTol);
 
-  // Torsion moves no point of the axis: every translational integral with it vanishes.
-  double t = d.M[torsion].norm();
-  for (int k = 0; k < d.num_modes(); ++k) t = std::max({t, d.Y[torsion][k].norm(), d.P[torsion][k].norm()});
-  EXPECT_LT(t, kVanishTol);
+  // Torsion moves no point of the axis, so its translational integrals vanish
+  // and what is left is the section's rotary part (modal_integrals.hpp) for
+  // theta = theta_x e_x, J = rho diag(Iy + Iz, Iy, Iz), with the continuum mode
+  // theta_x = s sqrt(2 / (rho Ip)) sin(pi x / 2) (int rho Ip theta_x^2 = 1):
+  //   M_t  = int theta_x [ (J_y - J_z)/2 (e_y e_z + e_z e_y) + J_x/2 [e_x]x ]
+  //   P_tt = int theta_x^2 (J_z - J_y) (e_y e_y - e_z e_z) = (Iz - Iy)/(Iy + Iz) (e_y e_y - e_z e_z)
+  //   Y_tt = 0.
+  // (The translational-only integrals of the earlier version made all three
+  // vanish; the twisted section's inertia does change, so these are the right ones.)
+  const double rIp = mat.rho * (sec.Iy + sec.Iz);
+  const double st = d.interface("tip").phi_rot(torsion, 0) > 0 ? 1 : -1;
+  const double int_theta = st * std::sqrt(2 / rIp) * 2 / M_PI;
+  Mat3 ref_Mt = Mat3::Zero();
+  ref_Mt(1, 2) = ref_Mt(2, 1) = 0.5 * mat.rho * (sec.Iy - sec.Iz);
+  ref_Mt(1, 2) -= 0.5 * rIp;  // J_x/2 [e_x]x
+  ref_Mt(2, 1) += 0.5 * rIp;
+  ref_Mt *= int_theta;
+  const Mat3 ref_Ptt = (sec.Iz - sec.Iy) / (sec.Iy + sec.Iz) * Vec3(0, 1, -1).asDiagonal();
+  const double t = std::max({(d.M[torsion] - ref_Mt).norm() / ref_Mt.norm(),
+                             (d.P[torsion][torsion] - ref_Ptt).norm() / ref_Ptt.norm(), d.Y[torsion][torsion].norm()});
+  EXPECT_LT(t, kClosedFormTol);
   EXPECT_GT(d.interface("tip").phi_rot.row(torsion).norm(), 1.0) << "the torsion mode should twist the tip";
   std::printf("  axial %.2e / torsion %.2e relative frequency error; with the axial mode: worst |M - ref| %.2e, "
-              "|Y - ref| %.2e, |P - ref| %.2e; torsion's largest %.1e\n",
+              "|Y - ref| %.2e, |P - ref| %.2e; torsion's rotary M, P, Y relative error %.1e\n",
               ea, et, e.M, e.Y, e.P, t);
 }
 
@@ -350,12 +366,13 @@ fem::SparseMatrix rotary_mass(const fem::Model& model, fem::MassFormulation form
                            fem::assemble_point_masses(model, inertias));
 }
 
-TEST(ModalIntegrals, QuadratureAgreesWithTheMassMatrixBesideTheRotaryTerms) {
+TEST(ModalIntegrals, QuadratureAgreesWithTheMassMatrix) {
   // Two algorithms for the same integrals of the linked model's free-free
   // modes: h and mu from the mass matrix (rotary terms included) against
-  // M_i and P_ik by element quadrature (rotary terms left out):
-  //   vee(M_i - M_i^T) = int rho x phi_i dm = h_i - R^T M_rot phi_i,
+  // M_i and P_ik by element quadrature (rotary terms included, modal_integrals.hpp):
+  //   vee(M_i - M_i^T) = int rho x phi_i dm + int J theta_i = h_i,
   //   tr(P_ik) / 2     = int phi_i . phi_k dm = mu_ik - phi_i^T M_rot phi_k.
+  // (Before the rotary terms the first reference was h_i - R^T M_rot phi_i.)
   const Assembly3D a = linked_model(true, 1e-6);
   for (auto form : {fem::MassFormulation::Consistent, fem::MassFormulation::Lumped}) {
     const fem::SystemMatrices KM = fem::assemble(a.model, form);
@@ -369,7 +386,6 @@ TEST(ModalIntegrals, QuadratureAgreesWithTheMassMatrixBesideTheRotaryTerms) {
     ModalData d;
     compute_modal_integrals(a.model, KM.K, KM.M, form, Phi, 0, d);
     const fem::SparseMatrix Mrot = rotary_mass(a.model, form);
-    const Eigen::MatrixXd h_rot = Phi.transpose() * (Mrot * fem::rigid_body_modes(a.model, a.xq)).rightCols(3);
     const Eigen::MatrixXd mu_rot = Phi.transpose() * (Mrot * Phi);
     const double scale_h = std::sqrt(d.mass * d.I_q.trace());
     const int nm = static_cast<int>(Phi.cols());
@@ -378,7 +394,7 @@ TEST(ModalIntegrals, QuadratureAgreesWithTheMassMatrixBesideTheRotaryTerms) {
     for (int i = 0; i < nm; ++i) {
       const Mat3 S = d.M[i] - d.M[i].transpose();  // = [int rho x phi_i dm]x
       const Vec3 h_quad(S(2, 1), S(0, 2), S(1, 0));
-      eh = std::max(eh, (h_quad - (Vec3(d.h.row(i)) - Vec3(h_rot.row(i)))).norm() / scale_h);
+      eh = std::max(eh, (h_quad - Vec3(d.h.row(i))).norm() / scale_h);
       rot = std::max(rot, mu_rot(i, i));
       for (int k = 0; k < nm; ++k)
         emu = std::max(emu, std::abs(0.5 * d.P[i][k].trace() - (d.modal_mass(i, k) - mu_rot(i, k))));
@@ -386,7 +402,7 @@ TEST(ModalIntegrals, QuadratureAgreesWithTheMassMatrixBesideTheRotaryTerms) {
     EXPECT_LT(eh, kTwoAlgorithmsTol);
     EXPECT_LT(emu, kTwoAlgorithmsTol);
     EXPECT_GT(rot, 1e3 * kTwoAlgorithmsTol) << "the rotary share should be visible, or the test shows nothing";
-    std::printf("  %s: |vee(M_i - M_i^T) - h_i + h_rot| / sqrt(m tr I_q) %.1e, |tr P_ik / 2 - mu_ik + mu_rot| "
+    std::printf("  %s: |vee(M_i - M_i^T) - h_i| / sqrt(m tr I_q) %.1e, |tr P_ik / 2 - mu_ik + mu_rot| "
                 "%.1e (largest rotary share of mu_ii %.1e)\n",
                 form == fem::MassFormulation::Lumped ? "lumped    " : "consistent", eh, emu, rot);
   }
