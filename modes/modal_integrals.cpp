@@ -122,8 +122,8 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
     const double mass = set.material.rho * set.beam.A * L;
     // Section inertia per length, element axes -> model axes.
     const Mat3 Re = fem::beam_axes(x1, x2, set.beam.orientation);
-    const Mat3 J_len = set.material.rho * Re.transpose() *
-                       Vec3(set.beam.Iy + set.beam.Iz, set.beam.Iy, set.beam.Iz).asDiagonal() * Re;
+    const Mat3 J_len =
+        set.material.rho * Re.transpose() * Vec3(set.beam.Iy + set.beam.Iz, set.beam.Iy, set.beam.Iz).asDiagonal() * Re;
     const Eigen::MatrixXd d = element_dofs(Phi, e.nodes.data(), 2);
     if (form == fem::MassFormulation::Lumped) {
       for (int n = 0; n < 2; ++n) {
@@ -146,7 +146,8 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
     const double rho_t = set.material.rho * set.shell.thickness;
     // Fibre inertia per area: rho t^3/12 about the in-plane axes, none about the normal.
     const Vec3 e3 = fem::shell::shell_frame(xs, e.tag).R.row(2).transpose();
-    const Mat3 J_area = rho_t * set.shell.thickness * set.shell.thickness / 12.0 * (Mat3::Identity() - e3 * e3.transpose());
+    const Mat3 J_area =
+        rho_t * set.shell.thickness * set.shell.thickness / 12.0 * (Mat3::Identity() - e3 * e3.transpose());
     const Eigen::MatrixXd d = element_dofs(Phi, e.nodes.data(), e.num_nodes);
     const fem::ShellQuadrature q = fem::shell_mass_quadrature(xs);
     if (form == fem::MassFormulation::Lumped) {

@@ -1,6 +1,7 @@
 #include "modes/mode_set.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -9,6 +10,7 @@
 #include "fem/eigensolver.hpp"
 #include "fem/strain_energy.hpp"
 #include "modes/modal_integrals.hpp"
+#include "modes/mode_cut.hpp"
 
 namespace fmbd::modes {
 namespace {
@@ -178,8 +180,13 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   const fem::SparseMatrix Mr = red.T.transpose() * Maug * red.T;
 
   fem::EigenRequest req;
-  req.num_modes = set.num_modes;
-  req.cutoff_hz = set.cutoff_hz;
+  // A count or cutoff must not split a degenerate multiplet (modes/mode_cut.hpp):
+  // ask for a few modes more (a slightly higher cutoff) and trim to whole multiplets below.
+  constexpr int kMultipletReserve = 4;
+  const int max_elastic = static_cast<int>(Kr.rows()) - red.expected_rigid_modes;
+  req.num_modes =
+      set.num_modes > 0 ? std::max(set.num_modes, std::min(set.num_modes + kMultipletReserve, max_elastic)) : 0;
+  req.cutoff_hz = set.cutoff_hz > 0 ? set.cutoff_hz * (1 + 2 * kSameFrequencyTol) : 0.0;
   req.expected_rigid = red.expected_rigid_modes;
   req.progress = progress;
   req.dof_label = [&](int i) { return fem::dof_label(model, red.reduced_to_full[i]); };
@@ -193,6 +200,21 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
     throw NumericalError(msg(spec.path, ": mode set '", set.name, "': ", e.what()));
   }
   fem::refine_rigid_eigenvalues(model, red, Mr, sol);
+  {
+    // The binding one of count and cutoff, each extended to whole multiplets.
+    const Eigen::VectorXd f = sol.frequency_hz();
+    const int found = static_cast<int>(f.size());
+    ModeCut cut{found, ""};
+    if (set.num_modes > 0) cut = cut_modes(f, CutRequest::modes(std::min(set.num_modes, found)));
+    if (set.cutoff_hz > 0) {
+      const ModeCut by_cutoff = cut_modes(f, CutRequest::cutoff(set.cutoff_hz));
+      if (by_cutoff.kept < cut.kept) cut = by_cutoff;
+    }
+    if (!cut.note.empty()) sol.warnings.push_back(msg("mode set '", set.name, "': ", cut.note));
+    sol.omega2 = sol.omega2.head(cut.kept).eval();
+    sol.modes = sol.modes.leftCols(cut.kept).eval();
+    if (sol.residual.size() > cut.kept) sol.residual = sol.residual.head(cut.kept).eval();
+  }
   rep.seconds_eigen = seconds_since(t0);
   rep.warnings.insert(rep.warnings.end(), sol.warnings.begin(), sol.warnings.end());
   rep.frequency_hz = sol.frequency_hz();

@@ -14,6 +14,7 @@
 
 #include "fem/check.hpp"
 #include "modes/modal_file.hpp"
+#include "modes/mode_cut.hpp"
 
 namespace fmbd::multibody {
 namespace {
@@ -261,21 +262,24 @@ BodySpec parse_flexible(const Reader& rd, const YAML::Node& n, const std::string
   int kept = avail;
   std::string how = "all";
   if (n["modes"] && n["cutoff_hz"]) rd.fail(n, w + ": give either 'modes' or 'cutoff_hz', not both");
+  // Either cut keeps whole degenerate multiplets (modes/mode_cut.hpp).
+  modes::ModeCut cut{avail, ""};
   if (n["modes"]) {
     const long k = rd.integer(n["modes"], w + ": modes");
     if (k < 0) rd.fail(n["modes"], msg(w, ": modes: expected a count >= 0, found ", k));
     if (k > avail)
       rd.fail(n["modes"], msg(w, ": modes: ", k, " asked for, but ", p.string(), " has only ", avail, " modes"));
-    kept = static_cast<int>(k);
+    cut = modes::cut_modes(data->frequency_hz, modes::CutRequest::modes(static_cast<int>(k)));
     how = msg("modes: ", k);
   } else if (n["cutoff_hz"]) {
     const double fc = rd.positive(n["cutoff_hz"], w + ": cutoff_hz");
-    kept = 0;
-    while (kept < avail && data->frequency_hz(kept) <= fc) ++kept;
+    cut = modes::cut_modes(data->frequency_hz, modes::CutRequest::cutoff(fc));
     how = msg("cutoff_hz: ", fc);
   }
+  kept = cut.kept;
   notes.push_back(msg("body ", name, ": ", p.string(), " (", avail, " modes, units ", data->units, "), ", kept,
                       " kept (", how, ")"));
+  if (!cut.note.empty()) notes.push_back(msg("body ", name, ": ", cut.note));
   BodySpec b;
   b.name = name;
   b.data = data;

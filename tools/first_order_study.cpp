@@ -27,6 +27,7 @@
 #include <sstream>
 
 #include "fem/check.hpp"
+#include "modes/mode_cut.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
 #include "tools/cli_parse.hpp"
@@ -93,8 +94,11 @@ Run run(const std::string& path, const std::string& modal_dir, mb::TermChoice fi
     b.first_order.reset();  // the system-wide choice rules
     if (b.source == "rigid") continue;
     if (o.cut_hz > 0) {
-      int k = 0;
-      while (k < b.data->num_modes() && b.data->frequency_hz(k) <= o.cut_hz) ++k;
+      // Whole degenerate multiplets only (modes/mode_cut.hpp); the note goes to stderr.
+      const fmbd::modes::ModeCut cut =
+          fmbd::modes::cut_modes(b.data->frequency_hz, fmbd::modes::CutRequest::cutoff(o.cut_hz));
+      if (!cut.note.empty()) std::cerr << "first_order_study: body " << b.name << ": " << cut.note << "\n";
+      const int k = cut.kept;
       b.modes_kept = k;
       if (b.damping_ratio) b.damping_ratio = b.damping_ratio->head(k).eval();
     }

@@ -33,6 +33,7 @@
 #include "tools/cli_parse.hpp"
 #include "tools/report_files.hpp"
 #include "fem/check.hpp"
+#include "modes/mode_cut.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
 
@@ -88,8 +89,11 @@ Signals run(const std::string& scene_path, const std::string& modal_dir, double 
   for (auto& b : sc.spec.bodies) {
     if (b.data->num_modes() == 0 && b.source == "rigid") continue;
     if (cut_hz > 0) {
-      int k = 0;
-      while (k < b.data->num_modes() && b.data->frequency_hz(k) <= cut_hz) ++k;
+      // Whole degenerate multiplets only (modes/mode_cut.hpp); the note goes to stderr.
+      const fmbd::modes::ModeCut cut =
+          fmbd::modes::cut_modes(b.data->frequency_hz, fmbd::modes::CutRequest::cutoff(cut_hz));
+      if (!cut.note.empty()) std::cerr << "srms_compare: body " << b.name << ": " << cut.note << "\n";
+      const int k = cut.kept;
       b.modes_kept = k;
       if (b.damping_ratio) b.damping_ratio = b.damping_ratio->head(k).eval();
     }

@@ -53,7 +53,8 @@ Mat3 rotation(const Vec3& th) {
 Mat3 left_jacobian(const Vec3& th) {
   const double t = th.norm();
   if (t < 1e-8) return Mat3::Identity() + 0.5 * skew(th);
-  return Mat3::Identity() + (1 - std::cos(t)) / (t * t) * skew(th) + (t - std::sin(t)) / (t * t * t) * skew(th) * skew(th);
+  return Mat3::Identity() + (1 - std::cos(t)) / (t * t) * skew(th) +
+         (t - std::sin(t)) / (t * t * t) * skew(th) * skew(th);
 }
 
 // 5-point Gauss-Legendre on [0, 1]: exact to degree 9 (the beam integrands to
@@ -125,8 +126,8 @@ Exact exact(const fem::Model& model, const Eigen::MatrixXd& Phi, int q, const Ei
     const Vec3 &x1 = model.nodes[e.nodes[0]], &x2 = model.nodes[e.nodes[1]];
     const double L = (x2 - x1).norm();
     const Mat3 Re = fem::beam_axes(x1, x2, set.beam.orientation);
-    const Mat3 J = set.material.rho * Re.transpose() *
-                   Vec3(set.beam.Iy + set.beam.Iz, set.beam.Iy, set.beam.Iz).asDiagonal() * Re;
+    const Mat3 J =
+        set.material.rho * Re.transpose() * Vec3(set.beam.Iy + set.beam.Iz, set.beam.Iy, set.beam.Iz).asDiagonal() * Re;
     const Eigen::MatrixXd d = dofs(Phi, e.nodes.data(), 2);
     for (int g = 0; g < 5; ++g) {
       const Eigen::MatrixXd N = fem::beam_translation_shape(x1, x2, set.material, set.beam, kGx[g]) * d;
@@ -139,8 +140,8 @@ Exact exact(const fem::Model& model, const Eigen::MatrixXd& Phi, int q, const Ei
     const auto& set = model.sets[e.set];
     std::vector<Vec3> xs;
     for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
-    const Vec3 n = (e.num_nodes == 3 ? (xs[1] - xs[0]).cross(xs[2] - xs[0]) : (xs[2] - xs[0]).cross(xs[3] - xs[1]))
-                       .normalized();
+    const Vec3 n =
+        (e.num_nodes == 3 ? (xs[1] - xs[0]).cross(xs[2] - xs[0]) : (xs[2] - xs[0]).cross(xs[3] - xs[1])).normalized();
     const double t = set.shell.thickness, rho = set.material.rho;
     const Mat3 J = rho * t * t * t / 12 * (Mat3::Identity() - n * n.transpose());  // fibre: none about itself
     const Eigen::MatrixXd d = dofs(Phi, e.nodes.data(), e.num_nodes);
@@ -251,8 +252,8 @@ TEST(RotaryIntegrals, TestBeamRotationFieldReproducesTheElementMass) {
     const Vec3 &x1 = m.nodes[e.nodes[0]], &x2 = m.nodes[e.nodes[1]];
     const double L = (x2 - x1).norm();
     const Mat3 Re = fem::beam_axes(x1, x2, set.beam.orientation);
-    const Mat3 J = set.material.rho * Re.transpose() *
-                   Vec3(set.beam.Iy + set.beam.Iz, set.beam.Iy, set.beam.Iz).asDiagonal() * Re;
+    const Mat3 J =
+        set.material.rho * Re.transpose() * Vec3(set.beam.Iy + set.beam.Iz, set.beam.Iy, set.beam.Iz).asDiagonal() * Re;
     Eigen::Matrix<double, 12, 12> M = Eigen::Matrix<double, 12, 12>::Zero();
     for (int g = 0; g < 5; ++g) {
       const auto N = fem::beam_translation_shape(x1, x2, set.material, set.beam, kGx[g]);
@@ -311,8 +312,8 @@ TEST(RotaryIntegrals, ConcentratedMassWithInertiaAndOffset) {
   double e1 = 0, eh = 0;
   for (int i = 0; i < 2; ++i) {
     const Vec3 th = Phi.block<3, 1>(9, i), a = Vec3(Phi.block<3, 1>(6, i)) + th.cross(dc);
-    const Mat3 ref = m * (2 * rc.dot(a) * Mat3::Identity() - rc * a.transpose() - a * rc.transpose()) +
-                     skew(th) * Ic - Ic * skew(th);
+    const Mat3 ref = m * (2 * rc.dot(a) * Mat3::Identity() - rc * a.transpose() - a * rc.transpose()) + skew(th) * Ic -
+                     Ic * skew(th);
     e1 = std::max(e1, (d.M[i] + d.M[i].transpose() - ref).norm() / ref.norm());
     const Mat3 S = d.M[i] - d.M[i].transpose();
     const Vec3 h_ref = m * rc.cross(a) + Ic * th;
@@ -327,8 +328,8 @@ TEST(RotaryIntegrals, ConcentratedMassWithInertiaAndOffset) {
   EXPECT_LT(o.eI1 / o.eI2, kCubicRatioHi);
   EXPECT_GT(o.eH1 / o.eH2, kQuadRatioLo);
   EXPECT_LT(o.eH1 / o.eH2, kQuadRatioHi);
-  std::printf("  first order %.1e, h %.1e; I_q error %.2e -> %.2e (ratio %.2f), H error %.2e -> %.2e (%.2f)\n", e1,
-              eh, o.eI1, o.eI2, o.eI1 / o.eI2, o.eH1, o.eH2, o.eH1 / o.eH2);
+  std::printf("  first order %.1e, h %.1e; I_q error %.2e -> %.2e (ratio %.2f), H error %.2e -> %.2e (%.2f)\n", e1, eh,
+              o.eI1, o.eI2, o.eI1 / o.eI2, o.eH1, o.eH2, o.eH1 / o.eH2);
 }
 
 TEST(RotaryIntegrals, PlanarTimoshenkoBeamWithLargeRotaryInertia) {
