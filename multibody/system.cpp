@@ -274,7 +274,7 @@ State rate_state(const System& sys, double horizon, bool& known) {
       const double r = prescribed_rate(y);
       if (r > best) best = r, x = y;
     }
-  known = x.u.cwiseAbs().maxCoeff() > 0;
+  known = x.u.size() > 0 && x.u.cwiseAbs().maxCoeff() > 0;
   return x;
 }
 

@@ -138,8 +138,8 @@ void ValidityMonitor::check_softening(const State& x) {
                  kept.mode + 1, " (", f, " Hz) dominating: smallest eigenvalue ", kept.ratio,
                  " of the first modal stiffness", fix,
                  ". The inertial softening (second-order terms, outboard bodies riding the deformed nodes) exceeds "
-                 "the elastic stiffness, so the modal equations are statically unstable and diverge from here unless "
-                 "gyroscopic coupling holds them; results are not valid");
+                 "the elastic stiffness, so the modal equations are statically unstable and the model diverges from "
+                 "here unless gyroscopic coupling holds it; results are not valid");
     rep_.warnings.push_back(w);
   }
 }
