@@ -149,6 +149,17 @@ Eigen::RowVector4d transverse_shape(double L, double P, double xi) {
   return N / (1 + P);
 }
 
+// d/dxi of transverse_shape.
+Eigen::RowVector4d transverse_shape_dxi(double L, double P, double xi) {
+  const double x2 = xi * xi;
+  Eigen::RowVector4d dN;
+  dN << -6 * xi + 6 * x2 - P,
+        L * (1 - 4 * xi + 3 * x2 + 0.5 * P * (1 - 2 * xi)),
+        6 * xi - 6 * x2 + P,
+        L * (-2 * xi + 3 * x2 + 0.5 * P * (2 * xi - 1));
+  return dN / (1 + P);
+}
+
 }  // namespace
 
 Mat3 beam_axes(const Vec3& x1, const Vec3& x2, const Vec3& v) {
@@ -240,6 +251,23 @@ Eigen::Matrix<double, 3, 12> beam_translation_shape(const Vec3& x1, const Vec3& 
   }
   // u_model = R^T u_local, d_local = T d_model.
   return g.R.transpose() * N * transformation(g.R);
+}
+
+Eigen::Matrix<double, 3, 12> beam_translation_shape_derivative(const Vec3& x1, const Vec3& x2, const Material& mat,
+                                                               const BeamSection& sec, double xi) {
+  const Geometry g = geometry(x1, x2, sec.orientation);
+  check_stiffness_input(mat, sec);
+  const double L = g.L;
+  Eigen::Matrix<double, 3, 12> B = Eigen::Matrix<double, 3, 12>::Zero();
+  B(0, 0) = -1.0;
+  B(0, 6) = 1.0;
+  const Eigen::RowVector4d By = transverse_shape_dxi(L, phi_xy(L, mat, sec), xi);
+  const Eigen::RowVector4d Bz = transverse_shape_dxi(L, phi_xz(L, mat, sec), xi);
+  for (int j = 0; j < 4; ++j) {
+    B(1, kPlaneXY[j]) = kSignXY[j] * By(j);
+    B(2, kPlaneXZ[j]) = kSignXZ[j] * Bz(j);
+  }
+  return g.R.transpose() * (B / L) * transformation(g.R);
 }
 
 }  // namespace fmbd::fem

@@ -40,4 +40,10 @@ Mat12 beam_mass(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamS
 Eigen::Matrix<double, 3, 12> beam_translation_shape(const Vec3& x1, const Vec3& x2, const Material& mat,
                                                     const BeamSection& sec, double xi);
 
+/// Derivative along the element of beam_translation_shape: du/ds = B(xi) * d,
+/// s the arc length (d/ds = (1/L) d/dxi), B is 3x12 in model axes. Used by the
+/// geometric stiffness (fem/geometric_stiffness.hpp).
+Eigen::Matrix<double, 3, 12> beam_translation_shape_derivative(const Vec3& x1, const Vec3& x2, const Material& mat,
+                                                               const BeamSection& sec, double xi);
+
 }  // namespace fmbd::fem

@@ -47,6 +47,18 @@ Eigen::MatrixXd mitc4_local_stiffness(const ShellFrame& f, const Material& mat, 
 /// Element-local stiffness, 18 x 18: DKT bending + Allman membrane + drilling.
 Eigen::MatrixXd tri3_local_stiffness(const ShellFrame& f, const Material& mat, double thickness);
 
+/// Membrane strains [exx, eyy, 2exy] (element axes) at the given points from
+/// element-local DOFs (24 for MITC4, 18 for the triangle), with the element's
+/// own membrane field: QM6 incompatible amplitudes recovered from the static
+/// condensation; Allman's quadratic field driven by the drilling rotations.
+/// Points as in fem::ShellQuadrature: (xi, eta) for the quadrilateral,
+/// (L2, L3) for the triangle.
+std::vector<Eigen::Vector3d> mitc4_membrane_strains(const ShellFrame& f, const Material& mat, double thickness,
+                                                   const Eigen::VectorXd& d_local,
+                                                   const std::vector<std::array<double, 2>>& points);
+std::vector<Eigen::Vector3d> tri3_membrane_strains(const ShellFrame& f, const Eigen::VectorXd& d_local,
+                                                  const std::vector<std::array<double, 2>>& points);
+
 /// Bilinear shape functions and their (xi, eta) derivatives, node 1 at (-1,-1).
 Eigen::Vector4d quad_shape(double xi, double eta);
 Eigen::Matrix<double, 2, 4> quad_shape_derivatives(double xi, double eta);

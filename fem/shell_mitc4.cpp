@@ -25,45 +25,63 @@ Mat2 jacobian(const ShellFrame& f, double xi, double eta) {
 // to 12 x 12. Incompatible-mode derivatives use J at the centre scaled by
 // det J0 / det J (the QM6 correction), so their integral vanishes and the
 // patch test is passed on any parallelogram or general quadrilateral.
-Eigen::Matrix<double, 12, 12> membrane_drilling(const ShellFrame& f, const Material& mat, double t) {
-  const Eigen::Matrix3d C = plane_stress(mat) * t;
-  const double gamma_t = kShellDrillingRatio * mat.G() * t;
+struct MembranePoint {
+  Eigen::Matrix<double, 3, 16> B;  // [exx, eyy, 2exy] from the 12 nodal + 4 incompatible DOFs
+  Eigen::Matrix<double, 1, 16> g;  // rz - omega(u)
+  double det = 0;
+};
+
+MembranePoint membrane_point(const ShellFrame& f, double xi, double eta) {
   const Mat2 J0 = jacobian(f, 0, 0);
   const double det0 = J0.determinant();
   const Mat2 J0inv = J0.inverse();
+  const Mat2 J = jacobian(f, xi, eta);
+  MembranePoint p;
+  p.det = J.determinant();
+  const Eigen::Matrix<double, 2, 4> dN = J.inverse() * quad_shape_derivatives(xi, eta);
+  const Eigen::Vector4d N = quad_shape(xi, eta);
+  Mat2 dPnat;
+  dPnat << -2 * xi, 0, 0, -2 * eta;
+  const Mat2 dP = (det0 / p.det) * J0inv * dPnat;  // columns: modes 1-xi^2, 1-eta^2
+  p.B.setZero();
+  p.g.setZero();
+  for (int i = 0; i < 4; ++i) {
+    const int u = 3 * i, v = 3 * i + 1, r = 3 * i + 2;
+    p.B(0, u) = dN(0, i);
+    p.B(1, v) = dN(1, i);
+    p.B(2, u) = dN(1, i);
+    p.B(2, v) = dN(0, i);
+    p.g(u) = 0.5 * dN(1, i);
+    p.g(v) = -0.5 * dN(0, i);
+    p.g(r) = N(i);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const int u = 12 + k, v = 14 + k;
+    p.B(0, u) = dP(0, k);
+    p.B(1, v) = dP(1, k);
+    p.B(2, u) = dP(1, k);
+    p.B(2, v) = dP(0, k);
+    p.g(u) = 0.5 * dP(1, k);
+    p.g(v) = -0.5 * dP(0, k);
+  }
+  return p;
+}
+
+// Uncondensed 16 x 16 membrane + drilling stiffness.
+Eigen::Matrix<double, 16, 16> membrane_drilling_full(const ShellFrame& f, const Material& mat, double t) {
+  const Eigen::Matrix3d C = plane_stress(mat) * t;
+  const double gamma_t = kShellDrillingRatio * mat.G() * t;
   Eigen::Matrix<double, 16, 16> K = Eigen::Matrix<double, 16, 16>::Zero();
   for (double xi : {-kGauss2, kGauss2})
     for (double eta : {-kGauss2, kGauss2}) {
-      const Mat2 J = jacobian(f, xi, eta);
-      const double det = J.determinant();
-      const Eigen::Matrix<double, 2, 4> dN = J.inverse() * quad_shape_derivatives(xi, eta);
-      const Eigen::Vector4d N = quad_shape(xi, eta);
-      Mat2 dPnat;
-      dPnat << -2 * xi, 0, 0, -2 * eta;
-      const Mat2 dP = (det0 / det) * J0inv * dPnat;  // columns: modes 1-xi^2, 1-eta^2
-      Eigen::Matrix<double, 3, 16> B = Eigen::Matrix<double, 3, 16>::Zero();
-      Eigen::Matrix<double, 1, 16> g = Eigen::Matrix<double, 1, 16>::Zero();  // rz - omega(u)
-      for (int i = 0; i < 4; ++i) {
-        const int u = 3 * i, v = 3 * i + 1, r = 3 * i + 2;
-        B(0, u) = dN(0, i);
-        B(1, v) = dN(1, i);
-        B(2, u) = dN(1, i);
-        B(2, v) = dN(0, i);
-        g(u) = 0.5 * dN(1, i);
-        g(v) = -0.5 * dN(0, i);
-        g(r) = N(i);
-      }
-      for (int k = 0; k < 2; ++k) {
-        const int u = 12 + k, v = 14 + k;
-        B(0, u) = dP(0, k);
-        B(1, v) = dP(1, k);
-        B(2, u) = dP(1, k);
-        B(2, v) = dP(0, k);
-        g(u) = 0.5 * dP(1, k);
-        g(v) = -0.5 * dP(0, k);
-      }
-      K += det * (B.transpose() * C * B + gamma_t * g.transpose() * g);
+      const MembranePoint p = membrane_point(f, xi, eta);
+      K += p.det * (p.B.transpose() * C * p.B + gamma_t * p.g.transpose() * p.g);
     }
+  return K;
+}
+
+Eigen::Matrix<double, 12, 12> membrane_drilling(const ShellFrame& f, const Material& mat, double t) {
+  const Eigen::Matrix<double, 16, 16> K = membrane_drilling_full(f, mat, t);
   const Eigen::Matrix4d Kii = K.bottomRightCorner<4, 4>();
   return K.topLeftCorner<12, 12>() -
          K.topRightCorner<12, 4>() * Kii.ldlt().solve(K.bottomLeftCorner<4, 12>());
@@ -130,6 +148,22 @@ Eigen::MatrixXd mitc4_local_stiffness(const ShellFrame& f, const Material& mat, 
       K(6 * (a / 3) + kBending[a % 3], 6 * (b / 3) + kBending[b % 3]) += Kb(a, b);
     }
   return K;
+}
+
+std::vector<Eigen::Vector3d> mitc4_membrane_strains(const ShellFrame& f, const Material& mat, double thickness,
+                                                   const Eigen::VectorXd& d_local,
+                                                   const std::vector<std::array<double, 2>>& points) {
+  static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
+  Eigen::Matrix<double, 16, 1> d = Eigen::Matrix<double, 16, 1>::Zero();
+  for (int a = 0; a < 12; ++a) d(a) = d_local(6 * (a / 3) + kMembrane[a % 3]);
+  // The condensed incompatible amplitudes: K_ii alpha = -K_ic d_c.
+  const Eigen::Matrix<double, 16, 16> K = membrane_drilling_full(f, mat, thickness);
+  const Eigen::Matrix4d Kii = K.bottomRightCorner<4, 4>();
+  d.tail<4>() = -Kii.ldlt().solve(K.bottomLeftCorner<4, 12>() * d.head<12>());
+  std::vector<Eigen::Vector3d> strains;
+  strains.reserve(points.size());
+  for (const auto& pt : points) strains.push_back(membrane_point(f, pt[0], pt[1]).B * d);
+  return strains;
 }
 
 }  // namespace fmbd::fem::shell

@@ -31,44 +31,59 @@ constexpr double kTri3[3][3] = {{2.0 / 3, 1.0 / 6, 1.0 / 6}, {1.0 / 6, 2.0 / 3, 
 // Allman membrane over (u, v, rz) of the 3 nodes: the 6-node quadratic field
 // whose mid-edge displacements are (u_i + u_j)/2 + L_ij/8 (rz_j - rz_i) n_ij
 // (n_ij the outward edge normal), plus the drilling term.
+// Membrane strain [exx, eyy, 2exy] (B) and rz - omega(u) (g) over the 9
+// membrane DOFs at area coordinates lam.
+struct AllmanPoint {
+  Eigen::Matrix<double, 3, 9> B;
+  Eigen::Matrix<double, 1, 9> g;
+};
+
+AllmanPoint allman_point(const ShellFrame& f, const Triangle& T, const double (&lam)[3]) {
+  // dU[d] (2 x 9): derivative along x (d = 0) or y (d = 1) of (u, v).
+  std::array<Eigen::Matrix<double, 2, 9>, 2> dU;
+  dU[0].setZero();
+  dU[1].setZero();
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 gN = (4 * lam[i] - 1) * T.grad[i];  // corner N_i = lambda_i (2 lambda_i - 1)
+    for (int d = 0; d < 2; ++d) {
+      dU[d](0, 3 * i) += gN(d);
+      dU[d](1, 3 * i + 1) += gN(d);
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const Vec2 edge = f.p[j] - f.p[i];
+    const double L = edge.norm();
+    const Vec2 n(edge.y() / L, -edge.x() / L);  // outward for counter-clockwise nodes
+    const Vec2 gN = 4 * (lam[j] * T.grad[i] + lam[i] * T.grad[j]);  // mid-edge N = 4 l_i l_j
+    for (int d = 0; d < 2; ++d)
+      for (int c = 0; c < 2; ++c) {
+        dU[d](c, 3 * i + c) += 0.5 * gN(d);
+        dU[d](c, 3 * j + c) += 0.5 * gN(d);
+        dU[d](c, 3 * j + 2) += L / 8 * n(c) * gN(d);
+        dU[d](c, 3 * i + 2) -= L / 8 * n(c) * gN(d);
+      }
+  }
+  AllmanPoint p;
+  p.B.row(0) = dU[0].row(0);
+  p.B.row(1) = dU[1].row(1);
+  p.B.row(2) = dU[1].row(0) + dU[0].row(1);
+  p.g = -0.5 * (dU[0].row(1) - dU[1].row(0));  // rz - omega(u)
+  for (int i = 0; i < 3; ++i) p.g(3 * i + 2) += lam[i];
+  return p;
+}
+
+// Allman membrane over (u, v, rz) of the 3 nodes: the 6-node quadratic field
+// whose mid-edge displacements are (u_i + u_j)/2 + L_ij/8 (rz_j - rz_i) n_ij
+// (n_ij the outward edge normal), plus the drilling term.
 Eigen::Matrix<double, 9, 9> membrane_drilling(const ShellFrame& f, const Material& mat, double t) {
   const Triangle T = triangle(f);
   const Eigen::Matrix3d C = plane_stress(mat) * t;
   const double gamma_t = kShellDrillingRatio * mat.G() * t;
   Eigen::Matrix<double, 9, 9> K = Eigen::Matrix<double, 9, 9>::Zero();
   for (const auto& lam : kTri3) {
-    // dU[d] (2 x 9): derivative along x (d = 0) or y (d = 1) of (u, v).
-    std::array<Eigen::Matrix<double, 2, 9>, 2> dU;
-    dU[0].setZero();
-    dU[1].setZero();
-    for (int i = 0; i < 3; ++i) {
-      const Vec2 gN = (4 * lam[i] - 1) * T.grad[i];  // corner N_i = lambda_i (2 lambda_i - 1)
-      for (int d = 0; d < 2; ++d) {
-        dU[d](0, 3 * i) += gN(d);
-        dU[d](1, 3 * i + 1) += gN(d);
-      }
-    }
-    for (int i = 0; i < 3; ++i) {
-      const int j = (i + 1) % 3;
-      const Vec2 edge = f.p[j] - f.p[i];
-      const double L = edge.norm();
-      const Vec2 n(edge.y() / L, -edge.x() / L);  // outward for counter-clockwise nodes
-      const Vec2 gN = 4 * (lam[j] * T.grad[i] + lam[i] * T.grad[j]);  // mid-edge N = 4 l_i l_j
-      for (int d = 0; d < 2; ++d)
-        for (int c = 0; c < 2; ++c) {
-          dU[d](c, 3 * i + c) += 0.5 * gN(d);
-          dU[d](c, 3 * j + c) += 0.5 * gN(d);
-          dU[d](c, 3 * j + 2) += L / 8 * n(c) * gN(d);
-          dU[d](c, 3 * i + 2) -= L / 8 * n(c) * gN(d);
-        }
-    }
-    Eigen::Matrix<double, 3, 9> B;
-    B.row(0) = dU[0].row(0);
-    B.row(1) = dU[1].row(1);
-    B.row(2) = dU[1].row(0) + dU[0].row(1);
-    Eigen::Matrix<double, 1, 9> g = -0.5 * (dU[0].row(1) - dU[1].row(0));  // rz - omega(u)
-    for (int i = 0; i < 3; ++i) g(3 * i + 2) += lam[i];
-    K += (T.area / 3) * (B.transpose() * C * B + gamma_t * g.transpose() * g);
+    const AllmanPoint p = allman_point(f, T, lam);
+    K += (T.area / 3) * (p.B.transpose() * C * p.B + gamma_t * p.g.transpose() * p.g);
   }
   return K;
 }
@@ -135,6 +150,21 @@ Eigen::MatrixXd tri3_local_stiffness(const ShellFrame& f, const Material& mat, d
       K(6 * (a / 3) + kBending[a % 3], 6 * (b / 3) + kBending[b % 3]) += Kb(a, b);
     }
   return K;
+}
+
+std::vector<Eigen::Vector3d> tri3_membrane_strains(const ShellFrame& f, const Eigen::VectorXd& d_local,
+                                                  const std::vector<std::array<double, 2>>& points) {
+  static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
+  Eigen::Matrix<double, 9, 1> d;
+  for (int a = 0; a < 9; ++a) d(a) = d_local(6 * (a / 3) + kMembrane[a % 3]);
+  const Triangle T = triangle(f);
+  std::vector<Eigen::Vector3d> strains;
+  strains.reserve(points.size());
+  for (const auto& pt : points) {
+    const double lam[3] = {1 - pt[0] - pt[1], pt[0], pt[1]};
+    strains.push_back(allman_point(f, T, lam).B * d);
+  }
+  return strains;
 }
 
 }  // namespace fmbd::fem::shell
