@@ -75,6 +75,14 @@ class Spec {
       fail(n, msg(what, ": expected an integer, got '", dump(n), "'"));
     }
   }
+  bool flag(const YAML::Node& n, const std::string& what) const {
+    try {
+      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, msg(what, ": expected true or false, got '", dump(n), "'"));
+    }
+  }
   std::string text(const YAML::Node& n, const std::string& what) const {
     if (!n.IsScalar()) fail(n, msg(what, ": expected a string, got '", dump(n), "'"));
     return n.as<std::string>();
@@ -544,7 +552,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   const YAML::Node sets_node = s.need(root, "mode_sets", "the component spec");
   if (!sets_node.IsSequence() || sets_node.size() == 0) s.fail(sets_node, "mode_sets: expected a non-empty list");
   for (const auto& m : sets_node) {
-    s.only(m, "mode set", {"name", "boundary", "augmentation", "modes", "cutoff_hz", "damping"});
+    s.only(m, "mode set", {"name", "boundary", "augmentation", "modes", "cutoff_hz", "damping", "geometric_stiffness"});
     ModeSetSpec ms;
     ms.line = m.Mark().line + 1;
     ms.name = s.text(s.need(m, "name", "mode set"), "mode set.name");
@@ -582,6 +590,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       for (double z : ms.damping)
         if (!(z >= 0 && z < 1)) s.fail(d, msg(w, ".damping: ratios must lie in [0, 1), got ", z));
     }
+    if (const YAML::Node g = m["geometric_stiffness"]) ms.geometric_stiffness = s.flag(g, w + ".geometric_stiffness");
     spec.mode_sets.push_back(ms);
   }
   return spec;

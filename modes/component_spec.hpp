@@ -20,6 +20,12 @@
 //     - {name: pinned-augmented, boundary: {root: {pinned: [[0,0,1]]}},
 //        augmentation: {tip: {mass: 5, inertia: [1,1,1], offset: [0.2,0,0]}}, cutoff_hz: 500}
 //
+// `geometric_stiffness: true|false` in a mode set (default true): write the
+// modal geometric stiffness matrices of the unit inertial and interface load
+// cases (/geometric_stiffness, modes/geometric_stiffness_cases.hpp); false
+// skips them (one static solve with ~18 + 6 per loaded interface right-hand
+// sides and as many K_G assemblies, which matters for large shell meshes).
+//
 // Shared numbers: `definitions:` is a top-level map the parser ignores; it holds
 // YAML anchors (&name) that the rest of the spec uses as aliases (*name), so a
 // number is written once. `include: FILE` (a top-level line `include: FILE`,
@@ -89,6 +95,7 @@ struct ModeSetSpec {
   int num_modes = 0;
   double cutoff_hz = 0;
   std::vector<double> damping;   ///< one ratio for all, or one per mode
+  bool geometric_stiffness = true;  ///< write /geometric_stiffness (field `geometric_stiffness`)
   int line = 0;
 };
 

@@ -156,6 +156,13 @@ Group Group::open_group(const std::string& name) const {
   return Group(std::move(group), file_, child_path(name));
 }
 
+Group Group::open_object(const std::string& name) const {
+  if (!has_child(name)) fail("dataset", child_path(name), "missing");
+  Handle object(H5Oopen(id(), name.c_str(), H5P_DEFAULT), H5Oclose);
+  if (!object.valid()) fail("dataset", child_path(name), "cannot be opened");
+  return Group(std::move(object), file_, child_path(name));
+}
+
 std::vector<std::string> Group::child_names() const {
   unsigned flags = 0;
   Handle plist(H5Gget_create_plist(id()), H5Pclose);

@@ -76,6 +76,9 @@ class Group {
   // --- reading -------------------------------------------------------------
   bool has_child(const std::string& name) const;
   Group open_group(const std::string& name) const;  ///< throws when missing
+  /// A child dataset (or group) opened for its attributes: on the result only
+  /// the attribute members, path() and where() apply. Throws when missing.
+  Group open_object(const std::string& name) const;
   /// Names of the child links, in creation order when tracked, else by name.
   std::vector<std::string> child_names() const;
   /// Shape of a dataset; throws when it is missing or not a simple dataspace.

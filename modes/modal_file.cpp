@@ -64,6 +64,13 @@ void write_contents(const Group& root, const ModalData& d) {
     g.write_string_attribute("condition", b.condition);
     g.write_long_attribute("augmented", b.augmented ? 1 : 0);
   }
+  if (!d.geometric_stiffness.empty()) {
+    const Group& g = make("/geometric_stiffness", root, "geometric_stiffness", true);
+    std::string names;
+    for (const GeometricStiffnessCase& c : d.geometric_stiffness) names += (names.empty() ? "" : ",") + c.name;
+    g.write_string_attribute("load_cases", names);
+    g.write_string_attribute("relief", d.geometric_stiffness_relief);
+  }
   if (d.mesh_nodes.rows() > 0) make("/mesh", root, "mesh");
   groups.at("/first").write_long_attribute(kRotaryAttribute, d.first_includes_rotary ? 1 : 0);
   groups.at("/second").write_long_attribute(kRotaryAttribute, d.second_includes_rotary ? 1 : 0);
@@ -71,6 +78,14 @@ void write_contents(const Group& root, const ModalData& d) {
   for (const layout::Array& a : layout::float_arrays(d)) {
     const auto slash = a.path.rfind('/');
     groups.at(a.path.substr(0, slash)).write_doubles(a.path.substr(slash + 1), a.values, a.shape);
+  }
+  for (const GeometricStiffnessCase& c : d.geometric_stiffness) {
+    const Group set = groups.at("/geometric_stiffness").open_object(c.name);
+    set.write_string_attribute("kind", layout::kind_text(c.kind));
+    set.write_string_attribute("axes", layout::axes_text(c));
+    if (c.kind == GeometricStiffnessCase::Kind::InterfaceForce ||
+        c.kind == GeometricStiffnessCase::Kind::InterfaceMoment)
+      set.write_string_attribute("interface", c.interface);
   }
 }
 
@@ -158,6 +173,65 @@ void read_header(const Group& root, ModalData& d) {
       d.attributes[name] = root.read_string_attribute(name);
 }
 
+// Comma-separated names; an empty text is an empty list.
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> names;
+  if (text.empty()) return names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    names.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return names;
+    start = comma + 1;
+  }
+}
+
+// /geometric_stiffness: the cases in the order of attribute load_cases. Names,
+// shapes, symmetry and the consistency of the attributes with the names are
+// checked by validate_modal_data.
+void read_geometric_stiffness(const Group& root, hsize_t nm, ModalData& d) {
+  using Kind = GeometricStiffnessCase::Kind;
+  const Group g = root.open_group("geometric_stiffness");
+  d.geometric_stiffness_relief = g.read_string_attribute("relief");
+  const std::vector<std::string> names = split_names(g.read_string_attribute("load_cases"));
+  const std::set<std::string> listed(names.begin(), names.end());
+  for (const std::string& child : g.child_names())
+    if (!listed.count(child))
+      throw InputError(msg(root.where(), ": dataset ", g.child_path(child),
+                           ": not listed in attribute 'load_cases' of /geometric_stiffness (it lists every case)"));
+  for (const std::string& name : names) {
+    if (name.empty() || !g.has_child(name))
+      throw InputError(msg(root.where(), ": dataset ", g.child_path(name), ": listed in attribute 'load_cases' of ",
+                           "/geometric_stiffness but missing"));
+    GeometricStiffnessCase c;
+    c.name = name;
+    const Shape shape = g.dataset_shape(name);
+    if (shape.size() != 2)
+      throw InputError(msg(root.where(), ": dataset ", g.child_path(name), ": expected shape [NM,NM] = [", nm, ",",
+                           nm, "], found ", h5::shape_text(shape)));
+    // Any 2-d shape is read as found; validate_modal_data names a mismatch with NM.
+    c.K = read_matrix(g, name, shape[0], shape[1]);
+    const Group set = g.open_object(name);
+    const std::string kind = set.read_string_attribute("kind");
+    if (!layout::kind_from_text(kind, c.kind))
+      throw InputError(msg(root.where(), ": attribute 'kind' on ", set.path(), ": expected one of ",
+                           layout::kind_texts(), ", found '", kind, "'"));
+    const std::string axes = set.read_string_attribute("axes");
+    const std::size_t want = c.kind == Kind::AngularVelocityProduct ? 2 : 1;
+    auto axis = [](char ch) { return ch == 'x' ? 0 : ch == 'y' ? 1 : ch == 'z' ? 2 : -1; };
+    const bool letters = axes.size() == want && axis(axes[0]) >= 0 && (want == 1 || axis(axes[1]) >= 0);
+    if (!letters || (want == 2 && axis(axes[0]) > axis(axes[1])))
+      throw InputError(msg(root.where(), ": attribute 'axes' on ", set.path(), ": expected ",
+                           want == 2 ? "two of x, y, z in order (xx, xy, ..., zz) for kind " : "x, y or z for kind ",
+                           kind, ", found '", axes, "'"));
+    c.a = axis(axes[0]);
+    c.b = want == 2 ? axis(axes[1]) : 0;
+    if (c.kind == Kind::InterfaceForce || c.kind == Kind::InterfaceMoment)
+      c.interface = set.read_string_attribute("interface");
+    d.geometric_stiffness.push_back(std::move(c));
+  }
+}
+
 void read_contents(const Group& root, ModalData& d) {
   read_header(root, d);
 
@@ -224,6 +298,8 @@ void read_contents(const Group& root, ModalData& d) {
     b.augmentation = read_matrix(g, "augmentation", 6, 6);
     d.boundary.push_back(std::move(b));
   }
+
+  if (root.has_child("geometric_stiffness")) read_geometric_stiffness(root, nm, d);
 
   if (root.has_child("mesh")) {
     const Group mesh = root.open_group("mesh");

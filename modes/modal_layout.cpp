@@ -32,6 +32,71 @@ std::string index_text(const h5::Shape& shape, std::size_t flat) {
   return text + "]";
 }
 
+const char* kind_text(GeometricStiffnessCase::Kind kind) {
+  using Kind = GeometricStiffnessCase::Kind;
+  switch (kind) {
+    case Kind::AngularVelocityProduct:
+      return "angular_velocity_product";
+    case Kind::AngularAcceleration:
+      return "angular_acceleration";
+    case Kind::LinearAcceleration:
+      return "linear_acceleration";
+    case Kind::InterfaceForce:
+      return "interface_force";
+    case Kind::InterfaceMoment:
+      return "interface_moment";
+  }
+  return "?";
+}
+
+bool kind_from_text(const std::string& text, GeometricStiffnessCase::Kind& kind) {
+  using Kind = GeometricStiffnessCase::Kind;
+  for (Kind k : {Kind::AngularVelocityProduct, Kind::AngularAcceleration, Kind::LinearAcceleration,
+                 Kind::InterfaceForce, Kind::InterfaceMoment})
+    if (text == kind_text(k)) {
+      kind = k;
+      return true;
+    }
+  return false;
+}
+
+std::string kind_texts() {
+  using Kind = GeometricStiffnessCase::Kind;
+  std::string list;
+  for (Kind k : {Kind::AngularVelocityProduct, Kind::AngularAcceleration, Kind::LinearAcceleration,
+                 Kind::InterfaceForce, Kind::InterfaceMoment})
+    list += (list.empty() ? "" : ", ") + std::string(kind_text(k));
+  return list;
+}
+
+namespace {
+char axis_letter(int a) { return a >= 0 && a < 3 ? "xyz"[a] : '?'; }
+}  // namespace
+
+std::string axes_text(const GeometricStiffnessCase& c) {
+  std::string axes(1, axis_letter(c.a));
+  if (c.kind == GeometricStiffnessCase::Kind::AngularVelocityProduct) axes += axis_letter(c.b);
+  return axes;
+}
+
+std::string case_name(const GeometricStiffnessCase& c) {
+  using Kind = GeometricStiffnessCase::Kind;
+  const std::string axes = axes_text(c);
+  switch (c.kind) {
+    case Kind::AngularVelocityProduct:
+      return "omega_" + axes;
+    case Kind::AngularAcceleration:
+      return "alpha_" + axes;
+    case Kind::LinearAcceleration:
+      return "accel_" + axes;
+    case Kind::InterfaceForce:
+      return c.interface + ":force_" + axes;
+    case Kind::InterfaceMoment:
+      return c.interface + ":moment_" + axes;
+  }
+  return "?";
+}
+
 namespace {
 
 void append(std::vector<double>& out, const MatrixXd& a) {
@@ -92,6 +157,9 @@ std::vector<Array> float_arrays(const ModalData& data) {
     arrays.push_back(vectors(group + "/free_translations", b.free_translations));
     arrays.push_back({group + "/augmentation", {6, 6}, row_major(b.augmentation)});
   }
+
+  for (const GeometricStiffnessCase& c : data.geometric_stiffness)
+    arrays.push_back(modes_by("/geometric_stiffness/" + c.name, c.K, nm, nm));
 
   if (data.mesh_nodes.rows() > 0) {
     const auto nn = static_cast<hsize_t>(data.mesh_nodes.rows());

@@ -31,4 +31,19 @@ MatrixXd from_row_major(const std::vector<double>& values, Eigen::Index rows, Ei
 /// Row-major multi-index of flat position `flat` in `shape`: "[1,2,0]".
 std::string index_text(const h5::Shape& shape, std::size_t flat);
 
+// /geometric_stiffness: the texts of modal_file.hpp's GeometricStiffnessCase.
+/// Attribute `kind`: "angular_velocity_product", "angular_acceleration",
+/// "linear_acceleration", "interface_force" or "interface_moment".
+const char* kind_text(GeometricStiffnessCase::Kind kind);
+/// The kind of a `kind` text; false when the text names none.
+bool kind_from_text(const std::string& text, GeometricStiffnessCase::Kind& kind);
+/// The kind texts, comma-separated (for messages).
+std::string kind_texts();
+/// Attribute `axes`: "x", "y" or "z" (a), or "xy" etc. (a, b) for products.
+std::string axes_text(const GeometricStiffnessCase& c);
+/// The dataset name the contract gives the case (omega_xz, alpha_y, accel_z,
+/// <interface>:force_x, <interface>:moment_y); it encodes kind, axes and
+/// interface, so a name that differs from it is inconsistent.
+std::string case_name(const GeometricStiffnessCase& c);
+
 }  // namespace fmbd::modes::layout

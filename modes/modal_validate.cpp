@@ -152,6 +152,44 @@ void check_interfaces(const ModalData& d, const std::string& where) {
   }
 }
 
+// /geometric_stiffness: names usable and unique, the attributes known and
+// consistent with the name, interfaces existing, shapes [NM,NM].
+void check_geometric_stiffness(const ModalData& d, const std::string& where) {
+  using Kind = GeometricStiffnessCase::Kind;
+  const auto nm = static_cast<hsize_t>(d.num_modes());
+  std::set<std::string> names, interfaces;
+  for (const Interface& f : d.interfaces) interfaces.insert(f.name);
+  for (const GeometricStiffnessCase& c : d.geometric_stiffness) {
+    const std::string path = "dataset /geometric_stiffness/" + c.name;
+    if (!usable_name(c.name) || c.name.find(',') != std::string::npos)
+      fail(where, "group /geometric_stiffness",
+           msg("load case name '", c.name, "' must be non-empty and contain no '/' or ','"));
+    if (!names.insert(c.name).second) fail(where, path, "load case name used twice");
+    const bool product = c.kind == Kind::AngularVelocityProduct;
+    const bool at_interface = c.kind == Kind::InterfaceForce || c.kind == Kind::InterfaceMoment;
+    if (!product && !at_interface && c.kind != Kind::AngularAcceleration && c.kind != Kind::LinearAcceleration)
+      fail(where, path, msg("attribute kind: expected one of ", layout::kind_texts(), ", found kind number ",
+                            static_cast<int>(c.kind)));
+    if (c.a < 0 || c.a > 2 || (product && (c.b < c.a || c.b > 2)))
+      fail(where, path,
+           msg("attribute axes: expected ", product ? "two axes a <= b of x, y, z" : "one of x, y, z",
+               ", found axes (", c.a, ", ", c.b, ")"));
+    if (at_interface && !interfaces.count(c.interface))
+      fail(where, path,
+           msg("attribute interface: '", c.interface, "' names no interface under /interfaces"));
+    if (!at_interface && !c.interface.empty())
+      fail(where, path, msg("attribute interface: kind ", layout::kind_text(c.kind), " has no interface, found '",
+                            c.interface, "'"));
+    const std::string expected = layout::case_name(c);
+    if (c.name != expected)
+      fail(where, path,
+           msg("its attributes (kind ", layout::kind_text(c.kind), ", axes ", layout::axes_text(c),
+               at_interface ? ", interface " + c.interface : std::string(), ") name the case '", expected,
+               "'; the dataset name must match"));
+    expect_shape_nm(where, "/geometric_stiffness/" + c.name, shape_of(c.K), {nm, nm}, nm);
+  }
+}
+
 void check_attributes(const ModalData& d, const std::string& where) {
   if (d.format != kModalFormat)
     fail(where, "root attribute format", msg("expected '", kModalFormat, "', found '", d.format, "'"));
@@ -171,9 +209,12 @@ void validate_modal_data(const ModalData& data, const std::string& where) {
   check_attributes(data, where);
   check_shapes(data, where);
   check_interfaces(data, where);  // names first: they become dataset paths below
+  check_geometric_stiffness(data, where);
   for (const layout::Array& array : layout::float_arrays(data)) check_finite(array, where);
   check_symmetric(data.modal_mass, "/modes/modal_mass", where);
   check_symmetric(data.modal_stiffness, "/modes/modal_stiffness", where);
+  for (const GeometricStiffnessCase& c : data.geometric_stiffness)
+    check_symmetric(c.K, "/geometric_stiffness/" + c.name, where);
   check_rigid(data, where);
 }
 

@@ -8,6 +8,7 @@
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
 #include "fem/strain_energy.hpp"
+#include "modes/geometric_stiffness_cases.hpp"
 #include "modes/modal_integrals.hpp"
 
 namespace fmbd::modes {
@@ -221,6 +222,27 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       d.modal_damping(i, i) = 2.0 * set.damping[set.damping.size() == 1 ? 0 : i] * std::sqrt(sol.omega2(i));
   }
   rep.seconds_integrals = seconds_since(t0);
+
+  // Geometric stiffness of the unit load cases (paper Sec. IV.C), loading
+  // every interface the set does not fix completely.
+  if (set.geometric_stiffness && nm > 0) {
+    t0 = std::chrono::steady_clock::now();
+    std::vector<LoadedInterface> loaded;
+    for (const auto& i : spec.interfaces)
+      for (const auto& r : d.boundary)
+        if (r.interface == i.name && !(r.free_translations.empty() && r.free_rotations.empty()))
+          loaded.push_back({i.name, interface_node(model, i)});
+    GeometricStiffnessResult gs;
+    try {
+      gs = compute_geometric_stiffness_cases(model, KM, red, Phi, q_node, loaded, sol.omega2(0), progress);
+    } catch (const NumericalError& e) {
+      throw NumericalError(msg(spec.path, ": mode set '", set.name, "': ", e.what()));
+    }
+    d.geometric_stiffness = std::move(gs.cases);
+    d.geometric_stiffness_relief = gs.relief;
+    rep.geometric_stiffness_cases = static_cast<int>(d.geometric_stiffness.size());
+    rep.seconds_geometric_stiffness = seconds_since(t0);
+  }
 
   // Checks: joint coupling (Eqs. 27-28), completeness, conditioning.
   const Eigen::MatrixXd R = fem::rigid_body_modes(model, model.nodes[q_node]);

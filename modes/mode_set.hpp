@@ -46,6 +46,8 @@ struct ModeSetReport {
   std::vector<std::string> notes;
   int num_dofs = 0, num_reduced = 0;
   double seconds_eigen = 0, seconds_integrals = 0;
+  int geometric_stiffness_cases = 0;       ///< unit load cases written (0 when the set skips them)
+  double seconds_geometric_stiffness = 0;  ///< their static solve, K_G assemblies and projections
 };
 
 struct ModeSetResult {

@@ -42,6 +42,8 @@ nlohmann::json report_json(const fmbd::modes::ModeSetReport& r) {
   j["reduced_dofs"] = r.num_reduced;
   j["seconds_eigen"] = r.seconds_eigen;
   j["seconds_integrals"] = r.seconds_integrals;
+  j["geometric_stiffness_cases"] = r.geometric_stiffness_cases;
+  j["seconds_geometric_stiffness"] = r.seconds_geometric_stiffness;
   return j;
 }
 
@@ -49,6 +51,11 @@ void print_summary(std::ostream& os, const fmbd::modes::ModeSetReport& r, const 
   os << "mode set '" << r.name << "' -> " << file << "\n";
   os << "  DOFs " << r.num_dofs << " (" << r.num_reduced << " after constraints); eigen " << r.seconds_eigen
      << " s, integrals " << r.seconds_integrals << " s\n";
+  if (r.geometric_stiffness_cases > 0)
+    os << "  geometric stiffness: " << r.geometric_stiffness_cases << " unit load cases, "
+       << r.seconds_geometric_stiffness << " s\n";
+  else
+    os << "  geometric stiffness: not computed (geometric_stiffness: false or no elastic modes)\n";
   os << "  rigid modes: " << r.rigid_frequency_hz.size() << " found and removed (" << r.expected_rigid
      << " implied by the constraints)\n";
   os << "  elastic modes: " << r.frequency_hz.size();

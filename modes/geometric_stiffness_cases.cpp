@@ -1,0 +1,333 @@
+// Unit load cases of the modal geometric stiffness; the math is in
+// modes/geometric_stiffness_cases.hpp.
+#include "modes/geometric_stiffness_cases.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "fem/check.hpp"
+#include "fem/cholmod_factor.hpp"
+#include "fem/geometric_stiffness.hpp"
+#include "modes/modal_layout.hpp"
+
+namespace fmbd::modes {
+namespace {
+
+using Kind = GeometricStiffnessCase::Kind;
+
+constexpr int kMaxRefinementSteps = 30;
+constexpr double kRigidTolerance =
+    1e-12; // generalized eigenvalue of the reduction's misfit of a rigid mode
+constexpr int kProgressDofs = 50000; // larger models report each case
+constexpr double kReliefRoundoff =
+    1e-12; // |f_r| / |f| below this: the load was relieved to round-off
+
+// A load case: its record, and either a linear body force b0 + G rho or a unit
+// nodal load at DOF `dof`.
+struct LoadCase {
+  GeometricStiffnessCase c;
+  Vec3 b0 = Vec3::Zero();
+  Mat3 G = Mat3::Zero();
+  int dof = -1;
+};
+
+Mat3 skew(const Vec3 &a) {
+  Mat3 S;
+  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return S;
+}
+
+LoadCase make_case(Kind kind, int a, int b = 0,
+                   const std::string &interface = "") {
+  LoadCase lc;
+  lc.c.kind = kind;
+  lc.c.a = a;
+  lc.c.b = kind == Kind::AngularVelocityProduct ? b : 0;
+  lc.c.interface = interface;
+  lc.c.name = layout::case_name(lc.c);
+  return lc;
+}
+
+std::vector<LoadCase>
+load_cases(const fem::Model &model,
+           const std::vector<LoadedInterface> &interfaces) {
+  std::vector<LoadCase> cases;
+  const Mat3 I = Mat3::Identity();
+  for (const auto &[a, b] :
+       {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}) {
+    LoadCase lc = make_case(Kind::AngularVelocityProduct, a, b);
+    // -d[w x (w x rho)]/d(w_a w_b): rho - e_a rho_a (a = b), -(e_a rho_b + e_b
+    // rho_a).
+    lc.G = a == b ? Mat3(I - I.col(a) * I.col(a).transpose())
+                  : Mat3(-(I.col(a) * I.col(b).transpose() +
+                           I.col(b) * I.col(a).transpose()));
+    cases.push_back(lc);
+  }
+  for (int a = 0; a < 3; ++a) {
+    LoadCase lc = make_case(Kind::AngularAcceleration, a);
+    lc.G = -skew(I.col(a)); // -(e_a x rho)
+    cases.push_back(lc);
+  }
+  for (int a = 0; a < 3; ++a) {
+    LoadCase lc = make_case(Kind::LinearAcceleration, a);
+    lc.b0 = -I.col(a);
+    cases.push_back(lc);
+  }
+  for (const LoadedInterface &li : interfaces) {
+    FMBD_CHECK(li.node >= 0 && li.node < model.num_nodes(), li.name);
+    for (int a = 0; a < 3; ++a) {
+      LoadCase lc = make_case(Kind::InterfaceForce, a, 0, li.name);
+      lc.dof = fem::kDofsPerNode * li.node + a;
+      cases.push_back(lc);
+    }
+    for (int a = 0; a < 3; ++a) {
+      LoadCase lc = make_case(Kind::InterfaceMoment, a, 0, li.name);
+      lc.dof = fem::kDofsPerNode * li.node + 3 + a;
+      cases.push_back(lc);
+    }
+  }
+  return cases;
+}
+
+// Nodal DOF vector of the body force b0 + G rho: translations at the nodes,
+// rotations the rigid rotation of the field (axial vector of skew(G)).
+Eigen::VectorXd body_force_dofs(const fem::Model &model, const Vec3 &x_q,
+                                const Vec3 &b0, const Mat3 &G) {
+  const Mat3 W = 0.5 * (G - G.transpose());
+  const Vec3 rotation(W(2, 1), W(0, 2), W(1, 0));
+  Eigen::VectorXd d(model.num_dofs());
+  for (int n = 0; n < model.num_nodes(); ++n) {
+    d.segment<3>(fem::kDofsPerNode * n) = b0 + G * (model.nodes[n] - x_q);
+    d.segment<3>(fem::kDofsPerNode * n + 3) = rotation;
+  }
+  return d;
+}
+
+// Rigid modes about q that the reduction admits: R_full = T R_red exactly.
+// With X the least-squares reduced coordinates of R (T^T T X = T^T R), a
+// combination R c is admitted when its misfit E c = (R - T X) c vanishes: the
+// generalized eigenvectors of (E^T E, R^T R) with eigenvalue ~0.
+struct AdmittedRigid {
+  Eigen::MatrixXd full;    // num_dofs x k
+  Eigen::MatrixXd reduced; // num_reduced x k
+};
+
+AdmittedRigid admitted_rigid_modes(const fem::Model &model,
+                                   const fem::Reduction &red, int q_node,
+                                   const std::string &where) {
+  AdmittedRigid out;
+  const int k = red.expected_rigid_modes;
+  if (k == 0)
+    return out;
+  const Eigen::MatrixXd R = fem::rigid_body_modes(model, model.nodes[q_node]);
+  const fem::SparseMatrix TtT = red.T.transpose() * red.T;
+  Eigen::SimplicialLDLT<fem::SparseMatrix> ldlt(TtT);
+  FMBD_CHECK(ldlt.info() == Eigen::Success,
+             "the reduction T has dependent columns");
+  const Eigen::MatrixXd X = ldlt.solve(Eigen::MatrixXd(red.T.transpose() * R));
+  const Eigen::MatrixXd E = R - red.T * X;
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
+      E.transpose() * E, R.transpose() * R);
+  const Eigen::VectorXd mu = es.eigenvalues(); // ascending
+  if (!(std::abs(mu(k - 1)) < kRigidTolerance) ||
+      (k < 6 && !(mu(k) > kRigidTolerance)))
+    throw NumericalError(msg(where, ": the boundary conditions leave ", k,
+                             " rigid motions free, but the rigid modes about q "
+                             "that the reduction admits do not "
+                             "match (misfit eigenvalues ",
+                             mu.transpose(),
+                             "). Likely cause: rigid links or conditions whose "
+                             "free directions are nearly, not "
+                             "exactly, aligned"));
+  const Eigen::MatrixXd C = es.eigenvectors().leftCols(k);
+  out.full = R * C;
+  out.reduced = X * C;
+  return out;
+}
+
+std::string relief_text(int k) {
+  if (k == 0)
+    return "none (the set's boundary conditions fix every rigid motion)";
+  return msg("inertia relief of ", k, " rigid motion", k > 1 ? "s" : "",
+             " left free by the set's boundary conditions, by the body's own "
+             "mass: f - M R (R^T M R)^-1 R^T f",
+             k == 6 ? " (free-free)" : "");
+}
+
+} // namespace
+
+GeometricStiffnessResult compute_geometric_stiffness_cases(
+    const fem::Model &model, const fem::SystemMatrices &KM,
+    const fem::Reduction &red, const Eigen::MatrixXd &Phi, int q_node,
+    const std::vector<LoadedInterface> &interfaces, double omega2_first,
+    const std::function<void(const std::string &)> &progress) {
+  GeometricStiffnessResult res;
+  const int nm = static_cast<int>(Phi.cols());
+  if (nm == 0)
+    return res;
+  FMBD_CHECK(Phi.rows() == model.num_dofs());
+  const std::string where = "geometric stiffness";
+  const Vec3 &x_q = model.nodes[q_node];
+  std::vector<LoadCase> cases = load_cases(model, interfaces);
+  const int nc = static_cast<int>(cases.size());
+  const int k = red.expected_rigid_modes;
+  res.rigid_relieved = k;
+  res.relief = relief_text(k);
+  if (progress)
+    progress(msg("geometric stiffness: ", nc, " unit load cases, ",
+                 k == 0 ? "no" : std::to_string(k), " rigid motion",
+                 k == 1 ? "" : "s", " relieved"));
+
+  // Loads on the full DOFs, relieved.
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(model.num_dofs(), nc);
+  for (int c = 0; c < nc; ++c) {
+    if (cases[c].dof >= 0)
+      F(cases[c].dof, c) = 1.0;
+    else
+      F.col(c) = KM.M * body_force_dofs(model, x_q, cases[c].b0, cases[c].G);
+  }
+  const AdmittedRigid rigid = admitted_rigid_modes(model, red, q_node, where);
+  if (k > 0) {
+    const Eigen::MatrixXd MR = KM.M * rigid.full;
+    const Eigen::MatrixXd RtMR = rigid.full.transpose() * MR;
+    Eigen::MatrixXd Fr = F - MR * RtMR.ldlt().solve(rigid.full.transpose() * F);
+    Eigen::MatrixXd W = rigid.full;
+    for (int j = 0; j < k; ++j)
+      W.col(j).normalize();
+    for (int c = 0; c < nc; ++c) {
+      const double scale = F.col(c).norm();
+      const double off = (W.transpose() * Fr.col(c)).norm();
+      // A rigid field (the accelerations) is relieved exactly: what is left is
+      // round-off.
+      if (Fr.col(c).norm() <= kReliefRoundoff * scale)
+        Fr.col(c).setZero();
+      if (scale > 0 && !(off <= kGeometricStiffnessRelief * scale))
+        throw NumericalError(
+            msg(where, ": load case ", cases[c].c.name,
+                ": the relieved load is not orthogonal to ",
+                "the free rigid motions (|R^T f_r| / |f| = ", off / scale,
+                ", accepted ", kGeometricStiffnessRelief,
+                "). Likely cause: an ill-conditioned rigid mass R^T M R (a "
+                "body of nearly zero "
+                "mass or inertia about a free axis)"));
+    }
+    F = Fr;
+  }
+
+  // One factor of K_r (+ sigma M_r where rigid motions are free).
+  const fem::SparseMatrix Kr = red.T.transpose() * KM.K * red.T;
+  const fem::SparseMatrix Mr = red.T.transpose() * KM.M * red.T;
+  const double sigma = k > 0 ? kGeometricStiffnessShift * omega2_first : 0.0;
+  FMBD_CHECK(k == 0 || sigma > 0, "omega_1^2 = ", omega2_first);
+  const fem::SparseMatrix A = k > 0 ? fem::SparseMatrix(Kr + sigma * Mr) : Kr;
+  fem::CholmodFactor factor;
+  const int bad = factor.factor(A);
+  if (bad >= 0)
+    throw NumericalError(msg(where, ": the ", k > 0 ? "shifted " : "",
+                             "constrained stiffness is singular or "
+                             "indefinite; the factorisation failed at ",
+                             fem::dof_label(model, red.reduced_to_full[bad]),
+                             ". Likely cause: a mechanism beyond the rigid "
+                             "motions the set leaves free"));
+
+  Eigen::MatrixXd B = red.T.transpose() * F;
+  if (k > 0) {
+    // Exactly R_r^T B = 0; remove the round-off left by the relief, which the
+    // iteration below could not reduce (it lies in the null space of K_r).
+    const Eigen::MatrixXd RtR = rigid.reduced.transpose() * rigid.reduced;
+    B -= rigid.reduced * RtR.ldlt().solve(rigid.reduced.transpose() * B);
+  }
+  Eigen::VectorXd b_norm(nc);
+  for (int c = 0; c < nc; ++c)
+    b_norm(c) = B.col(c).norm();
+  double K_norm =
+      0; // ||K_r||_1 (= ||K_r||_inf), the scale of the backward error
+  for (int j = 0; j < Kr.outerSize(); ++j) {
+    double col = 0;
+    for (fem::SparseMatrix::InnerIterator it(Kr, j); it; ++it)
+      col += std::abs(it.value());
+    K_norm = std::max(K_norm, col);
+  }
+  const Eigen::MatrixXd MrRr =
+      k > 0 ? Eigen::MatrixXd(Mr * rigid.reduced) : Eigen::MatrixXd();
+  const Eigen::MatrixXd RrMRr =
+      k > 0 ? Eigen::MatrixXd(rigid.reduced.transpose() * MrRr)
+            : Eigen::MatrixXd();
+  auto remove_rigid = [&](Eigen::MatrixXd &U) {
+    if (k > 0)
+      U -= rigid.reduced * RrMRr.ldlt().solve(MrRr.transpose() * U);
+  };
+  // Worst relative residual ||b - K u|| / ||b|| (drives the refinement) and
+  // worst normwise backward error ||b - K u|| / (||K|| ||u|| + ||b||) (judges
+  // the result: round-off of an ill-conditioned K_r leaves the first large).
+  struct Residuals {
+    double relative = 0, backward = 0;
+  };
+  auto residuals = [&](const Eigen::MatrixXd &U, Eigen::MatrixXd &Rm) {
+    Rm = B - Kr * U;
+    Residuals r;
+    for (int c = 0; c < nc; ++c) {
+      if (b_norm(c) == 0)
+        continue;
+      const double rc = Rm.col(c).norm();
+      r.relative = std::max(r.relative, rc / b_norm(c));
+      r.backward =
+          std::max(r.backward, rc / (K_norm * U.col(c).norm() + b_norm(c)));
+    }
+    return r;
+  };
+  Eigen::MatrixXd U = factor.solve(B);
+  remove_rigid(U);
+  Eigen::MatrixXd Rm;
+  Residuals r = residuals(U, Rm);
+  int steps = 0;
+  while (r.relative > 1e-14 && steps < kMaxRefinementSteps) {
+    Eigen::MatrixXd next_U = U + factor.solve(Rm);
+    remove_rigid(next_U);
+    Eigen::MatrixXd next_Rm;
+    const Residuals next = residuals(next_U, next_Rm);
+    if (!(next.relative < 0.5 * r.relative))
+      break; // converged to round-off
+    U = std::move(next_U);
+    Rm = std::move(next_Rm);
+    r = next;
+    ++steps;
+  }
+  const double residual = r.backward;
+  res.max_residual = residual;
+  res.refinement_steps = steps;
+  if (!(residual <= kGeometricStiffnessResidual))
+    throw NumericalError(
+        msg(where,
+            ": the static solve of the unit load cases did not converge (worst "
+            "backward "
+            "error ||b - K u|| / (||K|| ||u|| + ||b||) = ",
+            residual, " after ", steps, " refinement steps, accepted ",
+            kGeometricStiffnessResidual, "). Likely cause: ",
+            k > 0 ? "a mechanism beyond the rigid motions the set leaves free "
+                    "(the shifted factor "
+                    "hides it), or an ill-conditioned stiffness"
+                  : "an ill-conditioned stiffness (near-mechanism)"));
+
+  // Project the geometric stiffness of each solution on the modes.
+  for (int c = 0; c < nc; ++c) {
+    if (progress && model.num_dofs() >= kProgressDofs)
+      progress(msg("geometric stiffness: case ", c + 1, "/", nc, " ",
+                   cases[c].c.name));
+    GeometricStiffnessCase out = cases[c].c;
+    if (b_norm(c) == 0) {
+      out.K = Eigen::MatrixXd::Zero(nm, nm); // e.g. a force at a pinned node
+    } else {
+      const Eigen::VectorXd u = red.T * U.col(c);
+      const fem::SparseMatrix KG = fem::assemble_geometric_stiffness(model, u);
+      const Eigen::MatrixXd Kc = Phi.transpose() * (KG * Phi);
+      out.K = 0.5 * (Kc + Kc.transpose());
+    }
+    res.cases.push_back(std::move(out));
+  }
+  return res;
+}
+
+} // namespace fmbd::modes
