@@ -14,185 +14,148 @@ namespace {
 using Triplets = std::vector<Eigen::Triplet<double, int>>;
 
 // 3-point Gauss-Legendre on [0, 1]: exact for the quartic B^T B of a beam.
-constexpr double kGauss3x[3] = {0.11270166537925831148, 0.5,
-                                0.88729833462074168852};
+constexpr double kGauss3x[3] = {0.11270166537925831148, 0.5, 0.88729833462074168852};
 constexpr double kGauss3w[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
 
 // Scatters a dense element matrix over the 6-DOF blocks of its nodes (the
 // layout of fem/assembly.cpp, whose scatter is internal to that file).
 template <class Mat>
-void scatter(Triplets &out, const Mat &Ke, const int *nodes, int num_nodes) {
+void scatter(Triplets& out, const Mat& Ke, const int* nodes, int num_nodes) {
   for (int a = 0; a < num_nodes; ++a)
     for (int b = 0; b < num_nodes; ++b)
       for (int i = 0; i < kDofsPerNode; ++i)
         for (int j = 0; j < kDofsPerNode; ++j) {
           const double v = Ke(kDofsPerNode * a + i, kDofsPerNode * b + j);
-          if (v != 0.0)
-            out.emplace_back(kDofsPerNode * nodes[a] + i,
-                             kDofsPerNode * nodes[b] + j, v);
+          if (v != 0.0) out.emplace_back(kDofsPerNode * nodes[a] + i, kDofsPerNode * nodes[b] + j, v);
         }
 }
 
-Eigen::VectorXd element_dofs(const Eigen::VectorXd &u, const int *nodes,
-                             int n) {
+Eigen::VectorXd element_dofs(const Eigen::VectorXd& u, const int* nodes, int n) {
   Eigen::VectorXd d(kDofsPerNode * n);
   for (int a = 0; a < n; ++a)
-    d.segment<kDofsPerNode>(kDofsPerNode * a) =
-        u.segment<kDofsPerNode>(kDofsPerNode * nodes[a]);
+    d.segment<kDofsPerNode>(kDofsPerNode * a) = u.segment<kDofsPerNode>(kDofsPerNode * nodes[a]);
   return d;
 }
 
-std::string element_where(const Model &model, const char *kind, long tag,
-                          int set) {
-  return msg(model.source.empty() ? "model" : model.source,
-             ": geometric stiffness of ", kind, " element ", tag, " in set '",
-             set >= 0 && set < static_cast<int>(model.sets.size())
-                 ? model.sets[set].name
-                 : "?",
-             "': ");
+std::string element_where(const Model& model, const char* kind, long tag, int set) {
+  return msg(model.source.empty() ? "model" : model.source, ": geometric stiffness of ", kind, " element ", tag,
+             " in set '", set >= 0 && set < static_cast<int>(model.sets.size()) ? model.sets[set].name : "?", "': ");
 }
 
 // In-plane gradients (rows d/de1, d/de2) of the translation shape functions
 // at a quadrature point: bilinear (quadrilateral) or linear (triangle).
-Eigen::MatrixXd shape_gradients(const shell::ShellFrame &f, double xi,
-                                double eta) {
+Eigen::MatrixXd shape_gradients(const shell::ShellFrame& f, double xi, double eta) {
   if (f.n == 4) {
-    const Eigen::Matrix<double, 2, 4> dN =
-        shell::quad_shape_derivatives(xi, eta);
+    const Eigen::Matrix<double, 2, 4> dN = shell::quad_shape_derivatives(xi, eta);
     Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
-    for (int i = 0; i < 4; ++i)
-      J += dN.col(i) * f.p[i].transpose();
+    for (int i = 0; i < 4; ++i) J += dN.col(i) * f.p[i].transpose();
     return J.inverse() * dN;
   }
   Eigen::MatrixXd G(2, 3);
   for (int i = 0; i < 3; ++i) {
-    const shell::Vec2 &pj = f.p[(i + 1) % 3];
-    const shell::Vec2 &pk = f.p[(i + 2) % 3];
+    const shell::Vec2& pj = f.p[(i + 1) % 3];
+    const shell::Vec2& pk = f.p[(i + 2) % 3];
     G.col(i) = shell::Vec2(pj.y() - pk.y(), pk.x() - pj.x()) / (2.0 * f.area);
   }
   return G;
 }
 
-std::vector<Eigen::Vector3d> membrane_resultants(const shell::ShellFrame &f,
-                                                 const Material &mat,
-                                                 double thickness,
-                                                 const Eigen::VectorXd &d_e,
-                                                 const ShellQuadrature &q) {
+std::vector<Eigen::Vector3d> membrane_resultants(const shell::ShellFrame& f, const Material& mat, double thickness,
+                                                 const Eigen::VectorXd& d_e, const ShellQuadrature& q) {
   const Eigen::VectorXd d_local = shell::local_from_model(f) * d_e;
-  const std::vector<Eigen::Vector3d> strains =
-      f.n == 4
-          ? shell::mitc4_membrane_strains(f, mat, thickness, d_local, q.points)
-          : shell::tri3_membrane_strains(f, d_local, q.points);
+  const std::vector<Eigen::Vector3d> strains = f.n == 4
+                                                   ? shell::mitc4_membrane_strains(f, mat, thickness, d_local, q.points)
+                                                   : shell::tri3_membrane_strains(f, d_local, q.points);
   const Eigen::Matrix3d C = shell::plane_stress(mat) * thickness;
   std::vector<Eigen::Vector3d> out;
   out.reserve(strains.size());
-  for (const auto &e : strains)
-    out.push_back(C * e);
+  for (const auto& e : strains) out.push_back(C * e);
   return out;
 }
 
-} // namespace
+}  // namespace
 
-double beam_axial_force(const Vec3 &x1, const Vec3 &x2, const Material &mat,
-                        const BeamSection &sec,
-                        const Eigen::Matrix<double, 12, 1> &d_e) {
+double beam_axial_force(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamSection& sec,
+                        const Eigen::Matrix<double, 12, 1>& d_e) {
   const Vec3 ex = beam_axes(x1, x2, sec.orientation).row(0).transpose();
   const double L = (x2 - x1).norm();
   return mat.E * sec.A * ex.dot(d_e.segment<3>(6) - d_e.segment<3>(0)) / L;
 }
 
-Mat12 beam_geometric_stiffness(const Vec3 &x1, const Vec3 &x2,
-                               const Material &mat, const BeamSection &sec,
-                               double N) {
+Mat12 beam_geometric_stiffness(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamSection& sec, double N) {
   const double L = (x2 - x1).norm();
   Mat12 K = Mat12::Zero();
   for (int g = 0; g < 3; ++g) {
-    const Eigen::Matrix<double, 3, 12> B =
-        beam_translation_shape_derivative(x1, x2, mat, sec, kGauss3x[g]);
+    const Eigen::Matrix<double, 3, 12> B = beam_translation_shape_derivative(x1, x2, mat, sec, kGauss3x[g]);
     K += (kGauss3w[g] * L) * B.transpose() * B;
   }
   return N * 0.5 * (K + K.transpose());
 }
 
-std::vector<Eigen::Vector3d>
-shell_membrane_resultants(const std::vector<Vec3> &x, const Material &mat,
-                          double thickness, const Eigen::VectorXd &d_e,
-                          long tag) {
+std::vector<Eigen::Vector3d> shell_membrane_resultants(const std::vector<Vec3>& x, const Material& mat,
+                                                       double thickness, const Eigen::VectorXd& d_e, long tag) {
   shell::check_shell_material(mat, thickness, tag);
   const shell::ShellFrame f = shell::shell_frame(x, tag);
   FMBD_CHECK(d_e.size() == kDofsPerNode * f.n);
   return membrane_resultants(f, mat, thickness, d_e, shell_mass_quadrature(x));
 }
 
-Eigen::MatrixXd shell_geometric_stiffness(const std::vector<Vec3> &x,
-                                          const Material &mat, double thickness,
-                                          const Eigen::VectorXd &d_e,
-                                          long tag) {
+Eigen::MatrixXd shell_geometric_stiffness(const std::vector<Vec3>& x, const Material& mat, double thickness,
+                                          const Eigen::VectorXd& d_e, long tag) {
   shell::check_shell_material(mat, thickness, tag);
   const shell::ShellFrame f = shell::shell_frame(x, tag);
   FMBD_CHECK(d_e.size() == kDofsPerNode * f.n);
   const ShellQuadrature q = shell_mass_quadrature(x);
-  const std::vector<Eigen::Vector3d> Nab =
-      membrane_resultants(f, mat, thickness, d_e, q);
+  const std::vector<Eigen::Vector3d> Nab = membrane_resultants(f, mat, thickness, d_e, q);
   // G(a, b) = int grad N_a^T [N] grad N_b dA, the same for each translation
   // component.
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(f.n, f.n);
   for (std::size_t k = 0; k < q.weights.size(); ++k) {
-    const Eigen::MatrixXd dN =
-        shape_gradients(f, q.points[k][0], q.points[k][1]);
+    const Eigen::MatrixXd dN = shape_gradients(f, q.points[k][0], q.points[k][1]);
     Eigen::Matrix2d S;
     S << Nab[k](0), Nab[k](2), Nab[k](2), Nab[k](1);
     G += q.weights[k] * dN.transpose() * S * dN;
   }
   // On the translations of the projected points (element axes), then to the
   // nodes' DOFs through the rigid offsets: K = A^T K_local A.
-  Eigen::MatrixXd K_local =
-      Eigen::MatrixXd::Zero(kDofsPerNode * f.n, kDofsPerNode * f.n);
+  Eigen::MatrixXd K_local = Eigen::MatrixXd::Zero(kDofsPerNode * f.n, kDofsPerNode * f.n);
   for (int a = 0; a < f.n; ++a)
     for (int b = 0; b < f.n; ++b)
-      for (int i = 0; i < 3; ++i)
-        K_local(kDofsPerNode * a + i, kDofsPerNode * b + i) = G(a, b);
+      for (int i = 0; i < 3; ++i) K_local(kDofsPerNode * a + i, kDofsPerNode * b + i) = G(a, b);
   const Eigen::MatrixXd A = shell::local_from_model(f);
   Eigen::MatrixXd K = A.transpose() * K_local * A;
   return 0.5 * (K + K.transpose());
 }
 
-SparseMatrix assemble_geometric_stiffness(const Model &model,
-                                          const Eigen::VectorXd &u) {
-  FMBD_CHECK(u.size() == model.num_dofs(), "displacement has ", u.size(),
-             " entries, the model ", model.num_dofs());
+SparseMatrix assemble_geometric_stiffness(const Model& model, const Eigen::VectorXd& u) {
+  FMBD_CHECK(u.size() == model.num_dofs(), "displacement has ", u.size(), " entries, the model ", model.num_dofs());
   Triplets t;
   t.reserve(model.beams.size() * 144 + model.shells.size() * 144);
-  for (const auto &e : model.beams) {
+  for (const auto& e : model.beams) {
     FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
-    const ElementSet &set = model.sets[e.set];
-    const Vec3 &x1 = model.nodes[e.nodes[0]];
-    const Vec3 &x2 = model.nodes[e.nodes[1]];
+    const ElementSet& set = model.sets[e.set];
+    const Vec3& x1 = model.nodes[e.nodes[0]];
+    const Vec3& x2 = model.nodes[e.nodes[1]];
     try {
       const Eigen::Matrix<double, 12, 1> d = element_dofs(u, e.nodes.data(), 2);
       const double N = beam_axial_force(x1, x2, set.material, set.beam, d);
-      scatter(t, beam_geometric_stiffness(x1, x2, set.material, set.beam, N),
-              e.nodes.data(), 2);
-    } catch (const InputError &err) {
+      scatter(t, beam_geometric_stiffness(x1, x2, set.material, set.beam, N), e.nodes.data(), 2);
+    } catch (const InputError& err) {
       throw InputError(element_where(model, "beam", e.tag, e.set) + err.what());
     }
   }
   std::vector<Vec3> xs;
-  for (const auto &e : model.shells) {
+  for (const auto& e : model.shells) {
     FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
-    const ElementSet &set = model.sets[e.set];
+    const ElementSet& set = model.sets[e.set];
     xs.clear();
-    for (int a = 0; a < e.num_nodes; ++a)
-      xs.push_back(model.nodes[e.nodes[a]]);
+    for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
     try {
       const Eigen::VectorXd d = element_dofs(u, e.nodes.data(), e.num_nodes);
-      scatter(t,
-              shell_geometric_stiffness(xs, set.material, set.shell.thickness,
-                                        d, e.tag),
-              e.nodes.data(), e.num_nodes);
-    } catch (const InputError &err) {
-      throw InputError(element_where(model, "shell", e.tag, e.set) +
-                       err.what());
+      scatter(t, shell_geometric_stiffness(xs, set.material, set.shell.thickness, d, e.tag), e.nodes.data(),
+              e.num_nodes);
+    } catch (const InputError& err) {
+      throw InputError(element_where(model, "shell", e.tag, e.set) + err.what());
     }
   }
   SparseMatrix K(model.num_dofs(), model.num_dofs());
@@ -201,4 +164,4 @@ SparseMatrix assemble_geometric_stiffness(const Model &model,
   return K;
 }
 
-} // namespace fmbd::fem
+}  // namespace fmbd::fem

@@ -53,34 +53,27 @@ namespace fmbd::fem {
 
 /// Axial force of a beam (tension positive) from its 12 element DOFs d_e
 /// (node 1 then node 2, (u, theta) each, model axes).
-double beam_axial_force(const Vec3 &x1, const Vec3 &x2, const Material &mat,
-                        const BeamSection &sec,
-                        const Eigen::Matrix<double, 12, 1> &d_e);
+double beam_axial_force(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamSection& sec,
+                        const Eigen::Matrix<double, 12, 1>& d_e);
 
 /// Element K_G of a beam carrying axial force N (model axes, 12 x 12).
-Mat12 beam_geometric_stiffness(const Vec3 &x1, const Vec3 &x2,
-                               const Material &mat, const BeamSection &sec,
-                               double N);
+Mat12 beam_geometric_stiffness(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamSection& sec, double N);
 
 /// Membrane stress resultants [N_11, N_22, N_12] (force per length, element
 /// axes e1, e2 of fem::shell::shell_frame) at the points of
 /// fem::shell_mass_quadrature(x), from the element's 6n DOFs d_e (model axes).
-std::vector<Eigen::Vector3d>
-shell_membrane_resultants(const std::vector<Vec3> &x, const Material &mat,
-                          double thickness, const Eigen::VectorXd &d_e,
-                          long tag);
+std::vector<Eigen::Vector3d> shell_membrane_resultants(const std::vector<Vec3>& x, const Material& mat,
+                                                       double thickness, const Eigen::VectorXd& d_e, long tag);
 
 /// Element K_G of a shell (6n x 6n, model axes) from its 6n DOFs d_e. Throws
 /// InputError naming `tag` as fem::shell_matrices does.
-Eigen::MatrixXd shell_geometric_stiffness(const std::vector<Vec3> &x,
-                                          const Material &mat, double thickness,
-                                          const Eigen::VectorXd &d_e, long tag);
+Eigen::MatrixXd shell_geometric_stiffness(const std::vector<Vec3>& x, const Material& mat, double thickness,
+                                          const Eigen::VectorXd& d_e, long tag);
 
 /// Global sparse K_G (num_dofs x num_dofs, both triangles stored) of the
 /// prestress of the full displacement vector u (num_dofs). Concentrated masses
 /// and rigid links carry no stress. Element errors propagate as InputError
 /// naming the element.
-SparseMatrix assemble_geometric_stiffness(const Model &model,
-                                          const Eigen::VectorXd &u);
+SparseMatrix assemble_geometric_stiffness(const Model& model, const Eigen::VectorXd& u);
 
-} // namespace fmbd::fem
+}  // namespace fmbd::fem

@@ -54,10 +54,10 @@ Eigen::MatrixXd tri3_local_stiffness(const ShellFrame& f, const Material& mat, d
 /// Points as in fem::ShellQuadrature: (xi, eta) for the quadrilateral,
 /// (L2, L3) for the triangle.
 std::vector<Eigen::Vector3d> mitc4_membrane_strains(const ShellFrame& f, const Material& mat, double thickness,
-                                                   const Eigen::VectorXd& d_local,
-                                                   const std::vector<std::array<double, 2>>& points);
+                                                    const Eigen::VectorXd& d_local,
+                                                    const std::vector<std::array<double, 2>>& points);
 std::vector<Eigen::Vector3d> tri3_membrane_strains(const ShellFrame& f, const Eigen::VectorXd& d_local,
-                                                  const std::vector<std::array<double, 2>>& points);
+                                                   const std::vector<std::array<double, 2>>& points);
 
 /// Bilinear shape functions and their (xi, eta) derivatives, node 1 at (-1,-1).
 Eigen::Vector4d quad_shape(double xi, double eta);

@@ -151,8 +151,8 @@ Eigen::MatrixXd mitc4_local_stiffness(const ShellFrame& f, const Material& mat, 
 }
 
 std::vector<Eigen::Vector3d> mitc4_membrane_strains(const ShellFrame& f, const Material& mat, double thickness,
-                                                   const Eigen::VectorXd& d_local,
-                                                   const std::vector<std::array<double, 2>>& points) {
+                                                    const Eigen::VectorXd& d_local,
+                                                    const std::vector<std::array<double, 2>>& points) {
   static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
   Eigen::Matrix<double, 16, 1> d = Eigen::Matrix<double, 16, 1>::Zero();
   for (int a = 0; a < 12; ++a) d(a) = d_local(6 * (a / 3) + kMembrane[a % 3]);

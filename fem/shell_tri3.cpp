@@ -54,7 +54,7 @@ AllmanPoint allman_point(const ShellFrame& f, const Triangle& T, const double (&
     const int j = (i + 1) % 3;
     const Vec2 edge = f.p[j] - f.p[i];
     const double L = edge.norm();
-    const Vec2 n(edge.y() / L, -edge.x() / L);  // outward for counter-clockwise nodes
+    const Vec2 n(edge.y() / L, -edge.x() / L);                      // outward for counter-clockwise nodes
     const Vec2 gN = 4 * (lam[j] * T.grad[i] + lam[i] * T.grad[j]);  // mid-edge N = 4 l_i l_j
     for (int d = 0; d < 2; ++d)
       for (int c = 0; c < 2; ++c) {
@@ -153,7 +153,7 @@ Eigen::MatrixXd tri3_local_stiffness(const ShellFrame& f, const Material& mat, d
 }
 
 std::vector<Eigen::Vector3d> tri3_membrane_strains(const ShellFrame& f, const Eigen::VectorXd& d_local,
-                                                  const std::vector<std::array<double, 2>>& points) {
+                                                   const std::vector<std::array<double, 2>>& points) {
   static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
   Eigen::Matrix<double, 9, 1> d;
   for (int a = 0; a < 9; ++a) d(a) = d_local(6 * (a / 3) + kMembrane[a % 3]);

@@ -18,11 +18,9 @@ namespace {
 using Kind = GeometricStiffnessCase::Kind;
 
 constexpr int kMaxRefinementSteps = 30;
-constexpr double kRigidTolerance =
-    1e-12; // generalized eigenvalue of the reduction's misfit of a rigid mode
-constexpr int kProgressDofs = 50000; // larger models report each case
-constexpr double kReliefRoundoff =
-    1e-12; // |f_r| / |f| below this: the load was relieved to round-off
+constexpr double kRigidTolerance = 1e-12;  // generalized eigenvalue of the reduction's misfit of a rigid mode
+constexpr int kProgressDofs = 10000;       // larger models report each case
+constexpr double kReliefRoundoff = 1e-12;  // |f_r| / |f| below this: the load was relieved to round-off
 
 // A load case: its record, and either a linear body force b0 + G rho or a unit
 // nodal load at DOF `dof`.
@@ -33,14 +31,13 @@ struct LoadCase {
   int dof = -1;
 };
 
-Mat3 skew(const Vec3 &a) {
+Mat3 skew(const Vec3& a) {
   Mat3 S;
   S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
   return S;
 }
 
-LoadCase make_case(Kind kind, int a, int b = 0,
-                   const std::string &interface = "") {
+LoadCase make_case(Kind kind, int a, int b = 0, const std::string& interface = "") {
   LoadCase lc;
   lc.c.kind = kind;
   lc.c.a = a;
@@ -50,24 +47,20 @@ LoadCase make_case(Kind kind, int a, int b = 0,
   return lc;
 }
 
-std::vector<LoadCase>
-load_cases(const fem::Model &model,
-           const std::vector<LoadedInterface> &interfaces) {
+std::vector<LoadCase> load_cases(const fem::Model& model, const std::vector<LoadedInterface>& interfaces) {
   std::vector<LoadCase> cases;
   const Mat3 I = Mat3::Identity();
-  for (const auto &[a, b] :
-       {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}) {
+  for (const auto& [a, b] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}}) {
     LoadCase lc = make_case(Kind::AngularVelocityProduct, a, b);
     // -d[w x (w x rho)]/d(w_a w_b): rho - e_a rho_a (a = b), -(e_a rho_b + e_b
     // rho_a).
     lc.G = a == b ? Mat3(I - I.col(a) * I.col(a).transpose())
-                  : Mat3(-(I.col(a) * I.col(b).transpose() +
-                           I.col(b) * I.col(a).transpose()));
+                  : Mat3(-(I.col(a) * I.col(b).transpose() + I.col(b) * I.col(a).transpose()));
     cases.push_back(lc);
   }
   for (int a = 0; a < 3; ++a) {
     LoadCase lc = make_case(Kind::AngularAcceleration, a);
-    lc.G = -skew(I.col(a)); // -(e_a x rho)
+    lc.G = -skew(I.col(a));  // -(e_a x rho)
     cases.push_back(lc);
   }
   for (int a = 0; a < 3; ++a) {
@@ -75,7 +68,7 @@ load_cases(const fem::Model &model,
     lc.b0 = -I.col(a);
     cases.push_back(lc);
   }
-  for (const LoadedInterface &li : interfaces) {
+  for (const LoadedInterface& li : interfaces) {
     FMBD_CHECK(li.node >= 0 && li.node < model.num_nodes(), li.name);
     for (int a = 0; a < 3; ++a) {
       LoadCase lc = make_case(Kind::InterfaceForce, a, 0, li.name);
@@ -93,8 +86,7 @@ load_cases(const fem::Model &model,
 
 // Nodal DOF vector of the body force b0 + G rho: translations at the nodes,
 // rotations the rigid rotation of the field (axial vector of skew(G)).
-Eigen::VectorXd body_force_dofs(const fem::Model &model, const Vec3 &x_q,
-                                const Vec3 &b0, const Mat3 &G) {
+Eigen::VectorXd body_force_dofs(const fem::Model& model, const Vec3& x_q, const Vec3& b0, const Mat3& G) {
   const Mat3 W = 0.5 * (G - G.transpose());
   const Vec3 rotation(W(2, 1), W(0, 2), W(1, 0));
   Eigen::VectorXd d(model.num_dofs());
@@ -110,37 +102,29 @@ Eigen::VectorXd body_force_dofs(const fem::Model &model, const Vec3 &x_q,
 // combination R c is admitted when its misfit E c = (R - T X) c vanishes: the
 // generalized eigenvectors of (E^T E, R^T R) with eigenvalue ~0.
 struct AdmittedRigid {
-  Eigen::MatrixXd full;    // num_dofs x k
-  Eigen::MatrixXd reduced; // num_reduced x k
+  Eigen::MatrixXd full;     // num_dofs x k
+  Eigen::MatrixXd reduced;  // num_reduced x k
 };
 
-AdmittedRigid admitted_rigid_modes(const fem::Model &model,
-                                   const fem::Reduction &red, int q_node,
-                                   const std::string &where) {
+AdmittedRigid admitted_rigid_modes(const fem::Model& model, const fem::Reduction& red, int q_node,
+                                   const std::string& where) {
   AdmittedRigid out;
   const int k = red.expected_rigid_modes;
-  if (k == 0)
-    return out;
+  if (k == 0) return out;
   const Eigen::MatrixXd R = fem::rigid_body_modes(model, model.nodes[q_node]);
   const fem::SparseMatrix TtT = red.T.transpose() * red.T;
   Eigen::SimplicialLDLT<fem::SparseMatrix> ldlt(TtT);
-  FMBD_CHECK(ldlt.info() == Eigen::Success,
-             "the reduction T has dependent columns");
+  FMBD_CHECK(ldlt.info() == Eigen::Success, "the reduction T has dependent columns");
   const Eigen::MatrixXd X = ldlt.solve(Eigen::MatrixXd(red.T.transpose() * R));
   const Eigen::MatrixXd E = R - red.T * X;
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
-      E.transpose() * E, R.transpose() * R);
-  const Eigen::VectorXd mu = es.eigenvalues(); // ascending
-  if (!(std::abs(mu(k - 1)) < kRigidTolerance) ||
-      (k < 6 && !(mu(k) > kRigidTolerance)))
-    throw NumericalError(msg(where, ": the boundary conditions leave ", k,
-                             " rigid motions free, but the rigid modes about q "
-                             "that the reduction admits do not "
-                             "match (misfit eigenvalues ",
-                             mu.transpose(),
-                             "). Likely cause: rigid links or conditions whose "
-                             "free directions are nearly, not "
-                             "exactly, aligned"));
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(E.transpose() * E, R.transpose() * R);
+  const Eigen::VectorXd mu = es.eigenvalues();  // ascending
+  if (!(std::abs(mu(k - 1)) < kRigidTolerance) || (k < 6 && !(mu(k) > kRigidTolerance)))
+    throw NumericalError(msg(
+        where, ": the boundary conditions leave ", k,
+        " rigid motions free, but the rigid modes about q that the reduction admits do not match (misfit eigenvalues ",
+        mu.transpose(),
+        "). Likely cause: rigid links or conditions whose free directions are nearly, not exactly, aligned"));
   const Eigen::MatrixXd C = es.eigenvectors().leftCols(k);
   out.full = R * C;
   out.reduced = X * C;
@@ -148,36 +132,32 @@ AdmittedRigid admitted_rigid_modes(const fem::Model &model,
 }
 
 std::string relief_text(int k) {
-  if (k == 0)
-    return "none (the set's boundary conditions fix every rigid motion)";
+  if (k == 0) return "none (the set's boundary conditions fix every rigid motion)";
   return msg("inertia relief of ", k, " rigid motion", k > 1 ? "s" : "",
-             " left free by the set's boundary conditions, by the body's own "
-             "mass: f - M R (R^T M R)^-1 R^T f",
+             " left free by the set's boundary conditions, by the body's own mass: f - M R (R^T M R)^-1 R^T f",
              k == 6 ? " (free-free)" : "");
 }
 
-} // namespace
+}  // namespace
 
-GeometricStiffnessResult compute_geometric_stiffness_cases(
-    const fem::Model &model, const fem::SystemMatrices &KM,
-    const fem::Reduction &red, const Eigen::MatrixXd &Phi, int q_node,
-    const std::vector<LoadedInterface> &interfaces, double omega2_first,
-    const std::function<void(const std::string &)> &progress) {
+GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& model, const fem::SystemMatrices& KM,
+                                                           const fem::Reduction& red, const Eigen::MatrixXd& Phi,
+                                                           int q_node, const std::vector<LoadedInterface>& interfaces,
+                                                           double omega2_first,
+                                                           const std::function<void(const std::string&)>& progress) {
   GeometricStiffnessResult res;
   const int nm = static_cast<int>(Phi.cols());
-  if (nm == 0)
-    return res;
+  if (nm == 0) return res;
   FMBD_CHECK(Phi.rows() == model.num_dofs());
   const std::string where = "geometric stiffness";
-  const Vec3 &x_q = model.nodes[q_node];
+  const Vec3& x_q = model.nodes[q_node];
   std::vector<LoadCase> cases = load_cases(model, interfaces);
   const int nc = static_cast<int>(cases.size());
   const int k = red.expected_rigid_modes;
   res.rigid_relieved = k;
   res.relief = relief_text(k);
   if (progress)
-    progress(msg("geometric stiffness: ", nc, " unit load cases, ",
-                 k == 0 ? "no" : std::to_string(k), " rigid motion",
+    progress(msg("geometric stiffness: ", nc, " unit load cases, ", k == 0 ? "no" : std::to_string(k), " rigid motion",
                  k == 1 ? "" : "s", " relieved"));
 
   // Loads on the full DOFs, relieved.
@@ -194,24 +174,19 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(
     const Eigen::MatrixXd RtMR = rigid.full.transpose() * MR;
     Eigen::MatrixXd Fr = F - MR * RtMR.ldlt().solve(rigid.full.transpose() * F);
     Eigen::MatrixXd W = rigid.full;
-    for (int j = 0; j < k; ++j)
-      W.col(j).normalize();
+    for (int j = 0; j < k; ++j) W.col(j).normalize();
     for (int c = 0; c < nc; ++c) {
       const double scale = F.col(c).norm();
       const double off = (W.transpose() * Fr.col(c)).norm();
       // A rigid field (the accelerations) is relieved exactly: what is left is
       // round-off.
-      if (Fr.col(c).norm() <= kReliefRoundoff * scale)
-        Fr.col(c).setZero();
+      if (Fr.col(c).norm() <= kReliefRoundoff * scale) Fr.col(c).setZero();
       if (scale > 0 && !(off <= kGeometricStiffnessRelief * scale))
-        throw NumericalError(
-            msg(where, ": load case ", cases[c].c.name,
-                ": the relieved load is not orthogonal to ",
-                "the free rigid motions (|R^T f_r| / |f| = ", off / scale,
-                ", accepted ", kGeometricStiffnessRelief,
-                "). Likely cause: an ill-conditioned rigid mass R^T M R (a "
-                "body of nearly zero "
-                "mass or inertia about a free axis)"));
+        throw NumericalError(msg(where, ": load case ", cases[c].c.name, ": the relieved load is not orthogonal to ",
+                                 "the free rigid motions (|R^T f_r| / |f| = ", off / scale, ", accepted ",
+                                 kGeometricStiffnessRelief,
+                                 "). Likely cause: an ill-conditioned rigid mass R^T M R (a body of nearly zero mass "
+                                 "or inertia about a free axis)"));
     }
     F = Fr;
   }
@@ -226,11 +201,9 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(
   const int bad = factor.factor(A);
   if (bad >= 0)
     throw NumericalError(msg(where, ": the ", k > 0 ? "shifted " : "",
-                             "constrained stiffness is singular or "
-                             "indefinite; the factorisation failed at ",
+                             "constrained stiffness is singular or indefinite; the factorisation failed at ",
                              fem::dof_label(model, red.reduced_to_full[bad]),
-                             ". Likely cause: a mechanism beyond the rigid "
-                             "motions the set leaves free"));
+                             ". Likely cause: a mechanism beyond the rigid motions the set leaves free"));
 
   Eigen::MatrixXd B = red.T.transpose() * F;
   if (k > 0) {
@@ -240,24 +213,17 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(
     B -= rigid.reduced * RtR.ldlt().solve(rigid.reduced.transpose() * B);
   }
   Eigen::VectorXd b_norm(nc);
-  for (int c = 0; c < nc; ++c)
-    b_norm(c) = B.col(c).norm();
-  double K_norm =
-      0; // ||K_r||_1 (= ||K_r||_inf), the scale of the backward error
+  for (int c = 0; c < nc; ++c) b_norm(c) = B.col(c).norm();
+  double K_norm = 0;  // ||K_r||_1 (= ||K_r||_inf), the scale of the backward error
   for (int j = 0; j < Kr.outerSize(); ++j) {
     double col = 0;
-    for (fem::SparseMatrix::InnerIterator it(Kr, j); it; ++it)
-      col += std::abs(it.value());
+    for (fem::SparseMatrix::InnerIterator it(Kr, j); it; ++it) col += std::abs(it.value());
     K_norm = std::max(K_norm, col);
   }
-  const Eigen::MatrixXd MrRr =
-      k > 0 ? Eigen::MatrixXd(Mr * rigid.reduced) : Eigen::MatrixXd();
-  const Eigen::MatrixXd RrMRr =
-      k > 0 ? Eigen::MatrixXd(rigid.reduced.transpose() * MrRr)
-            : Eigen::MatrixXd();
-  auto remove_rigid = [&](Eigen::MatrixXd &U) {
-    if (k > 0)
-      U -= rigid.reduced * RrMRr.ldlt().solve(MrRr.transpose() * U);
+  const Eigen::MatrixXd MrRr = k > 0 ? Eigen::MatrixXd(Mr * rigid.reduced) : Eigen::MatrixXd();
+  const Eigen::MatrixXd RrMRr = k > 0 ? Eigen::MatrixXd(rigid.reduced.transpose() * MrRr) : Eigen::MatrixXd();
+  auto remove_rigid = [&](Eigen::MatrixXd& U) {
+    if (k > 0) U -= rigid.reduced * RrMRr.ldlt().solve(MrRr.transpose() * U);
   };
   // Worst relative residual ||b - K u|| / ||b|| (drives the refinement) and
   // worst normwise backward error ||b - K u|| / (||K|| ||u|| + ||b||) (judges
@@ -265,16 +231,14 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(
   struct Residuals {
     double relative = 0, backward = 0;
   };
-  auto residuals = [&](const Eigen::MatrixXd &U, Eigen::MatrixXd &Rm) {
+  auto residuals = [&](const Eigen::MatrixXd& U, Eigen::MatrixXd& Rm) {
     Rm = B - Kr * U;
     Residuals r;
     for (int c = 0; c < nc; ++c) {
-      if (b_norm(c) == 0)
-        continue;
+      if (b_norm(c) == 0) continue;
       const double rc = Rm.col(c).norm();
       r.relative = std::max(r.relative, rc / b_norm(c));
-      r.backward =
-          std::max(r.backward, rc / (K_norm * U.col(c).norm() + b_norm(c)));
+      r.backward = std::max(r.backward, rc / (K_norm * U.col(c).norm() + b_norm(c)));
     }
     return r;
   };
@@ -288,8 +252,7 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(
     remove_rigid(next_U);
     Eigen::MatrixXd next_Rm;
     const Residuals next = residuals(next_U, next_Rm);
-    if (!(next.relative < 0.5 * r.relative))
-      break; // converged to round-off
+    if (!(next.relative < 0.5 * r.relative)) break;  // converged to round-off
     U = std::move(next_U);
     Rm = std::move(next_Rm);
     r = next;
@@ -299,30 +262,31 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(
   res.max_residual = residual;
   res.refinement_steps = steps;
   if (!(residual <= kGeometricStiffnessResidual))
-    throw NumericalError(
-        msg(where,
-            ": the static solve of the unit load cases did not converge (worst "
-            "backward "
-            "error ||b - K u|| / (||K|| ||u|| + ||b||) = ",
-            residual, " after ", steps, " refinement steps, accepted ",
-            kGeometricStiffnessResidual, "). Likely cause: ",
-            k > 0 ? "a mechanism beyond the rigid motions the set leaves free "
-                    "(the shifted factor "
-                    "hides it), or an ill-conditioned stiffness"
-                  : "an ill-conditioned stiffness (near-mechanism)"));
+    throw NumericalError(msg(where,
+                             ": the static solve of the unit load cases did not converge (worst backward error ||b - K "
+                             "u|| / (||K|| ||u|| + ||b||) = ",
+                             residual, " after ", steps, " refinement steps, accepted ", kGeometricStiffnessResidual,
+                             "). Likely cause: ",
+                             k > 0 ? "a mechanism beyond the rigid motions the set leaves free (the shifted factor "
+                                     "hides it), or an ill-conditioned stiffness"
+                                   : "an ill-conditioned stiffness (near-mechanism)"));
 
   // Project the geometric stiffness of each solution on the modes.
   for (int c = 0; c < nc; ++c) {
     if (progress && model.num_dofs() >= kProgressDofs)
-      progress(msg("geometric stiffness: case ", c + 1, "/", nc, " ",
-                   cases[c].c.name));
+      progress(msg("geometric stiffness: case ", c + 1, "/", nc, " ", cases[c].c.name));
     GeometricStiffnessCase out = cases[c].c;
     if (b_norm(c) == 0) {
-      out.K = Eigen::MatrixXd::Zero(nm, nm); // e.g. a force at a pinned node
+      out.K = Eigen::MatrixXd::Zero(nm, nm);  // e.g. a force at a pinned node
     } else {
       const Eigen::VectorXd u = red.T * U.col(c);
       const fem::SparseMatrix KG = fem::assemble_geometric_stiffness(model, u);
-      const Eigen::MatrixXd Kc = Phi.transpose() * (KG * Phi);
+      // Only the DOFs K_G touches (the translations, for flat shells) enter.
+      std::vector<int> active;
+      for (int j = 0; j < KG.outerSize(); ++j)
+        if (KG.outerIndexPtr()[j + 1] > KG.outerIndexPtr()[j]) active.push_back(j);
+      const Eigen::MatrixXd Y = KG * Phi;
+      const Eigen::MatrixXd Kc = Phi(active, Eigen::all).transpose() * Y(active, Eigen::all);
       out.K = 0.5 * (Kc + Kc.transpose());
     }
     res.cases.push_back(std::move(out));
@@ -330,4 +294,4 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(
   return res;
 }
 
-} // namespace fmbd::modes
+}  // namespace fmbd::modes

@@ -67,16 +67,16 @@ inline constexpr double kGeometricStiffnessRelief = 1e-9;
 
 /// An interface loaded by the force and moment cases.
 struct LoadedInterface {
-  std::string name; ///< interface name (the case names' prefix)
-  int node = -1;    ///< node index
+  std::string name;  ///< interface name (the case names' prefix)
+  int node = -1;     ///< node index
 };
 
 struct GeometricStiffnessResult {
-  std::vector<GeometricStiffnessCase> cases; ///< in the order above
-  std::string relief;       ///< for ModalData::geometric_stiffness_relief
-  int rigid_relieved = 0;   ///< rigid motions relieved (0..6)
-  double max_residual = 0;  ///< worst backward error of the static solves
-  int refinement_steps = 0; ///< iterative refinement steps taken
+  std::vector<GeometricStiffnessCase> cases;  ///< in the order above
+  std::string relief;                         ///< for ModalData::geometric_stiffness_relief
+  int rigid_relieved = 0;                     ///< rigid motions relieved (0..6)
+  double max_residual = 0;                    ///< worst backward error of the static solves
+  int refinement_steps = 0;                   ///< iterative refinement steps taken
 };
 
 /// Computes every case for one set. `KM`: the body's own K and M (no
@@ -85,9 +85,8 @@ struct GeometricStiffnessResult {
 /// lowest elastic eigenvalue (rad^2/s^2, sets the shift). NM = 0 gives no
 /// cases. `progress` receives a line per case for large models.
 GeometricStiffnessResult compute_geometric_stiffness_cases(
-    const fem::Model &model, const fem::SystemMatrices &KM,
-    const fem::Reduction &red, const Eigen::MatrixXd &Phi, int q_node,
-    const std::vector<LoadedInterface> &interfaces, double omega2_first,
-    const std::function<void(const std::string &)> &progress = {});
+    const fem::Model& model, const fem::SystemMatrices& KM, const fem::Reduction& red, const Eigen::MatrixXd& Phi,
+    int q_node, const std::vector<LoadedInterface>& interfaces, double omega2_first,
+    const std::function<void(const std::string&)>& progress = {});
 
-} // namespace fmbd::modes
+}  // namespace fmbd::modes

@@ -207,8 +207,8 @@ void read_geometric_stiffness(const Group& root, hsize_t nm, ModalData& d) {
     c.name = name;
     const Shape shape = g.dataset_shape(name);
     if (shape.size() != 2)
-      throw InputError(msg(root.where(), ": dataset ", g.child_path(name), ": expected shape [NM,NM] = [", nm, ",",
-                           nm, "], found ", h5::shape_text(shape)));
+      throw InputError(msg(root.where(), ": dataset ", g.child_path(name), ": expected shape [NM,NM] = [", nm, ",", nm,
+                           "], found ", h5::shape_text(shape)));
     // Any 2-d shape is read as found; validate_modal_data names a mismatch with NM.
     c.K = read_matrix(g, name, shape[0], shape[1]);
     const Group set = g.open_object(name);

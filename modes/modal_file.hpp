@@ -78,6 +78,14 @@ struct BoundaryRecord {
 /// or "xy") and, for interface cases, `interface`; the group's string attribute
 /// `load_cases` lists the names in order, comma-separated; `relief` says how
 /// the free rigid motions were relieved.
+/// The group is optional (format version 1 either way): a file without it is
+/// valid, and a body without it has no stiffening terms. The reader checks
+/// that every dataset of the group is listed in `load_cases` and every listed
+/// name is present, the shape [NM,NM], finiteness, symmetry to
+/// kSymmetryTolerance, that `kind` is one of the five texts, `axes` fits the
+/// kind, `interface` names an entry of /interfaces, and that the name is the
+/// one the attributes give (omega_xz for kind angular_velocity_product, axes
+/// xz, ...). Computed by modes/geometric_stiffness_cases.hpp.
 struct GeometricStiffnessCase {
   enum class Kind { AngularVelocityProduct, AngularAcceleration, LinearAcceleration, InterfaceForce, InterfaceMoment };
   std::string name;       ///< dataset name (see above)

@@ -168,18 +168,19 @@ void check_geometric_stiffness(const ModalData& d, const std::string& where) {
     const bool product = c.kind == Kind::AngularVelocityProduct;
     const bool at_interface = c.kind == Kind::InterfaceForce || c.kind == Kind::InterfaceMoment;
     if (!product && !at_interface && c.kind != Kind::AngularAcceleration && c.kind != Kind::LinearAcceleration)
-      fail(where, path, msg("attribute kind: expected one of ", layout::kind_texts(), ", found kind number ",
-                            static_cast<int>(c.kind)));
+      fail(where, path,
+           msg("attribute kind: expected one of ", layout::kind_texts(), ", found kind number ",
+               static_cast<int>(c.kind)));
     if (c.a < 0 || c.a > 2 || (product && (c.b < c.a || c.b > 2)))
       fail(where, path,
-           msg("attribute axes: expected ", product ? "two axes a <= b of x, y, z" : "one of x, y, z",
-               ", found axes (", c.a, ", ", c.b, ")"));
+           msg("attribute axes: expected ", product ? "two axes a <= b of x, y, z" : "one of x, y, z", ", found axes (",
+               c.a, ", ", c.b, ")"));
     if (at_interface && !interfaces.count(c.interface))
-      fail(where, path,
-           msg("attribute interface: '", c.interface, "' names no interface under /interfaces"));
+      fail(where, path, msg("attribute interface: '", c.interface, "' names no interface under /interfaces"));
     if (!at_interface && !c.interface.empty())
-      fail(where, path, msg("attribute interface: kind ", layout::kind_text(c.kind), " has no interface, found '",
-                            c.interface, "'"));
+      fail(
+          where, path,
+          msg("attribute interface: kind ", layout::kind_text(c.kind), " has no interface, found '", c.interface, "'"));
     const std::string expected = layout::case_name(c);
     if (c.name != expected)
       fail(where, path,
