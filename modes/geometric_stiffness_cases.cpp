@@ -272,6 +272,9 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
                                    : "an ill-conditioned stiffness (near-mechanism)"));
 
   // Project the geometric stiffness of each solution on the modes.
+  std::vector<int> Phi_active_rows;
+  Eigen::MatrixXd Phi_active;
+  bool have_active = false;
   for (int c = 0; c < nc; ++c) {
     if (progress && model.num_dofs() >= kProgressDofs)
       progress(msg("geometric stiffness: case ", c + 1, "/", nc, " ", cases[c].c.name));
@@ -281,12 +284,18 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
     } else {
       const Eigen::VectorXd u = red.T * U.col(c);
       const fem::SparseMatrix KG = fem::assemble_geometric_stiffness(model, u);
-      // Only the DOFs K_G touches (the translations, for flat shells) enter.
+      // Only the DOFs K_G touches (the translations, for flat shells) enter;
+      // the rows of Phi they select are the same for most cases.
       std::vector<int> active;
       for (int j = 0; j < KG.outerSize(); ++j)
         if (KG.outerIndexPtr()[j + 1] > KG.outerIndexPtr()[j]) active.push_back(j);
-      const Eigen::MatrixXd Y = KG * Phi;
-      const Eigen::MatrixXd Kc = Phi(active, Eigen::all).transpose() * Y(active, Eigen::all);
+      if (!have_active || active != Phi_active_rows) {
+        Phi_active_rows = active;
+        Phi_active = Phi(active, Eigen::all);
+        have_active = true;
+      }
+      const Eigen::MatrixXd Y = Eigen::MatrixXd(KG * Phi)(active, Eigen::all);
+      const Eigen::MatrixXd Kc = Phi_active.transpose() * Y;
       out.K = 0.5 * (Kc + Kc.transpose());
     }
     res.cases.push_back(std::move(out));

@@ -244,6 +244,30 @@ TEST(GeometricStiffnessCases, PinnedAngularAccelerationAboutThePinIsRelieved) {
   expect_definite(find_case(d, "omega_zz").K, +1, "pinned omega_zz (tension)");
 }
 
+// A tip mass offset along y: omega_xx (body force (0, y, z)) loads only the
+// mass, transversally, so the beam bends without axial force and K_G = 0
+// (beams carry axial prestress only), while the load is not zero. Every case
+// keeps the shape [NM,NM] and the set writes.
+TEST(GeometricStiffnessCases, LoadWithoutAxialForceGivesZero) {
+  fem::Model model = straight_beam(kElements);
+  model.masses.push_back(
+      {"tip mass", kElements, fem::point_mass_matrix(0.5, Mat3::Identity() * 1e-3, Vec3(0, 0.1, 0))});
+  ComponentSpec spec = beam_spec(kElements + 1, locked());
+  const ModeSetSpec set = mode_set("clamped", kModes, {{"root", fixed()}});
+  spec.mode_sets = {set};
+  const ModalData d = compute_mode_set(spec, model, fem::assemble(model), set).data;
+  for (const auto& c : d.geometric_stiffness) {
+    EXPECT_EQ(c.K.rows(), kModes) << c.name;
+    EXPECT_EQ(c.K.cols(), kModes) << c.name;
+  }
+  EXPECT_EQ(find_case(d, "omega_xx").K.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT(find_case(d, "omega_yy").K.cwiseAbs().maxCoeff(), 0.0);
+  const std::string file =
+      (fs::temp_directory_path() / ("fmbd-gs-mass-" + std::to_string(::getpid()) + ".h5")).string();
+  EXPECT_NO_THROW(write_modal_file(file, d));
+  std::remove(file.c_str());
+}
+
 // -------------------------------------------------------- the modal file
 
 class GeometricStiffnessFile : public ::testing::Test {
