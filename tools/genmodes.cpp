@@ -20,7 +20,9 @@
 
 namespace {
 
-constexpr const char* kGenerator = "fmbd genmodes 0.1.0";
+// 0.2.0: /geometric_stiffness load cases and rotary first- and second-order terms (issue 11);
+// files of an older generator are recomputed, not taken as up to date.
+constexpr const char* kGenerator = "fmbd genmodes 0.2.0";
 
 std::vector<double> to_vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 

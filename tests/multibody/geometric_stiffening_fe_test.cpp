@@ -8,6 +8,9 @@
 // rotation (x-y, lead-lag) and EI = 4 out of it (x-z, flapwise).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
+
 #include "multibody/linearize.hpp"
 #include "multibody/system.hpp"
 #include "rotating_beam_reference.hpp"
@@ -58,6 +61,7 @@ double nearest(const Eigen::VectorXd& v, double x) {
 TEST(GeometricStiffeningFe, RotatingFeCantileverMatchesTheReference) {
   const auto data = fe_cantilever();
   ASSERT_FALSE(data->geometric_stiffness.empty());
+  double worst = 0;
   for (double hub : {0.0, 1.0})
     for (double W : {0.0, 3.0, 6.0, 12.0}) {
       const mb::System sys = fe_rotor(data, W, hub);
@@ -70,10 +74,13 @@ TEST(GeometricStiffeningFe, RotatingFeCantileverMatchesTheReference) {
       const Eigen::VectorXd want_lag = rotbeam::frequencies(lag, W, rotbeam::Plane::LeadLag, 200);
       const Eigen::VectorXd want_flap = rotbeam::frequencies(flap, W, rotbeam::Plane::Flap, 200);
       for (int k = 0; k < 2; ++k) {
+        worst = std::max({worst, std::abs(nearest(got, want_lag(k)) / want_lag(k) - 1),
+                          std::abs(nearest(got, want_flap(k)) / want_flap(k) - 1)});
         EXPECT_NEAR(nearest(got, want_lag(k)) / want_lag(k), 1.0, kFrequencyTolerance)
             << "lead-lag mode " << k + 1 << ", Omega = " << W << ", hub " << hub;
         EXPECT_NEAR(nearest(got, want_flap(k)) / want_flap(k), 1.0, kFrequencyTolerance)
             << "flapwise mode " << k + 1 << ", Omega = " << W << ", hub " << hub;
       }
     }
+  std::cout << "largest relative frequency error " << worst << "\n";
 }

@@ -65,9 +65,12 @@ rotbeam::RotatingBeam reference_beam(const Rotor& r) {
   return b;
 }
 
+double worst_frequency_error = 0;  // printed by the tests, for the notes
+
 void expect_frequencies(const Rotor& r, double W, rotbeam::Plane plane, int count) {
   const Eigen::VectorXd got = engine_frequencies(rotor(r));
   const Eigen::VectorXd want = rotbeam::frequencies(reference_beam(r), W, plane, 200);
+  for (int k = 0; k < count; ++k) worst_frequency_error = std::max(worst_frequency_error, std::abs(got(k) / want(k) - 1));
   for (int k = 0; k < count; ++k)
     EXPECT_NEAR(got(k) / want(k), 1.0, kFrequencyTolerance)
         << "mode " << k + 1 << " at Omega = " << W << " (hub " << r.hub << ", tip mass " << r.tip_mass << "): engine "
@@ -91,6 +94,7 @@ TEST(GeometricStiffening, RotatingCantileverFrequenciesMatchTheRotatingBeamRefer
       lag.dir = 1;
       expect_frequencies(lag, W, rotbeam::Plane::LeadLag, 2);
     }
+  std::cout << "largest relative frequency error " << worst_frequency_error << "\n";
 }
 
 // The published table itself (Wright et al. 1982, first flapwise frequency at
@@ -133,6 +137,7 @@ TEST(GeometricStiffening, SpinningCantileverWithTipBodyIsStiffenedOnAuto) {
     const double start = mb::node_deflection(sys.bodies[b], 1, mb::eta(sys, x0.q, b)).u.norm();
     EXPECT_LT(peak, 3 * start) << "at " << W << " rad/s";
   }
+  std::cout << "largest relative frequency error " << worst_frequency_error << "\n";
 }
 
 // Without stiffening the same scene softens: the monitor names the body, the
