@@ -71,3 +71,57 @@ TEST(AutoTerms, ExplicitChoicesOverrideAuto) {
   EXPECT_TRUE(sys.bodies[0].second_order);
   EXPECT_THAT(sys.terms.text(), HasSubstr("(asked)"));
 }
+
+// First order without second order: I_q(eta) linear in eta turns indefinite
+// for slender bodies, so the scene that asks for it is warned, with the reason.
+TEST(AutoTerms, FirstOrderWithoutSecondOrderIsWarned) {
+  mb::SystemSpec spec;
+  mb::BodySpec b;
+  b.name = "beam";
+  b.data = beam_data(planar_modes(Bc::PinnedFree, 2), 1.0, 1.0, 1.0, 0.01);
+  b.first_order = mb::TermChoice::On;
+  b.second_order = mb::TermChoice::Off;
+  spec.bodies.push_back(b);
+  mb::JointSpec j;
+  j.name = "j";
+  j.rotation_axes = {Vec3::UnitZ()};
+  j.child_body = "beam";
+  spec.joints.push_back(j);
+  const mb::System sys = mb::build_system(spec);
+  ASSERT_EQ(sys.terms.warnings.size(), 1u);
+  EXPECT_THAT(sys.terms.warnings[0], HasSubstr("first-order terms without second-order ones"));
+  EXPECT_THAT(sys.terms.warnings[0], HasSubstr("indefinite"));
+  EXPECT_THAT(sys.terms.text(), HasSubstr("WARNING"));
+}
+
+// Guideline 3: with the rates known (a prescribed slow tumble about three axes)
+// the first-order terms are left out when (w_max / w_1)^2 is negligible, and
+// kept when the same motion is fast.
+TEST(AutoTerms, FirstOrderRuleWeighsTheRates) {
+  std::vector<BeamMode> m = {{Shape{Bc::Cantilever, beam_root(Bc::Cantilever, 1), 1.0}, 1},
+                             {Shape{Bc::Cantilever, beam_root(Bc::Cantilever, 1), 1.0}, 2}};
+  auto tumble = [&](double rate) {
+    mb::SystemSpec spec;
+    spec.horizon = 1.0;
+    mb::BodySpec b;
+    b.name = "beam";
+    b.data = beam_data(m, 1.0, 1.0, 1.0, 0.01);
+    spec.bodies.push_back(b);
+    mb::JointSpec j;
+    j.name = "euler";
+    j.rotation_axes = {Vec3::UnitZ(), Vec3::UnitY(), Vec3::UnitX()};
+    j.child_body = "beam";
+    j.prescribed = [rate](double t) {
+      const Eigen::Vector3d w(rate, 0.5 * rate, 0.7 * rate);
+      return mb::JointMotion{w * t, w, Eigen::Vector3d::Zero()};
+    };
+    spec.joints.push_back(j);
+    return mb::build_system(spec);
+  };
+  // w_1 = 1.875^2 = 3.52 rad/s for this beam: 1e-3 rad/s is slow, 3 rad/s is not.
+  const mb::System slow = tumble(1e-3), fast = tumble(3.0);
+  EXPECT_FALSE(slow.bodies[0].first_order) << slow.terms.text();
+  EXPECT_THAT(slow.terms.text(), HasSubstr("but slow"));
+  EXPECT_TRUE(fast.bodies[0].first_order) << fast.terms.text();
+  EXPECT_THAT(fast.terms.text(), HasSubstr("(w_max/w_1)^2"));
+}
