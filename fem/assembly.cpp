@@ -4,29 +4,15 @@
 
 #include "fem/beam_element.hpp"
 #include "fem/check.hpp"
+#include "fem/element_scatter.hpp"
 #include "fem/shell_element.hpp"
 
 namespace fmbd::fem {
 namespace {
 
-using Triplets = std::vector<Eigen::Triplet<double, int>>;
-
-// Scatters a dense element matrix over the 6-DOF blocks of its nodes.
-template <class Mat>
-void scatter(Triplets& out, const Mat& Ke, const int* nodes, int num_nodes) {
-  for (int a = 0; a < num_nodes; ++a)
-    for (int b = 0; b < num_nodes; ++b)
-      for (int i = 0; i < kDofsPerNode; ++i)
-        for (int j = 0; j < kDofsPerNode; ++j) {
-          const double v = Ke(kDofsPerNode * a + i, kDofsPerNode * b + j);
-          if (v != 0.0) out.emplace_back(kDofsPerNode * nodes[a] + i, kDofsPerNode * nodes[b] + j, v);
-        }
-}
-
-std::string element_where(const Model& model, const char* kind, long tag, int set) {
-  return msg(model.source.empty() ? "model" : model.source, ": ", kind, " element ", tag, " in set '",
-             set >= 0 && set < static_cast<int>(model.sets.size()) ? model.sets[set].name : "?", "': ");
-}
+using detail::element_where;
+using detail::scatter;
+using detail::Triplets;
 
 }  // namespace
 

@@ -5,30 +5,19 @@
 #include <Eigen/Dense>
 
 #include "fem/check.hpp"
+#include "fem/element_scatter.hpp"
 #include "fem/shell_common.hpp"
 #include "fem/shell_element.hpp"
 
 namespace fmbd::fem {
 namespace {
 
-using Triplets = std::vector<Eigen::Triplet<double, int>>;
+using detail::scatter;
+using detail::Triplets;
 
 // 3-point Gauss-Legendre on [0, 1]: exact for the quartic B^T B of a beam.
 constexpr double kGauss3x[3] = {0.11270166537925831148, 0.5, 0.88729833462074168852};
 constexpr double kGauss3w[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
-
-// Scatters a dense element matrix over the 6-DOF blocks of its nodes (the
-// layout of fem/assembly.cpp, whose scatter is internal to that file).
-template <class Mat>
-void scatter(Triplets& out, const Mat& Ke, const int* nodes, int num_nodes) {
-  for (int a = 0; a < num_nodes; ++a)
-    for (int b = 0; b < num_nodes; ++b)
-      for (int i = 0; i < kDofsPerNode; ++i)
-        for (int j = 0; j < kDofsPerNode; ++j) {
-          const double v = Ke(kDofsPerNode * a + i, kDofsPerNode * b + j);
-          if (v != 0.0) out.emplace_back(kDofsPerNode * nodes[a] + i, kDofsPerNode * nodes[b] + j, v);
-        }
-}
 
 Eigen::VectorXd element_dofs(const Eigen::VectorXd& u, const int* nodes, int n) {
   Eigen::VectorXd d(kDofsPerNode * n);
@@ -38,8 +27,7 @@ Eigen::VectorXd element_dofs(const Eigen::VectorXd& u, const int* nodes, int n) 
 }
 
 std::string element_where(const Model& model, const char* kind, long tag, int set) {
-  return msg(model.source.empty() ? "model" : model.source, ": geometric stiffness of ", kind, " element ", tag,
-             " in set '", set >= 0 && set < static_cast<int>(model.sets.size()) ? model.sets[set].name : "?", "': ");
+  return detail::element_where(model, std::string("geometric stiffness of ") + kind, tag, set);
 }
 
 // In-plane gradients (rows d/de1, d/de2) of the translation shape functions

@@ -81,6 +81,18 @@ inline void quadrature(double L, int panels, std::vector<double>& x, std::vector
 /// `angle` (rad; y -> (0, cos, sin), z -> (0, -sin, cos)): a basis of a repeated pair.
 struct BeamMode { Shape shape; int dir; double angle = 0; };
 
+/// 1 / sqrt(int rho psi_i^2 dx) of each mode over the quadrature (x, w).
+inline std::vector<double> mass_normalising_scales(const std::vector<BeamMode>& modes, double rho,
+                                                   const std::vector<double>& x, const std::vector<double>& w) {
+  std::vector<double> scale(modes.size());
+  for (size_t i = 0; i < modes.size(); ++i) {
+    double s = 0;
+    for (size_t k = 0; k < x.size(); ++k) s += w[k] * rho * std::pow(modes[i].shape.value(x[k]), 2);
+    scale[i] = 1 / std::sqrt(s);
+  }
+  return scale;
+}
+
 /// The modal data of a uniform beam along x with the given modes, each
 /// mass-normalised over the line mass. polar_inertia: rigid I_xx added (a
 /// section property; the modes carry no rotary terms). Interfaces: "q" at
@@ -91,13 +103,7 @@ inline std::shared_ptr<fmbd::modes::ModalData> beam_data(const std::vector<BeamM
   const int nm = static_cast<int>(modes.size());
   std::vector<double> x, w;
   quadrature(L, panels, x, w);
-  // normalisation
-  std::vector<double> scale(nm);
-  for (int i = 0; i < nm; ++i) {
-    double s = 0;
-    for (size_t k = 0; k < x.size(); ++k) s += w[k] * rho * std::pow(modes[i].shape.value(x[k]), 2);
-    scale[i] = 1 / std::sqrt(s);
-  }
+  const std::vector<double> scale = mass_normalising_scales(modes, rho, x, w);
   auto dir = [&](int i) {  // unit deflection direction
     Vector3d e = Vector3d::Zero();
     e(modes[i].dir) = 1;

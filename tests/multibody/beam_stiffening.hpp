@@ -22,12 +22,7 @@ inline void add_beam_geometric_stiffness(fmbd::modes::ModalData& d, const std::v
   const int nm = static_cast<int>(modes.size());
   std::vector<double> x, w;
   quadrature(L, panels, x, w);
-  std::vector<double> scale(nm);
-  for (int i = 0; i < nm; ++i) {
-    double s = 0;
-    for (size_t k = 0; k < x.size(); ++k) s += w[k] * rho * std::pow(modes[i].shape.value(x[k]), 2);
-    scale[i] = 1 / std::sqrt(s);
-  }
+  const std::vector<double> scale = mass_normalising_scales(modes, rho, x, w);
   auto slope = [&](int i, double xx) {
     Vector3d e = Vector3d::Zero();
     e(modes[i].dir) = 1;

@@ -12,6 +12,7 @@
 
 #include "multibody/linearize.hpp"
 #include "multibody/system.hpp"
+#include "stiff_cases.hpp"
 
 namespace mb = fmbd::multibody;
 using mb::Vec3;
@@ -66,13 +67,7 @@ TEST(DampingNormalisation, AugmentedSetRatioIsTheAssembledModesRatio) {
   clamp.type = mb::JointType::Locked;
   clamp.child_body = "link";
   spec.joints.push_back(clamp);
-  mb::JointSpec lock;
-  lock.name = "lock";
-  lock.type = mb::JointType::Locked;
-  lock.parent_body = "link";
-  lock.parent_interface = "tip";
-  lock.child_body = "tip_body";
-  spec.joints.push_back(lock);
+  spec.joints.push_back(stiffcases::locked_joint("lock", "link", "tip", "tip_body"));
   const mb::System sys = mb::build_system(spec);
   const mb::Linearization lin = mb::linearize(sys, mb::initial_state(sys));
   ASSERT_EQ(lin.M.rows(), 1);

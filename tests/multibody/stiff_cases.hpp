@@ -250,6 +250,18 @@ inline mb::PrescribedMotion constant_spin(double W) {
   };
 }
 
+/// A locked joint from `parent`'s interface `itf` to `child`.
+inline mb::JointSpec locked_joint(const std::string& name, const std::string& parent, const std::string& itf,
+                                  const std::string& child) {
+  mb::JointSpec j;
+  j.name = name;
+  j.type = mb::JointType::Locked;
+  j.parent_body = parent;
+  j.parent_interface = itf;
+  j.child_body = child;
+  return j;
+}
+
 inline mb::SystemSpec rotor_spec(const Rotor& r, double horizon = 0) {
   mb::SystemSpec spec;
   spec.horizon = horizon;
@@ -273,25 +285,13 @@ inline mb::SystemSpec rotor_spec(const Rotor& r, double horizon = 0) {
   spin.child_body = "hub";
   spin.prescribed = r.spin;
   spec.joints.push_back(spin);
-  mb::JointSpec root;
-  root.name = "root";
-  root.type = mb::JointType::Locked;
-  root.parent_body = "hub";
-  root.parent_interface = "rim";
-  root.child_body = "beam";
-  spec.joints.push_back(root);
+  spec.joints.push_back(locked_joint("root", "hub", "rim", "beam"));
   if (r.tip_mass > 0) {
     mb::BodySpec tip;
     tip.name = "tip_body";
     tip.data = mb::rigid_body_data("tip_body", r.tip_mass, Vec3::Zero(), 1e-9 * Eigen::Matrix3d::Identity());
     spec.bodies.push_back(tip);
-    mb::JointSpec lock;
-    lock.name = "tip_lock";
-    lock.type = mb::JointType::Locked;
-    lock.parent_body = "beam";
-    lock.parent_interface = "tip";
-    lock.child_body = "tip_body";
-    spec.joints.push_back(lock);
+    spec.joints.push_back(locked_joint("tip_lock", "beam", "tip", "tip_body"));
   }
   return spec;
 }
