@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "beam_modes.hpp"
 #include "multibody/system.hpp"
 
@@ -16,11 +18,14 @@ using testing::HasSubstr;
 
 namespace {
 
-mb::System beam_on(mb::JointType type, std::vector<BeamMode> modes) {
+mb::System beam_on(mb::JointType type, std::vector<BeamMode> modes, std::optional<mb::TermChoice> first = {},
+                   std::optional<mb::TermChoice> second = {}) {
   mb::SystemSpec spec;
   mb::BodySpec b;
   b.name = "beam";
   b.data = beam_data(modes, 1.0, 1.0, 1.0, 0.01);
+  b.first_order = first;
+  b.second_order = second;
   spec.bodies.push_back(b);
   mb::JointSpec j;
   j.name = "j";
@@ -54,19 +59,8 @@ TEST(AutoTerms, NonplanarRotationWithNonplanarModesKeepsFirstOrder) {
 }
 
 TEST(AutoTerms, ExplicitChoicesOverrideAuto) {
-  mb::SystemSpec spec;
-  mb::BodySpec b;
-  b.name = "beam";
-  b.data = beam_data(planar_modes(Bc::PinnedFree, 2), 1.0, 1.0, 1.0, 0.01);
-  b.first_order = mb::TermChoice::On;
-  b.second_order = mb::TermChoice::On;
-  spec.bodies.push_back(b);
-  mb::JointSpec j;
-  j.name = "j";
-  j.rotation_axes = {Vec3::UnitZ()};
-  j.child_body = "beam";
-  spec.joints.push_back(j);
-  const mb::System sys = mb::build_system(spec);
+  const mb::System sys =
+      beam_on(mb::JointType::Axes, planar_modes(Bc::PinnedFree, 2), mb::TermChoice::On, mb::TermChoice::On);
   EXPECT_TRUE(sys.bodies[0].first_order);
   EXPECT_TRUE(sys.bodies[0].second_order);
   EXPECT_THAT(sys.terms.text(), HasSubstr("(asked)"));
@@ -75,19 +69,8 @@ TEST(AutoTerms, ExplicitChoicesOverrideAuto) {
 // First order without second order: I_q(eta) linear in eta turns indefinite
 // for slender bodies, so the scene that asks for it is warned, with the reason.
 TEST(AutoTerms, FirstOrderWithoutSecondOrderIsWarned) {
-  mb::SystemSpec spec;
-  mb::BodySpec b;
-  b.name = "beam";
-  b.data = beam_data(planar_modes(Bc::PinnedFree, 2), 1.0, 1.0, 1.0, 0.01);
-  b.first_order = mb::TermChoice::On;
-  b.second_order = mb::TermChoice::Off;
-  spec.bodies.push_back(b);
-  mb::JointSpec j;
-  j.name = "j";
-  j.rotation_axes = {Vec3::UnitZ()};
-  j.child_body = "beam";
-  spec.joints.push_back(j);
-  const mb::System sys = mb::build_system(spec);
+  const mb::System sys =
+      beam_on(mb::JointType::Axes, planar_modes(Bc::PinnedFree, 2), mb::TermChoice::On, mb::TermChoice::Off);
   ASSERT_EQ(sys.terms.warnings.size(), 1u);
   EXPECT_THAT(sys.terms.warnings[0], HasSubstr("first-order terms without second-order ones"));
   EXPECT_THAT(sys.terms.warnings[0], HasSubstr("indefinite"));
