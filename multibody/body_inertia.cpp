@@ -25,6 +25,14 @@ Mat3 omega_dyadic(const BodyModel& b, const VectorXd& e1, const VectorXd& e2) {
   return D;
 }
 
+// A(eta) = ds/deta [3, NM]: alpha^T, plus the frame-acceleration cases' K_a eta rows.
+MatrixXd translational_coupling(const BodyModel& b, const VectorXd& e) {
+  MatrixXd A = b.alpha.transpose();
+  if (b.geometric_stiffness)
+    for (int a = 0; a < 3; ++a) A.row(a) += (b.KG_linear[a] * e).transpose();
+  return A;
+}
+
 }  // namespace
 
 int omega_pair_index(int a, int b) {
@@ -97,7 +105,7 @@ VectorXd kinetic_energy_gradient(const BodyModel& b, const VectorXd& e, const Ve
   const int nm = b.nm;
   if (nm == 0) return VectorXd();
   // d/deta_k of v.(w x s) = A_k . (v x w); the other terms per kept order.
-  VectorXd dT = body_inertia(b, e).A.transpose() * v.cross(w);
+  VectorXd dT = translational_coupling(b, e).transpose() * v.cross(w);
   if (b.first_order)
     for (int k = 0; k < nm; ++k) {
       dT(k) += w.dot(b.M[k] * w);  // 1/2 w.(M_k + M_k^T) w

@@ -134,10 +134,9 @@ void equations_of_motion(const System& sys, Workspace& ws, double t, const Vecto
     // gravity: the gradient of -g.(m p_WB + R_WB s(eta)), ds/deta = A
     if (sys.gravity_W.squaredNorm() > 0) {
       const Vec3 gB = ws.frames[i].R_WB.transpose() * sys.gravity_W;
-      const BodyInertia in = body_inertia(b, e);
       r.head<3>() += b.mass * gB;
-      r.segment<3>(3) += in.s.cross(gB);
-      if (nm > 0) r.tail(nm) += in.A.transpose() * gB;
+      r.segment<3>(3) += Vec3(Mb.block<3, 3>(3, 0) * gB);  // [s]x gB = s x gB
+      if (nm > 0) r.tail(nm) += Mb.block(6, 0, nm, 3) * gB;  // A^T gB
     }
     for (const NodeLoadModel& l : sys.node_loads)
       if (l.body == i) add_node_load(sys, ws, q, l, l.profile(t), r);
@@ -147,6 +146,15 @@ void equations_of_motion(const System& sys, Workspace& ws, double t, const Vecto
   for (const JointLoadModel& l : sys.joint_loads)
     ws.f.segment(sys.layout.u_joint[l.joint], sys.joints[l.joint].nv) += l.profile(t) * l.direction;
   ++ws.rhs_evaluations;
+}
+
+VectorXd free_dof_force(const System& sys, Workspace& ws, double t, const VectorXd& q, const VectorXd& u) {
+  equations_of_motion(sys, ws, t, q, u);
+  VectorXd F = ws.f;
+  for (size_t j = 0; j < sys.joints.size(); ++j)
+    if (sys.joints[j].prescribed)
+      F.noalias() -= ws.M.middleCols(sys.layout.u_joint[j], sys.joints[j].nv) * sys.joints[j].prescribed(t).vdot;
+  return F;
 }
 
 void forward_dynamics(const System& sys, Workspace& ws, double t, const VectorXd& q, const VectorXd& u,

@@ -23,6 +23,12 @@ void mass_matrix(const System& sys, Workspace& ws, double t, const VectorXd& q, 
 void equations_of_motion(const System& sys, Workspace& ws, double t, const VectorXd& q,
                          const VectorXd& u);
 
+/// F = f - M(q) u_dot_p [nv]: the generalized force left for the free DOFs once
+/// the prescribed joints take their accelerations u_dot_p at t (what
+/// forward_dynamics solves with; linearize and the effective stiffness
+/// differentiate it). Fills ws.M and ws.f like equations_of_motion.
+VectorXd free_dof_force(const System& sys, Workspace& ws, double t, const VectorXd& q, const VectorXd& u);
+
 /// u_dot [nv]: solves the free DOFs (Cholesky), prescribed DOFs take their
 /// accelerations. Throws NumericalError naming the time and the likely cause
 /// when M is not positive definite or the condition of diag(M)^-1/2 M diag(M)^-1/2

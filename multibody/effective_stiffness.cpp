@@ -27,10 +27,9 @@ MatrixXd effective_modal_stiffness(const System& sys, Workspace& ws, int b, doub
     const double h = kFiniteDifferenceStep * std::max(1.0, std::abs(q(qe + k)));
     qp(qe + k) += h;
     qm(qe + k) -= h;
-    equations_of_motion(sys, ws, t, qp, u);
-    const VectorXd fp = ws.f.segment(ue, nm);
-    equations_of_motion(sys, ws, t, qm, u);
-    K.col(k) = -(fp - ws.f.segment(ue, nm)) / (2 * h);
+    const VectorXd fp = free_dof_force(sys, ws, t, qp, u).segment(ue, nm);
+    const VectorXd fm = free_dof_force(sys, ws, t, qm, u).segment(ue, nm);
+    K.col(k) = -(fp - fm) / (2 * h);
     qp(qe + k) = qm(qe + k) = q(qe + k);
   }
   return 0.5 * (K + K.transpose());

@@ -2,7 +2,8 @@
 // The effective modal stiffness of a flexible body at a state, one home for
 // the auto rule of geometric stiffening (system.cpp), the validity monitor and
 // the reports:
-//   K_eff = -d f_eta / d eta   (f as in dynamics.hpp; velocities held, u_dot = 0)
+//   K_eff = -d F_eta / d eta   (F = f - M u_dot_p, dynamics.hpp's free_dof_force:
+//                               velocities and prescribed accelerations held, free u_dot = 0)
 // by central differences in the body's own eta, symmetrised. It holds the
 // elastic stiffness K, the softening of the second-order terms, that of the
 // outboard bodies riding the body's deformed nodes (their centrifugal and

@@ -66,24 +66,23 @@ Linearization linearize(const System& sys, const State& x_in, const std::vector<
   lin.M.resize(n, n);
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b) lin.M(a, b) = Mfull(lin.dofs[a], lin.dofs[b]);
-  // K = -df/dq and C = -df/du, central differences.
+  // K = -dF/dq and C = -dF/du, central differences, F = f - M(q) u_dot_p
+  // (dynamics.hpp): a prescribed acceleration of a frame loads the bodies it
+  // carries, and its dM/dq part stiffens or softens them.
+  auto force = [&](const VectorXd& q, const VectorXd& u) { return free_dof_force(sys, ws, x.t, q, u); };
   lin.K.resize(n, n);
   lin.C.resize(n, n);
   for (int b = 0; b < n; ++b) {
     const int d = lin.dofs[b];
     const double hq = kFiniteDifferenceStep;
-    equations_of_motion(sys, ws, x.t, perturb(sys, x.q, d, hq), x.u);
-    const VectorXd fp = ws.f;
-    equations_of_motion(sys, ws, x.t, perturb(sys, x.q, d, -hq), x.u);
-    const VectorXd fm = ws.f;
+    const VectorXd fp = force(perturb(sys, x.q, d, hq), x.u);
+    const VectorXd fm = force(perturb(sys, x.q, d, -hq), x.u);
     const double hu = kFiniteDifferenceStep * std::max(1.0, std::abs(x.u(d)));
     VectorXd up = x.u, um = x.u;
     up(d) += hu;
     um(d) -= hu;
-    equations_of_motion(sys, ws, x.t, x.q, up);
-    const VectorXd gp = ws.f;
-    equations_of_motion(sys, ws, x.t, x.q, um);
-    const VectorXd gm = ws.f;
+    const VectorXd gp = force(x.q, up);
+    const VectorXd gm = force(x.q, um);
     for (int a = 0; a < n; ++a) {
       lin.K(a, b) = -(fp(lin.dofs[a]) - fm(lin.dofs[a])) / (2 * hq);
       lin.C(a, b) = -(gp(lin.dofs[a]) - gm(lin.dofs[a])) / (2 * hu);
@@ -91,7 +90,8 @@ Linearization linearize(const System& sys, const State& x_in, const std::vector<
   }
   lin.method = msg("M exact; K = -df/dq and C = -df/du by central differences (step ", kFiniteDifferenceStep,
                    ", q in its tangent space), at the given state with prescribed joints at their values and rates there, held ",
-                   "(a steady spin: rotating-body frequencies directly); M(q) u_dot terms neglected (u_dot = 0 assumed)");
+                   "(a steady spin: rotating-body frequencies directly) and their accelerations applied; the free DOFs' M(q) u_dot "
+                   "terms neglected (u_dot = 0 assumed)");
   const double kn = lin.K.norm();
   lin.stiffness_asymmetry = kn > 0 ? (lin.K - lin.K.transpose()).norm() / kn : 0.0;
   if (n > 0) {

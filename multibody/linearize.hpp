@@ -2,8 +2,10 @@
 // Linearisation about a state (issue 5 item 5; paper Eq. 32):
 //   M du_dot + C du + K dq = B w
 // over the free velocity DOFs, dq in the tangent space of q (quaternions by
-// a small rotation vector in M axes). M is exact (mass_matrix); K = -df/dq
-// and C = -df/du by central finite differences of the generalized forces f
+// a small rotation vector in M axes). M is exact (mass_matrix); K = -dF/dq
+// and C = -dF/du by central finite differences of the generalized forces
+// F = f - M(q) u_dot_p left for the free DOFs once prescribed joints take
+// their accelerations u_dot_p (their values and rates held at the state's t)
 // (step kFiniteDifferenceStep scaled by max(1, |q_i|)), stated in `method`.
 // Frequencies from K phi = omega^2 M phi (K symmetrised; its asymmetry is
 // reported), modes mass-normalised (Phi^T M Phi = I), influence = Phi^T B.

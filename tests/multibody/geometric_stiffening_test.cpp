@@ -270,3 +270,40 @@ TEST(GeometricStiffening, SpinningBodyConservesEnergyAndMomentum) {
   EXPECT_LT(dH, kConservationTolerance);
   std::cout << "energy drift " << dE << ", angular momentum drift " << dH << " over 10 s\n";
 }
+
+// Gravity stiffens through the potential, a frame acceleration through the
+// inertia terms: two routes through the engine that the equivalence principle
+// says must agree. A cantilever hanging in gravity g along +x (the tension
+// rho g (L - x) raises its frequencies) against the same cantilever without
+// gravity, its clamp accelerating at -g along x on a prescribed slider.
+TEST(GeometricStiffening, HangingBeamEqualsTheAcceleratedOne) {
+  const double g = 5.0;
+  const auto modes = cantilever(6, 1, 1.0);
+  auto model = [&](bool gravity) {
+    mb::SystemSpec spec;
+    if (gravity) spec.gravity_W = Vec3(g, 0, 0);
+    mb::BodySpec beam;
+    beam.name = "beam";
+    beam.data = stiffened_beam(modes, 1.0, 1.0, 1.0);
+    beam.geometric_stiffness = mb::TermChoice::On;
+    spec.bodies.push_back(beam);
+    mb::JointSpec j;
+    j.name = "clamp";
+    j.child_body = "beam";
+    if (gravity) {
+      j.type = mb::JointType::Locked;
+    } else {
+      j.translation_axes = {Vec3::UnitX()};
+      j.prescribed = [g](double t) {
+        return mb::JointMotion{Eigen::VectorXd::Constant(1, -0.5 * g * t * t), Eigen::VectorXd::Constant(1, -g * t),
+                               Eigen::VectorXd::Constant(1, -g)};
+      };
+    }
+    spec.joints.push_back(j);
+    return mb::build_system(spec);
+  };
+  const Eigen::VectorXd hanging = engine_frequencies(model(true)), accelerated = engine_frequencies(model(false));
+  const double w1 = std::pow(beam_root(Bc::Cantilever, 1), 2);
+  EXPECT_GT(hanging(0), w1 * (1 + 1e-3));  // stiffened by the tension
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(accelerated(k) / hanging(k), 1.0, 1e-7) << "mode " << k + 1;
+}
