@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "fem/check.hpp"
+#include "multibody/articulated_body.hpp"
 #include "multibody/body_inertia.hpp"
 #include "multibody/kinematics.hpp"
 
@@ -99,6 +100,43 @@ void mass_matrix(const System& sys, Workspace& ws, double t, const VectorXd& q, 
   }
 }
 
+// r_b of dynamics.hpp, declared in articulated_body.hpp: the one formula both algorithms use.
+VectorXd body_residual(const System& sys, const Workspace& ws, double t, const VectorXd& q, int i,
+                       const MatrixXd& Mb) {
+  const BodyModel& b = sys.bodies[i];
+  const int nm = b.nm;
+  const VectorXd e = eta(sys, q, i);
+  const VectorXd& x = ws.x[i];
+  const Vec3 v = x.head<3>(), w = x.segment<3>(3);
+  const VectorXd ed = x.tail(nm);
+  const VectorXd p = Mb * x;
+  const Vec3 pv = p.head<3>(), pw = p.segment<3>(3);
+  VectorXd r = VectorXd::Zero(6 + nm);  // F_b - (E_b without M_b x_dot's J u_dot part)
+  // Mdot_b x (body_inertia.hpp: s_dot = A eta_dot)
+  const BodyInertiaRate rate = body_inertia_rate(b, e, ed);
+  VectorXd Mdx = VectorXd::Zero(6 + nm);
+  Mdx.head<3>() = w.cross(rate.s) + rate.A * ed;
+  Mdx.segment<3>(3) = rate.s.cross(v) + rate.I * w + rate.H * ed;
+  if (nm > 0) Mdx.tail(nm) = rate.A.transpose() * v + rate.H.transpose() * w;
+  r -= Mb * ws.Jdot_u[i] + Mdx;
+  // gyroscopic (Hamel) terms
+  r.head<3>() -= w.cross(pv);
+  r.segment<3>(3) -= w.cross(pw) + v.cross(pv);
+  // dT/deta, elastic and damping forces
+  if (nm > 0) r.tail(nm) += kinetic_energy_gradient(b, e, v, w, ed) - b.K * e - b.D * ed;
+  // gravity: the gradient of -g.(m p_WB + R_WB s(eta)), ds/deta = A
+  if (sys.gravity_W.squaredNorm() > 0) {
+    const Vec3 gB = ws.frames[i].R_WB.transpose() * sys.gravity_W;
+    const BodyInertia in = body_inertia(b, e);
+    r.head<3>() += b.mass * gB;
+    r.segment<3>(3) += in.s.cross(gB);
+    if (nm > 0) r.tail(nm) += in.A.transpose() * gB;
+  }
+  for (const NodeLoadModel& l : sys.node_loads)
+    if (l.body == i) add_node_load(sys, ws, q, l, l.profile(t), r);
+  return r;
+}
+
 void equations_of_motion(const System& sys, Workspace& ws, double t, const VectorXd& q_in,
                          const VectorXd& u_in) {
   update_kinematics(sys, ws, t, q_in, u_in, true);
@@ -109,38 +147,8 @@ void equations_of_motion(const System& sys, Workspace& ws, double t, const Vecto
   ws.f.setZero(nv);
   for (size_t ib = 0; ib < sys.bodies.size(); ++ib) {
     const int i = static_cast<int>(ib);
-    const BodyModel& b = sys.bodies[i];
-    const int nm = b.nm;
-    const VectorXd e = eta(sys, q, i);
-    const MatrixXd Mb = body_mass_matrix(b, e);
-    const VectorXd& x = ws.x[i];
-    const Vec3 v = x.head<3>(), w = x.segment<3>(3);
-    const VectorXd ed = x.tail(nm);
-    const VectorXd p = Mb * x;
-    const Vec3 pv = p.head<3>(), pw = p.segment<3>(3);
-    VectorXd r = VectorXd::Zero(6 + nm);  // F_b - (E_b without M_b x_dot's J u_dot part)
-    // Mdot_b x (body_inertia.hpp: s_dot = A eta_dot)
-    const BodyInertiaRate rate = body_inertia_rate(b, e, ed);
-    VectorXd Mdx = VectorXd::Zero(6 + nm);
-    Mdx.head<3>() = w.cross(rate.s) + rate.A * ed;
-    Mdx.segment<3>(3) = rate.s.cross(v) + rate.I * w + rate.H * ed;
-    if (nm > 0) Mdx.tail(nm) = rate.A.transpose() * v + rate.H.transpose() * w;
-    r -= Mb * ws.Jdot_u[i] + Mdx;
-    // gyroscopic (Hamel) terms
-    r.head<3>() -= w.cross(pv);
-    r.segment<3>(3) -= w.cross(pw) + v.cross(pv);
-    // dT/deta, elastic and damping forces
-    if (nm > 0) r.tail(nm) += kinetic_energy_gradient(b, e, v, w, ed) - b.K * e - b.D * ed;
-    // gravity: the gradient of -g.(m p_WB + R_WB s(eta)), ds/deta = A
-    if (sys.gravity_W.squaredNorm() > 0) {
-      const Vec3 gB = ws.frames[i].R_WB.transpose() * sys.gravity_W;
-      const BodyInertia in = body_inertia(b, e);
-      r.head<3>() += b.mass * gB;
-      r.segment<3>(3) += in.s.cross(gB);
-      if (nm > 0) r.tail(nm) += in.A.transpose() * gB;
-    }
-    for (const NodeLoadModel& l : sys.node_loads)
-      if (l.body == i) add_node_load(sys, ws, q, l, l.profile(t), r);
+    const MatrixXd Mb = body_mass_matrix(sys.bodies[i], eta(sys, q, i));
+    const VectorXd r = body_residual(sys, ws, t, q, i, Mb);
     ws.M.noalias() += ws.J[i].transpose() * Mb * ws.J[i];
     ws.f.noalias() += ws.J[i].transpose() * r;
   }
@@ -151,6 +159,8 @@ void equations_of_motion(const System& sys, Workspace& ws, double t, const Vecto
 
 void forward_dynamics(const System& sys, Workspace& ws, double t, const VectorXd& q, const VectorXd& u,
                       VectorXd& u_dot) {
+  // the order-n recursion solves the same equations (articulated_body.hpp); this one stays the reference
+  if (sys.dynamics == DynamicsAlgorithm::Articulated) return articulated_forward_dynamics(sys, ws, t, q, u, u_dot);
   if (!q.allFinite() || !u.allFinite())
     throw NumericalError(msg("t = ", t, ": the state holds NaN or Inf (the integration diverged)"));
   equations_of_motion(sys, ws, t, q, u);

@@ -726,7 +726,7 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
   }
   if (!root.IsMap()) throw InputError(msg(name, ": expected a map of scene fields at the top"));
   rd.only(root, "scene", {"description", "units", "gravity", "terms", "bodies", "joints", "loads", "integrator", "t_end",
-                          "output", "linearize"});
+                          "output", "linearize", "dynamics"});
   Scene sc;
   sc.path = name;
   sc.units = rd.text(rd.required(root, "units", "scene"), "units");
@@ -738,6 +738,18 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
       sc.spec.geometric_stiffness = rd.term(root["terms"]["geometric_stiffness"], "terms: geometric_stiffness");
     if (root["terms"]["first_order"]) sc.spec.first_order = rd.term(root["terms"]["first_order"], "terms: first_order");
     if (root["terms"]["second_order"]) sc.spec.second_order = rd.term(root["terms"]["second_order"], "terms: second_order");
+  }
+
+  if (root["dynamics"]) {
+    const YAML::Node dn = root["dynamics"];
+    if (!dn.IsMap()) rd.fail(dn, "dynamics: expected a map with the field algorithm, found " + Reader::found(dn));
+    rd.only(dn, "dynamics", {"algorithm"});
+    if (dn["algorithm"]) {
+      const std::string a = rd.text(dn["algorithm"], "dynamics: algorithm");
+      if (a == "articulated") sc.spec.dynamics = DynamicsAlgorithm::Articulated;
+      else if (a == "composite") sc.spec.dynamics = DynamicsAlgorithm::Composite;
+      else rd.fail(dn["algorithm"], msg("dynamics: algorithm: expected articulated or composite, found '", a, "'"));
+    }
   }
 
   // bodies

@@ -556,6 +556,7 @@ System build_system(const SystemSpec& spec) {
   System sys;
   sys.units = spec.units;
   sys.gravity_W = spec.gravity_W;
+  sys.dynamics = spec.dynamics;
   require_finite(spec.gravity_W, "gravity");
   for (int i : order) sys.bodies.push_back(make_body(spec.bodies[i], spec.units));
   // Joints in tree order.

@@ -123,6 +123,11 @@ struct NodeLoadSpec {
   Profile profile;
 };
 
+/// How forward_dynamics solves M u_dot = f: Composite assembles M = sum J_b^T M_b J_b
+/// and factorises it (dynamics.hpp, the reference); Articulated runs the
+/// order-n articulated-body recursion (articulated_body.hpp), the same accelerations.
+enum class DynamicsAlgorithm { Composite, Articulated };
+
 struct SystemSpec {
   std::vector<BodySpec> bodies;
   std::vector<JointSpec> joints;  ///< exactly one per body (its inboard joint)
@@ -139,6 +144,7 @@ struct SystemSpec {
   /// at the prescribed joint rates over [0, horizon]. 0 = the initial state only.
   double horizon = 0;
   std::string units;                           ///< when set, every modal file must match
+  DynamicsAlgorithm dynamics = DynamicsAlgorithm::Composite;
 };
 
 // ------------------------------------------------------------------ the model
@@ -271,6 +277,7 @@ struct System {
   TermReport terms;
   std::string units;
   VectorXd initial_q, initial_u;   ///< from the description's q0/u0/eta0/eta_dot0
+  DynamicsAlgorithm dynamics = DynamicsAlgorithm::Composite;
   int body_index(const std::string& name) const;   ///< -1 when absent
   int joint_index(const std::string& name) const;  ///< -1 when absent
   int nq() const { return layout.nq; }

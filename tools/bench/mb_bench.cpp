@@ -7,6 +7,11 @@
 //                           revolute joints about z, y, z, ... (spatial motion)
 // terms: 0 zeroth order only, 1 with the first-order terms (M_i, Y_ik),
 // 2 with the first- and second-order terms (also P_ik).
+//   BM_AlgorithmModes/NM/algorithm, BM_AlgorithmChain/NB/algorithm
+//                           the same models with every term, solved by the
+//                           composite formulation (algorithm 0, the one above)
+//                           or the articulated-body recursion (1,
+//                           multibody/articulated_body.hpp)
 // Counters: nv (velocity DOFs). The state has every modal coordinate 1e-3 and
 // joint angles 0.3 rad so that no term is multiplied by zero.
 //
@@ -116,8 +121,10 @@ std::shared_ptr<fmbd::modes::ModalData> lumped_body(int nm, const std::string& n
 mb::TermChoice on(bool b) { return b ? mb::TermChoice::On : mb::TermChoice::Off; }
 
 // A chain of nb bodies with nm modes each; joint k about z (k even) or y (k odd).
-mb::System chain(int nb, int nm, int terms) {
+mb::System chain(int nb, int nm, int terms,
+                 mb::DynamicsAlgorithm algorithm = mb::DynamicsAlgorithm::Composite) {
   mb::SystemSpec spec;
+  spec.dynamics = algorithm;
   spec.units = "SI";
   spec.first_order = on(terms >= 1);
   spec.second_order = on(terms >= 2);
@@ -177,6 +184,28 @@ void BM_RhsChain(benchmark::State& st) {
 BENCHMARK(BM_RhsChain)
     ->ArgNames({"NB", "terms"})
     ->ArgsProduct({{1, 2, 4, 8, 16}, {0, 1, 2}})
+    ->Unit(benchmark::kMicrosecond);
+
+mb::DynamicsAlgorithm algorithm(int64_t a) {
+  return a == 0 ? mb::DynamicsAlgorithm::Composite : mb::DynamicsAlgorithm::Articulated;
+}
+
+void BM_AlgorithmModes(benchmark::State& st) {
+  const mb::System sys = chain(1, static_cast<int>(st.range(0)), 2, algorithm(st.range(1)));
+  run_rhs(st, sys);
+}
+BENCHMARK(BM_AlgorithmModes)
+    ->ArgNames({"NM", "algorithm"})
+    ->ArgsProduct({{5, 50}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_AlgorithmChain(benchmark::State& st) {
+  const mb::System sys = chain(static_cast<int>(st.range(0)), kChainModes, 2, algorithm(st.range(1)));
+  run_rhs(st, sys);
+}
+BENCHMARK(BM_AlgorithmChain)
+    ->ArgNames({"NB", "algorithm"})
+    ->ArgsProduct({{8, 16}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
