@@ -31,8 +31,8 @@ def main():
     for ax, case in zip(axes[:, 0], cases):
         c = summary["cases"][case]
         on = c["first_order_on"]
-        ax.plot(t, data[:, col[case + ":on"]] * 12, color="tab:blue", lw=1.2, label="zeroth + first order")
-        ax.plot(t, data[:, col[case + ":off"]] * 12, color="tab:red", lw=1.0, ls="--", label="zeroth order")
+        ax.plot(t, data[:, col[case + ":on"]] * 12, color="tab:blue", lw=1.2, label="first-order terms on")
+        ax.plot(t, data[:, col[case + ":off"]] * 12, color="tab:red", lw=1.0, ls="--", label="first-order terms off")
         ax.set_title(f"{case} torques: base turns {on['base_turn_deg']:.0f} deg, elbow {on['elbow_max_deg']:.0f} deg; "
                      f"relative RMS difference {c['relative_rms_difference']:.3g} "
                      f"(noise {c['noise_floor']:.1g})", fontsize=9)
@@ -40,7 +40,10 @@ def main():
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8, loc="upper left")
     axes[-1, 0].set_xlabel("time [s]")
-    fig.suptitle(f"SRMS Example 2, with and without first-order modal terms (cut {summary['cut_hz']:g} Hz)", fontsize=10)
+    stiff = summary.get("geometric_stiffness", "auto")
+    both = ", both with second-order terms and geometric stiffening" if stiff == "on" else ""
+    fig.suptitle(f"SRMS Example 2, with and without first-order modal terms (cut {summary['cut_hz']:g} Hz{both})",
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=110, format="png")
 
