@@ -63,6 +63,10 @@ endif()
 
 # SRMS Example 2, the first-order study, on the beam models (issue 6 item 5),
 # and first_order_study's bad input (exit status, message, nothing written).
+# spinning_cantilever_test runs genmodes and mbrun on the shipped scene (issue 11).
+if(TARGET spinning_cantilever_test AND TARGET mbrun)
+  add_dependencies(spinning_cantilever_test genmodes mbrun)
+endif()
 if(TARGET first_order_study_test AND TARGET first_order_study)
   add_dependencies(first_order_study_test genmodes first_order_study)
   target_compile_definitions(first_order_study_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>"
