@@ -15,6 +15,7 @@
 
 #include "fem/check.hpp"
 #include "multibody/dynamics.hpp"
+#include "multibody/generalized_alpha.hpp"
 #include "multibody/linearize.hpp"
 #include "multibody/rhs_jacobian.hpp"
 
@@ -120,14 +121,16 @@ const char* method_name(Method m) {
     case Method::ArkodeErk: return "arkode-erk";
     case Method::FixedErk: return "fixed-erk";
     case Method::FixedDirk: return "fixed-dirk";
+    case Method::GeneralizedAlpha: return "generalized-alpha";
   }
   return "?";
 }
 
 Method method_from_name(const std::string& n) {
-  for (Method m : {Method::CvodeBdf, Method::ArkodeErk, Method::FixedErk, Method::FixedDirk})
+  for (Method m : {Method::CvodeBdf, Method::ArkodeErk, Method::FixedErk, Method::FixedDirk, Method::GeneralizedAlpha})
     if (n == method_name(m)) return m;
-  throw InputError(msg("integrator: expected one of cvode-bdf, arkode-erk, fixed-erk, fixed-dirk, found '", n, "'"));
+  throw InputError(msg("integrator: expected one of cvode-bdf, arkode-erk, fixed-erk, fixed-dirk, generalized-alpha, ",
+                       "found '", n, "'"));
 }
 
 const char* jacobian_name(Jacobian j) {
@@ -142,15 +145,20 @@ Jacobian jacobian_from_name(const std::string& n) {
 
 RunResult integrate(const System& sys, const State& x0, double t_end, const IntegratorOptions& opt,
                     const std::vector<double>& sample_times, const SampleCallback& on_sample) {
-  const bool fixed = opt.method == Method::FixedErk || opt.method == Method::FixedDirk;
+  const bool galpha = opt.method == Method::GeneralizedAlpha;
+  const bool fixed = opt.method == Method::FixedErk || opt.method == Method::FixedDirk || galpha;
   if (fixed && !(opt.step > 0)) throw InputError(msg("integrator ", method_name(opt.method), ": expected step > 0"));
-  if (!fixed && !(opt.rtol > 0 && opt.atol > 0))
+  if ((!fixed || galpha) && !(opt.rtol > 0 && opt.atol > 0))
     throw InputError(msg("integrator ", method_name(opt.method), ": expected rtol > 0 and atol > 0, found ", opt.rtol,
                          ", ", opt.atol));
   if (!(t_end >= x0.t)) throw InputError(msg("integrator: t_end ", t_end, " before t0 ", x0.t));
   if (x0.q.size() != sys.nq() || x0.u.size() != sys.nv())
     throw InputError(msg("integrator: state sizes (", x0.q.size(), ", ", x0.u.size(), "), expected (", sys.nq(), ", ",
                          sys.nv(), ")"));
+  if (galpha) {
+    generalized_alpha_parameters(opt.rho_inf);  // checks rho_inf before any work
+    return integrate_generalized_alpha(sys, x0, t_end, opt, sample_times, on_sample);
+  }
   Context c(sys);
   Sundials S;
   const int n = sys.nq() + sys.nv();

@@ -6,6 +6,15 @@
 //   FixedErk   ARKODE explicit Runge-Kutta with a fixed step (`step`, `order`)
 //   FixedDirk  ARKODE diagonally implicit Runge-Kutta, fixed step (`order` 2..5,
 //              default 2), Newton with the dense solver: the fixed-step implicit option
+//   GeneralizedAlpha  generalized-alpha (Chung-Hulbert; Arnold-Bruls form for
+//              q_dot = G(q) u), fixed `step`, second order and A-stable for every
+//              `rho_inf` in [0, 1] (default 0.9), the spectral radius at h omega -> inf:
+//              1 = no numerical damping (the trapezoidal rule), 0 = the highest
+//              frequencies annihilated in one step; at h omega << 1 the loss per
+//              step is O((h omega)^4) (numerical damping ratio O((h omega)^3)).
+//              Quaternions are advanced on the manifold.
+//              Modified Newton with the same Jacobian choice, kept over steps;
+//              its test uses rtol and atol. Scheme and iteration: generalized_alpha.hpp.
 // Newton Jacobian of the implicit methods (`jacobian`):
 //   Modal               (default) differences over the joint columns only and
 //                       -M^-1 K, -M^-1 D analytic over the modal columns
@@ -21,7 +30,7 @@
 // cantilever modes: 921 -> 32344 steps), at order 2 it does not (2774 -> 4010;
 // modal Jacobian; the difference quotient's, in stiff-report.md, are within 3%;
 // tests/multibody/stiff_cantilever_modes_test.cpp).
-// Error control on rtol and atol (adaptive ones). Quaternions are normalised
+// Error control on rtol and atol (adaptive ones; generalized-alpha's Newton test). Quaternions are normalised
 // at every output. A numerical failure (singular mass matrix, NaN) stops the
 // run: the result says when, why and holds the last good state.
 #include <functional>
@@ -32,7 +41,7 @@
 
 namespace fmbd::multibody {
 
-enum class Method { CvodeBdf, ArkodeErk, FixedErk, FixedDirk };
+enum class Method { CvodeBdf, ArkodeErk, FixedErk, FixedDirk, GeneralizedAlpha };
 enum class Jacobian { Modal, DifferenceQuotient };
 
 struct IntegratorOptions {
@@ -47,6 +56,7 @@ struct IntegratorOptions {
   /// Step exactly to every sample time (the outputs carry the integrator's
   /// accuracy); false = interpolate (cheaper for dense sampling, lower order).
   bool land_on_outputs = true;
+  double rho_inf = 0.9;  ///< GeneralizedAlpha: spectral radius at infinite step, in [0, 1]
 };
 
 struct IntegratorStats {
@@ -73,7 +83,7 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
                     const std::vector<double>& sample_times = {}, const SampleCallback& on_sample = {});
 
 const char* method_name(Method m);
-/// "cvode-bdf", "arkode-erk", "fixed-erk", "fixed-dirk"; throws InputError otherwise.
+/// "cvode-bdf", "arkode-erk", "fixed-erk", "fixed-dirk", "generalized-alpha"; throws InputError otherwise.
 Method method_from_name(const std::string& name);
 const char* jacobian_name(Jacobian j);
 /// "modal", "difference-quotient"; throws InputError otherwise.

@@ -15,6 +15,7 @@
 #include "fem/check.hpp"
 #include "modes/modal_file.hpp"
 #include "modes/mode_cut.hpp"
+#include "multibody/generalized_alpha.hpp"
 
 namespace fmbd::multibody {
 namespace {
@@ -787,7 +788,8 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
   // integrator
   if (root["integrator"]) {
     const YAML::Node in = root["integrator"];
-    rd.only(in, "integrator", {"method", "rtol", "atol", "step", "max_step", "order", "max_steps", "jacobian"});
+    rd.only(in, "integrator",
+            {"method", "rtol", "atol", "step", "max_step", "order", "max_steps", "jacobian", "rho_inf"});
     if (in["method"]) {
       try {
         sc.integrator.method = method_from_name(rd.text(in["method"], "integrator: method"));
@@ -800,10 +802,11 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
     if (in["step"]) sc.integrator.step = rd.positive(in["step"], "integrator: step");
     if (in["max_step"]) sc.integrator.max_step = rd.positive(in["max_step"], "integrator: max_step");
     if (in["order"]) {
-      // The orders SUNDIALS provides: CVODE BDF 1..5, ARKODE ERK tables 2..8, DIRK 2..5.
+      // The orders SUNDIALS provides: CVODE BDF 1..5, ARKODE ERK tables 2..8, DIRK 2..5; generalized-alpha is 2.
       const long order = rd.integer(in["order"], "integrator: order");
       const Method m = sc.integrator.method;
-      const long lo = m == Method::CvodeBdf ? 1 : 2, hi = m == Method::CvodeBdf || m == Method::FixedDirk ? 5 : 8;
+      const long lo = m == Method::CvodeBdf ? 1 : 2,
+                 hi = m == Method::GeneralizedAlpha ? 2 : m == Method::CvodeBdf || m == Method::FixedDirk ? 5 : 8;
       if (order < lo || order > hi)
         rd.fail(in["order"], msg("integrator: order: ", method_name(m), " takes an order from ", lo, " to ", hi,
                                  ", found ", order));
@@ -816,9 +819,21 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
         rd.fail(in["jacobian"], e.what());
       }
       const Method m = sc.integrator.method;
-      if (m != Method::CvodeBdf && m != Method::FixedDirk)
+      if (m != Method::CvodeBdf && m != Method::FixedDirk && m != Method::GeneralizedAlpha)
         rd.fail(in["jacobian"], msg("integrator: jacobian: ", method_name(m),
-                                    " is explicit and uses no Jacobian (only cvode-bdf and fixed-dirk do)"));
+                                    " is explicit and uses no Jacobian (only cvode-bdf, fixed-dirk and "
+                                    "generalized-alpha do)"));
+    }
+    if (in["rho_inf"]) {
+      if (sc.integrator.method != Method::GeneralizedAlpha)
+        rd.fail(in["rho_inf"], msg("integrator: rho_inf: only generalized-alpha takes rho_inf (method is ",
+                                   method_name(sc.integrator.method), ")"));
+      sc.integrator.rho_inf = rd.number(in["rho_inf"], "integrator: rho_inf");
+      try {
+        generalized_alpha_parameters(sc.integrator.rho_inf);
+      } catch (const InputError& e) {
+        rd.fail(in["rho_inf"], e.what());
+      }
     }
     if (in["max_steps"]) sc.integrator.max_steps = rd.integer(in["max_steps"], "integrator: max_steps");
     if (sc.integrator.max_steps <= 0) rd.fail(in["max_steps"], "integrator: max_steps: expected a positive count");

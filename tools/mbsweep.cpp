@@ -34,6 +34,7 @@
 //   integrators:
 //     - {method: cvode-bdf, rtol: [1e-4, 1e-6, 1e-8]}     # atol: scalar, list, or scaled from the scene's
 //     - {method: fixed-erk, step: [1e-3, 5e-4], order: 4}
+//     - {method: generalized-alpha, step: [1e-3, 5e-4], rho_inf: [0.8, 0.5]}  # each rho_inf a method
 //   variants:                             # none: the scene as it is
 //     - name: cantilever
 //       bodies: {beam: {modal_file: planar_beam.cantilever.h5}}  # any scene body fields
@@ -121,12 +122,19 @@ struct Where {
   }
 };
 
+// The method's name, with rho_inf for generalized-alpha: runs that differ in it
+// are different methods in the tables and the plot.
+std::string method_text(const mb::IntegratorOptions& o) {
+  return o.method == mb::Method::GeneralizedAlpha ? msg(mb::method_name(o.method), " rho_inf=", o.rho_inf)
+                                                  : std::string(mb::method_name(o.method));
+}
+
 struct IntegratorSetting {
   mb::IntegratorOptions opt;
   bool fixed = false;
   double tightness = 0;  // rtol or step: smaller is tighter
   std::string label() const {
-    return fixed ? msg(mb::method_name(opt.method), " h=", opt.step) : msg(mb::method_name(opt.method), " rtol=", opt.rtol);
+    return fixed ? msg(method_text(opt), " h=", opt.step) : msg(method_text(opt), " rtol=", opt.rtol);
   }
 };
 
@@ -167,7 +175,7 @@ std::string term_text(const Where& w, const YAML::Node& n, const std::string& wh
 
 std::vector<IntegratorSetting> parse_integrator(const Where& w, const YAML::Node& n, const std::string& what,
                                                 const mb::IntegratorOptions& base) {
-  w.only(n, what, {"method", "rtol", "atol", "step", "order", "max_step", "max_steps"});
+  w.only(n, what, {"method", "rtol", "atol", "step", "order", "max_step", "max_steps", "rho_inf"});
   if (!n["method"]) w.fail(n, what + ": missing field 'method'");
   mb::IntegratorOptions o = base;
   try {
@@ -178,17 +186,31 @@ std::vector<IntegratorSetting> parse_integrator(const Where& w, const YAML::Node
   if (n["order"]) o.order = static_cast<int>(w.positive(n["order"], what + ".order"));
   if (n["max_step"]) o.max_step = w.positive(n["max_step"], what + ".max_step");
   if (n["max_steps"]) o.max_steps = static_cast<long>(w.positive(n["max_steps"], what + ".max_steps"));
-  const bool fixed = o.method == mb::Method::FixedErk || o.method == mb::Method::FixedDirk;
+  const bool galpha = o.method == mb::Method::GeneralizedAlpha;
+  const bool fixed = o.method == mb::Method::FixedErk || o.method == mb::Method::FixedDirk || galpha;
+  // generalized-alpha: rho_inf a value or a list, each crossed with every step
+  std::vector<double> rhos = {o.rho_inf};
+  if (n["rho_inf"]) {
+    if (!galpha) w.fail(n["rho_inf"], what + ": rho_inf is for generalized-alpha only");
+    rhos.clear();
+    for (const auto& r : w.list(n["rho_inf"], what + ".rho_inf")) {
+      const double v = w.number(r, what + ".rho_inf");
+      if (!(v >= 0 && v <= 1)) w.fail(r, msg(what, ".rho_inf: expected a number in [0, 1], found ", v));
+      rhos.push_back(v);
+    }
+  }
   std::vector<IntegratorSetting> out;
   if (fixed) {
     if (!n["step"]) w.fail(n, what + ": a fixed-step method needs 'step' (a value or a list)");
     if (n["rtol"]) w.fail(n["rtol"], what + ": rtol has no meaning for a fixed-step method; give 'step'");
-    for (const auto& s : w.list(n["step"], what + ".step")) {
-      IntegratorSetting is{o, true, 0};
-      is.opt.step = w.positive(s, what + ".step");
-      is.tightness = is.opt.step;
-      out.push_back(is);
-    }
+    for (double rho : rhos)
+      for (const auto& s : w.list(n["step"], what + ".step")) {
+        IntegratorSetting is{o, true, 0};
+        is.opt.rho_inf = rho;
+        is.opt.step = w.positive(s, what + ".step");
+        is.tightness = is.opt.step;
+        out.push_back(is);
+      }
     return out;
   }
   if (n["step"]) w.fail(n["step"], what + ": an adaptive method takes 'rtol' (and 'atol'), not 'step'");
@@ -720,7 +742,7 @@ int main(int argc, char** argv) {
       ref_text = "finest variant '" + sw.variants[f].label + "'";
     }
     ref_sys.emplace(mb::build_scene_system(ref_scene));
-    ref_text += " (" + std::string(mb::method_name(ref_is.opt.method)) + ", " + setting_text(ref_is) + ")";
+    ref_text += " (" + method_text(ref_is.opt) + ", " + setting_text(ref_is) + ")";
     if (!quiet) std::cerr << "mbsweep: reference: " << ref_text << std::endl;
     Row ref = run_repeats(*ref_sys, ref_scene, ref_is, 1);
     if (!ref.complete) throw fmbd::NumericalError("the reference run stopped early: " + ref.message);
@@ -739,7 +761,7 @@ int main(int argc, char** argv) {
         Row r = run_repeats(built[v].sys, built[v].scene, is, sw.repeats);
         r.variant = sw.variants[v].label;
         r.family = sw.variants[v].name;
-        r.method = mb::method_name(is.opt.method);
+        r.method = method_text(is.opt);
         r.modes = total_modes(built[v].sys);
         r.terms = terms_short(built[v].sys);
         if (r.complete) {

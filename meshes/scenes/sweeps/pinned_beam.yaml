@@ -18,6 +18,7 @@ integrators:
   - {method: cvode-bdf, rtol: [1.0e-4, 1.0e-6, 1.0e-8]}
   - {method: arkode-erk, rtol: [1.0e-4, 1.0e-6]}
   - {method: fixed-erk, order: 4, step: [5.0e-4, 2.5e-4]}
+  - {method: generalized-alpha, rho_inf: 0.8, step: [5.0e-4, 2.5e-4]}
 variants:
   - name: cantilever
     bodies: {beam: {modal_file: planar_beam.cantilever.h5}}
