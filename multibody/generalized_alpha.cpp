@@ -23,13 +23,6 @@ constexpr double kDivergenceRate = 0.9;  // a correction this close to the last 
 constexpr double kSlowRate = 0.2;
 constexpr double kLandFraction = 1e-6;  // of the step: a remainder this small is absorbed, not stepped
 
-// Offset of the quaternion within a joint's coordinates, -1 when none (as state.cpp lays them out).
-int quaternion_offset(const JointModel& j) {
-  if (j.type == JointType::Spherical) return 0;
-  if (j.type == JointType::Free) return 3;
-  return -1;
-}
-
 // Steps equal but for the rounding of t + h - t: no rescaling of a, no refactoring of S.
 bool same_step(double h, double h_ref) { return std::abs(h - h_ref) <= 1e-12 * std::abs(h); }
 

@@ -4,16 +4,6 @@
 #include "fem/check.hpp"
 
 namespace fmbd::multibody {
-namespace {
-
-// Offset of the quaternion within a joint's coordinates, -1 when none.
-int quaternion_offset(const JointModel& j) {
-  if (j.type == JointType::Spherical) return 0;
-  if (j.type == JointType::Free) return 3;
-  return -1;
-}
-
-}  // namespace
 
 void q_dot_from_u(const System& sys, const VectorXd& q, const VectorXd& u, VectorXd& q_dot) {
   const Layout& L = sys.layout;

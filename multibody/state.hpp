@@ -25,6 +25,14 @@ struct State {
 /// where not given), eta0/eta_dot0, prescribed joints at their t0 values.
 State initial_state(const System& sys, double t0 = 0.0);
 
+/// Offset of the unit quaternion within a joint's coordinates (spherical: 0,
+/// free: 3 after the translation), -1 when the joint has none.
+inline int quaternion_offset(const JointModel& j) {
+  if (j.type == JointType::Spherical) return 0;
+  if (j.type == JointType::Free) return 3;
+  return -1;
+}
+
 /// Views of one body's modal coordinates and one joint's coordinates.
 inline Eigen::Ref<const VectorXd> eta(const System& s, const VectorXd& q, int b) {
   return q.segment(s.layout.q_eta[b], s.bodies[b].nm);
