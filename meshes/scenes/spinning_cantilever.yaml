@@ -17,8 +17,8 @@ bodies:
   - name: beam
     type: flexible
     modal_file: beam.cantilever.h5
-    modes: 4
-    eta0: [0.001, 0, 0, 0]
+    modes: 10          # five per bending plane (the section is round: the modes come in pairs)
+    eta0: [0.001, 0, 0, 0, 0, 0, 0, 0, 0, 0]
   - {name: tip_body, type: rigid, mass: 1.0, centre: [0, 0, 0], inertia: [1.0e-6, 1.0e-6, 1.0e-6]}
 joints:
   - name: hub

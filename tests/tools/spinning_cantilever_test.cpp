@@ -62,4 +62,21 @@ TEST(SpinningCantilever, AutoKeepsTheStiffeningAndTheRunStaysBounded) {
   ref.tip_mass = 1.0;
   const double want = rotbeam::frequencies(ref, 3.0, rotbeam::Plane::LeadLag, 200)(0);
   EXPECT_NEAR(f1 / want, 1.0, kFrequencyTolerance) << "engine " << f1 << " rad/s, reference " << want;
+  std::cout << "first lead-lag frequency at 3 rad/s: " << f1 << " rad/s, reference " << want << "\n";
+
+  // The same scene with the stiffening switched off (the scene's terms line changed).
+  std::ifstream in(scene);
+  std::stringstream text_in;
+  text_in << in.rdbuf();
+  std::string off = text_in.str();
+  const std::string terms = "geometric_stiffness: auto}";
+  ASSERT_NE(off.find(terms), std::string::npos);
+  off.replace(off.find(terms), terms.size(), "geometric_stiffness: off}");
+  const fs::path off_scene = dir / "spinning_cantilever_off.yaml";
+  std::ofstream(off_scene) << off;
+  const std::string flagged =
+      run(kTools + "mbrun " + off_scene.string() + " --modal-dir " + dir.string() + " -o " + (dir / "off.h5").string(), st);
+  EXPECT_THAT(flagged, HasSubstr("RESULTS NOT VALID"));
+  EXPECT_THAT(flagged, HasSubstr("body 'beam': the effective modal stiffness turns negative, mode 1"));
+  EXPECT_THAT(flagged, HasSubstr("set geometric_stiffness: on"));
 }
