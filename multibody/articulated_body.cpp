@@ -12,11 +12,6 @@
 namespace fmbd::multibody {
 namespace {
 
-Mat3 skew(const Vec3& a) {
-  Mat3 S;
-  S << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
-  return S;
-}
 
 // Per-body quantities of the recursion (articulated_body.hpp's symbols).
 struct Block {

@@ -14,11 +14,6 @@
 namespace fmbd::multibody {
 namespace {
 
-Mat3 skew(const Vec3& a) {
-  Mat3 S;
-  S << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
-  return S;
-}
 
 // Applied generalized force of one node load on its body, in body coordinates.
 void add_node_load(const System& sys, const Workspace& ws, const VectorXd& q, const NodeLoadModel& l,

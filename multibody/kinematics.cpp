@@ -219,6 +219,7 @@ Propagated<T> propagate(const System& sys, const VX<T>& q, const MX<T>& U) {
 
 }  // namespace
 
+Mat3 skew(const Vec3& a) { return skew<double>(a); }
 Mat3 rotation_exp(const Vec3& theta) { return exp_so3<double>(theta); }
 Mat3 left_jacobian(const Vec3& theta) { return jl_so3<double>(theta); }
 Mat3 quaternion_to_rotation(const Eigen::Vector4d& q) {

@@ -36,6 +36,9 @@ NodeDeflection node_deflection(const BodyModel& b, int iface, const VectorXd& et
 NodeFrame interface_frame(const System& sys, const Workspace& ws, const VectorXd& q,
                           const VectorXd& u, int body, int iface);
 
+/// [a]x, the cross-product matrix: skew(a) b = a x b.
+Mat3 skew(const Vec3& a);
+
 /// exp([theta]) (Rodrigues) and the left Jacobian J_l(theta); series near 0.
 Mat3 rotation_exp(const Vec3& theta);
 Mat3 left_jacobian(const Vec3& theta);
