@@ -28,6 +28,7 @@
 #include "multibody/scene.hpp"
 #include "multibody/system.hpp"
 #include "pinned_beam_example.hpp"
+#include "stiff_cases.hpp"
 
 namespace mb = fmbd::multibody;
 using namespace beamtest;
@@ -86,31 +87,18 @@ double omega_of(const mb::System& sys) {
   return std::sqrt(sys.bodies[0].K(0, 0) / M(0, 0));
 }
 
-// A free flexible beam (two bending modes in two planes) spinning and tumbling:
+// The free flexible beam of stiff_cases.hpp (two bending modes in two planes)
+// spinning and tumbling faster, turned by q0, with second-order terms too:
 // quaternion joint, gyroscopic and centrifugal coupling, no loads.
 mb::System free_body() {
-  std::vector<BeamMode> m;
-  for (int dir : {1, 2}) m.push_back({Shape{Bc::FreeFree, beam_root(Bc::FreeFree, 1), 1.0}, dir});
-  mb::SystemSpec spec;
-  mb::BodySpec b;
-  b.name = "beam";
-  b.data = beam_data(m, 1.0, 1.0, 0.2, 0.02);
-  b.first_order = mb::TermChoice::On;
-  b.second_order = mb::TermChoice::On;
-  b.eta0 = (Eigen::VectorXd(2) << 0.02, -0.01).finished();
-  b.eta_dot0 = (Eigen::VectorXd(2) << 0.002, 0.004).finished();
-  spec.bodies.push_back(b);
-  mb::JointSpec j;
-  j.name = "free";
-  j.type = mb::JointType::Free;
-  j.child_body = "beam";
-  j.q0 = (Eigen::VectorXd(7) << 0.1, -0.2, 0.3, 0.9, 0.1, -0.3, 0.2).finished();
-  j.u0 = (Eigen::VectorXd(6) << 0.2, 0.1, -0.1, 0.6, -0.4, 0.9).finished();
-  spec.joints.push_back(j);
+  mb::SystemSpec spec = stiffcases::free_beam();
+  spec.second_order = mb::TermChoice::On;
+  spec.joints[0].q0 = (Eigen::VectorXd(7) << 0.1, -0.2, 0.3, 0.9, 0.1, -0.3, 0.2).finished();
+  spec.joints[0].u0 = (Eigen::VectorXd(6) << 0.2, 0.1, -0.1, 0.6, -0.4, 0.9).finished();
   return mb::build_system(spec);
 }
 
-double free_body_period() { return 2 * M_PI / (std::pow(beam_root(Bc::FreeFree, 1), 2) * std::sqrt(0.2)); }
+double free_body_period() { return stiffcases::free_beam_period(); }
 
 mb::IntegratorOptions galpha(double rho_inf, double h) {
   mb::IntegratorOptions o;

@@ -11,6 +11,7 @@
 
 #include "beam_stiffening.hpp"
 #include "stiff_cases.hpp"
+#include "fem/check.hpp"
 #include "multibody/energy.hpp"
 #include "multibody/integrate.hpp"
 #include "multibody/kinematics.hpp"
@@ -306,4 +307,29 @@ TEST(GeometricStiffening, HangingBeamEqualsTheAcceleratedOne) {
   const double w1 = std::pow(beam_root(Bc::Cantilever, 1), 2);
   EXPECT_GT(hanging(0), w1 * (1 + 1e-3));  // stiffened by the tension
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(accelerated(k) / hanging(k), 1.0, 1e-7) << "mode " << k + 1;
+}
+
+// Asking for stiffening from a file without load cases is an input error that
+// names the body and says how to get them.
+TEST(GeometricStiffening, OnWithoutLoadCasesNamesTheBodyAndTheFix) {
+  mb::SystemSpec spec;
+  mb::BodySpec beam;
+  beam.name = "beam";
+  beam.data = beam_data(cantilever(2, 1, 1.0), 1.0, 1.0, 1.0);
+  beam.source = "beam.cantilever.h5";
+  beam.geometric_stiffness = mb::TermChoice::On;
+  spec.bodies.push_back(beam);
+  mb::JointSpec clamp;
+  clamp.name = "clamp";
+  clamp.type = mb::JointType::Locked;
+  clamp.child_body = "beam";
+  spec.joints.push_back(clamp);
+  try {
+    mb::build_system(spec);
+    FAIL() << "expected an InputError";
+  } catch (const fmbd::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("body 'beam'"));
+    EXPECT_THAT(e.what(), HasSubstr("beam.cantilever.h5 has no /geometric_stiffness"));
+    EXPECT_THAT(e.what(), HasSubstr("geometric_stiffness: true"));
+  }
 }

@@ -22,7 +22,7 @@ using testing::HasSubstr;
 
 namespace {
 
-constexpr double kFrequencyTolerance = 2e-3;  // 4 FE cantilever modes against the converged reference
+constexpr double kFrequencyTolerance = 1e-3;  // issue 11: 0.1% (5 FE cantilever modes per plane; measured 7e-5)
 
 const std::string kSource = FMBD_SOURCE_DIR;
 const std::string kTools = std::string(FMBD_BINARY_DIR) + "/tools/";
