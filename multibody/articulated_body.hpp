@@ -11,18 +11,14 @@
 //
 // Body coordinates (system.hpp): x_b = (v_WBo_B, w_WB_B, eta_dot_b) [6 + NM_b],
 // x_b = J_b u. Hinge rates of body c: z_c = (u_joint_c, eta_dot_c) [n_c =
-// nv_joint + NM_c], contiguous in u (Layout). The kinematics (kinematics.hpp)
-// makes x_c linear in the parent's x_p and in z_c:
-//   x_c = Phi_c x_p + H_c z_c,
-//   Phi_c [6+NM_c, 6+NM_p] = [ X_cF G_F ; 0 ]
-//     G_F: x_p -> velocity of the joint frame F' on the deformed node of p, in F' axes,
-//       w_F = R_PF'^T (w_p + J_l(theta_p) dtheta_p/deta eta_dot_p)
-//       v_F = R_PF'^T (v_p + w_p x r_p + du_p/deta eta_dot_p),  r_p = position + u_p(eta_p),
-//       R_PF' = exp([theta_p]) R_PF (node_deflection: stiffening's second order included);
-//     X_cF: the rigid transport F' -> B_c at the present pose (z_c = 0 holds B_c fixed in F'),
-//       w_c = R_FB^T w_F,  v_c = R_FB^T (v_F + w_F x p_FB),  from the poses of ws.frames;
-//   H_c = dx_c/dz_c: the columns of J_c at z_c (exact: J_p has no such columns, so
-//     J_c = Phi_c J_p + H_c E_c, E_c selecting z_c from u).
+// nv_joint + NM_c], contiguous in u (Layout). The kinematics makes x_c linear
+// in the parent's x_p and in z_c (hinge_kinematics.hpp derives the blocks):
+//   x_c = Phi_c x_p + H_c z_c,   Phi_c = [X_c; 0],   H_c = [Hr_c; 0 I_NM],
+// X_c [6, 6+NM_p] the transport of the parent's velocity through the joint
+// frame F' on its deformed node p to B_c (z_c = 0 holds B_c fixed in F'), Hr_c
+// [6, n_c] the rigid rows of the joint's and the body's own modal columns
+// (H_c = dx_c/dz_c: the columns of J_c at z_c, J_p having no such columns, so
+// J_c = Phi_c J_p + H_c E_c, E_c selecting z_c from u).
 // Phi_c and H_c depend on q only. With y_b = J_b u_dot (x_dot_b without the
 // velocity products Jdot_u_b), differentiating J_c = Phi_c J_p + H_c E_c gives
 //   y_c = Phi_c y_p + H_c z_dot_c,   y = 0 for the inertial frame,
@@ -55,16 +51,23 @@
 //
 // D is the articulated inertia of body c seen through its free hinge rates,
 // symmetric positive definite for a physical system; it is factorised by
-// Cholesky after the diagonal scaling of forward_dynamics. Cost: per body
-// O((6 + NM)^3) and O(NM_c NM_p (6 + NM)), linear in the number of bodies.
-// The kinematics pass is update_kinematics (frames, x, Jdot_u and J); its J
-// has nv columns per body, which is the only part still O(n nv).
+// Cholesky after the diagonal scaling of forward_dynamics.
+//
+// Structure used (articulated_body.cpp): with H_F = [Hr_F; 0 I], U = I_c H_F
+// costs (6 + NM) 6 n_F and D = Hr_F^T U_top + [0; U_bottom] 6 n_F^2; as Phi_c has
+// zero modal rows only the 6 x 6 corner of Ia_c and the first 6 entries of pa_c
+// reach the parent, as X_c^T Ia X_c and X_c^T pa. Cost per body: O(NM^2) for the
+// blocks, O(NM^3 / 3) for the Cholesky factor of D, and the body's own inertia
+// terms (body_inertia.hpp: O(NM^2) with second order): linear in the number of
+// bodies, kinematics included (hinge_kinematics.hpp). Nothing is allocated on the
+// heap once the Workspace is made (prescribed motions are user functions).
 #include "multibody/workspace.hpp"
 
 namespace fmbd::multibody {
 
 /// u_dot [nv] at (t, q, u) by the articulated-body recursion: the same result as
-/// forward_dynamics with DynamicsAlgorithm::Composite. Prescribed DOFs take their
+/// forward_dynamics with DynamicsAlgorithm::Composite. Fills ws.q, ws.u, ws.frames,
+/// ws.x, ws.Jdot_u, ws.hinges and ws.blocks (not ws.J, ws.M, ws.f). Prescribed DOFs take their
 /// accelerations. Sets ws.last_condition to the largest scaled condition estimate
 /// of the bodies' blocks D (not that of M, which is never formed; ws.M, ws.f are
 /// not filled). Throws NumericalError naming the time when the state or the
@@ -74,14 +77,23 @@ namespace fmbd::multibody {
 void articulated_forward_dynamics(const System& sys, Workspace& ws, double t, const VectorXd& q, const VectorXd& u,
                                   VectorXd& u_dot);
 
-/// The body residual r_b [6 + NM] of the composite formulation (dynamics.hpp:
-/// f = sum_b J_b^T r_b + Q_joint): applied generalized forces in body
-/// coordinates minus M_b Jdot_u_b, Mdot_b x_b and the gyroscopic terms, plus
-/// dT/deta - K eta - D eta_dot, gravity and node loads. Needs update_kinematics
-/// at (t, q, u); q with the prescribed joints applied; Mb = body_mass_matrix.
+/// tau = M(q) u_dot - f(q, u, t) [nv] by the recursion's inverse dynamics
+/// (Featherstone's recursive Newton-Euler algorithm over the same hinge blocks:
+/// y_c = Phi_c y_p + H_c z_dot_c root to leaves, F_c = M_c y_c - r_c + sum_k Phi_k^T F_k
+/// leaves to root, tau_c = H_c^T F_c - Q_c), O(n) and without forming M. u_dot is
+/// taken as given on every DOF, prescribed ones included.
+void articulated_inverse_dynamics(const System& sys, Workspace& ws, double t, const VectorXd& q, const VectorXd& u,
+                                  const VectorXd& u_dot, VectorXd& tau);
+
+/// The body's mass matrix M_b(eta) into B.I and its residual r_b [6 + NM] into
+/// B.r (dynamics.hpp: f = sum_b J_b^T r_b + Q_joint): applied generalized forces
+/// in body coordinates minus M_b Jdot_u_b, Mdot_b x_b and the gyroscopic terms,
+/// plus dT/deta - K eta - D eta_dot, gravity and node loads. Reads ws.x,
+/// ws.Jdot_u and ws.frames of body i (from update_kinematics or
+/// hinge_kinematics at the same state); q with the prescribed joints applied.
 /// Defined in dynamics.cpp beside equations_of_motion, which uses it too, so
-/// that both algorithms share one formula.
-VectorXd body_residual(const System& sys, const Workspace& ws, double t, const VectorXd& q, int body,
-                       const MatrixXd& Mb);
+/// that both algorithms share one formula; allocates nothing.
+void body_equations(const System& sys, const Workspace& ws, double t, const VectorXd& q, int body,
+                    ArticulatedBlock& B);
 
 }  // namespace fmbd::multibody

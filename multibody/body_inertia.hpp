@@ -53,6 +53,22 @@ namespace fmbd::multibody {
 /// xx, yy, zz, xy, yz, xz.
 int omega_pair_index(int a, int b);
 
+/// Stacks the kept integrals of b for matrix-vector evaluation (BodyModel::
+/// M_stack, Y_axis, P_stack, KG_stack): build_system calls it once the terms are
+/// chosen. P_ik is stored symmetrised, 1/4 (P_ik + P_ik^T + P_ki + P_ki^T): the
+/// part that enters I(eta) = sym(sum P_ik eta_i eta_k) and dT/deta, so that
+/// one stack serves the inertia, its rate and the gradient.
+void prepare_inertia_terms(BodyModel& b);
+
+/// Scratch of the in-place evaluations below, sized once per body (no heap
+/// allocation per call).
+struct InertiaScratch {
+  VectorXd Pe, Ped;    ///< [9 NM] P_stack eta, P_stack eta_dot
+  VectorXd KGe, KGed;  ///< [12 NM] KG_stack eta, KG_stack eta_dot
+  VectorXd t;          ///< [NM]
+  void resize(int nm);
+};
+
 /// The body's inertia at eta with its kept terms.
 struct BodyInertia {
   Vec3 s = Vec3::Zero();  ///< first moment about q
@@ -73,5 +89,12 @@ BodyInertiaRate body_inertia_rate(const BodyModel& b, const VectorXd& eta, const
 /// dT/deta [NM] at x = (v, w, eta_dot).
 VectorXd kinetic_energy_gradient(const BodyModel& b, const VectorXd& eta, const Vec3& v, const Vec3& w,
                                  const VectorXd& eta_dot);
+
+/// The three above in one pass, in place (out.A, out.H, rate.A, rate.H and dT
+/// sized by the caller, or resized here once): what the right-hand side calls.
+using ConstVecRef = Eigen::Ref<const VectorXd>;
+void body_inertia_terms(const BodyModel& b, const ConstVecRef& eta, const ConstVecRef& eta_dot, const Vec3& v,
+                        const Vec3& w, BodyInertia& out, BodyInertiaRate& rate, Eigen::Ref<VectorXd> dT,
+                        InertiaScratch& s);
 
 }  // namespace fmbd::multibody

@@ -15,26 +15,30 @@ namespace fmbd::multibody {
 namespace {
 
 
-// Applied generalized force of one node load on its body, in body coordinates.
-void add_node_load(const System& sys, const Workspace& ws, const VectorXd& q, const NodeLoadModel& l,
-                   double scale, VectorXd& F) {
+// Applied generalized force of one node load on its body, in body coordinates
+// (d: scratch for the node's deflection).
+void add_node_load(const System& sys, const Mat3& R_WB, const VectorXd& q, const NodeLoadModel& l, double scale,
+                   NodeDeflection& d, Eigen::Ref<VectorXd> F) {
   const BodyModel& b = sys.bodies[l.body];
   const InterfaceModel& itf = b.interfaces[l.interface];
-  const Mat3& R = ws.frames[l.body].R_WB;
   Vec3 f = scale * l.force, tau = scale * l.torque;
   if (l.frame == LoadFrame::World) {
-    f = R.transpose() * f;
-    tau = R.transpose() * tau;
+    f = R_WB.transpose() * f;
+    tau = R_WB.transpose() * tau;
   }
   Vec3 r = itf.position;
   if (b.nm > 0) {
-    const NodeDeflection d = node_deflection(b, l.interface, eta(sys, q, l.body));
+    node_deflection(b, l.interface, eta(sys, q, l.body), d);
     r += d.u;
-    F.segment(6, b.nm) += d.du.transpose() * f + d.dtheta.transpose() * (left_jacobian(d.theta).transpose() * tau);
+    const Vec3 tl = left_jacobian(d.theta).transpose() * tau;
+    F.segment(6, b.nm).noalias() += d.du.transpose() * f;
+    F.segment(6, b.nm).noalias() += d.dtheta.transpose() * tl;
   }
   F.head<3>() += f;
   F.segment<3>(3) += r.cross(f) + tau;
 }
+
+}  // namespace
 
 std::string likely_singularity_cause(const System& sys, const VectorXd& q) {
   std::string cause;
@@ -64,12 +68,11 @@ std::string likely_singularity_cause(const System& sys, const VectorXd& q) {
   return cause;
 }
 
-}  // namespace
 
-MatrixXd body_mass_matrix(const BodyModel& b, const VectorXd& e) {
-  const int n = 6 + b.nm;
-  const BodyInertia in = body_inertia(b, e);
-  MatrixXd Mb = MatrixXd::Zero(n, n);
+namespace {
+// M_b from the body's inertia at eta (system.hpp's block form).
+void fill_body_mass_matrix(const BodyModel& b, const BodyInertia& in, MatrixXd& Mb) {
+  Mb.setZero(6 + b.nm, 6 + b.nm);
   Mb.topLeftCorner<3, 3>() = b.mass * Mat3::Identity();
   Mb.block<3, 3>(0, 3) = -skew(in.s);
   Mb.block<3, 3>(3, 0) = skew(in.s);
@@ -81,6 +84,12 @@ MatrixXd body_mass_matrix(const BodyModel& b, const VectorXd& e) {
     Mb.block(6, 3, b.nm, 3) = in.H.transpose();
     Mb.bottomRightCorner(b.nm, b.nm) = b.mu;
   }
+}
+}  // namespace
+
+MatrixXd body_mass_matrix(const BodyModel& b, const VectorXd& e) {
+  MatrixXd Mb;
+  fill_body_mass_matrix(b, body_inertia(b, e), Mb);
   return Mb;
 }
 
@@ -95,40 +104,50 @@ void mass_matrix(const System& sys, Workspace& ws, double t, const VectorXd& q, 
   }
 }
 
-// r_b of dynamics.hpp, declared in articulated_body.hpp: the one formula both algorithms use.
-VectorXd body_residual(const System& sys, const Workspace& ws, double t, const VectorXd& q, int i,
-                       const MatrixXd& Mb) {
+// M_b and r_b of dynamics.hpp, declared in articulated_body.hpp: the one formula both algorithms use.
+void body_equations(const System& sys, const Workspace& ws, double t, const VectorXd& q, int i,
+                    ArticulatedBlock& B) {
   const BodyModel& b = sys.bodies[i];
   const int nm = b.nm;
-  const VectorXd e = eta(sys, q, i);
+  const auto e = eta(sys, q, i);
   const VectorXd& x = ws.x[i];
   const Vec3 v = x.head<3>(), w = x.segment<3>(3);
-  const VectorXd ed = x.tail(nm);
-  const VectorXd p = Mb * x;
-  const Vec3 pv = p.head<3>(), pw = p.segment<3>(3);
-  VectorXd r = VectorXd::Zero(6 + nm);  // F_b - (E_b without M_b x_dot's J u_dot part)
+  const auto ed = x.tail(nm);
+  VectorXd& r = B.r;  // F_b - (E_b without M_b x_dot's J u_dot part)
+  body_inertia_terms(b, e, ed, v, w, B.inertia, B.rate, r.tail(nm), B.inertia_scratch);  // dT/deta into r's tail
+  fill_body_mass_matrix(b, B.inertia, B.I);
+  const MatrixXd& Mb = B.I;
+  B.p.noalias() = Mb * x;  // momenta, scratch here
+  const Vec3 pv = B.p.head<3>(), pw = B.p.segment<3>(3);
+  r.head<6>().setZero();
+  r.noalias() -= Mb * ws.Jdot_u[i];
   // Mdot_b x (body_inertia.hpp: s_dot = A eta_dot)
-  const BodyInertiaRate rate = body_inertia_rate(b, e, ed);
-  VectorXd Mdx = VectorXd::Zero(6 + nm);
-  Mdx.head<3>() = w.cross(rate.s) + rate.A * ed;
-  Mdx.segment<3>(3) = rate.s.cross(v) + rate.I * w + rate.H * ed;
-  if (nm > 0) Mdx.tail(nm) = rate.A.transpose() * v + rate.H.transpose() * w;
-  r -= Mb * ws.Jdot_u[i] + Mdx;
+  const BodyInertiaRate& rate = B.rate;
+  r.head<3>() -= w.cross(rate.s);
+  r.segment<3>(3) -= rate.s.cross(v) + rate.I * w;
+  if (nm > 0) {
+    r.head<3>().noalias() -= rate.A * ed;
+    r.segment<3>(3).noalias() -= rate.H * ed;
+    r.tail(nm).noalias() -= rate.A.transpose() * v;
+    r.tail(nm).noalias() -= rate.H.transpose() * w;
+  }
   // gyroscopic (Hamel) terms
   r.head<3>() -= w.cross(pv);
   r.segment<3>(3) -= w.cross(pw) + v.cross(pv);
-  // dT/deta, elastic and damping forces
-  if (nm > 0) r.tail(nm) += kinetic_energy_gradient(b, e, v, w, ed) - b.K * e - b.D * ed;
+  // elastic and damping forces (dT/deta is in already)
+  if (nm > 0) {
+    r.tail(nm).noalias() -= b.K * e;
+    r.tail(nm).noalias() -= b.D * ed;
+  }
   // gravity: the gradient of -g.(m p_WB + R_WB s(eta)), ds/deta = A
   if (sys.gravity_W.squaredNorm() > 0) {
     const Vec3 gB = ws.frames[i].R_WB.transpose() * sys.gravity_W;
     r.head<3>() += b.mass * gB;
-    r.segment<3>(3) += Vec3(Mb.block<3, 3>(3, 0) * gB);  // the first-moment block [s]x: s x gB
-    if (nm > 0) r.tail(nm) += Mb.block(6, 0, nm, 3) * gB;  // the block A^T = (ds/deta)^T
+    r.segment<3>(3) += B.inertia.s.cross(gB);
+    if (nm > 0) r.tail(nm).noalias() += B.inertia.A.transpose() * gB;
   }
   for (const NodeLoadModel& l : sys.node_loads)
-    if (l.body == i) add_node_load(sys, ws, q, l, l.profile(t), r);
-  return r;
+    if (l.body == i) add_node_load(sys, ws.frames[i].R_WB, q, l, l.profile(t), B.load_node, r);
 }
 
 void equations_of_motion(const System& sys, Workspace& ws, double t, const VectorXd& q_in,
@@ -141,10 +160,10 @@ void equations_of_motion(const System& sys, Workspace& ws, double t, const Vecto
   ws.f.setZero(nv);
   for (size_t ib = 0; ib < sys.bodies.size(); ++ib) {
     const int i = static_cast<int>(ib);
-    const MatrixXd Mb = body_mass_matrix(sys.bodies[i], eta(sys, q, i));
-    const VectorXd r = body_residual(sys, ws, t, q, i, Mb);
-    ws.M.noalias() += ws.J[i].transpose() * Mb * ws.J[i];
-    ws.f.noalias() += ws.J[i].transpose() * r;
+    ArticulatedBlock& B = ws.blocks[i];
+    body_equations(sys, ws, t, q, i, B);
+    ws.M.noalias() += ws.J[i].transpose() * B.I * ws.J[i];
+    ws.f.noalias() += ws.J[i].transpose() * B.r;
   }
   for (const JointLoadModel& l : sys.joint_loads)
     ws.f.segment(sys.layout.u_joint[l.joint], sys.joints[l.joint].nv) += l.profile(t) * l.direction;
@@ -152,8 +171,16 @@ void equations_of_motion(const System& sys, Workspace& ws, double t, const Vecto
 }
 
 VectorXd free_dof_force(const System& sys, Workspace& ws, double t, const VectorXd& q, const VectorXd& u) {
+  VectorXd F;
+  if (sys.dynamics == DynamicsAlgorithm::Articulated) {  // -(M u_dot_p - f) by the order-n inverse dynamics
+    VectorXd a = VectorXd::Zero(sys.nv());
+    for (size_t j = 0; j < sys.joints.size(); ++j)
+      if (sys.joints[j].prescribed) a.segment(sys.layout.u_joint[j], sys.joints[j].nv) = sys.joints[j].prescribed(t).vdot;
+    articulated_inverse_dynamics(sys, ws, t, q, u, a, F);
+    return -F;
+  }
   equations_of_motion(sys, ws, t, q, u);
-  VectorXd F = ws.f;
+  F = ws.f;
   for (size_t j = 0; j < sys.joints.size(); ++j)
     if (sys.joints[j].prescribed)
       F.noalias() -= ws.M.middleCols(sys.layout.u_joint[j], sys.joints[j].nv) * sys.joints[j].prescribed(t).vdot;
@@ -216,7 +243,8 @@ VectorXd load_generalized_force(const System& sys, Workspace& ws, const VectorXd
     if (l.name == name) {
       update_kinematics(sys, ws, 0.0, q_in, VectorXd::Zero(nv), false);
       VectorXd F = VectorXd::Zero(6 + sys.bodies[l.body].nm);
-      add_node_load(sys, ws, q_in, l, 1.0, F);
+      NodeDeflection d;
+      add_node_load(sys, ws.frames[l.body].R_WB, q_in, l, 1.0, d, F);
       return ws.J[l.body].transpose() * F;
     }
   throw InputError(msg("input '", name, "': no joint or node load has that name"));

@@ -9,6 +9,8 @@
 // joint loads added directly. Hence
 //   M = sum_b J_b^T M_b J_b,
 //   f = sum_b J_b^T (F_b - M_b Jdot_u - Mdot_b x - gyro_b + dT/deta - K eta - D eta_dot) + Q_joint.
+#include <string>
+
 #include "multibody/workspace.hpp"
 
 namespace fmbd::multibody {
@@ -26,7 +28,9 @@ void equations_of_motion(const System& sys, Workspace& ws, double t, const Vecto
 /// F = f - M(q) u_dot_p [nv]: the generalized force left for the free DOFs once
 /// the prescribed joints take their accelerations u_dot_p at t (what
 /// forward_dynamics solves with; linearize and the effective stiffness
-/// differentiate it). Fills ws.M and ws.f like equations_of_motion.
+/// differentiate it). With the articulated algorithm (the default) by its O(n)
+/// inverse dynamics (articulated_body.hpp); with the composite one from ws.M and
+/// ws.f, which it fills like equations_of_motion.
 VectorXd free_dof_force(const System& sys, Workspace& ws, double t, const VectorXd& q, const VectorXd& u);
 
 /// u_dot [nv]: solves the free DOFs (Cholesky), prescribed DOFs take their
@@ -43,5 +47,10 @@ VectorXd load_generalized_force(const System& sys, Workspace& ws, const VectorXd
                                 const std::string& load_name);
 
 constexpr double kMaxMassCondition = 1e12;
+
+/// The likely cause of a singular mass matrix at q, per flexible body: how much
+/// of the rigid inertia and mass its modes span along the worst axis (text
+/// starting "; body '...'"), for the messages of both algorithms.
+std::string likely_singularity_cause(const System& sys, const VectorXd& q);
 
 }  // namespace fmbd::multibody

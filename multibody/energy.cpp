@@ -3,14 +3,14 @@
 
 #include "multibody/body_inertia.hpp"
 #include "multibody/dynamics.hpp"
+#include "multibody/hinge_kinematics.hpp"
 #include "multibody/kinematics.hpp"
 
 namespace fmbd::multibody {
 
 Energy energy(const System& sys, Workspace& ws, double t, const VectorXd& q_in, const VectorXd& u_in) {
-  update_kinematics(sys, ws, t, q_in, u_in, false);
-  VectorXd q = q_in, u = u_in;
-  apply_prescribed(sys, t, q, u);
+  hinge_kinematics(sys, ws, t, q_in, u_in);  // poses and x, O(n); ws.q has the prescribed joints applied
+  const VectorXd& q = ws.q;
   Energy E;
   for (size_t ib = 0; ib < sys.bodies.size(); ++ib) {
     const int i = static_cast<int>(ib);
@@ -26,9 +26,8 @@ Energy energy(const System& sys, Workspace& ws, double t, const VectorXd& q_in, 
 }
 
 Momentum momentum(const System& sys, Workspace& ws, double t, const VectorXd& q_in, const VectorXd& u_in) {
-  update_kinematics(sys, ws, t, q_in, u_in, false);
-  VectorXd q = q_in, u = u_in;
-  apply_prescribed(sys, t, q, u);
+  hinge_kinematics(sys, ws, t, q_in, u_in);
+  const VectorXd& q = ws.q;
   Momentum P;
   for (size_t ib = 0; ib < sys.bodies.size(); ++ib) {
     const int i = static_cast<int>(ib);

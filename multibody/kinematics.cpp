@@ -2,111 +2,12 @@
 #include "multibody/kinematics.hpp"
 
 #include "fem/check.hpp"
-#include "multibody/dual.hpp"
+#include "multibody/kinematics_math.hpp"
 
 namespace fmbd::multibody {
 namespace {
 
-using std::cos;
-using std::sin;
-using std::sqrt;
-
-template <class T> using M3 = Eigen::Matrix<T, 3, 3>;
-template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
-template <class T> using MX = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
-template <class T> using VX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
-
-template <class T>
-M3<T> skew(const V3<T>& a) {
-  M3<T> S;
-  S << T(0), -a(2), a(1), a(2), T(0), -a(0), -a(1), a(0), T(0);
-  return S;
-}
-
-// exp([theta]) = I + sin(a)/a K + (1-cos a)/a^2 K^2, a = |theta|; series below 1e-4.
-template <class T>
-M3<T> exp_so3(const V3<T>& th) {
-  const T a2 = th.squaredNorm();
-  T c0, c1;
-  if (value(a2) < 1e-8) {
-    c0 = T(1) - a2 / T(6) + a2 * a2 / T(120);
-    c1 = T(0.5) - a2 / T(24) + a2 * a2 / T(720);
-  } else {
-    const T a = sqrt(a2);
-    c0 = sin(a) / a;
-    c1 = (T(1) - cos(a)) / a2;
-  }
-  const M3<T> K = skew(th);
-  return M3<T>::Identity() + c0 * K + c1 * (K * K);
-}
-
-// J_l = I + (1-cos a)/a^2 K + (a - sin a)/a^3 K^2: angular velocity of exp([theta]) in the fixed frame.
-template <class T>
-M3<T> jl_so3(const V3<T>& th) {
-  const T a2 = th.squaredNorm();
-  T c1, c2;
-  if (value(a2) < 1e-8) {
-    c1 = T(0.5) - a2 / T(24) + a2 * a2 / T(720);
-    c2 = T(1.0 / 6.0) - a2 / T(120) + a2 * a2 / T(5040);
-  } else {
-    const T a = sqrt(a2);
-    c1 = (T(1) - cos(a)) / a2;
-    c2 = (a - sin(a)) / (a2 * a);
-  }
-  const M3<T> K = skew(th);
-  return M3<T>::Identity() + c1 * K + c2 * (K * K);
-}
-
-template <class T>
-M3<T> axis_rotation(const Vec3& l, const T& angle) {
-  const M3<T> K = skew<T>(l.template cast<T>());
-  return M3<T>::Identity() + sin(angle) * K + (T(1) - cos(angle)) * (K * K);
-}
-
-template <class T>
-M3<T> quat_rotation(const T& w0, const T& x0, const T& y0, const T& z0) {
-  const T n = sqrt(w0 * w0 + x0 * x0 + y0 * y0 + z0 * z0);
-  const T w = w0 / n, x = x0 / n, y = y0 / n, z = z0 / n;
-  M3<T> R;
-  R << T(1) - T(2) * (y * y + z * z), T(2) * (x * y - w * z), T(2) * (x * z + w * y),
-      T(2) * (x * y + w * z), T(1) - T(2) * (x * x + z * z), T(2) * (y * z - w * x),
-      T(2) * (x * z - w * y), T(2) * (y * z + w * x), T(1) - T(2) * (x * x + y * y);
-  return R;
-}
-
-// X_FM of a joint and its motion subspace S [6, nv]: rows 0-2 w_FM_F, rows 3-5 d/dt p_FM_F.
-template <class T>
-void joint_transform(const JointModel& j, const T* qj, M3<T>& R, V3<T>& p, MX<T>& S) {
-  S = MX<T>::Zero(6, j.nv);
-  R = M3<T>::Identity();
-  p = V3<T>::Zero();
-  switch (j.type) {
-    case JointType::Locked:
-      break;
-    case JointType::Axes: {
-      const int nt = static_cast<int>(j.translation_axes.size());
-      for (int i = 0; i < nt; ++i) {
-        p += j.translation_axes[i].template cast<T>() * qj[i];
-        S.template block<3, 1>(3, i) = j.translation_axes[i].template cast<T>();
-      }
-      for (int k = 0; k < static_cast<int>(j.rotation_axes.size()); ++k) {
-        S.template block<3, 1>(0, nt + k) = R * j.rotation_axes[k].template cast<T>();
-        R = R * axis_rotation<T>(j.rotation_axes[k], qj[nt + k]);
-      }
-      break;
-    }
-    case JointType::Spherical:
-      R = quat_rotation(qj[0], qj[1], qj[2], qj[3]);
-      S.template block<3, 3>(0, 0) = R;
-      break;
-    case JointType::Free:
-      p = V3<T>(qj[0], qj[1], qj[2]);
-      R = quat_rotation(qj[3], qj[4], qj[5], qj[6]);
-      S.template block<3, 3>(3, 0).setIdentity();
-      S.template block<3, 3>(0, 3) = R;
-      break;
-  }
-}
+using namespace kin;
 
 // The stiffening's second-order node displacement (body_inertia.hpp):
 // x_a += -1/2 e^T K_a e and its rate xd_a += -(K_a e)^T ed.
@@ -177,7 +78,7 @@ Propagated<T> propagate(const System& sys, const VX<T>& q, const MX<T>& U) {
     }
     M3<T> R_FM;
     V3<T> p_FM;
-    MX<T> S;
+    S6<T> S;
     const VX<T> qj = q.segment(L.q_joint[i], j.nq);
     joint_transform<T>(j, qj.data(), R_FM, p_FM, S);
     const MX<T> Uj = U.middleRows(L.u_joint[i], j.nv);
@@ -219,11 +120,11 @@ Propagated<T> propagate(const System& sys, const VX<T>& q, const MX<T>& U) {
 
 }  // namespace
 
-Mat3 skew(const Vec3& a) { return skew<double>(a); }
-Mat3 rotation_exp(const Vec3& theta) { return exp_so3<double>(theta); }
-Mat3 left_jacobian(const Vec3& theta) { return jl_so3<double>(theta); }
+Mat3 skew(const Vec3& a) { return kin::skew<double>(a); }
+Mat3 rotation_exp(const Vec3& theta) { return kin::exp_so3<double>(theta); }
+Mat3 left_jacobian(const Vec3& theta) { return kin::jl_so3<double>(theta); }
 Mat3 quaternion_to_rotation(const Eigen::Vector4d& q) {
-  return quat_rotation<double>(q(0), q(1), q(2), q(3));
+  return kin::quat_rotation<double>(q(0), q(1), q(2), q(3));
 }
 
 void update_kinematics(const System& sys, Workspace& ws, double t, const VectorXd& q_in,
@@ -277,20 +178,57 @@ void update_kinematics(const System& sys, Workspace& ws, double t, const VectorX
   }
 }
 
-NodeDeflection node_deflection(const BodyModel& b, int iface, const VectorXd& e) {
+namespace {
+// x^T K x without a temporary.
+double quadratic_form(const MatrixXd& K, const Eigen::Ref<const VectorXd>& x) {
+  double q = 0;
+  for (int l = 0; l < x.size(); ++l) q += x(l) * K.col(l).dot(x);
+  return q;
+}
+}  // namespace
+
+void node_deflection(const BodyModel& b, int iface, const Eigen::Ref<const VectorXd>& e, NodeDeflection& d) {
   FMBD_CHECK(iface >= 0 && iface < static_cast<int>(b.interfaces.size()), "interface index");
   const InterfaceModel& itf = b.interfaces[iface];
-  NodeDeflection d;
   d.du = itf.phi.transpose();
   d.dtheta = itf.phi_rot.transpose();
-  if (b.nm == 0) return d;
-  d.u = d.du * e;
-  d.theta = d.dtheta * e;
-  if (b.geometric_stiffness && itf.has_stiffening()) {
-    add_node_quadratic<double>(itf.KG_force, e, MatrixXd::Identity(b.nm, b.nm), d.u, d.du);
-    add_node_quadratic<double>(itf.KG_moment, e, MatrixXd::Identity(b.nm, b.nm), d.theta, d.dtheta);
-  }
+  d.u.setZero();
+  d.theta.setZero();
+  if (b.nm == 0 || !itf.moves) return;
+  d.u.noalias() = d.du * e;
+  d.theta.noalias() = d.dtheta * e;
+  if (b.geometric_stiffness && itf.has_stiffening())
+    for (int a = 0; a < 3; ++a) {
+      // u_a -= 1/2 e^T K_a e, du_a -= (K_a e)^T: the second-order node displacement (body_inertia.hpp)
+      d.du.row(a).noalias() -= (itf.KG_force[a] * e).transpose();
+      d.dtheta.row(a).noalias() -= (itf.KG_moment[a] * e).transpose();
+      d.u(a) -= 0.5 * quadratic_form(itf.KG_force[a], e);
+      d.theta(a) -= 0.5 * quadratic_form(itf.KG_moment[a], e);
+    }
+}
+
+NodeDeflection node_deflection(const BodyModel& b, int iface, const VectorXd& e) {
+  NodeDeflection d;
+  node_deflection(b, iface, e, d);
   return d;
+}
+
+void node_motion(const BodyModel& b, int iface, const Eigen::Ref<const VectorXd>& e,
+                 const Eigen::Ref<const VectorXd>& ed, NodeMotion& m) {
+  node_deflection(b, iface, e, m.d);
+  m.u_dot.setZero();
+  m.theta_dot.setZero();
+  m.u_ddot0.setZero();
+  m.theta_ddot0.setZero();
+  if (b.nm == 0 || !b.interfaces[iface].moves) return;
+  m.u_dot.noalias() = m.d.du * ed;
+  m.theta_dot.noalias() = m.d.dtheta * ed;
+  const InterfaceModel& itf = b.interfaces[iface];
+  if (b.geometric_stiffness && itf.has_stiffening())
+    for (int a = 0; a < 3; ++a) {  // d/dt (du eta_dot) at eta_ddot = 0: -(K_a eta_dot)^T eta_dot
+      m.u_ddot0(a) = -quadratic_form(itf.KG_force[a], ed);
+      m.theta_ddot0(a) = -quadratic_form(itf.KG_moment[a], ed);
+    }
 }
 
 NodeFrame interface_frame(const System& sys, const Workspace& ws, const VectorXd& q,

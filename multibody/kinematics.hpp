@@ -22,14 +22,14 @@ namespace fmbd::multibody {
 void update_kinematics(const System& sys, Workspace& ws, double t, const VectorXd& q,
                        const VectorXd& u, bool with_bias = true);
 
-/// Elastic translation u and small rotation theta of interface `iface` of body
-/// b at eta (body axes, the stiffening's second-order part included when kept),
-/// and their Jacobians du/deta, dtheta/deta [3, NM].
-struct NodeDeflection {
-  Vec3 u = Vec3::Zero(), theta = Vec3::Zero();
-  MatrixXd du, dtheta;
-};
+/// Deflection of interface `iface` of body b at eta (NodeDeflection,
+/// body_scratch.hpp).
 NodeDeflection node_deflection(const BodyModel& b, int iface, const VectorXd& eta);
+/// The same in place (d.du, d.dtheta keep their storage: no allocation once sized).
+void node_deflection(const BodyModel& b, int iface, const Eigen::Ref<const VectorXd>& eta, NodeDeflection& d);
+/// The deflection and its motion along eta_dot (NodeMotion) in place.
+void node_motion(const BodyModel& b, int iface, const Eigen::Ref<const VectorXd>& eta,
+                 const Eigen::Ref<const VectorXd>& eta_dot, NodeMotion& m);
 
 /// Pose and velocity of the deformed interface node `iface` of `body`; needs
 /// update_kinematics at the same q, u.

@@ -3,6 +3,7 @@
 #include "multibody/run.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <sstream>
 
@@ -67,6 +68,7 @@ RunReport run_scene(const System& sys, const Scene& sc, const ProgressCallback& 
   bool first = true;
   double last_t = -INFINITY;
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   auto last_report = start;
   auto on_sample = [&](const State& x) {
     sampler.sample(x);
@@ -95,6 +97,7 @@ RunReport run_scene(const System& sys, const Scene& sc, const ProgressCallback& 
       rep.result.final_state.u.allFinite())
     on_sample(rep.result.final_state);  // the last good state, where the run stopped
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rep.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   rep.history = sampler.history();
   rep.validity = monitor.report();
   rep.energy.value = e_scale > 0 ? e_dev / e_scale : 0;
@@ -154,7 +157,7 @@ std::string summary_text(const Scene& sc, const RunReport& r) {
      << s.jacobian_evaluations << ", nonlinear iterations " << s.nonlinear_iterations << " (" << s.nonlinear_failures
      << " failed), mean step " << s.mean_step << ", last step " << s.last_step << "\n";
   if (!s.note.empty()) os << "  note: " << s.note << "\n";
-  os << "  run time " << r.wall_seconds << " s; " << r.history.samples() << " samples of " << r.history.signals.size()
+  os << "  run time " << r.wall_seconds << " s (CPU " << r.cpu_seconds << " s); " << r.history.samples() << " samples of " << r.history.signals.size()
      << " signals\n";
   os << "  modal terms:\n";
   std::istringstream terms(r.terms);
@@ -191,6 +194,7 @@ nlohmann::json summary_json(const Scene& sc, const RunReport& r) {
                      {"stiff", s.stiff},
                      {"note", s.note}};
   j["run_seconds"] = r.wall_seconds;
+  j["cpu_seconds"] = r.cpu_seconds;
   j["samples"] = r.history.samples();
   for (const auto& sig : r.history.signals) j["signals"].push_back(sig.name);
   auto drift = [](const Drift& d) {

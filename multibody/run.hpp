@@ -38,6 +38,7 @@ struct RunReport {
   RunResult result;
   TimeHistory history;
   double wall_seconds = 0;
+  double cpu_seconds = 0;   ///< the process's CPU time over the run (robust to a loaded machine)
   Drift energy, linear_momentum, angular_momentum;
   std::string terms;  ///< System::terms.text()
   ValidityReport validity;

@@ -181,6 +181,9 @@ BodyModel make_body(const BodySpec& s, const std::string& units) {
   b.rotary_first = d.first_includes_rotary;
   b.rotary_second = d.second_includes_rotary;
   load_geometric_stiffness(d, where, b);
+  prepare_inertia_terms(b);
+  for (InterfaceModel& itf : b.interfaces)
+    itf.moves = b.nm > 0 && (!itf.phi.isZero(0) || !itf.phi_rot.isZero(0) || itf.has_stiffening());
   double Lc = b.r_qc.norm();
   for (const auto& itf : b.interfaces) Lc = std::max(Lc, itf.position.norm());
   b.characteristic_length = Lc;
@@ -446,6 +449,7 @@ void resolve_terms(System& sys, const SystemSpec& spec, const std::vector<int>& 
     }
     if (!b.first_order) { b.M.clear(); b.Y.clear(); }
     if (!b.second_order) b.P.clear();
+    prepare_inertia_terms(b);
     e.first_order = b.first_order;
     e.second_order = b.second_order;
     e.geometric_stiffness = b.geometric_stiffness;

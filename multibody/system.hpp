@@ -123,9 +123,10 @@ struct NodeLoadSpec {
   Profile profile;
 };
 
-/// How forward_dynamics solves M u_dot = f: Composite assembles M = sum J_b^T M_b J_b
-/// and factorises it (dynamics.hpp, the reference); Articulated runs the
-/// order-n articulated-body recursion (articulated_body.hpp), the same accelerations.
+/// How forward_dynamics solves M u_dot = f: Articulated (the default) runs the
+/// order-n articulated-body recursion (articulated_body.hpp); Composite
+/// assembles M = sum J_b^T M_b J_b and factorises it (dynamics.hpp), the
+/// reference implementation, the same accelerations to rounding.
 enum class DynamicsAlgorithm { Composite, Articulated };
 
 struct SystemSpec {
@@ -144,7 +145,7 @@ struct SystemSpec {
   /// at the prescribed joint rates over [0, horizon]. 0 = the initial state only.
   double horizon = 0;
   std::string units;                           ///< when set, every modal file must match
-  DynamicsAlgorithm dynamics = DynamicsAlgorithm::Composite;
+  DynamicsAlgorithm dynamics = DynamicsAlgorithm::Articulated;
 };
 
 // ------------------------------------------------------------------ the model
@@ -160,6 +161,9 @@ struct InterfaceModel {
   /// displacement -1/2 eta^T K eta (body_inertia.hpp, kinematics.hpp).
   std::vector<MatrixXd> KG_force, KG_moment;
   bool has_stiffening() const { return !KG_force.empty(); }
+  /// False when the node does not move with the modes (phi = phi_rot = 0, no
+  /// stiffening: e.g. a clamped node), so the kinematics can skip it.
+  bool moves = true;
 };
 
 struct BodyModel {
@@ -187,6 +191,12 @@ struct BodyModel {
   std::vector<MatrixXd> KG_omega;    ///< [6] of [NM,NM]: w_a w_b products xx yy zz xy yz xz
   std::vector<MatrixXd> KG_angular;  ///< [3]: angular accelerations
   std::vector<MatrixXd> KG_linear;   ///< [3]: frame acceleration minus gravity
+  /// The kept integrals stacked for matrix-vector evaluation, made once by
+  /// build_system (prepare_inertia_terms, body_inertia.hpp); empty when not kept.
+  MatrixXd M_stack;                  ///< [9, NM] column i = vec(M_i + M_i^T)
+  std::vector<MatrixXd> Y_axis;      ///< [3] of [NM, NM]: (Y^a)_ik = (Y_ik)_a
+  MatrixXd P_stack;                  ///< [9 NM, NM] column k = (vec P_0k; vec P_1k; ...)
+  MatrixXd KG_stack;                 ///< [12 NM, NM] KG_omega (6), KG_angular (3), KG_linear (3)
   std::vector<InterfaceModel> interfaces;
   int inboard = 0;                       ///< index of q in interfaces
   double characteristic_length = 0;      ///< largest interface/centre distance from q
@@ -277,7 +287,7 @@ struct System {
   TermReport terms;
   std::string units;
   VectorXd initial_q, initial_u;   ///< from the description's q0/u0/eta0/eta_dot0
-  DynamicsAlgorithm dynamics = DynamicsAlgorithm::Composite;
+  DynamicsAlgorithm dynamics = DynamicsAlgorithm::Articulated;
   int body_index(const std::string& name) const;   ///< -1 when absent
   int joint_index(const std::string& name) const;  ///< -1 when absent
   int nq() const { return layout.nq; }

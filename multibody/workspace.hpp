@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "multibody/body_scratch.hpp"
 #include "multibody/state.hpp"
 
 namespace fmbd::multibody {
@@ -18,6 +19,9 @@ struct Workspace {
   std::vector<VectorXd> Jdot_u;
   std::vector<VectorXd> x;         ///< J u
   VectorXd q_dot;                  ///< [nq]
+  VectorXd q, u;                   ///< [nq], [nv]: the state with the prescribed joints applied
+  std::vector<HingeKinematics> hinges;   ///< per body, after hinge_kinematics
+  std::vector<ArticulatedBlock> blocks;  ///< per body, the order-n recursion's scratch
   // scratch for dynamics
   MatrixXd M;                      ///< [nv, nv]
   VectorXd f;                      ///< [nv]

@@ -508,7 +508,7 @@ struct Row {
   std::string family, variant, method, terms;  // family: the variant's name in the file
   int modes = 0;
   IntegratorSetting setting;
-  double wall_median = 0, wall_min = 0;
+  double wall_median = 0, wall_min = 0, cpu_median = 0;
   long steps = 0, rhs = 0, rejected = 0;
   bool complete = true, stiff = false;
   std::string message;
@@ -521,10 +521,11 @@ Row run_repeats(const mb::System& sys, mb::Scene sc, const IntegratorSetting& is
   sc.integrator = is.opt;
   Row r;
   r.setting = is;
-  std::vector<double> walls;
+  std::vector<double> walls, cpus;
   for (int k = 0; k < repeats; ++k) {
     mb::RunReport rep = mb::run_scene(sys, sc);
     walls.push_back(rep.wall_seconds);
+    cpus.push_back(rep.cpu_seconds);
     if (k == 0) {
       r.steps = rep.result.stats.steps;
       r.rhs = rep.result.stats.rhs_evaluations;
@@ -540,6 +541,8 @@ Row run_repeats(const mb::System& sys, mb::Scene sc, const IntegratorSetting& is
   const size_t m = walls.size();
   r.wall_median = m % 2 ? walls[m / 2] : 0.5 * (walls[m / 2 - 1] + walls[m / 2]);
   r.wall_min = walls.front();
+  std::sort(cpus.begin(), cpus.end());
+  r.cpu_median = m % 2 ? cpus[m / 2] : 0.5 * (cpus[m / 2 - 1] + cpus[m / 2]);
   return r;
 }
 
@@ -578,7 +581,7 @@ void write_atomic(const std::string& path, const std::string& text) {
 std::string csv_text(const std::vector<Row>& rows, const std::vector<std::string>& signals) {
   std::ostringstream os;
   os << std::setprecision(10);
-  os << "family,variant,modes,terms,method,rtol,atol,step,order,wall_median_s,wall_min_s,steps,rejected_steps,rhs_evaluations,"
+  os << "family,variant,modes,terms,method,rtol,atol,step,order,wall_median_s,wall_min_s,cpu_median_s,steps,rejected_steps,rhs_evaluations,"
         "complete,stiff,error";
   for (const auto& s : signals) os << "," << csv_field("error[" + s + "]");
   os << ",message\n";
@@ -586,7 +589,7 @@ std::string csv_text(const std::vector<Row>& rows, const std::vector<std::string
     const auto& o = r.setting.opt;
     os << csv_field(r.family) << "," << csv_field(r.variant) << "," << r.modes << "," << csv_field(r.terms) << "," << r.method << ","
        << (r.setting.fixed ? "" : fmt(o.rtol, 10)) << "," << (r.setting.fixed ? "" : fmt(o.atol, 10)) << ","
-       << (r.setting.fixed ? fmt(o.step, 10) : "") << "," << o.order << "," << r.wall_median << "," << r.wall_min << ","
+       << (r.setting.fixed ? fmt(o.step, 10) : "") << "," << o.order << "," << r.wall_median << "," << r.wall_min << "," << r.cpu_median << ","
        << r.steps << "," << r.rejected << "," << r.rhs << "," << (r.complete ? 1 : 0) << "," << (r.stiff ? 1 : 0) << ","
        << fmt(r.error, 6);
     for (double e : r.errors) os << "," << fmt(e, 6);
@@ -606,17 +609,17 @@ std::string markdown_text(const Sweep& sw, const std::vector<Row>& rows, const s
   for (const auto& [k, v] : options) os << "- " << k << ": " << v << "\n";
   os << "- reference: " << ref_text << "\n";
   os << "- error: max over signals of max_t |x - x_ref| / max_t |x_ref| on the window; run time: median of "
-     << sw.repeats << " repeats (run_scene wall time)\n\n";
+     << sw.repeats << " repeats (run_scene wall time; CPU: its CPU time, which a loaded machine inflates less)\n\n";
   os << "## Every run\n\n| variant | NM | terms | integrator | setting | error |";
   for (const auto& s : sw.signals) os << " " << s << " |";
-  os << " run time [s] | steps | RHS evals |\n|---|---:|---|---|---|---:|";
+  os << " run time [s] | CPU [s] | steps | RHS evals |\n|---|---:|---|---|---|---:|";
   for (size_t s = 0; s < sw.signals.size(); ++s) os << "---:|";
-  os << "---:|---:|---:|\n";
+  os << "---:|---:|---:|---:|\n";
   for (const auto& r : rows) {
     os << "| " << r.variant << " | " << r.modes << " | " << r.terms << " | " << r.method << " | " << setting_text(r.setting)
        << " | " << (r.complete ? fmt(r.error) : "failed: " + r.message) << " |";
     for (double e : r.errors) os << " " << fmt(e) << " |";
-    os << " " << fmt(r.wall_median) << " | " << r.steps << " | " << r.rhs << " |\n";
+    os << " " << fmt(r.wall_median) << " | " << fmt(r.cpu_median) << " | " << r.steps << " | " << r.rhs << " |\n";
   }
   // per variant and method: the tightest setting (the model error once the integrator error is small)
   os << "\n## Tightest setting per variant and integrator\n\n| variant | NM | integrator | setting | error | run time [s] | steps |\n"

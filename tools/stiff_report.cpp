@@ -96,6 +96,7 @@ void mass_ratio(std::ostream& os) {
     mb::Workspace ws(sys);
     Eigen::VectorXd a;
     mb::forward_dynamics(sys, ws, 0, x.q, x.u, a);
+    mb::equations_of_motion(sys, ws, 0, x.q, x.u);  // M, f of the composite formulation at this state
     using LMat = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
     const Eigen::Matrix<long double, Eigen::Dynamic, 1> ar = LMat(ws.M.cast<long double>()).partialPivLu().solve(ws.f.cast<long double>());
     const double err = static_cast<double>((a.cast<long double>() - ar).norm() / ar.norm());

@@ -17,6 +17,8 @@
 #include "beam_stiffening.hpp"
 #include "fem/check.hpp"
 #include "multibody/dynamics.hpp"
+#include "multibody/hinge_kinematics.hpp"
+#include "multibody/kinematics.hpp"
 #include "multibody/scene.hpp"
 #include "multibody/state.hpp"
 #include "multibody/system.hpp"
@@ -269,6 +271,67 @@ TEST(ArticulatedBody, RandomTreesAgreeWithComposite) {
               flexible, prescribed, quaternion, worst);
 }
 
+// The order-n kinematics against the full-Jacobian pass (kinematics.hpp), two
+// independent codings of the same kinematics: poses, velocities, velocity
+// products, and the hinge blocks through J_c = Phi_c J_p + H_c E_c.
+TEST(ArticulatedBody, HingeKinematicsMatchesTheFullJacobians) {
+  double worst = 0;
+  for (int seed = 201; seed <= 230; ++seed) {
+    Rng r(seed);
+    const mb::System sys = mb::build_system(random_tree(r));
+    const mb::State x = random_state(r, sys);
+    const double t = r.uniform(0, 2);
+    mb::Workspace full(sys), lean(sys);
+    mb::update_kinematics(sys, full, t, x.q, x.u, true);
+    mb::hinge_kinematics(sys, lean, t, x.q, x.u);
+    for (size_t c = 0; c < sys.bodies.size(); ++c) {
+      const auto& J = full.J[c];
+      const double scale = 1 + J.norm() + full.Jdot_u[c].norm();
+      double e = (full.frames[c].R_WB - lean.frames[c].R_WB).norm() + (full.frames[c].p_WB - lean.frames[c].p_WB).norm();
+      e += (full.x[c] - lean.x[c]).norm() / scale + (full.Jdot_u[c] - lean.Jdot_u[c]).norm() / scale;
+      // J_c from the hinge blocks: rigid rows X_c J_p (+) Hr_c in z_c's columns, modal rows E_c
+      const auto& h = lean.hinges[c];
+      Eigen::MatrixXd Jc = Eigen::MatrixXd::Zero(J.rows(), J.cols());
+      const int P = sys.joints[c].parent;
+      if (P >= 0) Jc.topRows(6) = h.X * full.J[P];
+      const int z0 = sys.layout.u_joint[c], nz = static_cast<int>(h.Hr.cols());
+      Jc.block(0, z0, 6, nz) += h.Hr;
+      for (int k = 0; k < sys.bodies[c].nm; ++k) Jc(6 + k, sys.layout.u_eta[c] + k) = 1;
+      e += (Jc - J).norm() / scale;
+      EXPECT_LT(e, 1e-12) << "seed " << seed << ", body " << c;
+      worst = std::max(worst, e);
+    }
+  }
+  std::printf("hinge kinematics against the full Jacobians: worst %.3g\n", worst);
+}
+
+// The order-n inverse dynamics (free_dof_force with the articulated
+// algorithm: -(M u_dot_p - f)) against the composite M and f, and M u_dot - f
+// at random accelerations against ws.M, ws.f.
+TEST(ArticulatedBody, InverseDynamicsMatchesCompositeForces) {
+  double worst = 0;
+  for (int seed = 301; seed <= 320; ++seed) {
+    Rng r(seed);
+    mb::System sys = mb::build_system(random_tree(r));
+    const mb::State x = random_state(r, sys);
+    const double t = r.uniform(0, 2);
+    mb::Workspace ws(sys);
+    sys.dynamics = mb::DynamicsAlgorithm::Composite;
+    const VectorXd F_ref = mb::free_dof_force(sys, ws, t, x.q, x.u);
+    VectorXd a(sys.nv());
+    for (int k = 0; k < sys.nv(); ++k) a(k) = r.uniform(-1, 1);
+    const VectorXd tau_ref = ws.M * a - ws.f;  // free_dof_force left M, f of this state
+    sys.dynamics = mb::DynamicsAlgorithm::Articulated;
+    const VectorXd F = mb::free_dof_force(sys, ws, t, x.q, x.u);
+    VectorXd tau;
+    mb::articulated_inverse_dynamics(sys, ws, t, x.q, x.u, a, tau);
+    const double e = std::max((F - F_ref).norm() / (1 + F_ref.norm()), (tau - tau_ref).norm() / (1 + tau_ref.norm()));
+    EXPECT_LT(e, kAgreement) << "seed " << seed;
+    worst = std::max(worst, e);
+  }
+  std::printf("inverse dynamics against the composite M, f: worst %.3g\n", worst);
+}
+
 // Every body's terms on and off in turn, so that the rigid-only and
 // zeroth-order paths are checked as well as the full one.
 TEST(ArticulatedBody, RandomTreesAgreeWithTermsOff) {
@@ -390,7 +453,8 @@ joints:
   - {name: pivot, type: revolute, parent: world, child: bar, axis: [0, 0, 1]}
 t_end: 1
 )";
-  EXPECT_EQ(mb::build_scene_system(mb::parse_scene(scene, "s.yaml", ".")).dynamics, mb::DynamicsAlgorithm::Composite);
+  // the order-n recursion is the default; the composite formulation is the reference behind the option
+  EXPECT_EQ(mb::build_scene_system(mb::parse_scene(scene, "s.yaml", ".")).dynamics, mb::DynamicsAlgorithm::Articulated);
   EXPECT_EQ(
       mb::build_scene_system(mb::parse_scene(scene + "dynamics: {algorithm: articulated}\n", "s.yaml", ".")).dynamics,
       mb::DynamicsAlgorithm::Articulated);

@@ -45,7 +45,8 @@ TEST(StiffMassRatio, AccuracyIsBoundedByTheConditioning) {
     const mb::State x = moving_state(sys);
     mb::Workspace ws(sys);
     Eigen::VectorXd a;
-    mb::forward_dynamics(sys, ws, 0, x.q, x.u, a);  // leaves ws.M, ws.f of this state
+    mb::forward_dynamics(sys, ws, 0, x.q, x.u, a);
+    mb::equations_of_motion(sys, ws, 0, x.q, x.u);  // M, f of the composite formulation at this state
     const LMat M = ws.M.cast<long double>();
     const LVec f = ws.f.cast<long double>();
     const LVec a_ref = M.partialPivLu().solve(f);

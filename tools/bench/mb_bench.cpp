@@ -1,7 +1,7 @@
 // Benchmark (not a test): the cost of one evaluation of the equations of
 // motion, u_dot = forward_dynamics(q, u, t) (multibody/dynamics.hpp: the
-// right-hand side every integrator calls: M(q) and f(q, u, t) assembled over
-// the tree, then the Cholesky solve), issue 7 item 3:
+// right-hand side every integrator calls; by default the order-n
+// articulated-body recursion, multibody/articulated_body.hpp), issues 7 and 12:
 //   BM_RhsModes/NM/terms    one flexible body on a revolute joint, NM modes kept
 //   BM_RhsChain/NB/terms    a chain of NB flexible bodies (5 modes each) on
 //                           revolute joints about z, y, z, ... (spatial motion)
@@ -9,9 +9,11 @@
 // 2 with the first- and second-order terms (also P_ik).
 //   BM_AlgorithmModes/NM/algorithm, BM_AlgorithmChain/NB/algorithm
 //                           the same models with every term, solved by the
-//                           composite formulation (algorithm 0, the one above)
-//                           or the articulated-body recursion (1,
-//                           multibody/articulated_body.hpp)
+//                           composite formulation (algorithm 0: M = sum J^T M_b J
+//                           and its Cholesky factor, the reference) or the
+//                           articulated-body recursion (1, the default)
+// tools/bench/plot_mb_bench.py draws cost against modes and bodies from
+// --benchmark_out=FILE.json (log-log, fitted slopes).
 // Counters: nv (velocity DOFs). The state has every modal coordinate 1e-3 and
 // joint angles 0.3 rad so that no term is multiplied by zero.
 //
@@ -122,7 +124,7 @@ mb::TermChoice on(bool b) { return b ? mb::TermChoice::On : mb::TermChoice::Off;
 
 // A chain of nb bodies with nm modes each; joint k about z (k even) or y (k odd).
 mb::System chain(int nb, int nm, int terms,
-                 mb::DynamicsAlgorithm algorithm = mb::DynamicsAlgorithm::Composite) {
+                 mb::DynamicsAlgorithm algorithm = mb::DynamicsAlgorithm::Articulated) {
   mb::SystemSpec spec;
   spec.dynamics = algorithm;
   spec.units = "SI";
@@ -196,7 +198,7 @@ void BM_AlgorithmModes(benchmark::State& st) {
 }
 BENCHMARK(BM_AlgorithmModes)
     ->ArgNames({"NM", "algorithm"})
-    ->ArgsProduct({{5, 50}, {0, 1}})
+    ->ArgsProduct({{1, 2, 5, 10, 20, 50}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
 void BM_AlgorithmChain(benchmark::State& st) {
@@ -205,7 +207,7 @@ void BM_AlgorithmChain(benchmark::State& st) {
 }
 BENCHMARK(BM_AlgorithmChain)
     ->ArgNames({"NB", "algorithm"})
-    ->ArgsProduct({{8, 16}, {0, 1}})
+    ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
