@@ -12,11 +12,13 @@ namespace fmbd::multibody {
 void state_derivative(const System& sys, Workspace& ws, double t, const VectorXd& x, VectorXd& x_dot) {
   const int nq = sys.nq(), nv = sys.nv();
   FMBD_CHECK(x.size() == nq + nv, "state size");
-  VectorXd u_dot;
-  forward_dynamics(sys, ws, t, x.head(nq), x.tail(nv), u_dot);
+  // the state split into the workspace's own vectors: no allocation per call
+  ws.state_q = x.head(nq);
+  ws.state_u = x.tail(nv);
+  forward_dynamics(sys, ws, t, ws.state_q, ws.state_u, ws.state_u_dot);
   x_dot.resize(nq + nv);
   x_dot.head(nq) = ws.q_dot;  // from the same kinematics pass
-  x_dot.tail(nv) = u_dot;
+  x_dot.tail(nv) = ws.state_u_dot;
 }
 
 std::vector<int> joint_columns(const System& sys) {

@@ -9,6 +9,9 @@ Workspace::Workspace(const System& sys)
   q_dot.setZero(sys.nq());
   q.setZero(sys.nq());
   u.setZero(sys.nv());
+  state_q.setZero(sys.nq());
+  state_u.setZero(sys.nv());
+  state_u_dot.setZero(sys.nv());
   const int nb = static_cast<int>(sys.bodies.size());
   hinges.resize(nb);
   blocks.resize(nb);

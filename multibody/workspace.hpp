@@ -20,6 +20,7 @@ struct Workspace {
   std::vector<VectorXd> x;         ///< J u
   VectorXd q_dot;                  ///< [nq]
   VectorXd q, u;                   ///< [nq], [nv]: the state with the prescribed joints applied
+  VectorXd state_q, state_u, state_u_dot;  ///< state_derivative's split of x = (q, u) and its u_dot
   std::vector<HingeKinematics> hinges;   ///< per body, after hinge_kinematics
   std::vector<ArticulatedBlock> blocks;  ///< per body, the order-n recursion's scratch
   // scratch for dynamics
