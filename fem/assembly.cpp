@@ -19,7 +19,7 @@ using detail::Triplets;
 SystemMatrices assemble(const Model& model, MassFormulation form) {
   const int n = model.num_dofs();
   Triplets tk, tm;
-  tk.reserve(model.beams.size() * 144 + model.shells.size() * 576);
+  tk.reserve(model.beams.size() * 144 + model.shells.size() * 2916);
   tm.reserve(tk.capacity() + model.masses.size() * 36);
 
   for (const auto& e : model.beams) {
@@ -37,8 +37,10 @@ SystemMatrices assemble(const Model& model, MassFormulation form) {
     }
   }
 
+  const std::vector<std::array<Vec3, 9>> directors = shell_directors(model);
   std::vector<Vec3> xs;
-  for (const auto& e : model.shells) {
+  for (size_t k = 0; k < model.shells.size(); ++k) {
+    const ShellElement& e = model.shells[k];
     FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
     const ElementSet& set = model.sets[e.set];
     if (set.kind != SetKind::Shell)
@@ -46,7 +48,7 @@ SystemMatrices assemble(const Model& model, MassFormulation form) {
     xs.clear();
     for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
     try {
-      const ShellMatrices sm = shell_matrices(xs, set.material, set.shell.thickness, form, e.tag);
+      const ShellMatrices sm = shell_matrices(xs, set.material, set.shell.thickness, form, e.tag, &directors[k]);
       scatter(tk, sm.K, e.nodes.data(), e.num_nodes);
       scatter(tm, sm.M, e.nodes.data(), e.num_nodes);
     } catch (const InputError& err) {

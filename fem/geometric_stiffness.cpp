@@ -80,9 +80,52 @@ Mat12 beam_geometric_stiffness(const Vec3& x1, const Vec3& x2, const Material& m
   return N * 0.5 * (K + K.transpose());
 }
 
+namespace {
+
+// 9-node: resultants from the MITC9 membrane strains in each point's tangent
+// frame; K_G with the shape gradients in that frame.
+std::vector<Eigen::Vector3d> membrane_resultants9(const std::vector<Vec3>& x, const Material& mat, double thickness,
+                                                  const Eigen::VectorXd& d_e, const ShellQuadrature& q) {
+  const Eigen::Matrix3d C = shell::plane_stress(mat) * thickness;
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& e : shell::mitc9_membrane_strains(x, d_e, q.points)) out.push_back(C * e);
+  return out;
+}
+
+Eigen::MatrixXd shell_geometric_stiffness9(const std::vector<Vec3>& x, const Material& mat, double thickness,
+                                           const Eigen::VectorXd& d_e) {
+  const ShellQuadrature q = shell_mass_quadrature(x);
+  const std::vector<Eigen::Vector3d> Nab = membrane_resultants9(x, mat, thickness, d_e, q);
+  Eigen::Matrix<double, 9, 9> G = Eigen::Matrix<double, 9, 9>::Zero();
+  for (std::size_t k = 0; k < q.weights.size(); ++k) {
+    const shell::SurfacePoint p = shell::quad9_surface_point(x, q.points[k][0], q.points[k][1]);
+    // d/de_a = (g^r . e_a) d/dr + (g^s . e_a) d/ds, g^i the surface's contravariant vectors.
+    Mat3 M;
+    M << p.g_r, p.g_s, p.R.row(2).transpose();
+    const Mat3 Q = p.R * M.inverse().transpose();
+    const Eigen::Matrix<double, 2, 9> dN =
+        Q.topLeftCorner<2, 2>() * shell::quad9_shape_derivatives(q.points[k][0], q.points[k][1]);
+    Eigen::Matrix2d S;
+    S << Nab[k](0), Nab[k](2), Nab[k](2), Nab[k](1);
+    G += q.weights[k] * dN.transpose() * S * dN;
+  }
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(54, 54);
+  for (int a = 0; a < 9; ++a)
+    for (int b = 0; b < 9; ++b)
+      for (int i = 0; i < 3; ++i) K(kDofsPerNode * a + i, kDofsPerNode * b + i) = G(a, b);
+  return 0.5 * (K + K.transpose());
+}
+
+}  // namespace
+
 std::vector<Eigen::Vector3d> shell_membrane_resultants(const std::vector<Vec3>& x, const Material& mat,
                                                        double thickness, const Eigen::VectorXd& d_e, long tag) {
   shell::check_shell_material(mat, thickness, tag);
+  if (x.size() == 9) {
+    shell::check_quad9(x, tag);
+    FMBD_CHECK(d_e.size() == kDofsPerNode * 9);
+    return membrane_resultants9(x, mat, thickness, d_e, shell_mass_quadrature(x));
+  }
   const shell::ShellFrame f = shell::shell_frame(x, tag);
   FMBD_CHECK(d_e.size() == kDofsPerNode * f.n);
   return membrane_resultants(f, mat, thickness, d_e, shell_mass_quadrature(x));
@@ -91,6 +134,11 @@ std::vector<Eigen::Vector3d> shell_membrane_resultants(const std::vector<Vec3>& 
 Eigen::MatrixXd shell_geometric_stiffness(const std::vector<Vec3>& x, const Material& mat, double thickness,
                                           const Eigen::VectorXd& d_e, long tag) {
   shell::check_shell_material(mat, thickness, tag);
+  if (x.size() == 9) {
+    shell::check_quad9(x, tag);
+    FMBD_CHECK(d_e.size() == kDofsPerNode * 9);
+    return shell_geometric_stiffness9(x, mat, thickness, d_e);
+  }
   const shell::ShellFrame f = shell::shell_frame(x, tag);
   FMBD_CHECK(d_e.size() == kDofsPerNode * f.n);
   const ShellQuadrature q = shell_mass_quadrature(x);

@@ -117,9 +117,26 @@ int supported_num_nodes(int type) {
   switch (type) {
     case 15: return 1;  // point
     case 1: return 2;   // 2-node line
+    case 8: return 3;   // 3-node line (edges of second-order meshes: node sets)
     case 2: return 3;   // 3-node triangle
     case 3: return 4;   // 4-node quadrangle
+    case 10: return 9;  // 9-node quadrangle (MITC9)
     default: return 0;
+  }
+}
+
+// What to do instead, for the element types that come close.
+std::string unsupported_hint(int type) {
+  switch (type) {
+    case 16:
+      return "the incomplete 8-node quadrilateral is not implemented (use complete second order: "
+             "Mesh.SecondOrderIncomplete = 0 gives 9-node quadrilaterals, the MITC9 shell)";
+    case 9:
+      return "6-node triangles are not implemented (mesh second-order shells with quadrilaterals: "
+             "Recombine / Mesh.RecombineAll = 1, or use first order)";
+    default:
+      return "use 1-node points, 2-node lines, 3-node triangles, 4-node quadrilaterals (first order) or "
+             "9-node quadrilaterals (complete second order)";
   }
 }
 
@@ -154,11 +171,17 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
       throw InputError(msg(path, ": parameter '", name, "' = ", value, " is not used by the file; it defines ",
                            "parameters as DefineConstant[", name, " = {default, Name \"Parameters/", name, "\"}]"));
   }
+  if (options.element_order != 1 && options.element_order != 2)
+    throw InputError(msg(path, ": expected element order 1 or 2, got ", options.element_order));
   if (ext == ".geo") {
     gmsh_call(path, "mesh the geometry", [&] {
       if (options.element_size > 0) gmsh::option::setNumber("Mesh.MeshSizeMax", options.element_size);
       if (options.recombine) gmsh::option::setNumber("Mesh.RecombineAll", 1);
       gmsh::model::mesh::generate(gmsh::model::getDimension());
+      if (options.element_order == 2) {
+        gmsh::option::setNumber("Mesh.SecondOrderIncomplete", 0);
+        gmsh::model::mesh::setOrder(2);
+      }
     });
   }
 
@@ -172,7 +195,7 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
 
   // Elements hold gmsh node tags until the dense numbering is known.
   std::set<std::size_t> used_tags;
-  std::map<std::string, std::vector<std::array<std::size_t, 4>>> element_node_tags;
+  std::map<std::string, std::vector<std::array<std::size_t, 9>>> element_node_tags;
   for (const auto& [dim, tag] : physicals) {
     std::string name;
     gmsh_call(path, "read a Physical group name", [&] { gmsh::model::getPhysicalName(dim, tag, name); });
@@ -199,15 +222,14 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
         if (n == 0)
           throw InputError(msg(path, ": Physical group '", name, "' holds ", element_type_description(types[t]),
                                " elements (e.g. element ", element_tags[t].front(),
-                               "), which the solver does not support; use 1-node points, 2-node lines, "
-                               "3-node triangles or 4-node quadrilaterals (first order)"));
+                               "), which the solver does not support; ", unsupported_hint(types[t])));
         FMBD_CHECK(node_tags[t].size() == n * element_tags[t].size());
         for (size_t e = 0; e < element_tags[t].size(); ++e) {
           MeshElement el;
           el.num_nodes = n;
           el.tag = static_cast<long>(element_tags[t][e]);
           group.elements.push_back(el);
-          std::array<std::size_t, 4> nt{};
+          std::array<std::size_t, 9> nt{};
           for (int k = 0; k < n; ++k) {
             nt[k] = node_tags[t][n * e + k];
             used_tags.insert(nt[k]);

@@ -17,8 +17,8 @@
 namespace fmbd::fem {
 
 struct MeshElement {
-  int num_nodes = 0;                 ///< 1 (point), 2 (line), 3 (triangle), 4 (quadrilateral)
-  std::array<int, 4> nodes{};        ///< node indices, gmsh ordering (counter-clockwise for faces)
+  int num_nodes = 0;                 ///< 1 (point), 2 or 3 (line), 3 (triangle), 4 or 9 (quadrilateral)
+  std::array<int, 9> nodes{};        ///< node indices, gmsh ordering (counter-clockwise for faces)
   long tag = 0;                      ///< gmsh element tag
 };
 
@@ -44,6 +44,10 @@ struct Mesh {
 struct MeshOptions {
   double element_size = 0;   ///< .geo only: maximum element size when > 0 (Mesh.MeshSizeMax)
   bool recombine = false;    ///< .geo only: recombine triangles into quadrilaterals (Mesh.RecombineAll)
+  /// .geo only: 1, or 2 for complete second-order elements (Mesh.ElementOrder
+  /// 2, Mesh.SecondOrderIncomplete 0: 9-node quadrilaterals, 3-node lines,
+  /// midside nodes on the geometry).
+  int element_order = 1;
   /// .geo only: values for the file's parameters, by name, overriding the
   /// defaults of DefineConstant[name = {default, Name "Parameters/name"}]
   /// (e.g. {"n_around", 16}). A name the file does not define is an InputError.
@@ -51,8 +55,10 @@ struct MeshOptions {
 };
 
 /// Reads `path` (.msh v4, or .geo meshed by gmsh up to the model's dimension).
-/// Supported elements: 1-node points, 2-node lines, 3-node triangles, 4-node
-/// quadrilaterals. Throws InputError naming the file when it cannot be read or
+/// Supported elements: 1-node points, 2- and 3-node lines, 3-node triangles,
+/// 4- and 9-node quadrilaterals. (3-node lines are taken as node sets only;
+/// fem::build_model refuses them as beams.) 6-node triangles and the
+/// incomplete 8-node quadrilateral are refused naming the type. Throws InputError naming the file when it cannot be read or
 /// parsed, has no Physical groups, has an unnamed Physical group, uses one name
 /// for two groups, or holds element types the solver does not support (naming
 /// the type, the group and an element). gmsh's global state is guarded: calls

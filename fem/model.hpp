@@ -52,9 +52,14 @@ struct BeamSection {
   static BeamSection rectangle(double width_y, double height_z, double nu);
 };
 
+/// Shell formulation of a set: first order (MITC4 quadrilaterals, DKT
+/// triangles) or MITC9 (9-node quadrilaterals); fem/shell_element.hpp.
+enum class ShellFormulation { Mitc4, Mitc9 };
+
 /// Shell section: constant thickness per element set.
 struct ShellSection {
   double thickness = 0;
+  ShellFormulation formulation = ShellFormulation::Mitc4;
 };
 
 enum class SetKind { Beam, Shell };
@@ -76,8 +81,8 @@ struct BeamElement {
 
 struct ShellElement {
   int set = -1;
-  int num_nodes = 4;             ///< 3 (triangle) or 4 (quadrilateral)
-  std::array<int, 4> nodes{};    ///< counter-clockwise about the shell normal
+  int num_nodes = 4;             ///< 3 (triangle), 4 (quadrilateral) or 9 (MITC9)
+  std::array<int, 9> nodes{};    ///< counter-clockwise about the shell normal (9: gmsh order)
   long tag = 0;
 };
 

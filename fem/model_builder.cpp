@@ -70,7 +70,10 @@ Model build_model(const Mesh& mesh, const ModelRecipe& recipe) {
     es.beam = b.section;
     model.sets.push_back(es);
     for (const auto& e : g.elements) {
-      FMBD_CHECK(e.num_nodes == 2);
+      if (e.num_nodes != 2)
+        throw InputError(msg(mesh.source, ": beam group '", g.name, "' holds ", e.num_nodes,
+                             "-node line elements (e.g. element ", e.tag,
+                             "); beams are 2-node elements: mesh the beams at first order"));
       model.beams.push_back(BeamElement{set, {e.nodes[0], e.nodes[1]}, e.tag});
     }
   }
@@ -89,9 +92,16 @@ Model build_model(const Mesh& mesh, const ModelRecipe& recipe) {
     es.kind = SetKind::Shell;
     es.material = s.material;
     es.shell.thickness = s.thickness;
+    es.shell.formulation = s.formulation;
     model.sets.push_back(es);
+    const bool mitc9 = s.formulation == ShellFormulation::Mitc9;
     for (const auto& e : g.elements) {
-      FMBD_CHECK(e.num_nodes == 3 || e.num_nodes == 4);
+      if (mitc9 ? e.num_nodes != 9 : (e.num_nodes != 3 && e.num_nodes != 4))
+        throw InputError(msg(mesh.source, ": shell group '", g.name, "' is a ", mitc9 ? "MITC9" : "MITC4",
+                             " set but holds ", e.num_nodes, "-node elements (e.g. element ", e.tag, "); ",
+                             mitc9 ? "MITC9 takes 9-node quadrilaterals (complete second-order mesh)"
+                                   : "MITC4 takes 3-node triangles and 4-node quadrilaterals (first-order mesh; "
+                                     "for a second-order mesh choose element: mitc9)"));
       ShellElement se;
       se.set = set;
       se.num_nodes = e.num_nodes;

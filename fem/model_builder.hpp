@@ -22,11 +22,13 @@ struct BeamSetRecipe {
   BeamSection section;
 };
 
-/// The triangles and quadrilaterals of `group` become shells.
+/// The triangles and quadrilaterals of `group` become shells: 3- and 4-node
+/// elements for Mitc4, 9-node quadrilaterals for Mitc9.
 struct ShellSetRecipe {
   std::string group;
   Material material;
   double thickness = 0;
+  ShellFormulation formulation = ShellFormulation::Mitc4;
 };
 
 /// Where a single node is: the only node of a Physical group (typically a
@@ -66,7 +68,9 @@ struct ModelRecipe {
 
 /// Throws InputError naming the mesh file and the group for: a recipe group the
 /// mesh lacks (listing the mesh's groups), a beam group that is not lines, a
-/// shell group that is not triangles/quadrilaterals, a group given two sections,
+/// shell group that is not triangles/quadrilaterals or whose element node
+/// counts do not match the set's formulation, a beam group of 3-node lines,
+/// a group given two sections,
 /// a node reference that is not exactly one node, an empty rigid-link set or
 /// one holding its own reference node, and a mesh group of elements the recipe
 /// does not account for ("unknown group").

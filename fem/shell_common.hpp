@@ -66,4 +66,41 @@ Eigen::Matrix<double, 2, 4> quad_shape_derivatives(double xi, double eta);
 /// 2-point Gauss abscissa 1/sqrt(3) (weights 1).
 inline constexpr double kGauss2 = 0.57735026918962576451;
 
+// ---- 9-node curved shell (MITC9, fem/shell_mitc9.cpp) ----
+// Nodes in gmsh "Quadrilateral 9" order: corners (r, s) = (-1,-1), (1,-1),
+// (1,1), (-1,1); edge midpoints (0,-1), (1,0), (0,1), (-1,0); centre (0,0).
+
+/// Biquadratic Lagrange shape functions and their (r, s) derivatives.
+Eigen::Matrix<double, 9, 1> quad9_shape(double r, double s);
+Eigen::Matrix<double, 2, 9> quad9_shape_derivatives(double r, double s);
+
+/// A point of the isoparametric mid-surface.
+struct SurfacePoint {
+  Vec3 x = Vec3::Zero();             ///< position, model axes
+  Vec3 g_r = Vec3::Zero();           ///< dx/dr
+  Vec3 g_s = Vec3::Zero();           ///< dx/ds
+  double dA = 0;                     ///< |g_r x g_s|: area per dr ds
+  Mat3 R = Mat3::Identity();         ///< rows e1 (along g_r), e2, e3 (unit normal g_r x g_s)
+};
+SurfacePoint quad9_surface_point(const std::vector<Vec3>& x, double r, double s);
+
+/// Unit normals of the element's own mid-surface at its 9 nodes.
+std::array<Vec3, 9> quad9_node_normals(const std::vector<Vec3>& x);
+
+/// Throws InputError naming `tag` for a wrong node count, coincident corners,
+/// or a surface Jacobian that vanishes or flips over the element (inverted,
+/// misordered or badly placed midside nodes).
+void check_quad9(const std::vector<Vec3>& x, long tag);
+
+/// Stiffness, 54 x 54 in model axes (6 DOFs per node, the rotations the full
+/// rotation vectors), with the nodal directors (unit vectors) `directors`.
+Eigen::MatrixXd mitc9_stiffness(const std::vector<Vec3>& x, const std::array<Vec3, 9>& directors,
+                                const Material& mat, double thickness);
+
+/// Assumed (MITC9) membrane strains [e11, e22, 2e12] of the mid-surface in the
+/// frame SurfacePoint::R at each (r, s) of `points`, from the 54 DOFs d_e
+/// (model axes).
+std::vector<Eigen::Vector3d> mitc9_membrane_strains(const std::vector<Vec3>& x, const Eigen::VectorXd& d_e,
+                                                    const std::vector<std::array<double, 2>>& points);
+
 }  // namespace fmbd::fem::shell

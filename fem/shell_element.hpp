@@ -29,13 +29,31 @@
 // attached to them by rigid offsets (u_p = u + r x (p - x)), which keeps the six
 // rigid-body modes exact. Accepted warp: h / sqrt(A) <= kShellMaxWarp.
 //
+//  * 9-node quadrilateral (gmsh "Quadrilateral 9"): MITC9, a curved
+//    isoparametric continuum-based shell (Bucalem & Bathe 1993, "Higher-order
+//    MITC general shell elements", IJNME 36, 3729-3754; kinematics of Ahmad,
+//    Irons & Zienkiewicz 1970; Bathe, "Finite Element Procedures", 2nd ed.,
+//    Sec. 5.4). Fibres along nodal directors (shell_directors: the averaged
+//    normals of the elements meeting at a node, per side of a fold); in-plane
+//    and transverse shear strains interpolated from tying points (the MITC9
+//    scheme, fem/shell_mitc9.cpp), which removes shear and membrane locking;
+//    the same Hughes-Brezzi drilling term on the mid-surface. The geometry is
+//    the biquadratic interpolation of the nodes: no facets, so a mesh whose
+//    midside nodes lie on the true surface converges to the curved shell.
+//    The 8-node serendipity quadrilateral is not provided (its MITC8 form
+//    locks on distorted meshes; Bucalem & Bathe 1993).
+//
 // Material: isotropic, plane stress; transverse shear factor 5/6.
 // Mass (consistent): translations rho t int N^T N dA with the (bi)linear N of
-// shell_translation_shape; rotary inertia rho t^3/12 int N^T N dA for the two
-// in-plane rotations; none for the drilling rotation (a fibre has no inertia
-// about its own axis), so R^T M R is the exact rigid mass of the plate.
+// shell_translation_shape (biquadratic on the curved mid-surface for 9 nodes);
+// rotary inertia rho t^3/12 int N^T N dA for the two rotations about axes in
+// the tangent plane (the local normal at each quadrature point for 9 nodes);
+// none for the drilling rotation (a fibre has no inertia about its own axis),
+// so R^T M R is the exact rigid mass of the plate.
 // Lumped: row sums of the consistent translational mass (exact total mass and
 // centre of mass) and rho t^3/12 A_i for the in-plane rotations at each node.
+// (The 9-node row sums are all positive: 1/36, 4/36, 16/36 of a rectangle's
+// mass at corners, midsides and centre.)
 #include <Eigen/Core>
 #include <array>
 #include <vector>
@@ -59,12 +77,28 @@ struct ShellMatrices {
   Eigen::MatrixXd M;  ///< 6n x 6n mass (consistent with rotary inertia, or lumped)
 };
 
-/// n = 3 or 4 node coordinates (counter-clockwise about the intended normal).
-/// Throws InputError naming `tag` for degenerate elements (zero area, repeated
-/// nodes), inverted or non-convex quadrilaterals, warp beyond kShellMaxWarp,
-/// non-positive thickness, E or density, or nu outside (-1, 0.5).
+/// Largest angle between two elements' normals at a node for them to share
+/// one averaged director (9-node shells); beyond it (a fold, a junction) each
+/// side keeps its own.
+constexpr double kShellDirectorAngleDeg = 20.0;
+
+/// n = 3, 4 or 9 node coordinates (counter-clockwise about the intended normal;
+/// 9: gmsh "Quadrilateral 9" order). Throws InputError naming `tag` for
+/// degenerate elements (zero area, repeated nodes), inverted or non-convex
+/// quadrilaterals, warp beyond kShellMaxWarp, non-positive thickness, E or
+/// density, or nu outside (-1, 0.5). `directors` (9 unit vectors, 9-node
+/// elements only) are the fibre directions at the nodes; null takes the
+/// element's own normals there (exact for one element, and for a mesh whose
+/// elements meet with a common tangent plane).
 ShellMatrices shell_matrices(const std::vector<Vec3>& x, const Material& mat, double thickness,
-                             MassFormulation form, long tag);
+                             MassFormulation form, long tag, const std::array<Vec3, 9>* directors = nullptr);
+
+/// Nodal directors of the 9-node shells of `model`, one array per element of
+/// model.shells in that order (left empty, zeros, for 3- and 4-node shells):
+/// at each node the normalised sum of the unit normals of the 9-node shells
+/// meeting there whose normal is within kShellDirectorAngleDeg of this
+/// element's. Every assembly of 9-node stiffness uses these.
+std::vector<std::array<Vec3, 9>> shell_directors(const Model& model);
 
 /// Consistent nodal load vector (6n, model axes) of a uniform pressure p (force
 /// per area) acting along the element normal e3 (see above): f = p int N^T e3 dA
@@ -80,11 +114,19 @@ Eigen::MatrixXd shell_translation_shape(const std::vector<Vec3>& x, double xi, d
 
 /// Quadrature rule that integrates the consistent mass exactly: points
 /// (xi, eta) as above and weights including the area Jacobian (sum = area).
-/// 2x2 Gauss for the quadrilateral, the 3-point (degree 2) rule for the triangle.
+/// 2x2 Gauss for the quadrilateral, the 3-point (degree 2) rule for the
+/// triangle, 3x3 Gauss for the 9-node quadrilateral (exact on a flat element
+/// with a bilinear map; on a curved one up to the variation of the area
+/// Jacobian).
 struct ShellQuadrature {
   std::vector<std::array<double, 2>> points;  ///< (xi, eta)
   std::vector<double> weights;                ///< include the area Jacobian
+  std::vector<Vec3> normals;                  ///< unit normal of the mid-surface at each point
 };
 ShellQuadrature shell_mass_quadrature(const std::vector<Vec3>& x);
+
+/// Unit normal at each node: the element's e3 for 3 and 4 nodes, the curved
+/// mid-surface's own normal at the node for 9 (the lumped rotary inertia's).
+std::vector<Vec3> shell_node_normals(const std::vector<Vec3>& x);
 
 }  // namespace fmbd::fem

@@ -32,13 +32,15 @@ double strain_energy(const Model& model, const Eigen::VectorXd& u) {
     const Eigen::VectorXd d = deformation(model, u, e.nodes.data(), 2);
     two_u += d.dot(beam_stiffness(model.nodes[e.nodes[0]], model.nodes[e.nodes[1]], set.material, set.beam) * d);
   }
+  const std::vector<std::array<Vec3, 9>> directors = shell_directors(model);
   std::vector<Vec3> xs;
-  for (const auto& e : model.shells) {
+  for (size_t k = 0; k < model.shells.size(); ++k) {
+    const ShellElement& e = model.shells[k];
     const ElementSet& set = model.sets[e.set];
     xs.clear();
     for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
     const Eigen::VectorXd d = deformation(model, u, e.nodes.data(), e.num_nodes);
-    two_u += d.dot(shell_matrices(xs, set.material, set.shell.thickness, MassFormulation::Lumped, e.tag).K * d);
+    two_u += d.dot(shell_matrices(xs, set.material, set.shell.thickness, MassFormulation::Lumped, e.tag, &directors[k]).K * d);
   }
   return 0.5 * two_u;
 }

@@ -466,8 +466,19 @@ ComponentSpec read_component_spec(const std::string& path) {
       spec.recipe.beams.push_back({group, mat, beam_section(s, kv.second["beam"], what + ".beam", mat.nu)});
     } else if (kv.second["shell"]) {
       const YAML::Node sh = kv.second["shell"];
-      s.only(sh, what + ".shell", {"thickness"});
-      spec.recipe.shells.push_back({group, mat, s.positive(s.need(sh, "thickness", what), what + ".shell.thickness")});
+      s.only(sh, what + ".shell", {"thickness", "element"});
+      fem::ShellFormulation form = fem::ShellFormulation::Mitc4;
+      if (const YAML::Node el = sh["element"]) {
+        const std::string v = s.text(el, what + ".shell.element");
+        if (v == "mitc9") form = fem::ShellFormulation::Mitc9;
+        else if (v != "mitc4") s.fail(el, msg(what, ".shell.element: expected 'mitc4' or 'mitc9', got '", v, "'"));
+      }
+      if (!spec.recipe.shells.empty() && spec.recipe.shells.front().formulation != form)
+        s.fail(sh, msg(what, ".shell.element: every shell set of one mesh must use the same element (set '",
+                       spec.recipe.shells.front().group, "' uses the other one); gmsh meshes at one order"));
+      spec.recipe.shells.push_back(
+          {group, mat, s.positive(s.need(sh, "thickness", what), what + ".shell.thickness"), form});
+      if (form == fem::ShellFormulation::Mitc9) spec.mesh_options.element_order = 2;
     } else {
       s.fail(kv.second, what + ": missing field 'beam' or 'shell'");
     }

@@ -20,6 +20,13 @@
 //     - {name: pinned-augmented, boundary: {root: {pinned: [[0,0,1]]}},
 //        augmentation: {tip: {mass: 5, inertia: [1,1,1], offset: [0.2,0,0]}}, cutoff_hz: 500}
 //
+// Shell sets: `shell: {thickness: T, element: mitc4|mitc9}`. mitc4 (the
+// default) takes the first-order mesh's 4-node quadrilaterals (MITC4) and
+// 3-node triangles (DKT); mitc9 the 9-node quadrilaterals of a complete
+// second-order mesh (the curved MITC9 shell, fem/shell_element.hpp). A .geo
+// mesh is meshed at second order when its shell sets say mitc9 (all of them:
+// gmsh meshes one model at one order; beams cannot be in such a mesh).
+//
 // `geometric_stiffness: true|false` in a mode set (default true): write the
 // modal geometric stiffness matrices of the unit inertial and interface load
 // cases (/geometric_stiffness, modes/geometric_stiffness_cases.hpp); false

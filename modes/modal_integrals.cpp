@@ -144,12 +144,14 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
     xs.clear();
     for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
     const double rho_t = set.material.rho * set.shell.thickness;
-    // Fibre inertia per area: rho t^3/12 about the in-plane axes, none about the normal.
-    const Vec3 e3 = fem::shell::shell_frame(xs, e.tag).R.row(2).transpose();
-    const Mat3 J_area =
-        rho_t * set.shell.thickness * set.shell.thickness / 12.0 * (Mat3::Identity() - e3 * e3.transpose());
-    const Eigen::MatrixXd d = element_dofs(Phi, e.nodes.data(), e.num_nodes);
+    // Fibre inertia per area: rho t^3/12 about the in-plane axes, none about
+    // the normal (the element's, or the local one of a curved 9-node shell).
     const fem::ShellQuadrature q = fem::shell_mass_quadrature(xs);
+    auto J_area = [&](size_t g) -> Mat3 {
+      const Vec3& e3 = q.normals[g];
+      return rho_t * set.shell.thickness * set.shell.thickness / 12.0 * (Mat3::Identity() - e3 * e3.transpose());
+    };
+    const Eigen::MatrixXd d = element_dofs(Phi, e.nodes.data(), e.num_nodes);
     if (form == fem::MassFormulation::Lumped) {
       // Row sums of the consistent mass, as the lumped shell mass: rho t int N_a dA.
       Eigen::VectorXd m = Eigen::VectorXd::Zero(e.num_nodes);
@@ -157,9 +159,13 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
         const Eigen::MatrixXd N = fem::shell_translation_shape(xs, q.points[g][0], q.points[g][1]);
         for (int a = 0; a < e.num_nodes; ++a) m(a) += rho_t * q.weights[g] * N(0, 6 * a);
       }
+      // Rotary inertia as in the lumped shell mass: m_a t^2/12 about the node's tangent plane.
+      const std::vector<Vec3> normals = fem::shell_node_normals(xs);
       for (int a = 0; a < e.num_nodes; ++a) {
+        const Mat3 J_node = m(a) * set.shell.thickness * set.shell.thickness / 12.0 *
+                            (Mat3::Identity() - normals[a] * normals[a].transpose());
         pts.add(xs[a] - xq, m(a), Phi.middleRows(6 * e.nodes[a], 3));
-        rot.add(m(a) / rho_t * J_area, Phi.middleRows(6 * e.nodes[a] + 3, 3));
+        rot.add(J_node, Phi.middleRows(6 * e.nodes[a] + 3, 3));
       }
       continue;
     }
@@ -176,7 +182,7 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
       }
       const Vec3 x = N * X;
       pts.add(x - xq, rho_t * q.weights[g], N * d);
-      rot.add(q.weights[g] * J_area, std::move(th));
+      rot.add(q.weights[g] * J_area(g), std::move(th));
     }
   }
   for (const auto& pm : model.masses) {

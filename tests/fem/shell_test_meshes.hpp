@@ -52,6 +52,44 @@ inline Model grid_model(const Grid& g, const Surface& surface, const Material& m
   return m;
 }
 
+/// 9-node (MITC9) elements on nx x ny cells: the nodes are those of the
+/// (2nx+1) x (2ny+1) grid Grid{2nx, 2ny} (index fine.node(i, j)), every one
+/// of them, midside and centre nodes included, on the surface; `params` is
+/// given fine-grid indices. Element (i, j) in gmsh "Quadrilateral 9" order.
+inline Model grid_model9(const Grid& g, const Surface& surface, const Material& mat, double thickness,
+                         const GridParams& params = nullptr) {
+  const Grid fine{2 * g.nx, 2 * g.ny};
+  Model m;
+  m.source = "structured test mesh (9-node)";
+  ElementSet set;
+  set.name = "shell";
+  set.kind = SetKind::Shell;
+  set.material = mat;
+  set.shell.thickness = thickness;
+  set.shell.formulation = ShellFormulation::Mitc9;
+  m.sets.push_back(set);
+  for (int j = 0; j <= fine.ny; ++j)
+    for (int i = 0; i <= fine.nx; ++i) {
+      const Eigen::Vector2d st =
+          params ? params(i, j) : Eigen::Vector2d(double(i) / fine.nx, double(j) / fine.ny);
+      m.add_node(surface(st.x(), st.y()));
+    }
+  long tag = 1;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const int I = 2 * i, J = 2 * j;
+      ShellElement e;
+      e.set = 0;
+      e.num_nodes = 9;
+      e.nodes = {fine.node(I, J),         fine.node(I + 2, J),     fine.node(I + 2, J + 2),
+                 fine.node(I, J + 2),     fine.node(I + 1, J),     fine.node(I + 2, J + 1),
+                 fine.node(I + 1, J + 2), fine.node(I, J + 1),     fine.node(I + 1, J + 1)};
+      e.tag = tag++;
+      m.shells.push_back(e);
+    }
+  return m;
+}
+
 /// Per-node free directions along the model axes, intersected over every
 /// condition applied to the node ("xyz" = all free, "" = none).
 class Supports {

@@ -1,0 +1,336 @@
+// 9-node curved shell: MITC9 (Bucalem & Bathe 1993) on the continuum-based
+// (degenerated) shell kinematics of Ahmad, Irons & Zienkiewicz (1970) as in
+// Bathe, "Finite Element Procedures" (2nd ed., 2014), Sec. 5.4. The contract
+// and the references are in fem/shell_element.hpp; here the steps.
+//
+// Geometry and displacement at natural coordinates (r, s, t) in [-1, 1]^3, h_k
+// the 9-node Lagrange functions, a the thickness, V_k the nodal directors:
+//   X(r,s,t) = sum_k h_k (x_k + t a/2 V_k)
+//   u(r,s,t) = sum_k h_k (u_k + t a/2 theta_k x V_k)
+// theta_k is the node's full rotation vector (model axes, 3 DOFs); only its
+// part normal to V_k moves the fibre. theta x V = -[V]x theta.
+//
+// Covariant strains e_ij = (g_i . u,j + g_j . u,i) / 2, g_i = dX/dr_i. The
+// in-plane and transverse shear components are not taken from u directly but
+// interpolated from tying points at the same t (the MITC9 scheme; a = 1/sqrt 3,
+// b = sqrt(3/5)):
+//   e_rr, e_rt: tied at r = +-a, s = -b, 0, b; interpolated linearly in r and
+//               quadratically in s (the r-derivative of a quadratic in r is
+//               linear, so this is the field the strain can represent without
+//               spurious constraints);
+//   e_ss, e_st: the same with r and s exchanged;
+//   e_rs:       tied at (+-a, +-a), bilinear.
+// e_tt is not used (plane stress along the fibre). The assumed covariant
+// tensor is turned into Cartesian components in a local orthonormal frame
+// (e3 along the interpolated director) by eps_ab = e_ij (g^i . e_a)(g^j . e_b),
+// g^i the contravariant base vectors; stresses by plane stress with k G on the
+// transverse shears. Integration 3 x 3 in (r, s) and 2 points through t (the
+// strains are polynomials of degree 2 in t with a nearly constant Jacobian).
+//
+// Rigid motions make every covariant strain vanish at every point, so they
+// stay in the null space exactly; on a flat element with a bilinear map
+// (straight edges, midside nodes at the midpoints), a constant Cartesian strain
+// has e_rr quadratic in s and constant in r, e_rs bilinear: the interpolations
+// reproduce them and the patch tests are passed.
+//
+// Drilling: the rotation about the director has no stiffness in this
+// kinematics. As in the flat elements, the Hughes-Brezzi term
+//   gamma t int (theta . n - omega(u))^2 dA,  omega = (e2 . u,1 - e1 . u,2) / 2
+// on the mid-surface (n its unit normal, (e1, e2) a tangent frame; 3 x 3
+// Gauss) vanishes for rigid motions (u = w x X gives omega = w . n).
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "fem/check.hpp"
+#include "fem/shell_common.hpp"
+#include "fem/shell_element.hpp"
+
+namespace fmbd::fem::shell {
+
+namespace {
+
+constexpr int kN = 9;
+constexpr int kDofs = 6 * kN;
+using Row = Eigen::Matrix<double, 1, kDofs>;
+using Mat3N = Eigen::Matrix<double, 3, kDofs>;
+
+// Natural coordinates of the nodes, gmsh "Quadrilateral 9" order: corners
+// counter-clockwise, edge midpoints (1-2, 2-3, 3-4, 4-1), centre.
+constexpr double kNodeR[kN] = {-1, 1, 1, -1, 0, 1, 0, -1, 0};
+constexpr double kNodeS[kN] = {-1, -1, 1, 1, -1, 0, 1, 0, 0};
+
+// 1D quadratic Lagrange functions at -1, 0, 1 and their derivatives.
+inline double lagrange(double node, double x) {
+  if (node < 0) return 0.5 * x * (x - 1);
+  if (node > 0) return 0.5 * x * (x + 1);
+  return 1 - x * x;
+}
+inline double lagrange_d(double node, double x) {
+  if (node < 0) return x - 0.5;
+  if (node > 0) return x + 0.5;
+  return -2 * x;
+}
+
+constexpr double kGauss3x[3] = {-0.77459666924148337704, 0.0, 0.77459666924148337704};
+constexpr double kGauss3w[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+constexpr double kTieA = kGauss2;                  // 1/sqrt(3)
+constexpr double kTieB = 0.77459666924148337704;   // sqrt(3/5)
+
+// Kinematics at (r, s, t): covariant base vectors (columns of J) and the
+// derivatives u,r = U[0] d, u,s = U[1] d, u,t = U[2] d.
+struct Kinematics {
+  Mat3 J;
+  Mat3N U[3];
+};
+
+Kinematics kinematics(const std::vector<Vec3>& x, const Vec3* V, double a, double r, double s, double t) {
+  const Eigen::Matrix<double, 9, 1> h = quad9_shape(r, s);
+  const Eigen::Matrix<double, 2, 9> dh = quad9_shape_derivatives(r, s);
+  Kinematics k;
+  k.J.setZero();
+  for (auto& U : k.U) U.setZero();
+  for (int n = 0; n < kN; ++n) {
+    const Vec3 fibre = 0.5 * a * V[n];
+    const Vec3 p = x[n] + t * fibre;
+    k.J.col(0) += dh(0, n) * p;
+    k.J.col(1) += dh(1, n) * p;
+    k.J.col(2) += h(n) * fibre;
+    const Mat3 S = skew(fibre);  // theta x fibre = -S theta
+    for (int i = 0; i < 2; ++i) {
+      k.U[i].block<3, 3>(0, 6 * n) = dh(i, n) * Mat3::Identity();
+      k.U[i].block<3, 3>(0, 6 * n + 3) = -(dh(i, n) * t) * S;
+    }
+    k.U[2].block<3, 3>(0, 6 * n + 3) = -h(n) * S;
+  }
+  return k;
+}
+
+// Covariant (tensor) strain rows: 0 e_rr, 1 e_ss, 2 e_rs, 3 e_rt, 4 e_st.
+Eigen::Matrix<double, 5, kDofs> covariant_rows(const Kinematics& k) {
+  const Vec3 gr = k.J.col(0), gs = k.J.col(1), gt = k.J.col(2);
+  Eigen::Matrix<double, 5, kDofs> E;
+  E.row(0) = gr.transpose() * k.U[0];
+  E.row(1) = gs.transpose() * k.U[1];
+  E.row(2) = 0.5 * (gr.transpose() * k.U[1] + gs.transpose() * k.U[0]);
+  E.row(3) = 0.5 * (gr.transpose() * k.U[2] + gt.transpose() * k.U[0]);
+  E.row(4) = 0.5 * (gs.transpose() * k.U[2] + gt.transpose() * k.U[1]);
+  return E;
+}
+
+// The tied strains at one thickness level t: rows at each tying point.
+struct Tied {
+  Row rr[2][3], rt[2][3];  // [r = -a, a][s = -b, 0, b]
+  Row ss[2][3], st[2][3];  // [s = -a, a][r = -b, 0, b]
+  Row rs[2][2];            // [r = -a, a][s = -a, a]
+};
+
+Tied tie(const std::vector<Vec3>& x, const Vec3* V, double a, double t) {
+  static constexpr double lin[2] = {-kTieA, kTieA};
+  static constexpr double quad[3] = {-kTieB, 0.0, kTieB};
+  Tied T;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const auto Er = covariant_rows(kinematics(x, V, a, lin[i], quad[j], t));
+      T.rr[i][j] = Er.row(0);
+      T.rt[i][j] = Er.row(3);
+      const auto Es = covariant_rows(kinematics(x, V, a, quad[j], lin[i], t));
+      T.ss[i][j] = Es.row(1);
+      T.st[i][j] = Es.row(4);
+    }
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) T.rs[i][j] = covariant_rows(kinematics(x, V, a, lin[i], lin[j], t)).row(2);
+  return T;
+}
+
+// Linear interpolation through +-a and quadratic through -b, 0, b.
+inline void linear_weights(double x, double w[2]) {
+  w[0] = 0.5 * (1 - x / kTieA);
+  w[1] = 0.5 * (1 + x / kTieA);
+}
+inline void quadratic_weights(double x, double w[3]) {
+  const double b2 = kTieB * kTieB;
+  w[0] = x * (x - kTieB) / (2 * b2);
+  w[1] = 1 - x * x / b2;
+  w[2] = x * (x + kTieB) / (2 * b2);
+}
+
+// Assumed covariant rows at (r, s) from the tied values.
+Eigen::Matrix<double, 5, kDofs> assumed_rows(const Tied& T, double r, double s) {
+  double lr[2], ls[2], qr[3], qs[3];
+  linear_weights(r, lr);
+  linear_weights(s, ls);
+  quadratic_weights(r, qr);
+  quadratic_weights(s, qs);
+  Eigen::Matrix<double, 5, kDofs> E = Eigen::Matrix<double, 5, kDofs>::Zero();
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 3; ++j) {
+      E.row(0) += (lr[i] * qs[j]) * T.rr[i][j];
+      E.row(3) += (lr[i] * qs[j]) * T.rt[i][j];
+      E.row(1) += (ls[i] * qr[j]) * T.ss[i][j];
+      E.row(4) += (ls[i] * qr[j]) * T.st[i][j];
+    }
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) E.row(2) += (lr[i] * ls[j]) * T.rs[i][j];
+  return E;
+}
+
+// Local orthonormal frame (rows e1, e2, e3) with e3 along `normal` and e1 the
+// projection of `tangent`.
+Mat3 frame(const Vec3& tangent, const Vec3& normal) {
+  const Vec3 e3 = normal.normalized();
+  const Vec3 e1 = (tangent - tangent.dot(e3) * e3).normalized();
+  Mat3 R;
+  R.row(0) = e1.transpose();
+  R.row(1) = e3.cross(e1).transpose();
+  R.row(2) = e3.transpose();
+  return R;
+}
+
+// Engineering strains [e11, e22, g12, g13, g23] in frame R from the covariant
+// tensor components [e_rr, e_ss, e_rs, e_rt, e_st]: Q = R J^-T holds the
+// contravariant base vectors in the local frame.
+Eigen::Matrix<double, 5, 5> cartesian_from_covariant(const Mat3& R, const Mat3& J) {
+  const Mat3 Q = R * J.inverse().transpose();
+  static constexpr int pa[5] = {0, 1, 0, 0, 1};
+  static constexpr int pb[5] = {0, 1, 1, 2, 2};
+  Eigen::Matrix<double, 5, 5> T;
+  for (int k = 0; k < 5; ++k) {
+    const int a = pa[k], b = pb[k];
+    const double f = a == b ? 1.0 : 2.0;
+    T(k, 0) = f * Q(a, 0) * Q(b, 0);
+    T(k, 1) = f * Q(a, 1) * Q(b, 1);
+    T(k, 2) = f * (Q(a, 0) * Q(b, 1) + Q(a, 1) * Q(b, 0));
+    T(k, 3) = f * (Q(a, 0) * Q(b, 2) + Q(a, 2) * Q(b, 0));
+    T(k, 4) = f * (Q(a, 1) * Q(b, 2) + Q(a, 2) * Q(b, 1));
+  }
+  return T;
+}
+
+}  // namespace
+
+Eigen::Matrix<double, 9, 1> quad9_shape(double r, double s) {
+  Eigen::Matrix<double, 9, 1> h;
+  for (int n = 0; n < kN; ++n) h(n) = lagrange(kNodeR[n], r) * lagrange(kNodeS[n], s);
+  return h;
+}
+
+Eigen::Matrix<double, 2, 9> quad9_shape_derivatives(double r, double s) {
+  Eigen::Matrix<double, 2, 9> d;
+  for (int n = 0; n < kN; ++n) {
+    d(0, n) = lagrange_d(kNodeR[n], r) * lagrange(kNodeS[n], s);
+    d(1, n) = lagrange(kNodeR[n], r) * lagrange_d(kNodeS[n], s);
+  }
+  return d;
+}
+
+SurfacePoint quad9_surface_point(const std::vector<Vec3>& x, double r, double s) {
+  FMBD_CHECK(x.size() == 9);
+  const Eigen::Matrix<double, 9, 1> h = quad9_shape(r, s);
+  const Eigen::Matrix<double, 2, 9> dh = quad9_shape_derivatives(r, s);
+  SurfacePoint p;
+  p.x.setZero();
+  p.g_r.setZero();
+  p.g_s.setZero();
+  for (int n = 0; n < kN; ++n) {
+    p.x += h(n) * x[n];
+    p.g_r += dh(0, n) * x[n];
+    p.g_s += dh(1, n) * x[n];
+  }
+  const Vec3 c = p.g_r.cross(p.g_s);
+  p.dA = c.norm();
+  p.R = frame(p.g_r, c);
+  return p;
+}
+
+std::array<Vec3, 9> quad9_node_normals(const std::vector<Vec3>& x) {
+  std::array<Vec3, 9> v;
+  for (int n = 0; n < kN; ++n) v[n] = quad9_surface_point(x, kNodeR[n], kNodeS[n]).R.row(2).transpose();
+  return v;
+}
+
+void check_quad9(const std::vector<Vec3>& x, long tag) {
+  if (x.size() != 9) throw InputError(msg("shell element ", tag, ": expected 9 nodes, got ", x.size()));
+  double max_edge2 = 0;
+  for (int i = 0; i < 4; ++i) max_edge2 = std::max(max_edge2, (x[(i + 1) % 4] - x[i]).squaredNorm());
+  if (!(max_edge2 > 0) || !std::isfinite(max_edge2))
+    throw InputError(msg("shell element ", tag, ": degenerate element (all corner nodes coincide)"));
+  // The surface Jacobian must stay positive and keep one orientation over the
+  // element: checked at the nodes and the 3 x 3 Gauss points.
+  const Vec3 n0 = quad9_surface_point(x, 0, 0).g_r.cross(quad9_surface_point(x, 0, 0).g_s);
+  std::vector<std::array<double, 2>> pts;
+  for (int n = 0; n < kN; ++n) pts.push_back({kNodeR[n], kNodeS[n]});
+  for (double r : kGauss3x)
+    for (double s : kGauss3x) pts.push_back({r, s});
+  for (const auto& pt : pts) {
+    const SurfacePoint p = quad9_surface_point(x, pt[0], pt[1]);
+    const double oriented = p.g_r.cross(p.g_s).dot(n0.normalized());
+    if (!(oriented > 1e-8 * max_edge2))
+      throw InputError(msg("shell element ", tag, ": inverted or badly distorted 9-node quadrilateral (surface ",
+                           "Jacobian ", oriented, " at (r, s) = (", pt[0], ", ", pt[1], "), element size^2 ",
+                           max_edge2, "); check the node order (gmsh 'Quadrilateral 9': 4 corners counter-",
+                           "clockwise, the 4 edge midpoints, the centre) and the midside node positions"));
+  }
+}
+
+Eigen::MatrixXd mitc9_stiffness(const std::vector<Vec3>& x, const std::array<Vec3, 9>& directors,
+                                const Material& mat, double thickness) {
+  FMBD_CHECK(x.size() == 9);
+  const Vec3* V = directors.data();
+  const double a = thickness;
+  Eigen::Matrix<double, 5, 5> D = Eigen::Matrix<double, 5, 5>::Zero();
+  D.topLeftCorner<3, 3>() = plane_stress(mat);
+  D(3, 3) = D(4, 4) = kShellShearFactor * mat.G();
+
+  Eigen::Matrix<double, kDofs, kDofs> K = Eigen::Matrix<double, kDofs, kDofs>::Zero();
+  for (double t : {-kGauss2, kGauss2}) {
+    const Tied T = tie(x, V, a, t);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const double r = kGauss3x[i], s = kGauss3x[j];
+        const Kinematics k = kinematics(x, V, a, r, s, t);
+        const Mat3 R = frame(k.J.col(0), k.J.col(2));
+        const Eigen::Matrix<double, 5, kDofs> B = cartesian_from_covariant(R, k.J) * assumed_rows(T, r, s);
+        K.noalias() += (kGauss3w[i] * kGauss3w[j] * k.J.determinant()) * (B.transpose() * D * B);
+      }
+  }
+
+  // Drilling on the mid-surface.
+  const double gamma_t = kShellDrillingRatio * mat.G() * thickness;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double r = kGauss3x[i], s = kGauss3x[j];
+      const SurfacePoint p = quad9_surface_point(x, r, s);
+      const Kinematics k = kinematics(x, V, a, r, s, 0.0);
+      Mat3 M;
+      M << p.g_r, p.g_s, p.R.row(2).transpose();
+      const Mat3 G = M.inverse().transpose();  // columns g^r, g^s, n
+      const Vec3 e1 = p.R.row(0).transpose(), e2 = p.R.row(1).transpose(), n = p.R.row(2).transpose();
+      const Mat3N du1 = G.col(0).dot(e1) * k.U[0] + G.col(1).dot(e1) * k.U[1];
+      const Mat3N du2 = G.col(0).dot(e2) * k.U[0] + G.col(1).dot(e2) * k.U[1];
+      const Eigen::Matrix<double, 9, 1> h = quad9_shape(r, s);
+      Row g = -0.5 * (e2.transpose() * du1 - e1.transpose() * du2);
+      for (int m = 0; m < kN; ++m) g.segment<3>(6 * m + 3) += h(m) * n.transpose();
+      K.noalias() += (kGauss3w[i] * kGauss3w[j] * p.dA * gamma_t) * (g.transpose() * g);
+    }
+  return K;
+}
+
+std::vector<Eigen::Vector3d> mitc9_membrane_strains(const std::vector<Vec3>& x, const Eigen::VectorXd& d_e,
+                                                    const std::vector<std::array<double, 2>>& points) {
+  FMBD_CHECK(x.size() == 9 && d_e.size() == kDofs);
+  // At t = 0 the strains do not depend on the directors; any will do.
+  const std::array<Vec3, 9> V = quad9_node_normals(x);
+  const Tied T = tie(x, V.data(), 1.0, 0.0);
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size());
+  for (const auto& pt : points) {
+    const SurfacePoint p = quad9_surface_point(x, pt[0], pt[1]);
+    Mat3 J;
+    J << p.g_r, p.g_s, p.R.row(2).transpose();
+    const Eigen::Matrix<double, 5, kDofs> B = cartesian_from_covariant(p.R, J) * assumed_rows(T, pt[0], pt[1]);
+    out.push_back(B.topRows<3>() * d_e);
+  }
+  return out;
+}
+
+}  // namespace fmbd::fem::shell

@@ -1,0 +1,449 @@
+// The 9-node MITC9 shell (fem/shell_element.hpp, fem/shell_mitc9.cpp), the
+// same checks as the first-order shells': element identities (rigid-body null
+// space, symmetry, rigid mass), the membrane and bending patch tests
+// (exact on parallelograms, convergent on distorted meshes), the obstacle course (Scordelis-Lo roof 0.3024, pinched
+// cylinder with diaphragms 1.8248e-5, pinched hemisphere 0.094; MacNeal &
+// Harder 1985, Belytschko et al. 1985), plate frequencies against Kirchhoff
+// closed forms with the observed order of convergence, and bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include "fem/assembly.hpp"
+#include "fem/check.hpp"
+#include "fem/constraints.hpp"
+#include "fem/eigensolver.hpp"
+#include "fem/geometric_stiffness.hpp"
+#include "fem/shell_common.hpp"
+#include "fem/shell_element.hpp"
+#include "fem/static_solve.hpp"
+#include "tests/fem/shell_test_meshes.hpp"
+
+namespace fmbd::fem {
+namespace {
+
+using ::testing::HasSubstr;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using test::Grid;
+using test::Supports;
+
+constexpr double kTol = 1e-10;            // round-off level checks, relative
+constexpr double kZeroEigenRatio = 1e-9;  // eigenvalue / largest below this counts as zero
+constexpr double kBenchmarkTol = 0.01;    // obstacle course at the finest mesh (half MITC4's 2 %)
+constexpr double kFrequencyTol = 1e-4;    // plate frequency at the finest mesh
+constexpr double kMinOrder = 3.5;         // observed order of the frequency error (4 expected)
+constexpr double kPi = std::numbers::pi;
+
+Material steel() { return Material{"steel", 2.1e11, 0.3, 7800}; }
+double deg(double d) { return d * kPi / 180.0; }
+
+Mat3 skew3(const Vec3& a) {
+  Mat3 S;
+  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return S;
+}
+
+MatrixXd rigid_modes(const std::vector<Vec3>& x) {
+  MatrixXd R = MatrixXd::Zero(6 * x.size(), 6);
+  for (size_t i = 0; i < x.size(); ++i) {
+    R.block<3, 3>(6 * i, 0) = Mat3::Identity();
+    R.block<3, 3>(6 * i, 3) = -skew3(x[i]);
+    R.block<3, 3>(6 * i + 3, 3) = Mat3::Identity();
+  }
+  return R;
+}
+
+Mat3 tilted_axes() {
+  return (Eigen::AngleAxisd(0.4, Vec3::UnitZ()) * Eigen::AngleAxisd(0.7, Vec3(1, 1, 0).normalized()))
+      .toRotationMatrix();
+}
+
+// A 9-node element from a map (r, s) -> x, nodes in gmsh order.
+std::vector<Vec3> element9(const std::function<Vec3(double, double)>& map) {
+  const double r[9] = {-1, 1, 1, -1, 0, 1, 0, -1, 0};
+  const double s[9] = {-1, -1, 1, 1, -1, 0, 1, 0, 0};
+  std::vector<Vec3> x;
+  for (int k = 0; k < 9; ++k) x.push_back(map(r[k], s[k]));
+  return x;
+}
+
+// Flat, bilinear map of a general quadrilateral, in a tilted plane.
+std::vector<Vec3> flat_element() {
+  const Mat3 Q = tilted_axes();
+  const Vec3 o(1.0, -2.0, 0.5);
+  const Eigen::Vector2d c[4] = {{0, 0}, {2.0, 0.3}, {2.4, 1.7}, {-0.2, 1.2}};
+  return element9([&](double r, double s) {
+    const Eigen::Vector2d p = 0.25 * ((1 - r) * (1 - s) * c[0] + (1 + r) * (1 - s) * c[1] +
+                                      (1 + r) * (1 + s) * c[2] + (1 - r) * (1 + s) * c[3]);
+    return Vec3(o + Q.col(0) * p.x() + Q.col(1) * p.y());
+  });
+}
+
+// Curved: a patch of a cylinder of radius 1.5 (30 x 40 degrees), tilted.
+std::vector<Vec3> curved_element() {
+  const Mat3 Q = tilted_axes();
+  return element9([&](double r, double s) {
+    const double phi = deg(15) * r;
+    return Vec3(Q * Vec3(1.5 * std::sin(phi), 0.8 * s + 0.1 * r, 1.5 * std::cos(phi)));
+  });
+}
+
+TEST(Mitc9Element, SixRigidBodyModesExactlyInNullSpace) {
+  for (const auto& [name, x] : {std::pair{"flat", flat_element()}, std::pair{"curved", curved_element()}}) {
+    SCOPED_TRACE(name);
+    const ShellMatrices sm = shell_matrices(x, steel(), 0.02, MassFormulation::Consistent, 1);
+    ASSERT_EQ(sm.K.rows(), 54);
+    const MatrixXd R = rigid_modes(x);
+    EXPECT_LT((sm.K * R).norm(), kTol * sm.K.norm() * R.norm());
+    Eigen::SelfAdjointEigenSolver<MatrixXd> es(sm.K);
+    const VectorXd lam = es.eigenvalues();
+    int zeros = 0;
+    for (int k = 0; k < lam.size(); ++k) zeros += std::abs(lam(k)) < kZeroEigenRatio * lam.maxCoeff();
+    EXPECT_EQ(zeros, 6) << "eigenvalues/max: " << (lam / lam.maxCoeff()).head(8).transpose();
+    EXPECT_LT((sm.K - sm.K.transpose()).norm(), kTol * sm.K.norm());
+    for (auto form : {MassFormulation::Consistent, MassFormulation::Lumped}) {
+      const ShellMatrices m = shell_matrices(x, steel(), 0.02, form, 1);
+      EXPECT_LT((m.M - m.M.transpose()).norm(), kTol * m.M.norm());
+      EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(m.M).eigenvalues().minCoeff(), -kTol * m.M.norm());
+    }
+  }
+}
+
+TEST(Mitc9Element, ConsistentMassReproducesRigidMassOfFlatPlate) {
+  // Flat bilinear element: area and moments by the corner quadrilateral's
+  // exact polygon formulas (two triangles).
+  const std::vector<Vec3> x = flat_element();
+  const double rho = 7800, t = 0.02;
+  double A = 0;
+  Vec3 S1 = Vec3::Zero();
+  Mat3 S2 = Mat3::Zero();
+  for (int k : {1, 2}) {
+    const Vec3 &a = x[0], &b = x[k], &c = x[k + 1];
+    const double Ak = 0.5 * (b - a).cross(c - a).norm();
+    const Vec3 s = a + b + c;
+    A += Ak;
+    S1 += Ak * s / 3;
+    S2 += Ak / 12 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+  }
+  const Vec3 n = (x[1] - x[0]).cross(x[2] - x[0]).normalized();
+  const Mat3 S = rho * t * S2 + rho * t * t * t / 12 * A * n * n.transpose();
+  Mat6 expected;
+  expected.block<3, 3>(0, 0) = rho * t * A * Mat3::Identity();
+  expected.block<3, 3>(0, 3) = -skew3(rho * t * S1);
+  expected.block<3, 3>(3, 0) = skew3(rho * t * S1);
+  expected.block<3, 3>(3, 3) = S.trace() * Mat3::Identity() - S;
+  const MatrixXd R = rigid_modes(x);
+  const ShellMatrices sm = shell_matrices(x, Material{"m", 2e11, 0.3, rho}, t, MassFormulation::Consistent, 1);
+  EXPECT_LT((R.transpose() * sm.M * R - expected).norm(), kTol * expected.norm());
+  const ShellMatrices lm = shell_matrices(x, Material{"m", 2e11, 0.3, rho}, t, MassFormulation::Lumped, 1);
+  EXPECT_LT(((R.transpose() * lm.M * R).topRows<3>() - expected.topRows<3>()).norm(), kTol * expected.norm());
+  // Pressure: resultant p A n.
+  const VectorXd f = shell_pressure_load(x, 2.0, 1);
+  EXPECT_LT(((R.transpose() * f).head<3>() - 2.0 * A * n).norm(), kTol * 2.0 * A);
+}
+
+struct Patch {
+  Model model;
+  std::vector<int> inner;
+  Mat3 axes;
+  Vec3 origin;
+};
+
+VectorXd nodal_field(const Patch& p, const std::function<Eigen::Matrix<double, 6, 1>(double, double)>& field) {
+  VectorXd d(p.model.num_dofs());
+  for (int n = 0; n < p.model.num_nodes(); ++n) {
+    const Vec3 r = p.axes.transpose() * (p.model.nodes[n] - p.origin);
+    const Eigen::Matrix<double, 6, 1> loc = field(r.x(), r.y());
+    d.segment<3>(6 * n) = p.axes * loc.head<3>();
+    d.segment<3>(6 * n + 3) = p.axes * loc.tail<3>();
+  }
+  return d;
+}
+
+double patch_error(const Patch& p, const VectorXd& exact) {
+  const MatrixXd K = MatrixXd(assemble(p.model).K);
+  std::vector<int> in, bd;
+  for (int n = 0; n < p.model.num_nodes(); ++n) {
+    const bool inner = std::find(p.inner.begin(), p.inner.end(), n) != p.inner.end();
+    for (int k = 0; k < 6; ++k) (inner ? in : bd).push_back(6 * n + k);
+  }
+  MatrixXd Kii(in.size(), in.size()), Kib(in.size(), bd.size());
+  VectorXd ub(bd.size()), ui_exact(in.size());
+  for (size_t a = 0; a < in.size(); ++a) {
+    ui_exact(a) = exact(in[a]);
+    for (size_t b = 0; b < in.size(); ++b) Kii(a, b) = K(in[a], in[b]);
+    for (size_t b = 0; b < bd.size(); ++b) Kib(a, b) = K(in[a], bd[b]);
+  }
+  for (size_t b = 0; b < bd.size(); ++b) ub(b) = exact(bd[b]);
+  const VectorXd ui = Kii.ldlt().solve(-Kib * ub);
+  return (ui - ui_exact).norm() / exact.norm();
+}
+
+// Constant membrane strain (with a rigid rotation) and constant curvature,
+// in patch axes (X, Y): u = 1e-3 (X + Y/2), v = 1e-3 (Y + X), rZ = (v,X - u,Y)/2;
+// w = 1e-3 (X^2 + XY + Y^2)/2, rX = w,Y, rY = -w,X.
+Eigen::Matrix<double, 6, 1> membrane_field(double X, double Y) {
+  Eigen::Matrix<double, 6, 1> d;
+  d << 1e-3 * (X + Y / 2), 1e-3 * (Y + X), 0, 0, 0, 0.5 * (1e-3 - 0.5e-3);
+  return d;
+}
+Eigen::Matrix<double, 6, 1> bending_field(double X, double Y) {
+  Eigen::Matrix<double, 6, 1> d;
+  d << 0, 0, 1e-3 * (X * X + X * Y + Y * Y) / 2, 1e-3 * (X / 2 + Y), -1e-3 * (X + Y / 2), 0;
+  return d;
+}
+
+// An n x n patch of 9-node elements in a tilted plane over the map (s, t) ->
+// (0.24 s + 0.06 t, 0.12 t) + amp * smooth bump: amp = 0 makes every element
+// the same parallelogram (constant Jacobian), amp > 0 curved-edged general
+// quadrilaterals that tend to parallelograms as n grows.
+Patch grid_patch9(int n, double amp) {
+  Patch p;
+  p.axes = tilted_axes();
+  p.origin = Vec3(0.3, 0.1, -0.2);
+  const Mat3 Q = p.axes;
+  const Vec3 o = p.origin;
+  p.model = test::grid_model9(
+      Grid{n, n},
+      [&](double s, double t) {
+        const double X = 0.24 * s + 0.06 * t + amp * std::sin(kPi * s) * std::sin(kPi * t);
+        const double Y = 0.12 * t + 0.5 * amp * std::sin(2 * kPi * s) * std::sin(kPi * t);
+        return Vec3(o + Q.col(0) * X + Q.col(1) * Y);
+      },
+      Material{"patch", 1e6, 0.25, 1.0}, 0.001);
+  const Grid fine{2 * n, 2 * n};
+  for (int j = 1; j < 2 * n; ++j)
+    for (int i = 1; i < 2 * n; ++i) p.inner.push_back(fine.node(i, j));
+  return p;
+}
+
+TEST(Mitc9Element, MembraneAndBendingPatchTestsExactOnParallelograms) {
+  const Patch p = grid_patch9(3, 0.0);
+  EXPECT_LT(patch_error(p, nodal_field(p, membrane_field)), kTol);
+  EXPECT_LT(patch_error(p, nodal_field(p, bending_field)), kTol);
+  // The membrane resultants are the constant C t eps at every point.
+  const VectorXd u = nodal_field(p, membrane_field);
+  const Material& mat = p.model.sets[0].material;
+  const Eigen::Vector3d N_patch = shell::plane_stress(mat) * 0.001 * Eigen::Vector3d(1e-3, 1e-3, 1.5e-3);
+  Eigen::Matrix2d Np;
+  Np << N_patch(0), N_patch(2), N_patch(2), N_patch(1);
+  for (const auto& e : p.model.shells) {
+    std::vector<Vec3> x;
+    VectorXd d(54);
+    for (int a = 0; a < 9; ++a) {
+      x.push_back(p.model.nodes[e.nodes[a]]);
+      d.segment<6>(6 * a) = u.segment<6>(6 * e.nodes[a]);
+    }
+    const ShellQuadrature q = shell_mass_quadrature(x);
+    const auto N = shell_membrane_resultants(x, mat, 0.001, d, e.tag);
+    for (size_t k = 0; k < N.size(); ++k) {
+      const shell::SurfacePoint sp = shell::quad9_surface_point(x, q.points[k][0], q.points[k][1]);
+      const Eigen::Matrix2d T = (sp.R * p.axes).topLeftCorner<2, 2>();  // patch axes -> point frame
+      const Eigen::Matrix2d Nl = T * Np * T.transpose();
+      EXPECT_LT((N[k] - Eigen::Vector3d(Nl(0, 0), Nl(1, 1), Nl(0, 1))).norm(), 1e-8 * N_patch.norm());
+    }
+  }
+}
+
+// On general (non-parallelogram) elements the MITC9 tying does not reproduce
+// constant stress exactly in the virtual work (the contravariant transform of
+// a constant stress is rational in r, s), so the patch test holds in Irons'
+// weak sense: the error must vanish as the elements tend to parallelograms
+// under refinement of a smoothly distorted mesh (at least first order).
+TEST(Mitc9Element, PatchTestsConvergeOnDistortedMeshes) {
+  std::vector<double> em, eb;
+  for (int n : {2, 4, 8}) {
+    const Patch p = grid_patch9(n, 0.03);
+    em.push_back(patch_error(p, nodal_field(p, membrane_field)));
+    eb.push_back(patch_error(p, nodal_field(p, bending_field)));
+    std::printf("distorted patch %dx%d: membrane error %.3e, bending error %.3e\n", n, n, em.back(), eb.back());
+  }
+  for (size_t k = 1; k < em.size(); ++k) {
+    EXPECT_LT(em[k], 0.5 * em[k - 1]);
+    EXPECT_LT(eb[k], 0.5 * eb[k - 1]);
+  }
+}
+
+Eigen::VectorXd solve(const Model& m, const Supports& s, const Eigen::VectorXd& f) {
+  const SystemMatrices sys = assemble(m);
+  const Reduction red = build_reduction(m, s.conditions());
+  return solve_static(m, sys.K, red, f).u;
+}
+
+// The obstacle course on 9-node meshes of n x n elements (nodes on the exact
+// surfaces), the same problems, supports and loads as shell_obstacle_test.cpp.
+double scordelis_lo(int n) {
+  const double R = 25, half_length = 25, t = 0.25;
+  const Grid fine{2 * n, 2 * n};
+  Model m = test::grid_model9(
+      Grid{n, n},
+      [&](double s, double q) { return Vec3(half_length * s, R * std::sin(deg(40) * q), R * std::cos(deg(40) * q)); },
+      Material{"roof", 4.32e8, 0.0, 1.0}, t);
+  Supports s(m.num_nodes());
+  for (int k = 0; k <= 2 * n; ++k) {
+    s.restrict(fine.node(0, k), "x", "yz");
+    s.restrict(fine.node(2 * n, k), "yz", "x");
+    s.restrict(fine.node(k, 0), "xz", "y");
+  }
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(m.num_dofs());
+  for (const auto& e : m.shells) {
+    std::vector<Vec3> x;
+    for (int a = 0; a < e.num_nodes; ++a) x.push_back(m.nodes[e.nodes[a]]);
+    const ShellQuadrature q = shell_mass_quadrature(x);
+    Eigen::VectorXd fe = Eigen::VectorXd::Zero(6 * e.num_nodes);
+    for (size_t k = 0; k < q.weights.size(); ++k)
+      fe += q.weights[k] * shell_translation_shape(x, q.points[k][0], q.points[k][1]).transpose() * Vec3(0, 0, -90);
+    for (int a = 0; a < e.num_nodes; ++a) f.segment<6>(6 * e.nodes[a]) += fe.segment<6>(6 * a);
+  }
+  return -solve(m, s, f)(6 * fine.node(2 * n, 2 * n) + 2);
+}
+
+double pinched_cylinder(int n) {
+  const double R = 300, half_length = 300, t = 3;
+  const Grid fine{2 * n, 2 * n};
+  Model m = test::grid_model9(
+      Grid{n, n},
+      [&](double s, double q) { return Vec3(half_length * s, R * std::sin(deg(90) * q), R * std::cos(deg(90) * q)); },
+      Material{"cylinder", 3e6, 0.3, 1.0}, t);
+  Supports s(m.num_nodes());
+  for (int k = 0; k <= 2 * n; ++k) {
+    s.restrict(fine.node(0, k), "x", "yz");
+    s.restrict(fine.node(2 * n, k), "yz", "x");
+    s.restrict(fine.node(k, 0), "xz", "y");
+    s.restrict(fine.node(k, 2 * n), "xy", "z");
+  }
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(m.num_dofs());
+  const int loaded = fine.node(2 * n, 0);
+  f(6 * loaded + 2) = -1.0 / 4;
+  return -solve(m, s, f)(6 * loaded + 2);
+}
+
+double pinched_hemisphere(int n) {
+  const double R = 10, t = 0.04;
+  const Grid fine{2 * n, 2 * n};
+  Model m = test::grid_model9(
+      Grid{n, n},
+      [&](double s, double q) {
+        const double lon = deg(90) * s, lat = deg(72) * q;
+        return Vec3(R * std::cos(lat) * std::cos(lon), R * std::cos(lat) * std::sin(lon), R * std::sin(lat));
+      },
+      Material{"hemisphere", 6.825e7, 0.3, 1.0}, t);
+  Supports s(m.num_nodes());
+  for (int k = 0; k <= 2 * n; ++k) {
+    s.restrict(fine.node(0, k), "xz", "y");
+    s.restrict(fine.node(2 * n, k), "yz", "x");
+  }
+  s.restrict(fine.node(0, 2 * n), "xy", "xyz");
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(m.num_dofs());
+  f(6 * fine.node(0, 0) + 0) = 1.0;
+  f(6 * fine.node(2 * n, 0) + 1) = -1.0;
+  const Eigen::VectorXd u = solve(m, s, f);
+  EXPECT_NEAR(u(6 * fine.node(0, 0)), -u(6 * fine.node(2 * n, 0) + 1), 1e-6 * std::abs(u(6 * fine.node(0, 0))));
+  return u(6 * fine.node(0, 0));
+}
+
+void check_convergence(const char* name, const std::vector<int>& meshes, const std::vector<double>& values,
+                       double reference) {
+  for (size_t k = 0; k < meshes.size(); ++k)
+    std::printf("%s %2dx%-2d  %.6g  (ratio to reference %.4f)\n", name, meshes[k], meshes[k], values[k],
+                values[k] / reference);
+  EXPECT_NEAR(values.back(), reference, kBenchmarkTol * reference) << name << " at the finest mesh";
+}
+
+TEST(Mitc9ObstacleCourse, ScordelisLoRoof) {
+  const std::vector<int> meshes = {2, 4, 8};
+  std::vector<double> w;
+  for (int n : meshes) w.push_back(scordelis_lo(n));
+  check_convergence("Scordelis-Lo roof (MITC9)", meshes, w, 0.3024);
+}
+
+TEST(Mitc9ObstacleCourse, PinchedCylinderWithDiaphragms) {
+  const std::vector<int> meshes = {4, 8, 16};
+  std::vector<double> w;
+  for (int n : meshes) w.push_back(pinched_cylinder(n));
+  check_convergence("pinched cylinder (MITC9)", meshes, w, 1.8248e-5);
+}
+
+TEST(Mitc9ObstacleCourse, PinchedHemisphereWithHole) {
+  const std::vector<int> meshes = {4, 8, 16};
+  std::vector<double> w;
+  for (int n : meshes) w.push_back(pinched_hemisphere(n));
+  check_convergence("pinched hemisphere (MITC9)", meshes, w, 0.094);
+}
+
+// Lowest frequency of a thin square plate (a/h = 1000), simply supported
+// (Navier: lambda = 2 pi^2) and clamped (Leissa 1969, 35.985; the closed-form
+// series value 35.9852 of Leissa's Table 4.23 is known to 5 digits).
+double lowest_lambda(int n, bool clamped) {
+  const double a = 1.0, h = 1e-3;
+  const Material mat = steel();
+  const Grid fine{2 * n, 2 * n};
+  Model m = test::grid_model9(Grid{n, n}, [&](double s, double t) { return Vec3(a * s, a * t, 0); }, mat, h);
+  Supports s(m.num_nodes());
+  for (int j = 0; j <= 2 * n; ++j)
+    for (int i = 0; i <= 2 * n; ++i) {
+      const bool edge = i == 0 || j == 0 || i == 2 * n || j == 2 * n;
+      if (!edge)
+        s.restrict(fine.node(i, j), "z", "xy");
+      else
+        s.restrict(fine.node(i, j), "", clamped ? "" : "xy");
+    }
+  const SystemMatrices sys = assemble(m);
+  const Reduction red = build_reduction(m, s.conditions());
+  EigenRequest req;
+  req.num_modes = 2;
+  req.expected_rigid = 0;
+  const EigenSolution sol = solve_eigen(SparseMatrix(red.T.transpose() * sys.K * red.T),
+                                        SparseMatrix(red.T.transpose() * sys.M * red.T), req);
+  const double D = mat.E * h * h * h / (12 * (1 - mat.nu * mat.nu));
+  return std::sqrt(sol.omega2(0)) * a * a * std::sqrt(mat.rho * h / D);
+}
+
+TEST(Mitc9PlateModes, SimplySupportedSquareConvergesAtFourthOrder) {
+  const double ref = 2 * kPi * kPi;
+  std::vector<double> err;
+  for (int n : {2, 4, 8}) {
+    const double lam = lowest_lambda(n, false);
+    err.push_back(std::abs(lam / ref - 1));
+    std::printf("simply supported plate MITC9 %dx%d: lambda %.6f, error %.2e\n", n, n, lam, err.back());
+  }
+  const double order = std::log2(err[1] / err[2]);
+  std::printf("observed order %.2f\n", order);
+  EXPECT_GT(order, kMinOrder);
+  EXPECT_LT(err.back(), kFrequencyTol);
+}
+
+TEST(Mitc9PlateModes, ClampedSquare) {
+  const double lam = lowest_lambda(8, true);
+  std::printf("clamped plate MITC9 8x8: lambda %.5f (ratio %.6f)\n", lam, lam / 35.985);
+  EXPECT_NEAR(lam, 35.985, 3e-4 * 35.985);  // the reference's 5 digits
+}
+
+std::string error_of(const std::vector<Vec3>& x, long tag) {
+  try {
+    shell_matrices(x, steel(), 0.01, MassFormulation::Consistent, tag);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Mitc9Element, BadInputNamesTheElement) {
+  std::vector<Vec3> x = flat_element();
+  EXPECT_EQ(error_of(x, 5), "no error");
+  std::swap(x[1], x[3]);  // corners clockwise against the midside nodes
+  EXPECT_THAT(error_of(x, 31), HasSubstr("shell element 31"));
+  EXPECT_THAT(error_of(x, 31), HasSubstr("Quadrilateral 9"));
+  std::vector<Vec3> y = flat_element();
+  y[4] = y[1];  // midside node of edge 1-2 moved onto corner 2: Jacobian vanishes there
+  EXPECT_THAT(error_of(y, 32), HasSubstr("inverted or badly distorted"));
+}
+
+}  // namespace
+}  // namespace fmbd::fem
