@@ -15,6 +15,7 @@
 
 #include "fem/check.hpp"
 #include "fem/mesh.hpp"
+#include "fem/model_builder.hpp"
 
 namespace fmbd::fem {
 namespace {
@@ -333,6 +334,44 @@ TEST_F(MeshFile, EntitiesOutsidePhysicalGroupsAreIgnored) {
   EXPECT_EQ(m.group("beam").elements.size(), 4u);
 }
 
+TEST(MeshRead, SecondOrderShellTubeHasQuad9OnTheCylinder) {
+  // The upper boom at second order: 9-node quadrilaterals whose midside and
+  // centre nodes lie on the cylinder (not on the chords), rings of 3-node lines.
+  MeshOptions opt;
+  opt.parameters = {{"n_around", 8}, {"n_along_upper", 10}};
+  opt.element_order = 2;
+  const Mesh m = read_mesh(srms("upper_arm_shell.geo"), opt);
+  const MeshGroup& boom = m.group("boom");
+  ASSERT_EQ(boom.elements.size(), 80u);
+  EXPECT_EQ(m.nodes.size(), 16u * 21 + 2);
+  for (const auto& e : boom.elements) {
+    ASSERT_EQ(e.num_nodes, 9);
+    for (int k = 0; k < 9; ++k) {
+      const Vec3& x = m.nodes[e.nodes[k]];
+      EXPECT_NEAR(std::hypot(x.y(), x.z()), kMidRadius, 1e-9 * kMidRadius) << "element " << e.tag << " node " << k;
+    }
+  }
+  for (const auto& e : m.group("ring_inboard").elements) EXPECT_EQ(e.num_nodes, 3);
+  EXPECT_EQ(m.group("ring_inboard").nodes.size(), 16u);
+}
+
+TEST_F(MeshFile, IncompleteQuad8AndTri6AreRefusedNamingTheType) {
+  const std::string body =
+      "Point(1)={0,0,0}; Point(2)={1,0,0}; Point(3)={1,1,0}; Point(4)={0,1,0}; Line(1)={1,2}; Line(2)={2,3};"
+      "Line(3)={3,4}; Line(4)={4,1}; Curve Loop(1)={1,2,3,4}; Plane Surface(1)={1}; Transfinite Surface{1};"
+      "Transfinite Curve{1:4}=3; Physical Surface(\"plate\")={1};\n";
+  const std::string quad8 =
+      write("quad8.geo", "Mesh.ElementOrder=2; Mesh.SecondOrderIncomplete=1;\n" + body + "Recombine Surface{1};\n");
+  const std::string what8 = error_of(quad8);
+  EXPECT_THAT(what8, HasSubstr("quad8.geo"));
+  EXPECT_THAT(what8, HasSubstr("Quadrilateral 8"));
+  EXPECT_THAT(what8, HasSubstr("incomplete 8-node quadrilateral is not implemented"));
+  const std::string tri6 = write("tri6.geo", "Mesh.ElementOrder=2;\n" + body);
+  const std::string what6 = error_of(tri6);
+  EXPECT_THAT(what6, HasSubstr("Triangle 6"));
+  EXPECT_THAT(what6, HasSubstr("6-node triangles are not implemented"));
+}
+
 TEST(MeshBadInput, MissingFile) {
   const std::string what = error_of(srms("no_such_arm.geo"));
   EXPECT_THAT(what, HasSubstr("no_such_arm.geo"));
@@ -394,9 +433,20 @@ TEST_F(MeshFile, SecondOrderTriangles) {
 TEST_F(MeshFile, SecondOrderLines) {
   const std::string msh = path("beam2.msh");
   geo_to_msh(std::string(FMBD_SOURCE_DIR) + "/meshes/beams/cantilever.geo", msh, 1, 2);
-  const std::string what = error_of(msh);
-  EXPECT_THAT(what, HasSubstr("second-order line (type 8"));
-  EXPECT_THAT(what, HasSubstr("group 'beam'"));
+  // 3-node lines are read (second-order meshes' edges serve as node sets),
+  // but beams are 2-node elements: build_model refuses them as a beam set.
+  const Mesh m = read_mesh(msh);
+  for (const auto& e : m.group("beam").elements) ASSERT_EQ(e.num_nodes, 3);
+  ModelRecipe recipe;
+  recipe.beams.push_back({"beam", Material{"steel", 2.1e11, 0.3, 7850}, BeamSection::circular_tube(0.1, 0.005, 0.3)});
+  std::string what = "no error";
+  try {
+    build_model(m, recipe);
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  EXPECT_THAT(what, HasSubstr("beam group 'beam' holds 3-node line elements"));
+  EXPECT_THAT(what, HasSubstr("mesh the beams at first order"));
 }
 
 TEST_F(MeshFile, GeometryErrorInGeo) {

@@ -425,6 +425,106 @@ TEST(Mitc9PlateModes, ClampedSquare) {
   EXPECT_NEAR(lam, 35.985, 3e-4 * 35.985);  // the reference's 5 digits
 }
 
+// A thin tube (issue 13's section: mid radius 0.16385 m, wall 2.3 mm,
+// E = 1.1e11, nu = 0.3, rho = 1600) of length 3.2 m, both end rings rigid to
+// axis nodes, x = 0 clamped; 9-node elements, `around` x (about square) along.
+constexpr double kTubeR = (0.33 - 2.3e-3) / 2, kTubeWall = 2.3e-3, kTubeL = 3.2;
+const Material kTubeMaterial{"tube", 1.1e11, 0.3, 1600};
+
+std::vector<double> tube_frequencies(int around, int modes) {
+  const int along = static_cast<int>(std::lround(around * kTubeL / (2 * kPi * kTubeR)));
+  const int na = 2 * around, nx = 2 * along;
+  Model m;
+  m.source = "tube";
+  ElementSet set{"tube", SetKind::Shell, kTubeMaterial, {}, {}};
+  set.shell.thickness = kTubeWall;
+  set.shell.formulation = ShellFormulation::Mitc9;
+  m.sets.push_back(set);
+  auto node = [&](int i, int j) { return j * na + (i % na); };
+  for (int j = 0; j <= nx; ++j)
+    for (int i = 0; i < na; ++i) {
+      const double phi = 2 * kPi * i / na;
+      m.add_node(Vec3(kTubeL * j / nx, kTubeR * std::cos(phi), kTubeR * std::sin(phi)));
+    }
+  for (int j = 0; j < along; ++j)
+    for (int i = 0; i < around; ++i) {
+      const int I = 2 * i, J = 2 * j;
+      ShellElement e;
+      e.set = 0;
+      e.num_nodes = 9;
+      e.tag = static_cast<long>(m.shells.size()) + 1;
+      e.nodes = {node(I, J),         node(I, J + 2),     node(I + 2, J + 2), node(I + 2, J),   node(I, J + 1),
+                 node(I + 1, J + 2), node(I + 2, J + 1), node(I + 1, J),     node(I + 1, J + 1)};
+      m.shells.push_back(e);
+    }
+  const int a = m.add_node(Vec3(0, 0, 0)), b = m.add_node(Vec3(kTubeL, 0, 0));
+  RigidLink r0{"ring 0", a, {}}, r1{"ring L", b, {}};
+  for (int i = 0; i < na; ++i) {
+    r0.dependents.push_back(node(i, 0));
+    r1.dependents.push_back(node(i, nx));
+  }
+  m.rigid_links = {r0, r1};
+  const SystemMatrices sys = assemble(m);
+  const Reduction red = build_reduction(m, {NodeCondition::fixed(a, "clamp")});
+  EigenRequest req;
+  req.num_modes = modes;
+  req.expected_rigid = 0;
+  const EigenSolution sol = solve_eigen(SparseMatrix(red.T.transpose() * sys.K * red.T),
+                                        SparseMatrix(red.T.transpose() * sys.M * red.T), req);
+  const Eigen::VectorXd f = sol.frequency_hz();
+  return std::vector<double>(f.data(), f.data() + f.size());
+}
+
+// Timoshenko cantilever beam of the tube's section (Cowper's shear factor):
+// the project's beam element on 200 elements, converged to < 1e-8.
+double timoshenko_first_bending() {
+  Model m;
+  m.source = "beam";
+  const int n = 200;
+  for (int i = 0; i <= n; ++i) m.add_node(Vec3(kTubeL * i / n, 0, 0));
+  BeamSection sec = BeamSection::circular_tube(2 * kTubeR + kTubeWall, kTubeWall, kTubeMaterial.nu);
+  sec.theory = BeamTheory::Timoshenko;
+  sec.orientation = {0, 1, 0};
+  m.sets.push_back(ElementSet{"beam", SetKind::Beam, kTubeMaterial, sec, {}});
+  for (int i = 0; i < n; ++i) m.beams.push_back(BeamElement{0, {i, i + 1}, i + 1});
+  const SystemMatrices sys = assemble(m);
+  const Reduction red = build_reduction(m, {NodeCondition::fixed(0, "clamp")});
+  EigenRequest req;
+  req.num_modes = 1;
+  const EigenSolution sol = solve_eigen(SparseMatrix(red.T.transpose() * sys.K * red.T),
+                                        SparseMatrix(red.T.transpose() * sys.M * red.T), req);
+  return sol.frequency_hz()(0);
+}
+
+// Observed order p from three meshes of sizes h_k ~ 1/n_k: solves
+// (f1 - f2) / (f2 - f3) = (h1^p - h2^p) / (h2^p - h3^p) by bisection.
+double observed_order(const double n[3], const double f[3]) {
+  const double q = (f[0] - f[1]) / (f[1] - f[2]);
+  auto g = [&](double p) { return (std::pow(n[0], -p) - std::pow(n[1], -p)) / (std::pow(n[1], -p) - std::pow(n[2], -p)) - q; };
+  double lo = 0.5, hi = 8;
+  if (g(lo) * g(hi) > 0) return std::nan("");
+  for (int k = 0; k < 60; ++k) ((g(lo) * g(0.5 * (lo + hi)) <= 0) ? hi : lo) = 0.5 * (lo + hi);
+  return 0.5 * (lo + hi);
+}
+
+constexpr double kShellVsBeamTol = 1e-3;  // shell vs beam theory (end-ring effects; 2e-4 at L = 6.4 m, issue 13)
+
+// The first bending pair: higher modes change order between these coarse
+// meshes (ovalling families), so they are followed in tools/bench/tube_study.
+TEST(Mitc9TubeModes, FirstBendingConvergesAtFourthOrderAndMatchesTheBeam) {
+  const double n[3] = {6, 8, 12};
+  std::vector<std::vector<double>> f;
+  for (double around : n) f.push_back(tube_frequencies(static_cast<int>(around), 2));
+  const double fk[3] = {f[0][0], f[1][0], f[2][0]};
+  const double p = observed_order(n, fk);
+  std::printf("tube first bending: %.7f %.7f %.7f Hz, observed order %.2f\n", fk[0], fk[1], fk[2], p);
+  EXPECT_GT(p, kMinOrder);
+  EXPECT_NEAR(f[2][0], f[2][1], 1e-7 * f[2][0]) << "the pair is degenerate by symmetry";
+  const double beam = timoshenko_first_bending();
+  std::printf("first bending: shell %.6f Hz, Timoshenko beam %.6f Hz (ratio %.6f)\n", f[2][0], beam, f[2][0] / beam);
+  EXPECT_NEAR(f[2][0], beam, kShellVsBeamTol * beam);
+}
+
 std::string error_of(const std::vector<Vec3>& x, long tag) {
   try {
     shell_matrices(x, steel(), 0.01, MassFormulation::Consistent, tag);
