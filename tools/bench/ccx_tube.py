@@ -6,7 +6,7 @@ reduced integration; midside nodes on the exact cylinder), both end rings in
 *RIGID BODY with reference nodes on the axis, the one at x = 0 clamped, 20
 lowest modes by *FREQUENCY (SPOOLES + ARPACK). Runs ccx under /usr/bin/time
 and prints one line per mode and a summary line
-    SUMMARY ccx-s8r AROUND ALONG EQUATIONS SECONDS PEAK_MIB THREADS
+    SUMMARY ccx-s8r AROUND ALONG EQUATIONS SECONDS PEAK_MIB THREADS CPU_SECONDS
 (equations = 6 per shell node, ccx expands shells to C3D20R internally).
 
     tools/bench/ccx_tube.py --around 24 [--along N] [--threads 1] [--workdir DIR]
@@ -87,9 +87,9 @@ def main():
         f.write(text)
     env = dict(os.environ, OMP_NUM_THREADS=str(a.threads), CCX_NPROC_EQUATION_SOLVER=str(a.threads),
                CCX_NPROC_RESULTS=str(a.threads))
-    p = subprocess.run(["/usr/bin/time", "-f", "TIME %e %M", "ccx", "-i", "tube"], cwd=work, env=env,
+    p = subprocess.run(["/usr/bin/time", "-f", "TIME %e %M %U %S", "ccx", "-i", "tube"], cwd=work, env=env,
                        capture_output=True, text=True)
-    m = re.search(r"TIME ([\d.]+) (\d+)", p.stderr)
+    m = re.search(r"TIME ([\d.]+) (\d+) ([\d.]+) ([\d.]+)", p.stderr)
     if p.returncode != 0 or not m:
         sys.exit(f"ccx_tube.py: ccx failed in {work}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
     freqs = []
@@ -103,7 +103,7 @@ def main():
     for k, fr in enumerate(freqs[:20]):
         print(f"mode {k + 1:2d}  {fr:.9g} Hz")
     print(f"SUMMARY ccx-s8r {a.around} {along} {6 * shell_nodes} {float(m.group(1)):.2f} "
-          f"{int(m.group(2)) / 1024:.1f} {a.threads}")
+          f"{int(m.group(2)) / 1024:.1f} {a.threads} {float(m.group(3)) + float(m.group(4)):.2f}")
 
 
 if __name__ == "__main__":

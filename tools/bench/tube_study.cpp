@@ -9,9 +9,10 @@
 // --around: elements around (MITC4: facets; MITC9: 9-node elements, midside
 // and centre nodes on the exact cylinder); --along defaults to the nearly
 // square element, round(around * L / (2 pi R)). Prints one line per mode and a
-// final summary line "SUMMARY element around along dofs seconds peak_MiB",
-// the whole solve (mesh, assembly, reduction, eigen) timed in one process;
-// peak memory is the process's VmHWM.
+// final summary line "SUMMARY element around along dofs seconds peak_MiB
+// cpu_seconds", the whole solve (mesh, assembly, reduction, eigen) timed in
+// one process (wall and CPU: the machine's cores are shared); peak memory is
+// the process's maximum resident set (ru_maxrss).
 #include <sys/resource.h>
 
 #include <chrono>
@@ -33,6 +34,12 @@ using namespace fmbd::fem;
 
 constexpr double kLength = 6.4, kOuterDiameter = 0.33, kWall = 2.3e-3;
 constexpr double kRadius = (kOuterDiameter - kWall) / 2;
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec + 1e-6 * u.ru_stime.tv_usec;
+}
 
 double peak_mib() {
   rusage u{};
@@ -130,7 +137,7 @@ int main(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Eigen::VectorXd f = sol.frequency_hz();
   for (int k = 0; k < f.size(); ++k) std::printf("mode %2d  %.9g Hz  residual %.1e\n", k + 1, f(k), sol.residual(k));
-  std::printf("SUMMARY %s %d %d %d %.2f %.1f\n", element.c_str(), around, along, red.num_reduced, seconds,
-              peak_mib());
+  std::printf("SUMMARY %s %d %d %d %.2f %.1f %.2f\n", element.c_str(), around, along, red.num_reduced, seconds,
+              peak_mib(), cpu_seconds());
   return 0;
 }

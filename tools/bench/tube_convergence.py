@@ -1,0 +1,200 @@
+#!/usr/bin/env python3
+"""Convergence study and benchmark table of the issue-13 tube from run outputs.
+
+Reads tools/bench/data/tube/*.txt: the outputs of tube_study (MITC4, MITC9)
+and ccx_tube.py (CalculiX S8R), one mesh per file, each with 20 "mode" lines
+and a SUMMARY line. Writes to stdout a markdown report (limits, observed
+orders per mode family, largest 20-frequency error per run, the cost to reach
+1e-3 / 1e-4 / 2e-5) and tools/bench/tube_convergence.png (error against DOFs
+and against CPU time).
+
+    /usr/bin/python3 tools/bench/tube_convergence.py [DATA_DIR]
+
+References (each independent of the element being measured where it can be):
+  * torsion (mode 11): 3D elasticity closed form f = sqrt(G/rho) / (4 L) for a
+    circular tube clamped at one end (uniform twist, no warping): 200.8675 Hz;
+  * first bending pair: the Timoshenko cantilever (Cowper shear factor),
+    13.066 Hz (issue 13);
+  * every mode: Richardson extrapolation (order 4) of the two finest MITC9
+    meshes ("MITC9 limit") and of the two finest CalculiX meshes ("S8R limit").
+"""
+import glob
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "data", "tube")
+G, RHO, L = 1.1e11 / 2.6, 1600.0, 6.4
+F_TORSION = math.sqrt(G / RHO) / (4 * L)
+F_BEAM = 13.066
+# Mode families by index (ascending frequency, the order is the same on every
+# mesh from 24 around): bending pairs 1-2, 3-4, 12-13 (MITC4 within 1e-3 of
+# them: the cross-section stays round), torsion 11 (the closed form above),
+# the rest cross-section (ovalling, n >= 2 lobes) modes.
+FAMILIES = {"bending": [0, 1, 2, 3, 11, 12], "torsion": [10],
+            "ovalling": [4, 5, 6, 7, 8, 9, 13, 14, 15, 16, 17, 18, 19]}
+
+
+def read(path):
+    r = {"f": []}
+    for line in open(path):
+        p = line.split()
+        if p and p[0] == "mode":
+            r["f"].append(float(p[2]))
+        elif p and p[0] == "SUMMARY":
+            r["element"], r["around"], r["along"], r["dofs"] = p[1], int(p[2]), int(p[3]), int(p[4])
+            r["wall"], r["peak"] = float(p[5]), float(p[6])
+            if r["element"] == "ccx-s8r":
+                r["threads"] = int(p[7])
+                r["cpu"] = float(p[8]) if len(p) > 8 else float("nan")
+            else:
+                r["threads"] = 1
+                r["cpu"] = float(p[7]) if len(p) > 7 else float("nan")
+    if "element" not in r or len(r["f"]) < 20:
+        sys.exit(f"{path}: expected 20 mode lines and a SUMMARY line")
+    return r
+
+
+def richardson(fine, coarse, n_fine, n_coarse, p=4.0):
+    q = (n_fine / n_coarse) ** p
+    return [(q * a - b) / (q - 1) for a, b in zip(fine, coarse)]
+
+
+def order3(n, f):
+    """Observed order from three meshes n (elements around) and values f (bisection)."""
+    if (f[1] - f[2]) == 0:
+        return float("nan")
+    q = (f[0] - f[1]) / (f[1] - f[2])
+    g = lambda p: (n[0] ** -p - n[1] ** -p) / (n[1] ** -p - n[2] ** -p) - q
+    lo, hi = 0.3, 10.0
+    if g(lo) * g(hi) > 0:
+        return float("nan")
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if g(lo) * g(mid) <= 0 else (mid, hi)
+    return 0.5 * (lo + hi)
+
+
+def max_err(f, ref, idx=range(20)):
+    return max(abs(f[i] / ref[i] - 1) for i in idx)
+
+
+def main():
+    runs = [read(p) for p in sorted(glob.glob(os.path.join(DATA, "*.txt")))]
+    by = lambda el, th=1: sorted([r for r in runs if r["element"] == el and r["threads"] == th],
+                                 key=lambda r: r["around"])
+    m9, m4, cx, cx2 = by("mitc9"), by("mitc4"), by("ccx-s8r"), by("ccx-s8r", 2)
+    ref9 = richardson(m9[-1]["f"], m9[-2]["f"], m9[-1]["around"], m9[-2]["around"])
+    refc = richardson(cx[-1]["f"], cx[-2]["f"], cx[-1]["around"], cx[-2]["around"]) if len(cx) >= 2 else None
+    out = []
+    w = out.append
+    w("### Limits (Hz): MITC9 and S8R extrapolated, closed forms\n")
+    w(f"MITC9 limit: Richardson (order 4) of {m9[-2]['around']} and {m9[-1]['around']} elements around; "
+      + (f"S8R limit: of {cx[-2]['around']} and {cx[-1]['around']}." if refc else "no S8R limit."))
+    w("")
+    w("| mode | family | MITC9 limit | S8R limit | S8R / MITC9 - 1 | closed form | MITC9 / closed form - 1 |")
+    w("|---|---|---|---|---|---|---|")
+    fam_of = {i: k for k, v in FAMILIES.items() for i in v}
+    for i in range(20):
+        cf, cfe = "", ""
+        if i == 10:
+            cf, cfe = f"{F_TORSION:.6f} (torsion, exact)", f"{ref9[i] / F_TORSION - 1:+.1e}"
+        elif i in (0, 1):
+            cf, cfe = f"{F_BEAM} (Timoshenko beam)", f"{ref9[i] / F_BEAM - 1:+.1e}"
+        rc = f"{refc[i]:.6f}" if refc else ""
+        rd = f"{refc[i] / ref9[i] - 1:+.1e}" if refc else ""
+        w(f"| {i + 1} | {fam_of[i]} | {ref9[i]:.6f} | {rc} | {rd} | {cf} | {cfe} |")
+    w("")
+    w("### Observed order per mode family (largest error of the family against the MITC9 limit)\n")
+    w("| element | meshes (around) | bending | torsion | ovalling |")
+    w("|---|---|---|---|---|")
+    for name, rs, ref in (("MITC9", m9, ref9), ("MITC4", m4, ref9), ("S8R", cx, refc or ref9)):
+        if len(rs) < 2:
+            continue
+        cells = []
+        for fam, idx in FAMILIES.items():
+            a, b = rs[-2], rs[-1]
+            if name == "MITC9":  # its own limit: orders from three meshes, mode by mode
+                if len(rs) >= 3:
+                    c = rs[-3]
+                    ps = [order3([c["around"], a["around"], b["around"]], [c["f"][i], a["f"][i], b["f"][i]])
+                          for i in idx]
+                    ps = [p for p in ps if p == p]
+                    cells.append(f"{min(ps):.1f}-{max(ps):.1f}" if ps else "-")
+                else:
+                    cells.append("-")
+                continue
+            ea, eb = max_err(a["f"], ref, idx), max_err(b["f"], ref, idx)
+            cells.append(f"{math.log(ea / eb) / math.log(b['around'] / a['around']):.1f}" if eb > 0 else "-")
+        w(f"| {name} | {', '.join(str(r['around']) for r in rs)} | " + " | ".join(cells) + " |")
+    w("")
+    w("### Largest relative error of the 20 frequencies, per run\n")
+    w("| element | threads | around x along | DOFs / equations | wall s | CPU s | peak MiB | vs MITC9 limit | vs S8R limit |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for r in m4 + m9 + cx + cx2:
+        e9 = max_err(r["f"], ref9)
+        ec = f"{max_err(r['f'], refc):.1e}" if refc else ""
+        w(f"| {r['element']} | {r['threads']} | {r['around']} x {r['along']} | {r['dofs']} | {r['wall']:.1f} | "
+          f"{r['cpu']:.1f} | {r['peak']:.0f} | {e9:.1e} | {ec} |")
+    w("")
+    w("### Cost to reach a largest 20-frequency error (each code against its own limit; log-log interpolation "
+      "between runs, '>' = not reached by the finest run)\n")
+    w("| element | target | DOFs | CPU s | peak MiB |")
+    w("|---|---|---|---|---|")
+    for name, rs, ref in (("MITC4", m4, ref9), ("MITC9", m9, ref9), ("S8R 1 thread", cx, refc),
+                          ("S8R 2 threads", cx2, refc)):
+        if not rs or ref is None:
+            continue
+        pts = [(max_err(r["f"], ref), r) for r in rs]
+        if name.startswith("MITC9") or name.startswith("S8R"):
+            pts = pts[:-1]  # the finest run defines the limit: its error against it is not a measurement
+        for target in (1e-3, 1e-4, 2e-5):
+            hit = None
+            for (ea, ra), (eb, rb) in zip(pts, pts[1:]):
+                if ea >= target >= eb:
+                    t = math.log(ea / target) / math.log(ea / eb)
+                    li = lambda x, y: math.exp(math.log(x) + t * (math.log(y) - math.log(x)))
+                    hit = (li(ra["dofs"], rb["dofs"]), li(ra["cpu"], rb["cpu"]), li(ra["peak"], rb["peak"]))
+            if pts and pts[0][0] <= target:
+                r = pts[0][1]
+                hit = (r["dofs"], r["cpu"], r["peak"])
+                w(f"| {name} | {target:g} | <= {hit[0]:.0f} | <= {hit[1]:.1f} | <= {hit[2]:.0f} |")
+            elif hit:
+                w(f"| {name} | {target:g} | {hit[0]:.0f} | {hit[1]:.1f} | {hit[2]:.0f} |")
+            else:
+                last = pts[-1][1] if pts else rs[-1]
+                w(f"| {name} | {target:g} | > {last['dofs']} | > {last['cpu']:.1f} | > {last['peak']:.0f} |")
+    print("\n".join(out))
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("(matplotlib missing: no plot)", file=sys.stderr)
+        return
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    for name, rs, ref, mk in (("MITC4", m4, ref9, "s-"), ("MITC9", m9[:-1], ref9, "o-"),
+                              ("CalculiX S8R, 1 thread", cx[:-1], refc, "^-"),
+                              ("CalculiX S8R, 2 threads", cx2, refc, "v--")):
+        if not rs or ref is None:
+            continue
+        e = [max_err(r["f"], ref) for r in rs]
+        ax[0].loglog([r["dofs"] for r in rs], e, mk, label=name)
+        ax[1].loglog([r["cpu"] for r in rs], e, mk, label=name)
+    for a, xl in zip(ax, ("DOFs (CalculiX: 6 x shell nodes)", "CPU time, s (whole run)")):
+        for t in (1e-3, 1e-4, 2e-5):
+            a.axhline(t, color="grey", lw=0.5, ls=":")
+        a.set_xlabel(xl)
+        a.set_ylabel("largest relative error, 20 frequencies")
+        a.grid(True, which="both", lw=0.3)
+    ax[0].legend(fontsize=8)
+    ax[0].set_title("issue-13 tube: error vs size (own limits)")
+    ax[1].set_title("error vs CPU time (2 shared cores)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(HERE, "tube_convergence.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    main()
