@@ -37,6 +37,10 @@
 // shear forces (their contribution is of order t^2 / L^2 relative to the
 // membrane one for thin shells) and the rotation DOFs (the in-plane
 // interpolation of the normal rotation is not a shape of the mid-surface).
+// 9-node MITC9 shells: the same K_G with the resultants from the element's
+// assumed (tied) membrane strains at the 3x3 Gauss points, each in that
+// point's tangent frame (fem::shell::SurfacePoint::R: e1 along dx/dr), and the
+// gradients of the biquadratic N on the curved mid-surface in that frame.
 // Membrane-only K_G is the usual choice for flat shell elements: the
 // inertial load cases of a thin-walled body are carried by membrane stress.
 // The linear triangle's K_G
@@ -60,7 +64,8 @@ double beam_axial_force(const Vec3& x1, const Vec3& x2, const Material& mat, con
 Mat12 beam_geometric_stiffness(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamSection& sec, double N);
 
 /// Membrane stress resultants [N_11, N_22, N_12] (force per length, element
-/// axes e1, e2 of fem::shell::shell_frame) at the points of
+/// axes e1, e2 of fem::shell::shell_frame; for 9 nodes the frame of each
+/// point, fem::shell::quad9_surface_point) at the points of
 /// fem::shell_mass_quadrature(x), from the element's 6n DOFs d_e (model axes).
 std::vector<Eigen::Vector3d> shell_membrane_resultants(const std::vector<Vec3>& x, const Material& mat,
                                                        double thickness, const Eigen::VectorXd& d_e, long tag);
