@@ -270,6 +270,42 @@ TEST(Mitc9Element, PatchTestsConvergeOnDistortedMeshes) {
   }
 }
 
+// K_G from a uniform biaxial prestress: u = (ex X, ey Y) in a tilted flat
+// patch of parallelogram 9-node elements gives N = C t (ex, ey, 0) exactly, and
+// for the out-of-plane field w = X^2 + X Y (representable by the biquadratic
+// N) w^T K_G w = int N_11 w,X^2 + N_22 w,Y^2 dA, integrated here in closed
+// form over the patch's parallelogram (0.24 s + 0.06 t, 0.12 t).
+TEST(Mitc9Element, GeometricStiffnessOfUniformPrestressIsExact) {
+  const Patch p = grid_patch9(3, 0.0);
+  const double ex = 1e-3, ey = -4e-4, t = 0.001;
+  const Material& mat = p.model.sets[0].material;
+  VectorXd u = nodal_field(p, [&](double X, double Y) {
+    Eigen::Matrix<double, 6, 1> d;
+    d << ex * X, ey * Y, 0, 0, 0, 0;
+    return d;
+  });
+  VectorXd w = nodal_field(p, [&](double X, double Y) {
+    Eigen::Matrix<double, 6, 1> d;
+    d << 0, 0, X * X + X * Y, 0, 0, 0;
+    return d;
+  });
+  const SparseMatrix KG = assemble_geometric_stiffness(p.model, u);
+  const Eigen::Vector3d N = shell::plane_stress(mat) * t * Eigen::Vector3d(ex, ey, 0);
+  // Over the parallelogram X = 0.24 s + 0.06 q, Y = 0.12 q (s, q in [0, 1]),
+  // dA = 0.24 * 0.12 ds dq; w,X = 2X + Y, w,Y = X. Gauss 3x3 is exact (quadratic).
+  double expected = 0;
+  for (double gs : {-0.77459666924148337704, 0.0, 0.77459666924148337704})
+    for (double gq : {-0.77459666924148337704, 0.0, 0.77459666924148337704}) {
+      const double ws = gs == 0 ? 8.0 / 9 : 5.0 / 9, wq = gq == 0 ? 8.0 / 9 : 5.0 / 9;
+      const double s = 0.5 * (1 + gs), q = 0.5 * (1 + gq);
+      const double X = 0.24 * s + 0.06 * q, Y = 0.12 * q;
+      expected += 0.25 * ws * wq * 0.24 * 0.12 * (N(0) * (2 * X + Y) * (2 * X + Y) + N(1) * X * X);
+    }
+  const double got = w.dot(KG * w);
+  std::printf("K_G quadratic form %.10e, closed form %.10e\n", got, expected);
+  EXPECT_NEAR(got, expected, 1e-9 * std::abs(expected));
+}
+
 Eigen::VectorXd solve(const Model& m, const Supports& s, const Eigen::VectorXd& f) {
   const SystemMatrices sys = assemble(m);
   const Reduction red = build_reduction(m, s.conditions());
