@@ -85,6 +85,8 @@ def main():
     by = lambda el, th=1: sorted([r for r in runs if r["element"] == el and r["threads"] == th],
                                  key=lambda r: r["around"])
     m9, m4, cx, cx2 = by("mitc9"), by("mitc4"), by("ccx-s8r"), by("ccx-s8r", 2)
+    # Runs on the finest mesh of a code define its limit: no error is measured there.
+    cx2_measured = [r for r in cx2 if not cx or r["around"] != cx[-1]["around"]]
     ref9 = richardson(m9[-1]["f"], m9[-2]["f"], m9[-1]["around"], m9[-2]["around"])
     refc = richardson(cx[-1]["f"], cx[-2]["f"], cx[-1]["around"], cx[-2]["around"]) if len(cx) >= 2 else None
     out = []
@@ -143,7 +145,7 @@ def main():
     w("| element | target | DOFs | CPU s | peak MiB |")
     w("|---|---|---|---|---|")
     for name, rs, ref in (("MITC4", m4, ref9), ("MITC9", m9, ref9), ("S8R 1 thread", cx, refc),
-                          ("S8R 2 threads", cx2, refc)):
+                          ("S8R 2 threads", cx2_measured + [r for r in cx2 if r not in cx2_measured], refc)):
         if not rs or ref is None:
             continue
         pts = [(max_err(r["f"], ref), r) for r in rs]
@@ -177,7 +179,7 @@ def main():
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     for name, rs, ref, mk in (("MITC4", m4, ref9, "s-"), ("MITC9", m9[:-1], ref9, "o-"),
                               ("CalculiX S8R, 1 thread", cx[:-1], refc, "^-"),
-                              ("CalculiX S8R, 2 threads", cx2, refc, "v--")):
+                              ("CalculiX S8R, 2 threads", cx2_measured, refc, "v--")):
         if not rs or ref is None:
             continue
         e = [max_err(r["f"], ref) for r in rs]
