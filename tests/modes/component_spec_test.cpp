@@ -180,6 +180,12 @@ TEST_F(ComponentSpecTest, MissingFieldIsNamedWithItsLine) {
   EXPECT_THAT(e, HasSubstr("missing field 'node'"));
 }
 
+TEST_F(ComponentSpecTest, ShellElementChoiceIsCheckedWithItsLine) {
+  const std::string e = error(11, "    shell: {thickness: 0.01, element: mitc8}");
+  EXPECT_THAT(e, HasSubstr("spec.yaml:11"));
+  EXPECT_THAT(e, HasSubstr("shell.element: expected 'mitc4' or 'mitc9', got 'mitc8'"));
+}
+
 TEST_F(ComponentSpecTest, UnknownFieldIsNamedWithItsLine) {
   std::string e = error(18, "    modez: 4");
   EXPECT_THAT(e, HasSubstr("spec.yaml:18"));
