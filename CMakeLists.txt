@@ -3,7 +3,7 @@ project(fmbd VERSION 0.1.0 LANGUAGES C CXX)
 
 # Flexible multibody dynamics toolkit: FE component modes (fem, modes) and the
 # multibody engine that consumes them (multibody). One library per folder,
-# dependencies one way: fem <- modes <- multibody (multibody never includes fem).
+# dependencies one way: core <- fem <- modes <- multibody (multibody never includes fem).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,6 +54,7 @@ if(NOT TARGET CLI11::CLI11)
   target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
 endif()
 
+add_subdirectory(core)
 add_subdirectory(fem)
 add_subdirectory(modes)
 add_subdirectory(multibody)

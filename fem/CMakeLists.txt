@@ -2,4 +2,4 @@
 file(GLOB FEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(fmbd_fem ${FEM_SOURCES})
 target_include_directories(fmbd_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fmbd_fem PUBLIC Eigen3::Eigen Spectra::Spectra SuiteSparse::CHOLMOD PRIVATE gmsh::gmsh)
+target_link_libraries(fmbd_fem PUBLIC fmbd_core Eigen3::Eigen Spectra::Spectra SuiteSparse::CHOLMOD PRIVATE gmsh::gmsh)

@@ -7,6 +7,19 @@
 
 namespace fmbd::modes::h5 {
 
+namespace {
+// HDF5 registers an atexit handler that closes every file still open. A file
+// whose flush failed (a full disk) cannot be closed and stays open; closing it
+// again at exit segfaulted after the clear error was printed (issue 14). The
+// handler is switched off before the first HDF5 call (a static initialiser):
+// every file is closed explicitly, and at exit the OS releases what a failed
+// close left.
+const bool kNoAtExit = [] {
+  H5dont_atexit();
+  return true;
+}();
+}  // namespace
+
 std::string shape_text(const Shape& shape) {
   if (shape.empty()) return "scalar";
   std::string text = "[";
@@ -80,7 +93,7 @@ std::string attribute_label(const std::string& name, const std::string& path) {
 }  // namespace
 
 void Group::close() {
-  if (!handle_.reset()) throw InputError(msg(where(), ": HDF5 could not flush and close the file"));
+  if (!handle_.reset()) throw InputError(msg(where(), ": HDF5 could not flush and close the file (is the disk full or the quota exceeded?)"));
 }
 
 std::string Group::child_path(const std::string& name) const {

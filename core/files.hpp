@@ -1,0 +1,41 @@
+#pragma once
+// What the tools promise about files (issue 14), written once:
+// - inputs are never overwritten: an output that is one of the run's inputs
+//   (the same file, through any path or link) is refused before any work;
+// - outputs are written to "<path>.tmp-<pid>" and renamed when complete; a
+//   temporary left by a process that no longer runs is removed by the next
+//   writer of the same path, and named so that the user knows;
+// - input text is read only from regular files of bounded size, with a clear
+//   message for a folder, a device, a symlink loop or a missing file.
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+
+namespace fmbd::core {
+
+/// Throws InputError when `output` is, or would replace, one of `inputs`
+/// (compared by device and inode when both exist, else by normalised absolute
+/// path). `what` names the output in the message ("-o", "output").
+void refuse_output_onto_inputs(const std::string& output, const std::vector<std::string>& inputs,
+                               const std::string& what);
+
+/// Checks, before any work, that `path` can become an output file: it is not a
+/// folder, and its folder exists (or `create_folder`: can be created) and is
+/// writable. Throws InputError naming `what` and the path.
+void require_output_file(const std::string& path, const std::string& what, bool create_folder = false);
+
+/// "<path>.tmp-<pid>" for this process.
+std::string temporary_name(const std::string& path);
+
+/// Removes "<path>.tmp-<pid>" files whose process no longer runs (kill(pid, 0)
+/// fails with ESRCH); returns their names. Temporaries of live processes (a
+/// concurrent writer) are left alone.
+std::vector<std::string> remove_stale_temporaries(const std::string& path);
+
+/// Reads a text input: a regular file (not a folder, device or FIFO) of at most
+/// kMaxInputBytes (validate.hpp). `what` starts the message ("scene", "component
+/// spec"); e.g. "component spec /tmp/x: is a folder, not a file".
+std::string read_text_file(const std::string& path, const std::string& what);
+
+}  // namespace fmbd::core

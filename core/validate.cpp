@@ -1,0 +1,144 @@
+#include "core/validate.hpp"
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace fmbd::core {
+
+double require_finite(double v, const std::string& what) {
+  if (!std::isfinite(v)) throw InputError(msg(what, ": expected a finite number, found ", v));
+  return v;
+}
+
+double require_in_range(double v, double lo, double hi, const std::string& what, const std::string& expected) {
+  if (!(std::isfinite(v) && v >= lo && v <= hi))
+    throw InputError(msg(what, ": expected ", expected.empty() ? msg("a number in [", lo, ", ", hi, "]") : expected,
+                         ", found ", v));
+  return v;
+}
+
+double require_positive(double v, const std::string& what) {
+  if (!(std::isfinite(v) && v > 0)) throw InputError(msg(what, ": expected a finite number > 0, found ", v));
+  return v;
+}
+
+long require_count(double v, long lo, long hi, const std::string& what) {
+  // Compare as doubles first: a cast of 1e30 (or NaN) to long is undefined.
+  if (!(std::isfinite(v) && v == std::floor(v)))
+    throw InputError(msg(what, ": expected a whole number from ", lo, " to ", hi, ", found ", v));
+  if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+    throw InputError(msg(what, ": expected a whole number from ", lo, " to ", hi, ", found ", v));
+  return static_cast<long>(v);
+}
+
+double Limit::value() const {
+  if (const char* s = std::getenv(env)) {
+    char* end = nullptr;
+    const double v = std::strtod(s, &end);
+    if (end != s && *end == '\0' && std::isfinite(v) && v > 0) return v;
+  }
+  return default_value;
+}
+
+void check_limit(double requested, const Limit& limit, const std::string& what) {
+  const double cap = limit.value();
+  if (requested <= cap) return;  // false for NaN
+  throw InputError(msg(what, ": ", requested, " ", limit.unit, " exceed the limit of ", cap, " (set ", limit.env,
+                       "=N in the environment to raise it)"));
+}
+
+const std::string& require_file_name_safe(const std::string& name, const std::string& what) {
+  const char* problem = nullptr;
+  if (name.empty()) problem = "it is empty";
+  else if (name.size() > 128) problem = "it is longer than 128 characters";
+  else if (name.front() == '.') problem = "it starts with '.' (a hidden file, or '.'/'..' would leave the folder)";
+  else
+    for (const unsigned char c : name) {
+      if (c == '/' || c == '\\') {
+        problem = "it contains a path separator ('/' or '\\')";
+        break;
+      }
+      if (c < 0x20 || c == 0x7f) {
+        problem = "it contains a control character";
+        break;
+      }
+    }
+  if (problem)
+    throw InputError(msg(what, ": expected a name usable in a file name (letters, digits, '-', '_', '.', not ",
+                         "starting with '.'), found '", name, "': ", problem));
+  return name;
+}
+
+namespace {
+
+// Walks the event stream keeping, for every open map, the keys seen so far.
+class DuplicateKeys : public YAML::EventHandler {
+ public:
+  explicit DuplicateKeys(const std::function<std::string(int)>& where) : where_(where) {}
+
+  void OnDocumentStart(const YAML::Mark&) override { stack_.clear(); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m, "~", true); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m, "", false); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string& v) override {
+    node(m, v, true);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m, "", false);
+    stack_.push_back(Frame{false});
+  }
+  void OnSequenceEnd() override { pop(); }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m, "", false);
+    stack_.push_back(Frame{true});
+  }
+  void OnMapEnd() override { pop(); }
+
+ private:
+  struct Frame {
+    bool map = false;
+    bool expecting_key = true;
+    std::map<std::string, int> keys;  // key -> 0-based line
+  };
+  // A node begins; in a map it is alternately a key and a value.
+  void node(const YAML::Mark& m, const std::string& text, bool scalar) {
+    if (stack_.empty() || !stack_.back().map) return;
+    Frame& f = stack_.back();
+    if (f.expecting_key && scalar) {
+      const auto [it, fresh] = f.keys.emplace(text, m.line);
+      if (!fresh)
+        throw InputError(msg(where_(m.line), ": duplicate key '", text, "' (first given at ", where_(it->second),
+                             "): YAML keeps only one of the values; give each key once"));
+    }
+    f.expecting_key = !f.expecting_key;
+  }
+  void pop() {
+    if (!stack_.empty()) stack_.pop_back();
+  }
+  const std::function<std::string(int)>& where_;
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
+void refuse_duplicate_keys(const std::string& text, const std::function<std::string(int)>& where) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DuplicateKeys handler(where);
+  try {
+    while (parser.HandleNextDocument(handler)) {
+    }
+  } catch (const YAML::Exception&) {
+    // Syntax errors: the loader reports them with its own message.
+  }
+}
+
+}  // namespace fmbd::core
