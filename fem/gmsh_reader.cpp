@@ -8,6 +8,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "core/validate.hpp"
 #include "fem/check.hpp"
 #include "fem/mesh.hpp"
 
@@ -218,6 +219,11 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
     }
   }
 
+  {
+    std::size_t elements = 0;
+    for (const auto& [name, group] : mesh.groups) elements += group.elements.size();
+    core::check_limit(static_cast<double>(elements), core::kMaxElements, msg(path, ": the mesh"));
+  }
   // Coordinates of every node, then keep those the groups use, in tag order.
   std::vector<std::size_t> all_tags;
   std::vector<double> coords, parametric;
@@ -240,6 +246,9 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
     const size_t p = it->second;
     index.emplace(tag, static_cast<int>(mesh.nodes.size()));
     mesh.nodes.emplace_back(coords[3 * p], coords[3 * p + 1], coords[3 * p + 2]);
+    if (!mesh.nodes.back().allFinite())
+      throw InputError(msg(path, ": node ", tag, " has a coordinate that is not a finite number (", coords[3 * p], ", ",
+                           coords[3 * p + 1], ", ", coords[3 * p + 2], "); expected finite coordinates"));
     mesh.node_tags.push_back(static_cast<long>(tag));
   }
 

@@ -5,17 +5,23 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
 
+#include "core/files.hpp"
+#include "core/validate.hpp"
 #include "fem/check.hpp"
 #include "modes/augmentation.hpp"
 
 namespace fmbd::modes {
 namespace {
+
+/// Largest magnitude of a mesh parameter that is not a count (gmsh takes it as given).
+constexpr double kMaxMeshParameter = 1e9;
 
 // Field access with the file and line in every message, and a check that a
 // map holds only the fields we know (a mistyped field is an error, not ignored).
@@ -41,6 +47,7 @@ class Spec {
     if (!map.IsMap()) fail(map, msg(what, ": expected a map of fields"));
     std::set<std::string> ok(allowed.begin(), allowed.end());
     for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) fail(kv.first, msg("unknown field '", dump(kv.first), "' in ", what, " (a key must be a name)"));
       const std::string key = kv.first.as<std::string>();
       if (!ok.count(key)) {
         std::string list;
@@ -57,10 +64,27 @@ class Spec {
   double number(const YAML::Node& n, const std::string& what) const {
     try {
       if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
-      return n.as<double>();
+      const double v = n.as<double>();
+      if (!std::isfinite(v)) fail(n, msg(what, ": expected a finite number, got '", dump(n), "'"));
+      return v;
     } catch (const YAML::Exception&) {
       fail(n, msg(what, ": expected a number, got '", dump(n), "'"));
     }
+  }
+  /// The map's keys as names (a key that is a list or map is an error).
+  std::string key(const YAML::Node& k, const std::string& what) const {
+    if (!k.IsScalar()) fail(k, msg(what, ": expected a name as key, got '", dump(k), "'"));
+    return k.Scalar();
+  }
+  /// A name that becomes part of an output file name (core/validate.hpp).
+  std::string file_name_part(const YAML::Node& n, const std::string& what) const {
+    const std::string v = text(n, what);
+    try {
+      core::require_file_name_safe(v, what);
+    } catch (const InputError& e) {
+      fail(n, e.what());
+    }
+    return v;
   }
   double positive(const YAML::Node& n, const std::string& what) const {
     const double v = number(n, what);
@@ -91,6 +115,20 @@ class Spec {
     if (!n.IsSequence() || n.size() != 3)
       fail(n, msg(what, ": expected 3 numbers [x, y, z], got '", dump(n), "'"));
     return Vec3(number(n[0], what), number(n[1], what), number(n[2], what));
+  }
+  Vec3 axis(const YAML::Node& n, const std::string& what) const {
+    const Vec3 a = vec3(n, what);
+    if (!(a.norm() > 0)) fail(n, msg(what, ": expected a nonzero axis, got '", dump(n), "'"));
+    return a;
+  }
+  /// A rigid inertia: symmetric, positive semi-definite, principal moments
+  /// obeying the triangle inequality (core/validate.hpp).
+  void physical_inertia(const YAML::Node& n, const Mat3& I, const std::string& what) const {
+    try {
+      core::require_physical_inertia(I, what, false);
+    } catch (const InputError& e) {
+      fail(n, e.what());
+    }
   }
   // [a, b, c] diagonal or [[...],[...],[...]] full.
   Mat3 mat3(const YAML::Node& n, const std::string& what) const {
@@ -217,7 +255,7 @@ Mat6 rigid_point_mass(const Spec& s, const YAML::Node& n, const std::string& wha
     Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (I + I.transpose()));
     if ((I - I.transpose()).norm() > 1e-12 * I.norm() || !(es.eigenvalues().minCoeff() > 0))
       s.fail(n["inertia"], msg(what, ".inertia: expected a symmetric positive definite inertia, eigenvalues ",
-                               es.eigenvalues().transpose()));
+                               es.eigenvalues().transpose()));    s.physical_inertia(n["inertia"], I, what + ".inertia");
   }
   const Vec3 c = n["offset"] ? s.vec3(n["offset"], what + ".offset") : Vec3::Zero();
   description = msg("mass ", m, ", inertia about centre diag(", I.diagonal().transpose(), "), offset (",
@@ -332,13 +370,7 @@ std::string include_line(const std::string& text) {
   return {};
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_text(const std::string& path, const std::string& what) { return core::read_text_file(path, what); }
 
 }  // namespace
 
@@ -362,36 +394,34 @@ ComponentSpec read_component_spec(const std::string& path) {
   // `include: FILE`: FILE's text goes first so that its anchors are defined.
   std::string included, included_text;
   int included_lines = 0;
-  if (std::ifstream probe(path); probe) {
-    const std::string text = read_text(path);
+  const std::string text = read_text(path, "component spec");
+  {
     const std::string inc = include_line(text);
     if (!inc.empty()) {
       included = (std::filesystem::path(path).parent_path() / inc).string();
-      included_text = read_text(included);
+      try {
+        included_text = read_text(included, "include");
+      } catch (const InputError& e) {
+        throw InputError(msg(path, ": include: ", e.what()));
+      }
       if (included_text.empty())
-        throw InputError(msg(path, ": include: cannot open '", included, "' (or it is empty)"));
+        throw InputError(msg(path, ": include: '", included, "' is empty"));
       if (!include_line(included_text).empty())
         throw InputError(msg(included, ": an included file cannot include another (found 'include:')"));
       if (included_text.back() != '\n') included_text += '\n';
       included_lines = static_cast<int>(std::count(included_text.begin(), included_text.end(), '\n'));
-      try {
-        root = YAML::Load(included_text + text);
-      } catch (const YAML::ParserException& e) {
-        const Spec s(path, included, included_lines);
-        throw InputError(msg(s.where_line(e.mark.line), ": not valid YAML: ", e.msg));
-      }
-    }
-  }
-  if (included.empty()) {
-    try {
-      root = YAML::LoadFile(path);
-    } catch (const YAML::BadFile&) {
-      throw InputError(msg(path, ": cannot open the component spec"));
-    } catch (const YAML::ParserException& e) {
-      throw InputError(msg(path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg));
     }
   }
   const Spec s = included.empty() ? Spec(path) : Spec(path, included, included_lines);
+  {
+    const std::string all = included_text + text;
+    core::refuse_duplicate_keys(all, [&](int line0) { return s.where_line(line0); });
+    try {
+      root = YAML::Load(all);
+    } catch (const YAML::Exception& e) {
+      throw InputError(msg(s.where_line(e.mark.line), ": not valid YAML: ", e.msg));
+    }
+  }
   ComponentSpec spec;
   spec.path = path;
   if (!included.empty()) spec.sources.push_back(included);
@@ -401,15 +431,21 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (!included.empty()) {
     int definitions = 0;
     for (const auto& kv : root) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = kv.first.Scalar();
       definitions += key == "definitions";
       if (s.from_included(kv.first) && key != "definitions")
         s.fail(kv.first, msg("an included file may hold only 'definitions', found '", key, "'"));
     }
     if (definitions > 1) s.fail(root, "'definitions' is given both in the spec and in its include; keep one");
   }
-  spec.body = s.text(s.need(root, "body", "the component spec"), "body");
+  // The body and set names make the output file names <body>.<set>.h5.
+  spec.body = s.file_name_part(s.need(root, "body", "the component spec"), "body");
   spec.units = s.text(s.need(root, "units", "the component spec"), "units");
+  try {
+    core::require_known_units(spec.units, "units");
+  } catch (const InputError& e) {
+    s.fail(root["units"], e.what());
+  }
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   spec.mesh_path = (dir / s.text(s.need(root, "mesh", "the component spec"), "mesh")).string();
   if (const YAML::Node mo = root["mesh_options"]) {
@@ -424,8 +460,25 @@ ComponentSpec read_component_spec(const std::string& path) {
     }
     if (const YAML::Node p = mo["parameters"]) {
       if (!p.IsMap()) s.fail(p, "mesh_options.parameters: expected a map name: value");
-      for (const auto& kv : p)
-        spec.mesh_options.parameters[kv.first.as<std::string>()] = s.number(kv.second, "mesh_options.parameters");
+      // gmsh takes these as they are (a NaN or 1e300 crashed it inside meshing), so
+      // each is checked here: finite and of a sane size; a name n_* is a count.
+      for (const auto& kv : p) {
+        const std::string name = s.key(kv.first, "mesh_options.parameters");
+        const std::string w = "mesh_options.parameters." + name;
+        const double v = s.number(kv.second, w);
+        if (name.rfind("n_", 0) == 0) {
+          try {
+            const long count = core::require_count(v, 1, 1000000000L, w);
+            core::check_limit(static_cast<double>(count), core::kMaxElements, w);
+          } catch (const InputError& e) {
+            s.fail(kv.second, e.what());
+          }
+        } else if (!(std::abs(v) <= kMaxMeshParameter)) {
+          s.fail(kv.second, msg(w, ": expected a finite number of magnitude at most ", kMaxMeshParameter,
+                                " (gmsh would mesh with it), got ", v));
+        }
+        spec.mesh_options.parameters[name] = v;
+      }
     }
   }
   if (const YAML::Node mm = root["mass_matrix"]) {
@@ -439,7 +492,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   const YAML::Node mats = s.need(root, "materials", "the component spec");
   if (!mats.IsMap()) s.fail(mats, "materials: expected a map name: {E, nu, density}");
   for (const auto& kv : mats) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = s.key(kv.first, "materials");
     const std::string what = "material '" + name + "'";
     s.only(kv.second, what, {"E", "nu", "density"});
     fem::Material m;
@@ -455,7 +508,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   const YAML::Node sets = s.need(root, "sets", "the component spec");
   if (!sets.IsMap()) s.fail(sets, "sets: expected a map group: {material, beam|shell}");
   for (const auto& kv : sets) {
-    const std::string group = kv.first.as<std::string>();
+    const std::string group = s.key(kv.first, "sets");
     const std::string what = "set '" + group + "'";
     s.only(kv.second, what, {"material", "beam", "shell"});
     const std::string mname = s.text(s.need(kv.second, "material", what), what + ".material");
@@ -485,9 +538,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       r.mass = s.positive(s.need(m, "mass", w), w + ".mass");
       if (m["inertia"]) {
         r.inertia = s.mat3(m["inertia"], w + ".inertia");
-        Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (r.inertia + r.inertia.transpose()));
-        if (es.eigenvalues().minCoeff() < 0)
-          s.fail(m["inertia"], msg(w, ".inertia: not positive semi-definite (eigenvalues ", es.eigenvalues().transpose(), ")"));
+        s.physical_inertia(m["inertia"], r.inertia, w + ".inertia");
       }
       if (m["offset"]) r.offset = s.vec3(m["offset"], w + ".offset");
       spec.recipe.masses.push_back(r);
@@ -532,12 +583,18 @@ ComponentSpec read_component_spec(const std::string& path) {
       if (!types.count(is.joint.type))
         s.fail(j["type"], msg(w, ".joint.type: expected free, fixed, locked, revolute or spherical, got '",
                               is.joint.type, "'"));
-      if (j["axis"]) is.joint.axes.push_back(s.vec3(j["axis"], w + ".joint.axis"));
+      if (j["axis"]) is.joint.axes.push_back(s.axis(j["axis"], w + ".joint.axis"));
       if (is.joint.type == "revolute" && is.joint.axes.empty())
         s.fail(j, w + ".joint: a revolute joint needs an axis");
     }
-    for (const auto& other : spec.interfaces)
+    for (const auto& other : spec.interfaces) {
       if (other.name == is.name) s.fail(i, msg("interface '", is.name, "' is declared twice"));
+      const bool same_node = other.node.group.empty() ? other.node.node_id == is.node.node_id && is.node.group.empty()
+                                                      : other.node.group == is.node.group;
+      if (same_node)
+        s.fail(i["node"], msg(w, ".node: the node of interface '", other.name, "' (line ", other.line,
+                              "); two interfaces cannot share a node (expected a different node, found the same)"));
+    }
     spec.interfaces.push_back(is);
   }
   if (inboard != 1)
@@ -555,14 +612,14 @@ ComponentSpec read_component_spec(const std::string& path) {
     s.only(m, "mode set", {"name", "boundary", "augmentation", "modes", "cutoff_hz", "damping", "geometric_stiffness"});
     ModeSetSpec ms;
     ms.line = m.Mark().line + 1;
-    ms.name = s.text(s.need(m, "name", "mode set"), "mode set.name");
+    ms.name = s.file_name_part(s.need(m, "name", "mode set"), "mode set.name");
     const std::string w = "mode set '" + ms.name + "'";
     for (const auto& other : spec.mode_sets)
       if (other.name == ms.name) s.fail(m, w + " is declared twice");
     if (const YAML::Node b = m["boundary"]) {
       if (!b.IsMap()) s.fail(b, w + ".boundary: expected a map interface: condition");
       for (const auto& kv : b) {
-        const std::string iname = kv.first.as<std::string>();
+        const std::string iname = s.key(kv.first, w + ".boundary");
         if (!has_interface(iname)) s.fail(kv.first, msg(w, ".boundary: '", iname, "' is not a declared interface"));
         ms.boundary.emplace_back(iname, boundary(s, kv.second, w + ".boundary." + iname));
       }
@@ -570,9 +627,13 @@ ComponentSpec read_component_spec(const std::string& path) {
     if (const YAML::Node a = m["augmentation"]) {
       if (!a.IsMap()) s.fail(a, w + ".augmentation: expected a map interface: {mass, inertia, offset} or {matrix}");
       for (const auto& kv : a) {
-        const std::string iname = kv.first.as<std::string>();
+        const std::string iname = s.key(kv.first, w + ".augmentation");
         if (!has_interface(iname))
           s.fail(kv.first, msg(w, ".augmentation: '", iname, "' is not a declared interface"));
+        if (spec.inboard().name == iname)
+          s.fail(kv.first, msg(w, ".augmentation: '", iname, "' is the inboard interface q; augmentation stands for ",
+                               "the outboard bodies and belongs at an outboard interface (expected one of the ",
+                               "outboard interfaces, found the inboard one)"));
         ms.augmentation.push_back(augmentation(s, kv.second, iname, w + ".augmentation." + iname, spec.sources));
       }
     }

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "core/files.hpp"
 #include "fem/assembly.hpp"
 #include "tools/cli_parse.hpp"
 #include "fem/check.hpp"
@@ -131,6 +132,23 @@ int main(int argc, char** argv) {
     if (!set_name.empty()) sets.push_back(&spec.mode_set(set_name));
     else
       for (const auto& s : spec.mode_sets) sets.push_back(&s);
+    auto file_of = [&](const fmbd::modes::ModeSetSpec& set) {
+      return (std::filesystem::path(out_dir) / (spec.body + "." + set.name + ".h5")).string();
+    };
+    // Every output checked before any work: never one of the inputs (the spec,
+    // its mesh, include and rigid_of sources), never a folder; temporaries that
+    // killed runs left beside it are removed and named.
+    {
+      std::vector<std::string> inputs{spec_path, spec.mesh_path};
+      inputs.insert(inputs.end(), spec.sources.begin(), spec.sources.end());
+      for (const auto* set : sets) {
+        const std::string file = file_of(*set);
+        fmbd::core::require_output_file(file, "output");
+        fmbd::core::refuse_output_onto_inputs(file, inputs, "output");
+        for (const auto& stale : fmbd::core::remove_stale_temporaries(file))
+          progress("removed " + stale + ", left by a run that no longer runs");
+      }
+    }
 
     nlohmann::json out;
     out["spec"] = spec_path;
@@ -142,7 +160,7 @@ int main(int argc, char** argv) {
     std::optional<fmbd::fem::Model> model;
     std::optional<fmbd::fem::SystemMatrices> KM;
     for (const auto* set : sets) {
-      const std::string file = (std::filesystem::path(out_dir) / (spec.body + "." + set->name + ".h5")).string();
+      const std::string file = file_of(*set);
       if (!force && std::filesystem::exists(file)) {
         try {
           const auto old = fmbd::modes::read_modal_file(file);
@@ -166,7 +184,25 @@ int main(int argc, char** argv) {
                            model->rigid_links.size(), " rigid links; assembling"));
         KM = fmbd::fem::assemble(*model, spec.mass);
       }
-      auto res = fmbd::modes::compute_mode_set(spec, *model, *KM, *set, progress);
+      // Solver failures (e.g. "eigen decomposition failed" for E = 1e-300) name the spec and set.
+      auto with_where = [&](const std::string& m) {
+        return m.rfind(spec_path, 0) == 0 ? m : fmbd::msg(spec_path, ":", set->line, ": mode set '", set->name, "': ", m);
+      };
+      auto res = [&] {
+        try {
+          return fmbd::modes::compute_mode_set(spec, *model, *KM, *set, progress);
+        } catch (const fmbd::NumericalError& e) {
+          throw fmbd::NumericalError(with_where(e.what()));
+        } catch (const fmbd::InputError& e) {
+          throw fmbd::InputError(with_where(e.what()));
+        } catch (const fmbd::InternalError&) {
+          throw;
+        } catch (const std::exception& e) {  // a solver library's own exception
+          throw fmbd::NumericalError(with_where(fmbd::msg(
+              "the eigen solution failed (", e.what(), "); check the material values and sections for sizes "
+              "far from the rest (e.g. E = 1e-300)")));
+        }
+      }();
       res.data.generator = kGenerator;
       res.data.source_sha256 = hash;
       res.data.attributes["spec"] = spec_path;
