@@ -5,4 +5,4 @@
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(fmbd_core ${CORE_SOURCES})
 target_include_directories(fmbd_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fmbd_core PUBLIC yaml-cpp)
+target_link_libraries(fmbd_core PUBLIC yaml-cpp Eigen3::Eigen)

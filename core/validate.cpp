@@ -5,6 +5,8 @@
 #include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -37,6 +39,30 @@ long require_count(double v, long lo, long hi, const std::string& what) {
   if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
     throw InputError(msg(what, ": expected a whole number from ", lo, " to ", hi, ", found ", v));
   return static_cast<long>(v);
+}
+
+void require_physical_inertia(const Eigen::Matrix3d& I, const std::string& what, bool definite) {
+  if (!I.allFinite()) throw InputError(msg(what, ": expected finite numbers, found a NaN or infinite entry"));
+  const double scale = I.cwiseAbs().maxCoeff();
+  if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
+    throw InputError(msg(what, ": expected a symmetric inertia, found [", I.row(0), "; ", I.row(1), "; ", I.row(2), "]"));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (I + I.transpose()), Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d p = es.eigenvalues();  // ascending
+  const double tol = 1e-9 * std::max(p.cwiseAbs().sum(), 1e-300);
+  if (definite ? !(p(0) > 0) : p(0) < -tol)
+    throw InputError(msg(what, ": expected a positive ", definite ? "definite" : "semi-definite",
+                         " inertia, found principal moments ", p(0), ", ", p(1), ", ", p(2)));
+  if (p(2) > p(0) + p(1) + tol)
+    throw InputError(msg(what, ": principal moments ", p(0), ", ", p(1), ", ", p(2),
+                         " violate the triangle inequality (expected the largest <= the sum of the other two, found ",
+                         p(2), " > ", p(0) + p(1), "); no mass distribution has this inertia"));
+}
+
+const std::string& require_known_units(const std::string& units, const std::string& what) {
+  static const char* const known[] = {"SI", "slug-ft-s", "slug-in-s", "lbf-in-s", "mm-t-s", "cgs"};
+  for (const char* k : known)
+    if (units == k) return units;
+  throw InputError(msg(what, ": expected one of SI, slug-ft-s, slug-in-s, lbf-in-s, mm-t-s, cgs, found '", units, "'"));
 }
 
 double Limit::value() const {

@@ -15,6 +15,7 @@
 // - Duplicate YAML keys: yaml-cpp keeps one value of a repeated key and drops
 //   the other silently, so the text is scanned once, as a YAML event stream,
 //   before it is loaded.
+#include <Eigen/Core>
 #include <functional>
 #include <string>
 
@@ -34,6 +35,16 @@ double require_positive(double v, const std::string& what);
 /// Throws unless v is an integer (no fraction, no overflow) in [lo, hi].
 long require_count(double v, long lo, long hi, const std::string& what);
 
+/// A rigid-body inertia dyadic (about any point): finite, symmetric to 1e-9,
+/// principal moments >= 0 (> 0 with `definite`) and obeying the triangle
+/// inequality I_a <= I_b + I_c (to 1e-9 of the trace), which every real mass
+/// distribution does.
+void require_physical_inertia(const Eigen::Matrix3d& I, const std::string& what, bool definite);
+
+/// Unit systems a file may name: SI, slug-ft-s, slug-in-s, lbf-in-s (mass in
+/// lbf s^2/in), mm-t-s (mm, tonne, s, N), cgs. Throws listing them.
+const std::string& require_known_units(const std::string& units, const std::string& what);
+
 // ------------------------------------------------------------------- limits
 
 /// A limit on what one run may allocate; `env` raises it (a positive number).
@@ -44,7 +55,6 @@ struct Limit {
   double value() const;    ///< the environment's value when set and valid, else the default
 };
 inline constexpr Limit kMaxSamples{"FMBD_MAX_SAMPLES", 1e7, "output samples"};
-inline constexpr Limit kMaxOutputValues{"FMBD_MAX_OUTPUT_VALUES", 5e8, "sampled output values"};
 inline constexpr Limit kMaxElements{"FMBD_MAX_ELEMENTS", 2e6, "mesh elements"};
 inline constexpr Limit kMaxInputBytes{"FMBD_MAX_INPUT_BYTES", 64.0 * 1024 * 1024, "bytes"};
 inline constexpr Limit kMaxSteps{"FMBD_MAX_STEPS", 1e10, "integrator steps"};

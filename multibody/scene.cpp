@@ -12,6 +12,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/files.hpp"
+#include "core/validate.hpp"
 #include "fem/check.hpp"
 #include "modes/modal_file.hpp"
 #include "modes/mode_cut.hpp"
@@ -81,7 +83,17 @@ struct Reader {
   long integer(const YAML::Node& n, const std::string& what) const {
     const double v = number(n, what);
     if (v != std::floor(v)) fail(n, msg(what, ": expected an integer, found ", found(n)));
+    if (std::abs(v) > 1e15) fail(n, msg(what, ": expected an integer of magnitude at most 1e15, found ", found(n)));
     return static_cast<long>(v);
+  }
+  // Runs a core/validate.hpp check, its message located at node n.
+  template <class F>
+  auto check(const YAML::Node& n, F&& f) const {
+    try {
+      return f();
+    } catch (const InputError& e) {
+      fail(n, e.what());
+    }
   }
   std::string text(const YAML::Node& n, const std::string& what) const {
     if (!n.IsScalar() || n.Scalar().empty()) fail(n, msg(what, ": expected a name, found ", found(n)));
@@ -202,6 +214,7 @@ Mat3 inertia_matrix(const Reader& rd, const YAML::Node& n, const std::string& wh
   Eigen::SelfAdjointEigenSolver<Mat3> es(I);
   if (es.eigenvalues().minCoeff() < -kInertiaSymmetryTolerance * std::max(I.norm(), 1e-300))
     rd.fail(n, msg(what, ": expected a positive semi-definite inertia, found an eigenvalue ", es.eigenvalues().minCoeff()));
+  rd.check(n, [&] { core::require_physical_inertia(I, what, false); });
   return I;
 }
 
@@ -276,6 +289,10 @@ BodySpec parse_flexible(const Reader& rd, const YAML::Node& n, const std::string
     const double fc = rd.positive(n["cutoff_hz"], w + ": cutoff_hz");
     cut = modes::cut_modes(data->frequency_hz, modes::CutRequest::cutoff(fc));
     how = msg("cutoff_hz: ", fc);
+    if (cut.kept == 0 && avail > 0)
+      notes.push_back(msg("warning: ", rd.at(n["cutoff_hz"]), ": body ", name, ": cutoff_hz ", fc,
+                          " Hz is below the first mode of ", p.string(), " (", data->frequency_hz(0),
+                          " Hz): no mode is kept and the body is rigid; use modes: 0 to say so"));
   }
   kept = cut.kept;
   notes.push_back(msg("body ", name, ": ", p.string(), " (", avail, " modes, units ", data->units, "), ", kept,
@@ -332,6 +349,7 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
   if (!n.IsMap()) rd.fail(n, w0 + ": expected a map of fields, found " + Reader::found(n));
   JointSpec j;
   j.name = rd.text(rd.required(n, "name", w0), w0 + ": name");
+  rd.check(n["name"], [&] { return core::require_file_name_safe(j.name, w0 + ": name"); });
   const std::string w = quoted("joint", j.name);
   const std::string type = rd.text(rd.required(n, "type", w), w + ": type");
   type_out = type;
@@ -720,6 +738,7 @@ Vec3 rotation_to_euler(const std::string& seq, const Mat3& R) {
 Scene parse_scene(const std::string& text, const std::string& name, const std::string& base_dir) {
   Reader rd{name};
   YAML::Node root;
+  core::refuse_duplicate_keys(text, [&](int line0) { return msg(name, ":", line0 + 1); });
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -731,6 +750,7 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
   Scene sc;
   sc.path = name;
   sc.units = rd.text(rd.required(root, "units", "scene"), "units");
+  rd.check(root["units"], [&] { return core::require_known_units(sc.units, "units"); });
   sc.spec.units = sc.units;
   if (root["gravity"]) sc.spec.gravity_W = rd.vec3(root["gravity"], "gravity");
   if (root["terms"]) {
@@ -762,6 +782,8 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
     const std::string w0 = msg("bodies[", k, "]");
     if (!n.IsMap()) rd.fail(n, w0 + ": expected a map of fields, found " + Reader::found(n));
     const std::string bname = rd.text(rd.required(n, "name", w0), w0 + ": name");
+    // Names become dataset names of the history ("<body>.position").
+    rd.check(n["name"], [&] { return core::require_file_name_safe(bname, w0 + ": name"); });
     if (bname == "world") rd.fail(n["name"], w0 + ": name: 'world' is the inertial frame; choose another name");
     if (bodies.count(bname)) rd.fail(n["name"], msg("body '", bname, "': defined twice (first at line ", bodies[bname].line, ")"));
     const std::string type = rd.text(rd.required(n, "type", quoted("body", bname)), quoted("body", bname) + ": type");
@@ -809,7 +831,13 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
         rd.fail(in["method"], e.what());
       }
     }
-    if (in["rtol"]) sc.integrator.rtol = rd.positive(in["rtol"], "integrator: rtol");
+    if (in["rtol"]) {
+      sc.integrator.rtol = rd.positive(in["rtol"], "integrator: rtol");
+      rd.check(in["rtol"], [&] {
+        return core::require_in_range(sc.integrator.rtol, 0, 0.5, "integrator: rtol",
+                                      "a relative tolerance in (0, 0.5] (e.g. 1e-6)");
+      });
+    }
     if (in["atol"]) sc.integrator.atol = rd.positive(in["atol"], "integrator: atol");
     if (in["step"]) sc.integrator.step = rd.positive(in["step"], "integrator: step");
     if (in["max_step"]) sc.integrator.max_step = rd.positive(in["max_step"], "integrator: max_step");
@@ -847,7 +875,11 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
         rd.fail(in["rho_inf"], e.what());
       }
     }
-    if (in["max_steps"]) sc.integrator.max_steps = rd.integer(in["max_steps"], "integrator: max_steps");
+    if (in["max_steps"])
+      sc.integrator.max_steps = rd.check(in["max_steps"], [&] {
+        return core::require_count(rd.number(in["max_steps"], "integrator: max_steps"), 1,
+                                   static_cast<long>(core::kMaxSteps.value()), "integrator: max_steps");
+      });
     if (sc.integrator.max_steps <= 0) rd.fail(in["max_steps"], "integrator: max_steps: expected a positive count");
   }
   if (root["t_end"]) sc.t_end = rd.positive(root["t_end"], "t_end");
@@ -862,6 +894,10 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
     sc.output.interval = interval;
     sc.output.euler = euler;
   }
+  if (root["output"] && root["output"]["interval"])
+    rd.check(root["output"]["interval"], [&] { check_scene_limits(sc); });
+  else
+    rd.check(root["t_end"] ? root["t_end"] : root, [&] { check_scene_limits(sc); });
   if (root["linearize"]) {
     const YAML::Node l = root["linearize"];
     rd.only(l, "linearize", {"inputs"});
@@ -878,12 +914,16 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
 }
 
 Scene read_scene(const std::string& path, const std::string& modal_dir) {
-  std::ifstream f(path);
-  if (!f) throw InputError(msg("scene ", path, ": cannot be opened"));
-  std::stringstream ss;
-  ss << f.rdbuf();
+  const std::string text = core::read_text_file(path, "scene");
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(ss.str(), path, !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir);
+  return parse_scene(text, path, !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir);
+}
+
+void check_scene_limits(const Scene& sc) {
+  core::require_positive(sc.t_end, "t_end");
+  const double dt = sc.output.interval > 0 ? sc.output.interval : sc.t_end / 1000;
+  core::check_limit(std::ceil(sc.t_end / dt), core::kMaxSamples,
+                    msg("output: interval ", dt, " over t_end ", sc.t_end));
 }
 
 System build_scene_system(const Scene& sc) {

@@ -70,6 +70,11 @@ Scene read_scene(const std::string& path, const std::string& modal_dir = "");
 /// The same from text: `name` is used in messages, `base_dir` to find modal files.
 Scene parse_scene(const std::string& yaml_text, const std::string& name, const std::string& base_dir);
 
+/// The limits on what a run of the scene may allocate (core/validate.hpp):
+/// t_end finite and > 0, t_end / output interval within FMBD_MAX_SAMPLES.
+/// read_scene checks them; call again after overriding t_end or the interval.
+void check_scene_limits(const Scene& scene);
+
 /// build_system(scene.spec), with an engine InputError that names a body,
 /// joint or load prefixed by "SCENE:LINE: ".
 System build_scene_system(const Scene& scene);

@@ -11,9 +11,12 @@
 // Errors: one line on stderr, exit 1.
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "tools/cli_parse.hpp"
+#include "core/files.hpp"
+#include "core/validate.hpp"
 #include "fem/check.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
@@ -25,14 +28,14 @@ int main(int argc, char** argv) {
   std::string scene_path, out_path, integrator, jacobian, modal_dir;
   bool linearize = false, json = false, csv = false, quiet = false;
   std::optional<double> t_end, rtol, atol;
-  std::optional<long> max_steps;
+  std::optional<double> max_steps;  // read as a number so that an overflow is refused, not wrapped
   app.add_option("scene", scene_path, "scene file (YAML)")->required();
   app.add_option("-o,--output", out_path, "time-history file (HDF5); default <scene name>.h5");
   app.add_flag("-l,--linearize", linearize, "linearise at the initial state instead of running");
   app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
   app.add_flag("-c,--csv", csv, "also write the time histories as CSV (<output>.csv)");
   app.add_option("-t,--t-end", t_end, "end time (overrides the scene's t_end)");
-  app.add_option("-i,--integrator", integrator, "cvode-bdf, arkode-erk, fixed-erk or fixed-bdf");
+  app.add_option("-i,--integrator", integrator, "cvode-bdf, arkode-erk, fixed-erk, fixed-dirk or generalized-alpha");
   app.add_option("--jacobian", jacobian, "Newton Jacobian of the implicit methods: modal or difference-quotient");
   app.add_option("--rtol", rtol, "relative tolerance");
   app.add_option("--atol", atol, "absolute tolerance");
@@ -43,26 +46,32 @@ int main(int argc, char** argv) {
 
   try {
     mb::Scene scene = mb::read_scene(scene_path, modal_dir);
-    if (t_end) {
-      if (!(*t_end > 0)) throw fmbd::InputError(fmbd::msg("--t-end: expected a positive time, found ", *t_end));
-      scene.t_end = *t_end;
-    }
+    if (t_end) scene.t_end = fmbd::core::require_positive(*t_end, "--t-end");
     if (!integrator.empty()) scene.integrator.method = mb::method_from_name(integrator);
     if (!jacobian.empty()) scene.integrator.jacobian = mb::jacobian_from_name(jacobian);
-    if (rtol) {
-      if (!(*rtol > 0)) throw fmbd::InputError(fmbd::msg("--rtol: expected a positive number, found ", *rtol));
-      scene.integrator.rtol = *rtol;
-    }
-    if (atol) {
-      if (!(*atol > 0)) throw fmbd::InputError(fmbd::msg("--atol: expected a positive number, found ", *atol));
-      scene.integrator.atol = *atol;
-    }
-    if (max_steps) {
-      if (*max_steps <= 0) throw fmbd::InputError(fmbd::msg("--max-steps: expected a positive count, found ", *max_steps));
-      scene.integrator.max_steps = *max_steps;
-    }
+    if (rtol)
+      scene.integrator.rtol = fmbd::core::require_in_range(*rtol, 0, 0.5, "--rtol", "a relative tolerance in (0, 0.5]");
+    if (rtol && !(*rtol > 0)) throw fmbd::InputError(fmbd::msg("--rtol: expected a positive number, found ", *rtol));
+    if (atol) scene.integrator.atol = fmbd::core::require_positive(*atol, "--atol");
+    if (max_steps)
+      scene.integrator.max_steps = fmbd::core::require_count(
+          *max_steps, 1, static_cast<long>(fmbd::core::kMaxSteps.value()), "--max-steps");
+    fmbd::multibody::check_scene_limits(scene);
     if (out_path.empty()) out_path = std::filesystem::path(scene_path).stem().string() + ".h5";
     const std::string csv_path = std::filesystem::path(out_path).replace_extension(".csv").string();
+    // Outputs checked before any work: not a folder, never an input (the scene
+    // or a modal file it reads), stale temporaries of killed runs removed.
+    if (!linearize) {
+      std::vector<std::string> inputs{scene_path};
+      for (const auto& b : scene.spec.bodies)
+        if (b.source != "rigid") inputs.push_back(b.source);
+      for (const std::string& p : csv ? std::vector<std::string>{out_path, csv_path} : std::vector<std::string>{out_path}) {
+        fmbd::core::require_output_file(p, p == out_path ? "-o" : "CSV output");
+        fmbd::core::refuse_output_onto_inputs(p, inputs, p == out_path ? "-o" : "CSV output");
+        for (const auto& stale : fmbd::core::remove_stale_temporaries(p))
+          if (!quiet) std::cerr << "mbrun: removed " << stale << ", left by a run that no longer runs" << std::endl;
+      }
+    }
 
     // Resolved options: on stdout for the text summary, on stderr when stdout carries JSON.
     std::ostream& info = json ? std::cerr : std::cout;
@@ -94,6 +103,20 @@ int main(int argc, char** argv) {
     const mb::RunReport rep = mb::run_scene(sys, scene, progress);
     auto attrs = options;
     attrs["terms"] = rep.terms;
+    // A CSV of an earlier run never stays beside this run's .h5 (it would claim
+    // its own complete flag): removed before the new files are published.
+    if (std::ifstream old(csv_path); old) {
+      std::string first;
+      std::getline(old, first);
+      old.close();
+      if (first.rfind("# complete = ", 0) == 0) {
+        std::error_code ec;
+        std::filesystem::remove(csv_path, ec);
+        if (!csv && !ec && !quiet)
+          std::cerr << "mbrun: removed " << csv_path << ", the CSV of an earlier run (--csv writes one for this run)"
+                    << std::endl;
+      }
+    }
     mb::write_history_hdf5(out_path, rep.history, scene.units, rep.result.complete, rep.result.message, attrs);
     if (csv) mb::write_history_csv(csv_path, rep.history, rep.result.complete);
     if (json) {
