@@ -16,6 +16,7 @@ add_compile_options(-Wall -Wextra -Wno-deprecated-copy -Wno-class-memaccess)
 
 option(FMBD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FMBD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FMBD_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; see tools/fuzz/run)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -59,6 +60,9 @@ add_subdirectory(fem)
 add_subdirectory(modes)
 add_subdirectory(multibody)
 add_subdirectory(tools)
+if(FMBD_BUILD_FUZZERS)
+  add_subdirectory(tools/fuzz)
+endif()
 
 if(FMBD_BUILD_TESTS)
   enable_testing()

@@ -214,6 +214,9 @@ std::vector<double> Group::read_doubles_any(const std::string& name, Shape& shap
   Handle type(H5Dget_type(set.get()), H5Tclose);
   if (!type.valid() || H5Tget_class(type.get()) != H5T_FLOAT)
     fail("dataset", child_path(name), "expected float64 values, found another type");
+  if (H5Tget_size(type.get()) != 8)
+    fail("dataset", child_path(name), msg("expected float64 values, found a ", 8 * H5Tget_size(type.get()),
+                                          "-bit float (write it as float64)"));
   std::vector<double> values(element_count(shape));
   if (!values.empty() &&
       H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)

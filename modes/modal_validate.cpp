@@ -16,6 +16,9 @@ namespace {
 
 using h5::Shape;
 
+/// Relative tolerance of the physics checks (frequencies against stiffness).
+constexpr double kPhysicsTolerance = 1e-6;
+
 [[noreturn]] void fail(const std::string& where, const std::string& what,
                        const std::string& problem) {
   throw InputError(msg(where, ": ", what, ": ", problem));
@@ -101,6 +104,60 @@ void check_rigid(const ModalData& d, const std::string& where) {
   if (!(lambda.minCoeff() > 0))
     fail(where, "dataset /rigid/I_q",
          msg("not positive definite: eigenvalues ", lambda(0), ", ", lambda(1), ", ", lambda(2)));
+  if (lambda(2) > (lambda(0) + lambda(1)) * (1 + 1e-9))
+    fail(where, "dataset /rigid/I_q",
+         msg("principal moments ", lambda(0), ", ", lambda(1), ", ", lambda(2),
+             " violate the triangle inequality (expected the largest <= the sum of the other two)"));
+}
+
+// The physics a reader can check cheaply (issue 14): frequencies >= 0 and
+// ascending, modal mass positive definite, modal stiffness positive
+// semi-definite and equal to diag((2 pi f)^2) (modes are mass-normalised over
+// the mass they were generated with, M_aug for augmented sets, and the
+// augmentation adds no stiffness, so Phi^T K Phi = diag(omega^2) for every set).
+void check_modal_physics(const ModalData& d, const std::string& where) {
+  const int nm = d.num_modes();
+  if (nm == 0) return;
+  for (int i = 0; i < nm; ++i) {
+    if (!(d.frequency_hz(i) >= 0))
+      fail(where, "dataset /modes/frequency_hz",
+           msg("entry [", i, "] = ", d.frequency_hz(i), ": expected a frequency >= 0 (elastic modes only)"));
+    if (i > 0 && d.frequency_hz(i) < d.frequency_hz(i - 1) * (1 - kPhysicsTolerance))
+      fail(where, "dataset /modes/frequency_hz",
+           msg("expected ascending frequencies, found entry [", i, "] = ", d.frequency_hz(i), " below entry [", i - 1,
+               "] = ", d.frequency_hz(i - 1)));
+  }
+  const Eigen::LLT<MatrixXd> llt(0.5 * (d.modal_mass + d.modal_mass.transpose()));
+  if (llt.info() != Eigen::Success) {
+    const Eigen::SelfAdjointEigenSolver<MatrixXd> e(0.5 * (d.modal_mass + d.modal_mass.transpose()),
+                                                    Eigen::EigenvaluesOnly);
+    Eigen::Index k = 0;
+    d.modal_mass.diagonal().minCoeff(&k);
+    fail(where, "dataset /modes/modal_mass",
+         msg("expected a positive definite matrix, found smallest eigenvalue ", e.eigenvalues()(0),
+             " (smallest diagonal entry [", k, ",", k, "] = ", d.modal_mass(k, k), ")"));
+  }
+  const double w2max = std::pow(2 * M_PI * d.frequency_hz.maxCoeff(), 2);
+  const double scale = std::max({w2max, d.modal_stiffness.cwiseAbs().maxCoeff(), 1e-300});
+  for (int i = 0; i < nm; ++i) {
+    const double w2 = std::pow(2 * M_PI * d.frequency_hz(i), 2), k = d.modal_stiffness(i, i);
+    if (k < -kPhysicsTolerance * scale)
+      fail(where, "dataset /modes/modal_stiffness",
+           msg("entry [", i, ",", i, "] = ", k, ": expected a non-negative modal stiffness (a negative one is an ",
+               "unstable mode, omega^2 < 0)"));
+    if (std::abs(k - w2) > kPhysicsTolerance * scale)
+      fail(where, "dataset /modes/modal_stiffness",
+           msg("entry [", i, ",", i, "] = ", k, " is not (2 pi f)^2 = ", w2, " of /modes/frequency_hz[", i, "] = ",
+               d.frequency_hz(i), " Hz (expected agreement to ", kPhysicsTolerance,
+               " of the largest; the file's frequencies and stiffness disagree)"));
+  }
+  for (int i = 0; i < nm; ++i)
+    for (int k = 0; k < nm; ++k)
+      if (i != k && std::abs(d.modal_stiffness(i, k)) > kPhysicsTolerance * scale)
+        fail(where, "dataset /modes/modal_stiffness",
+             msg("entry [", i, ",", k, "] = ", d.modal_stiffness(i, k),
+                 ": expected a diagonal matrix diag((2 pi f)^2) (mass-normalised modes), to ", kPhysicsTolerance,
+                 " of the largest entry"));
 }
 
 // A name used as an HDF5 link name under /interfaces or /boundary.
@@ -123,6 +180,9 @@ void check_interfaces(const ModalData& d, const std::string& where) {
       fail(where, group, msg("attribute role: expected 'inboard' or 'outboard', found '", f.role, "'"));
     }
     reach = std::max(reach, f.position.norm());
+    if (f.node < 0)
+      fail(where, "dataset /interfaces/" + f.name + "/node",
+           msg("expected an FE node id >= 0, found ", f.node));
   }
   if (inboard != 1) {
     std::string list;
@@ -217,6 +277,7 @@ void validate_modal_data(const ModalData& data, const std::string& where) {
   for (const GeometricStiffnessCase& c : data.geometric_stiffness)
     check_symmetric(c.K, "/geometric_stiffness/" + c.name, where);
   check_rigid(data, where);
+  check_modal_physics(data, where);
 }
 
 const Interface& ModalData::interface(const std::string& name) const {

@@ -107,6 +107,9 @@ Linearization linearize(const System& sys, const State& x_in, const std::vector<
     lin.omega2 = ge.eigenvalues();
     lin.modes = ge.eigenvectors();
     lin.frequencies_hz = lin.omega2.cwiseMax(0.0).cwiseSqrt() / (2 * M_PI);
+    const double scale = lin.omega2.cwiseAbs().maxCoeff();
+    for (int i = 0; i < n; ++i)
+      if (lin.omega2(i) < -kUnstableTolerance * scale) lin.unstable.push_back(i);
   }
   std::vector<std::string> names = inputs;
   if (names.empty()) {

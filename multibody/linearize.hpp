@@ -17,13 +17,18 @@
 namespace fmbd::multibody {
 
 constexpr double kFiniteDifferenceStep = 1e-6;
+/// omega^2 below -kUnstableTolerance * max|omega^2| is an unstable mode (above: rounding of a rigid mode).
+constexpr double kUnstableTolerance = 1e-6;
 
 struct Linearization {
   std::vector<int> dofs;                 ///< velocity indices (free DOFs)
   std::vector<std::string> dof_names;    ///< "joint:k" or "body:eta_k"
   MatrixXd M, K, C;                      ///< [n, n]
   VectorXd omega2;                       ///< ascending eigenvalues (may be slightly negative)
-  VectorXd frequencies_hz;               ///< sqrt(max(omega2,0)) / 2 pi
+  VectorXd frequencies_hz;               ///< sqrt(max(omega2,0)) / 2 pi (0 for an unstable mode: see `unstable`)
+  /// Modes with omega^2 < -kUnstableTolerance * max|omega^2|: unstable about
+  /// the state (divergence, growth rate sqrt(-omega^2)); never silently 0 Hz.
+  std::vector<int> unstable;
   MatrixXd modes;                        ///< [n, n] columns mass-normalised
   std::vector<std::string> input_names;
   MatrixXd B;                            ///< [n, inputs]

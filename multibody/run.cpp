@@ -244,6 +244,9 @@ nlohmann::json linearization_json(const System& sys, const Linearization& lin) {
   nlohmann::json j;
   j["frequencies_hz"] = std::vector<double>(lin.frequencies_hz.data(), lin.frequencies_hz.data() + lin.frequencies_hz.size());
   j["omega2"] = std::vector<double>(lin.omega2.data(), lin.omega2.data() + lin.omega2.size());
+  j["unstable_modes"] = nlohmann::json::array();
+  for (int i : lin.unstable)
+    j["unstable_modes"].push_back({{"mode", i + 1}, {"omega2", lin.omega2(i)}, {"growth_rate", std::sqrt(-lin.omega2(i))}});
   j["influence"] = nlohmann::json::object();
   for (size_t c = 0; c < lin.input_names.size(); ++c) {
     std::vector<double> col(lin.influence.rows());
@@ -268,7 +271,11 @@ std::string linearization_text(const System& sys, const Linearization& lin) {
   os << "linearisation at the initial state: " << lin.dofs.size() << " free DOFs\n";
   os << "  frequencies [Hz]:";
   for (int i = 0; i < lin.frequencies_hz.size(); ++i) os << " " << lin.frequencies_hz(i);
-  os << "\n  condition number of the mass matrix: " << lin.mass_condition << "\n";
+  os << "\n";
+  for (int i : lin.unstable)
+    os << "  warning: mode " << i + 1 << " is unstable: omega^2 = " << lin.omega2(i)
+       << " < 0 (growth rate " << std::sqrt(-lin.omega2(i)) << " 1/s; listed as 0 Hz above)\n";
+  os << "  condition number of the mass matrix: " << lin.mass_condition << "\n";
   os << "  stiffness asymmetry ||K - K^T|| / ||K||: " << lin.stiffness_asymmetry << "\n";
   for (size_t c = 0; c < lin.input_names.size(); ++c) {
     os << "  influence Phi^T B of '" << lin.input_names[c] << "':";

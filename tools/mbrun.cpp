@@ -87,6 +87,9 @@ int main(int argc, char** argv) {
 
     if (linearize) {
       const mb::Linearization lin = mb::linearize(sys, mb::initial_state(sys), scene.linearize_inputs);
+      for (int i : lin.unstable)
+        std::cerr << "mbrun: warning: linearised mode " << i + 1 << " is unstable (omega^2 = " << lin.omega2(i)
+                  << " < 0); the motion about this state diverges" << std::endl;
       if (json) {
         auto j = mb::linearization_json(sys, lin);
         j["options"] = options;

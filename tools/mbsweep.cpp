@@ -66,6 +66,8 @@
 #include <sstream>
 
 #include "tools/cli_parse.hpp"
+#include "core/files.hpp"
+#include "core/validate.hpp"
 #include "fem/check.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
@@ -249,9 +251,9 @@ Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
   Where w{path};
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(msg("sweep ", path, ": cannot be opened"));
+    const std::string text = fmbd::core::read_text_file(path, "sweep");
+    fmbd::core::refuse_duplicate_keys(text, [&](int line0) { return msg(path, ":", line0 + 1); });
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(msg(path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg));
   }
@@ -293,6 +295,10 @@ Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
       if (!n["name"]) w.fail(n, what + ": missing field 'name'");
       Variant v;
       v.name = n["name"].as<std::string>();
+      for (const Variant& other : s.variants)
+        if (other.name == v.name)
+          w.fail(n["name"], msg(what, ": name: variant '", v.name, "' is named twice (expected a new name; the ",
+                                "rows and the plot tell variants apart by name)"));
       v.scene_path = n["scene"] ? resolve(s.dir, n["scene"].as<std::string>()) : s.scene_path;
       v.bodies = n["bodies"] ? YAML::Clone(n["bodies"]) : YAML::Node(YAML::NodeType::Map);
       if (n["bodies"]) check_bodies(w, v.bodies, what + ".bodies");
@@ -400,6 +406,11 @@ mb::Scene variant_scene(const Sweep& sw, const std::string& scene_path, const YA
   }
   if (sw.t_end) sc.t_end = *sw.t_end;
   if (sw.interval) sc.output.interval = *sw.interval;
+  try {
+    mb::check_scene_limits(sc);
+  } catch (const InputError& e) {
+    throw InputError(msg(sw.path, ": t_end / interval: ", e.what()));
+  }
   return sc;
 }
 
@@ -662,6 +673,15 @@ int main(int argc, char** argv) {
       sw.repeats = *repeats;
     }
     if (prefix.empty()) prefix = fs::path(sweep_path).stem().string();
+    // The outputs checked before any run: files (not folders) in a writable
+    // folder, none of them an input.
+    for (const char* ext : {".csv", ".md", ".png"}) {
+      const std::string out = prefix + ext;
+      fmbd::core::require_output_file(out, "-o");
+      fmbd::core::refuse_output_onto_inputs(out, {sweep_path, sw.scene_path, truth}, "-o");
+      for (const auto& stale : fmbd::core::remove_stale_temporaries(out))
+        std::cerr << "mbsweep: removed " << stale << ", left by a run that no longer runs" << std::endl;
+    }
     // the system python first: it has python3-matplotlib where a PATH python may not
     if (python.empty()) python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     if (plot_script.empty()) plot_script = (fs::path(__FILE__).parent_path() / "plot_work_precision.py").string();

@@ -18,6 +18,8 @@
 #include <unistd.h>
 
 #include "tools/cli_parse.hpp"
+#include "core/files.hpp"
+#include "core/validate.hpp"
 #include "fem/check.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/energy.hpp"
@@ -301,6 +303,9 @@ int main(int argc, char** argv) {
   app.add_option("-p,--long-periods", periods, "periods of the lowest mode in the long run")->check(CLI::PositiveNumber);
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "stiff_report")) return *status;
   try {
+    // CLI11's PositiveNumber lets NaN through (and 1e300 periods never end).
+    fmbd::core::require_in_range(periods, 1, 1e7, "--long-periods", "a number of periods from 1 to 1e7");
+    fmbd::core::require_output_file(out, "-o", true);
     std::cout << "stiff_report: output " << out << ", long-run periods " << periods << std::endl;
     const auto t0 = std::chrono::steady_clock::now();
     std::ostringstream os;

@@ -64,9 +64,11 @@ ModalData synthetic(int nm = 3) {
   d.mass = 12.5;
   d.r_qc = filled(s, 3, 1);
   d.I_q << 5.0, 0.1, 0.2, 0.1, 6.0, 0.3, 0.2, 0.3, 7.0;
-  d.frequency_hz = filled(s, nm, 1);
-  d.modal_mass = symmetric(s, nm);
-  d.modal_stiffness = symmetric(s, nm);
+  // Physically consistent (the reader checks it): ascending frequencies, a
+  // positive definite modal mass, modal stiffness diag((2 pi f)^2).
+  d.frequency_hz = filled(s, nm, 1);  // increasing: the sequence grows
+  d.modal_mass = symmetric(s, nm) + 10.0 * nm * MatrixXd::Identity(nm, nm);
+  d.modal_stiffness = (2 * M_PI * d.frequency_hz).array().square().matrix().asDiagonal();
   d.modal_damping = filled(s, nm, nm);
   d.alpha = filled(s, nm, 3);
   d.h = filled(s, nm, 3);

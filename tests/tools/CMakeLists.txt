@@ -13,6 +13,12 @@ if(TARGET genmodes_test)
   add_dependencies(genmodes_test genmodes)
   target_compile_definitions(genmodes_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>")
 endif()
+# hostile_tools_test (issue 14) runs genmodes and mbrun on hostile inputs.
+if(TARGET hostile_tools_test AND TARGET mbrun)
+  add_dependencies(hostile_tools_test genmodes mbrun)
+  target_compile_definitions(hostile_tools_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>"
+                                                       MBRUN_EXE="$<TARGET_FILE:mbrun>")
+endif()
 # mbsweep_test (tiny sweep of the pendulum scene) runs the mbsweep program.
 if(TARGET mbsweep_test AND TARGET mbsweep)
   add_dependencies(mbsweep_test mbsweep)

@@ -1,0 +1,55 @@
+#pragma once
+// Shared by the libFuzzer harnesses: a private scratch folder in /dev/shm (or
+// /tmp), and the rule of what counts as a finding. A reader may refuse any
+// input, but only with fmbd's own errors (InputError, NumericalError), whose
+// messages name the file; anything else (a crash, a sanitizer report, a stray
+// library exception with a message that names nothing) is a finding, so the
+// harness aborts on it and libFuzzer keeps the input.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace fmbd::fuzz {
+
+inline const std::string& scratch() {
+  static const std::string dir = [] {
+    const std::string base = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
+    std::string d = base + "/fmbd-fuzz-" + std::to_string(::getpid());
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+inline void write_bytes(const std::string& path, const uint8_t* data, size_t size) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+}
+
+/// Runs `f`; fmbd's errors are expected, any other exception is a finding.
+template <class F>
+void expect_clean(F&& f) {
+  try {
+    f();
+  } catch (const InputError&) {
+  } catch (const NumericalError&) {
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "finding: exception that is not an fmbd error: %s\n", e.what());
+    std::abort();
+  }
+}
+
+/// The folder of the seed files (tests/fuzz/), from FMBD_FUZZ_DATA or the source tree.
+inline std::string data_dir() {
+  if (const char* d = std::getenv("FMBD_FUZZ_DATA")) return d;
+  return std::string(FMBD_SOURCE_DIR) + "/tests/fuzz";
+}
+
+}  // namespace fmbd::fuzz
