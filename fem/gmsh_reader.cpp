@@ -148,7 +148,10 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
     for (const auto& [name, value] : options.parameters) gmsh::onelab::setNumber("Parameters/" + name, {value});
   });
   gmsh_call(path, "read the file", [&] { gmsh::open(path); });
-  for (const auto& [name, value] : options.parameters) {
+  for (const auto& parameter : options.parameters) {
+    // Named copies, not structured bindings: clang 14 (the fuzz build) cannot capture those.
+    const std::string& name = parameter.first;
+    const double value = parameter.second;
     std::string json;
     gmsh_call(path, "read the parameters", [&] { gmsh::onelab::get(json, "Parameters/" + name); });
     if (json.find("\"clients\"") == std::string::npos)
@@ -174,7 +177,8 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
   // Elements hold gmsh node tags until the dense numbering is known.
   std::set<std::size_t> used_tags;
   std::map<std::string, std::vector<std::array<std::size_t, 4>>> element_node_tags;
-  for (const auto& [dim, tag] : physicals) {
+  for (const auto& physical : physicals) {
+    const int dim = physical.first, tag = physical.second;
     std::string name;
     gmsh_call(path, "read a Physical group name", [&] { gmsh::model::getPhysicalName(dim, tag, name); });
     if (name.empty())

@@ -400,9 +400,9 @@ ComponentSpec read_component_spec(const std::string& path) {
     if (!inc.empty()) {
       included = (std::filesystem::path(path).parent_path() / inc).string();
       try {
-        included_text = read_text(included, "include");
+        included_text = read_text(included, "file");
       } catch (const InputError& e) {
-        throw InputError(msg(path, ": include: ", e.what()));
+        throw InputError(msg(path, ": include: cannot open ", e.what()));
       }
       if (included_text.empty())
         throw InputError(msg(path, ": include: '", included, "' is empty"));

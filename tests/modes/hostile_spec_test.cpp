@@ -100,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
              "violate the triangle inequality"},
         Edit{"offset_nan", "tip: {mass: 0.5}", "tip: {mass: 0.5, offset: [.nan, 0, 0]}", "expected a finite number"},
         Edit{"list_as_key", "materials:\n", "materials:\n  [a, b]: {E: 1, nu: 0.3, density: 1}\n",
-             "a key must be a name"},
+             "materials: expected a name as key, got '[a, b]'"},
         Edit{"include_device", "body: beam", "include: /dev/zero\nbody: beam", "is not a regular file"}),
     [](const auto& info) { return std::string(info.param.name); });
 

@@ -65,7 +65,7 @@ INSTANTIATE_TEST_SUITE_P(
         Edit{"rtol_10", "rtol: 1.0e-10", "rtol: 10", "integrator: rtol: expected a relative tolerance in (0, 0.5]"},
         Edit{"max_steps_overflow", "atol: 1.0e-12}", "atol: 1.0e-12, max_steps: 1e30}",
              "integrator: max_steps: expected a whole number from 1 to 10000000000, found 1e+30"},
-        Edit{"max_steps_fraction", "atol: 1.0e-12}", "atol: 1.0e-12, max_steps: 2.5}", "found '2.5'"},
+        Edit{"max_steps_fraction", "atol: 1.0e-12}", "atol: 1.0e-12, max_steps: 2.5}", "max_steps: expected a whole number from 1 to 10000000000, found 2.5"},
         Edit{"units", "units: SI", "units: furlongs", "edited.yaml:5: units: expected one of SI"},
         Edit{"duplicate_key", "    mass: 1.0\n", "    mass: 1.0\n    mass: 5.0\n",
              "edited.yaml:11: duplicate key 'mass' (first given at edited.yaml:10)"},

@@ -153,8 +153,9 @@ TEST_F(HostileTools, FullDiskGivesAnErrorNeverACrashOrAPartialFile) {
 }
 
 TEST_F(HostileTools, KillMidWriteLeavesNoHalfFileAndTheNextRunCleansUp) {
-  // A run whose writing takes a while (about 5 MB of history), killed at
-  // increasing times: the final name is absent or a complete file, never partial.
+  // A run with 50 MB of history, killed with SIGKILL while it writes its
+  // temporary: the final name is absent (or, had the rename come first, a
+  // complete file), never partial.
   std::ofstream(dir_ / "long.yaml") << read_all(dir_ / "pendulum.yaml") << "\n";
   {
     std::string t = read_all(dir_ / "long.yaml");
@@ -163,24 +164,31 @@ TEST_F(HostileTools, KillMidWriteLeavesNoHalfFileAndTheNextRunCleansUp) {
     std::ofstream(dir_ / "long.yaml") << t;
   }
   const std::string out = (dir_ / "long.h5").string();
-  int killed = 0;
-  for (int k = 0; k < 8; ++k) {
+  int killed = 0, left = 0;
+  for (int k = 0; k < 3; ++k) {
     const pid_t pid = ::fork();
     if (pid == 0) {
       ::execl(MBRUN_EXE, MBRUN_EXE, (dir_ / "long.yaml").c_str(), "-o", out.c_str(), "-q", nullptr);
       ::_exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(40 + 60 * k));
+    // Kill it once its temporary appears: while it writes.
+    const std::string tmp = msg(out, ".tmp-", pid);
+    const auto start = std::chrono::steady_clock::now();
+    while (!fs::exists(tmp) && std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2 * k));
     killed += ::kill(pid, SIGKILL) == 0;
     int status = 0;
     ::waitpid(pid, &status, 0);
-    if (fs::exists(out)) {
-      const auto info = multibody::read_history_info(out);  // throws on a partial file
+    left += fs::exists(tmp);
+    if (fs::exists(out)) {  // only if the rename came first: then complete
+      const auto info = multibody::read_history_info(out);
       EXPECT_TRUE(info.complete);
       EXPECT_EQ(info.samples, 200000);
       fs::remove(out);
     }
   }
+  EXPECT_GT(left, 0) << "no kill landed while the file was written";
   EXPECT_GT(killed, 0);
   // What the killed runs left is named after their (dead) pids; the next run removes it.
   const Result r = run(MBRUN_EXE, "long.yaml -o long.h5 -t 0.5");
