@@ -59,10 +59,10 @@ void require_physical_inertia(const Eigen::Matrix3d& I, const std::string& what,
 }
 
 const std::string& require_known_units(const std::string& units, const std::string& what) {
-  static const char* const known[] = {"SI", "slug-ft-s", "slug-in-s", "lbf-in-s", "mm-t-s", "cgs"};
+  static const char* const known[] = {"SI", "slug-ft-s", "slug-in-s", "lbf-in-s", "mm-t-s", "cgs", "nondimensional"};
   for (const char* k : known)
     if (units == k) return units;
-  throw InputError(msg(what, ": expected one of SI, slug-ft-s, slug-in-s, lbf-in-s, mm-t-s, cgs, found '", units, "'"));
+  throw InputError(msg(what, ": expected one of SI, slug-ft-s, slug-in-s, lbf-in-s, mm-t-s, cgs, nondimensional, found '", units, "'"));
 }
 
 double Limit::value() const {

@@ -42,7 +42,7 @@ long require_count(double v, long lo, long hi, const std::string& what);
 void require_physical_inertia(const Eigen::Matrix3d& I, const std::string& what, bool definite);
 
 /// Unit systems a file may name: SI, slug-ft-s, slug-in-s, lbf-in-s (mass in
-/// lbf s^2/in), mm-t-s (mm, tonne, s, N), cgs. Throws listing them.
+/// lbf s^2/in), mm-t-s (mm, tonne, s, N), cgs, nondimensional. Throws listing them.
 const std::string& require_known_units(const std::string& units, const std::string& what);
 
 // ------------------------------------------------------------------- limits

@@ -413,6 +413,20 @@ ComponentSpec read_component_spec(const std::string& path) {
     }
   }
   const Spec s = included.empty() ? Spec(path) : Spec(path, included, included_lines);
+  if (!included.empty()) {
+    // The include alone first, so that a field it may not hold is named as such
+    // (not as a duplicate of the spec's own field).
+    core::refuse_duplicate_keys(included_text, [&](int line0) { return s.where_line(line0); });
+    try {
+      const YAML::Node inc = YAML::Load(included_text);
+      if (inc.IsMap())
+        for (const auto& kv : inc)
+          if (!kv.first.IsScalar() || kv.first.Scalar() != "definitions")
+            s.fail(kv.first, msg("an included file may hold only 'definitions', found '", Spec::dump(kv.first), "'"));
+    } catch (const YAML::Exception&) {
+      // its syntax errors are reported below, with the spec's lines
+    }
+  }
   {
     const std::string all = included_text + text;
     core::refuse_duplicate_keys(all, [&](int line0) { return s.where_line(line0); });

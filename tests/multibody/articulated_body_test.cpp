@@ -385,7 +385,7 @@ TEST(ArticulatedBody, AccuracyAcrossMassRatiosIsBoundedByTheConditioning) {
 TEST(ArticulatedBody, SceneChoosesTheAlgorithm) {
   const std::string scene = R"(units: SI
 bodies:
-  - {name: bar, type: rigid, mass: 2.0, centre: [0.5, 0, 0], inertia: [0.01, 0.2, 0.3]}
+  - {name: bar, type: rigid, mass: 2.0, centre: [0.5, 0, 0], inertia: [0.1, 0.2, 0.25]}
 joints:
   - {name: pivot, type: revolute, parent: world, child: bar, axis: [0, 0, 1]}
 t_end: 1

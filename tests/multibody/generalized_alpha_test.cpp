@@ -414,7 +414,7 @@ TEST(GeneralizedAlpha, NewtonFailureNamesTheTimeAndTheStep) {
 TEST(GeneralizedAlpha, SceneField) {
   const std::string head = R"(units: SI
 bodies:
-  - {name: bar, type: rigid, mass: 2.0, centre: [0.5, 0, 0], inertia: [0.01, 0.2, 0.3]}
+  - {name: bar, type: rigid, mass: 2.0, centre: [0.5, 0, 0], inertia: [0.1, 0.2, 0.25]}
 joints:
   - {name: pivot, type: revolute, parent: world, child: bar, axis: [0, 0, 1]}
 )";

@@ -58,7 +58,7 @@ bodies:
     type: rigid
     mass: 2.0
     centre: [0.5, 0, 0]
-    inertia: [0.01, 0.2, 0.3]
+    inertia: [0.1, 0.2, 0.25]   # a real body: principal moments obey the triangle inequality
     interfaces: {tip: [1, 0, 0]}
 joints:
   - {name: pivot, type: revolute, parent: world, child: bar, axis: [0, 0, 2], q0: [30], u0: [90]}
@@ -202,9 +202,9 @@ TEST(Scene, RigidPendulum) {
   const auto& d = *sc.spec.bodies[0].data;
   EXPECT_EQ(d.mass, 2.0);
   // parallel axes: I_q = I_c + m (|c|^2 1 - c c^T), c = (0.5, 0, 0)
-  EXPECT_NEAR(d.I_q(0, 0), 0.01, 1e-15);
+  EXPECT_NEAR(d.I_q(0, 0), 0.1, 1e-15);
   EXPECT_NEAR(d.I_q(1, 1), 0.2 + 2.0 * 0.25, 1e-15);
-  EXPECT_NEAR(d.I_q(2, 2), 0.3 + 2.0 * 0.25, 1e-15);
+  EXPECT_NEAR(d.I_q(2, 2), 0.25 + 2.0 * 0.25, 1e-15);
   ASSERT_EQ(d.interfaces.size(), 2u);
   EXPECT_EQ(d.interfaces[1].name, "tip");
   EXPECT_EQ(d.interfaces[1].position, Eigen::Vector3d(1, 0, 0));
