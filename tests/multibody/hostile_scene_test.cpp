@@ -13,7 +13,9 @@
 
 #include "fem/check.hpp"
 #include "modes/modal_file.hpp"
+#include "multibody/linearize.hpp"
 #include "multibody/scene.hpp"
+#include "multibody/state.hpp"
 
 namespace fmbd::multibody {
 namespace {
@@ -122,6 +124,26 @@ TEST(SceneWarnings, CutoffBelowTheFirstModeSaysTheBodyIsRigid) {
   EXPECT_THAT(notes, HasSubstr("warning: flex.yaml:3: body beam: cutoff_hz 1 Hz is below the first mode"));
   EXPECT_THAT(notes, HasSubstr("the body is rigid"));
   fs::remove_all(dir);
+}
+
+// An inverted pendulum (the shipped bar turned up, q0 = 180 deg): the
+// linearisation has omega^2 = -m g d / I_pivot < 0 and must say the mode is
+// unstable, not report 0 Hz. Closed form: d = 0.5, I_pivot = 1/12 + 1/4 = 1/3.
+TEST(LinearizeUnstable, InvertedPendulumIsReportedUnstable) {
+  std::string text = pendulum();
+  text.replace(text.find("q0: [5]"), 7, "q0: [180]");
+  const Scene sc = parse_scene(text, "inverted.yaml", ".");
+  const System sys = build_scene_system(sc);
+  const Linearization lin = linearize(sys, initial_state(sys));
+  ASSERT_EQ(lin.unstable.size(), 1u);
+  const double expected = -1.0 * 9.81 * 0.5 / (1.0 / 3.0);
+  EXPECT_NEAR(lin.omega2(lin.unstable[0]), expected, 1e-5 * std::abs(expected));
+  EXPECT_EQ(lin.frequencies_hz(lin.unstable[0]), 0.0);
+  // Hanging down it is stable: the same magnitude, positive.
+  const Scene down = parse_scene(pendulum(), "pendulum.yaml", ".");
+  const System sys_down = build_scene_system(down);
+  const Linearization stable = linearize(sys_down, initial_state(sys_down));
+  EXPECT_TRUE(stable.unstable.empty());
 }
 
 }  // namespace
