@@ -160,8 +160,10 @@ void refuse_duplicate_keys(const std::string& text, const std::function<std::str
   YAML::Parser parser(in);
   DuplicateKeys handler(where);
   try {
-    while (parser.HandleNextDocument(handler)) {
-    }
+    // The first document only: the readers load one (YAML::Load), and on some
+    // malformed streams yaml-cpp 0.7 keeps returning further documents forever
+    // (found by scene_fuzz and component_spec_fuzz; tests/fuzz/*/timeout-*).
+    parser.HandleNextDocument(handler);
   } catch (const YAML::Exception&) {
     // Syntax errors: the loader reports them with its own message.
   }
