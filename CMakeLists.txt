@@ -3,7 +3,7 @@ project(fmbd VERSION 0.1.0 LANGUAGES C CXX)
 
 # Flexible multibody dynamics toolkit: FE component modes (fem, modes) and the
 # multibody engine that consumes them (multibody). One library per folder,
-# dependencies one way: fem <- modes <- multibody (multibody never includes fem).
+# dependencies one way: core <- fem <- modes <- multibody (multibody never includes fem).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,6 +16,7 @@ add_compile_options(-Wall -Wextra -Wno-deprecated-copy -Wno-class-memaccess)
 
 option(FMBD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FMBD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FMBD_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; see tools/fuzz/run)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -54,10 +55,14 @@ if(NOT TARGET CLI11::CLI11)
   target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
 endif()
 
+add_subdirectory(core)
 add_subdirectory(fem)
 add_subdirectory(modes)
 add_subdirectory(multibody)
 add_subdirectory(tools)
+if(FMBD_BUILD_FUZZERS)
+  add_subdirectory(tools/fuzz)
+endif()
 
 if(FMBD_BUILD_TESTS)
   enable_testing()

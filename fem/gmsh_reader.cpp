@@ -8,6 +8,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "core/validate.hpp"
 #include "fem/check.hpp"
 #include "fem/mesh.hpp"
 
@@ -164,7 +165,10 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
     for (const auto& [name, value] : options.parameters) gmsh::onelab::setNumber("Parameters/" + name, {value});
   });
   gmsh_call(path, "read the file", [&] { gmsh::open(path); });
-  for (const auto& [name, value] : options.parameters) {
+  for (const auto& parameter : options.parameters) {
+    // Named copies, not structured bindings: clang 14 (the fuzz build) cannot capture those.
+    const std::string& name = parameter.first;
+    const double value = parameter.second;
     std::string json;
     gmsh_call(path, "read the parameters", [&] { gmsh::onelab::get(json, "Parameters/" + name); });
     if (json.find("\"clients\"") == std::string::npos)
@@ -196,7 +200,8 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
   // Elements hold gmsh node tags until the dense numbering is known.
   std::set<std::size_t> used_tags;
   std::map<std::string, std::vector<std::array<std::size_t, 9>>> element_node_tags;
-  for (const auto& [dim, tag] : physicals) {
+  for (const auto& physical : physicals) {
+    const int dim = physical.first, tag = physical.second;
     std::string name;
     gmsh_call(path, "read a Physical group name", [&] { gmsh::model::getPhysicalName(dim, tag, name); });
     if (name.empty())
@@ -240,6 +245,11 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
     }
   }
 
+  {
+    std::size_t elements = 0;
+    for (const auto& [name, group] : mesh.groups) elements += group.elements.size();
+    core::check_limit(static_cast<double>(elements), core::kMaxElements, msg(path, ": the mesh"));
+  }
   // Coordinates of every node, then keep those the groups use, in tag order.
   std::vector<std::size_t> all_tags;
   std::vector<double> coords, parametric;
@@ -262,6 +272,9 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
     const size_t p = it->second;
     index.emplace(tag, static_cast<int>(mesh.nodes.size()));
     mesh.nodes.emplace_back(coords[3 * p], coords[3 * p + 1], coords[3 * p + 2]);
+    if (!mesh.nodes.back().allFinite())
+      throw InputError(msg(path, ": node ", tag, " has a coordinate that is not a finite number (", coords[3 * p], ", ",
+                           coords[3 * p + 1], ", ", coords[3 * p + 2], "); expected finite coordinates"));
     mesh.node_tags.push_back(static_cast<long>(tag));
   }
 
