@@ -22,6 +22,7 @@
 #include "fem/shell_common.hpp"
 #include "fem/shell_element.hpp"
 #include "fem/static_solve.hpp"
+#include "tests/fem/shell_patch.hpp"
 #include "tests/fem/shell_test_meshes.hpp"
 
 namespace fmbd::fem {
@@ -30,6 +31,9 @@ namespace {
 using ::testing::HasSubstr;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using test::nodal_field;
+using test::Patch;
+using test::patch_error;
 using test::Grid;
 using test::Supports;
 
@@ -148,42 +152,7 @@ TEST(Mitc9Element, ConsistentMassReproducesRigidMassOfFlatPlate) {
   EXPECT_LT(((R.transpose() * f).head<3>() - 2.0 * A * n).norm(), kTol * 2.0 * A);
 }
 
-struct Patch {
-  Model model;
-  std::vector<int> inner;
-  Mat3 axes;
-  Vec3 origin;
-};
 
-VectorXd nodal_field(const Patch& p, const std::function<Eigen::Matrix<double, 6, 1>(double, double)>& field) {
-  VectorXd d(p.model.num_dofs());
-  for (int n = 0; n < p.model.num_nodes(); ++n) {
-    const Vec3 r = p.axes.transpose() * (p.model.nodes[n] - p.origin);
-    const Eigen::Matrix<double, 6, 1> loc = field(r.x(), r.y());
-    d.segment<3>(6 * n) = p.axes * loc.head<3>();
-    d.segment<3>(6 * n + 3) = p.axes * loc.tail<3>();
-  }
-  return d;
-}
-
-double patch_error(const Patch& p, const VectorXd& exact) {
-  const MatrixXd K = MatrixXd(assemble(p.model).K);
-  std::vector<int> in, bd;
-  for (int n = 0; n < p.model.num_nodes(); ++n) {
-    const bool inner = std::find(p.inner.begin(), p.inner.end(), n) != p.inner.end();
-    for (int k = 0; k < 6; ++k) (inner ? in : bd).push_back(6 * n + k);
-  }
-  MatrixXd Kii(in.size(), in.size()), Kib(in.size(), bd.size());
-  VectorXd ub(bd.size()), ui_exact(in.size());
-  for (size_t a = 0; a < in.size(); ++a) {
-    ui_exact(a) = exact(in[a]);
-    for (size_t b = 0; b < in.size(); ++b) Kii(a, b) = K(in[a], in[b]);
-    for (size_t b = 0; b < bd.size(); ++b) Kib(a, b) = K(in[a], bd[b]);
-  }
-  for (size_t b = 0; b < bd.size(); ++b) ub(b) = exact(bd[b]);
-  const VectorXd ui = Kii.ldlt().solve(-Kib * ub);
-  return (ui - ui_exact).norm() / exact.norm();
-}
 
 // Constant membrane strain (with a rigid rotation) and constant curvature,
 // in patch axes (X, Y): u = 1e-3 (X + Y/2), v = 1e-3 (Y + X), rZ = (v,X - u,Y)/2;
