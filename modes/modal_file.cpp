@@ -3,6 +3,8 @@
 // modal_layout.cpp, the checks in modal_validate.cpp.
 #include "modes/modal_file.hpp"
 
+#include "core/files.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -323,7 +325,7 @@ void write_modal_file(const std::string& path, const ModalData& data) {
   validate_modal_data(data, msg("cannot write modal file ", path));
   check_folder(path);
 
-  RemoveOnExit temporary{msg(path, ".tmp-", ::getpid())};
+  RemoveOnExit temporary{core::temporary_name(path)};
   try {
     Group root = h5::create_file(temporary.path);
     write_contents(root, data);

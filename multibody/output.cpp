@@ -1,6 +1,8 @@
 // Signal expansion and sampling; HDF5 (through modes/hdf5_io) and CSV writers.
 #include "multibody/output.hpp"
 
+#include "core/files.hpp"
+
 #include <unistd.h>
 
 #include <Eigen/Geometry>
@@ -39,7 +41,7 @@ Eigen::Vector4d quaternion_of(const Mat3& R) {
   return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
 }
 
-std::string temp_name(const std::string& path) { return msg(path, ".tmp-", ::getpid()); }
+std::string temp_name(const std::string& path) { return core::temporary_name(path); }
 
 void rename_into_place(const std::string& tmp, const std::string& path) {
   std::error_code ec;

@@ -1,6 +1,7 @@
 #pragma once
 // Writing report files so that nothing half-written ever sits under a final
-// name: text goes to "<path>.tmp" and is renamed; plots are made by Debian's
+// name: text goes to core::temporary_name(path) ("<path>.tmp-<pid>", which later
+// runs clean up if this one is killed) and is renamed; plots are made by Debian's
 // python3 (python3-matplotlib from tools/setup-deps) into a temporary name
 // and renamed. Shared by srms_compare and first_order_study.
 #include <cstdlib>
@@ -8,23 +9,31 @@
 #include <fstream>
 #include <string>
 
+#include "core/files.hpp"
 #include "fem/check.hpp"
 
 namespace fmbd::tools {
 
-/// Writes `text` to "<path>.tmp" and renames it; throws InputError when it cannot.
+/// Writes `text` to a temporary beside `path` and renames it; throws InputError
+/// naming the path when either fails (the temporary is removed).
 inline void write_file(const std::string& path, const std::string& text) {
+  const std::string tmp = core::temporary_name(path);
+  std::error_code ec;
   {
-    std::ofstream f(path + ".tmp", std::ios::binary);
+    std::ofstream f(tmp, std::ios::binary);
     f << text;
     f.close();
     if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(path + ".tmp", ec);
+      std::filesystem::remove(tmp, ec);
       throw InputError(msg(path, ": cannot be written"));
     }
   }
-  std::filesystem::rename(path + ".tmp", path);
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw InputError(msg(path, ": cannot be renamed from ", tmp, ": ", ec.message()));
+  }
 }
 
 /// Debian's python3 (with matplotlib), not an earlier one on PATH.

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "tools/cli_parse.hpp"
+#include "tools/report_files.hpp"
 #include "core/files.hpp"
 #include "core/validate.hpp"
 #include "fem/check.hpp"
@@ -323,13 +324,7 @@ int main(int argc, char** argv) {
     os << "Total run time " << fmt("%.1f", seconds_since(t0)) << " s.\n";
     const std::filesystem::path p(out);
     if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-    const std::string tmp = out + ".tmp-" + std::to_string(::getpid());
-    {
-      std::ofstream f(tmp);
-      f << os.str();
-      if (!f) throw fmbd::InputError(fmbd::msg(out, ": cannot write the report"));
-    }
-    std::filesystem::rename(tmp, out);
+    fmbd::tools::write_file(out, os.str());
     std::cout << "stiff_report: written " << out << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "stiff_report: error: " << e.what() << std::endl;

@@ -21,6 +21,9 @@ using ::testing::HasSubstr;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using test::nodal_field;
+using test::rigid_modes;
+using test::skew3;
+using test::tilted_axes;
 using test::Patch;
 using test::patch_error;
 
@@ -28,29 +31,6 @@ constexpr double kTol = 1e-10;          // round-off level checks, relative to t
 constexpr double kZeroEigenRatio = 1e-9;  // eigenvalue / largest below this counts as zero
 
 Material steel() { return Material{"steel", 2.1e11, 0.3, 7800}; }
-
-Mat3 skew3(const Vec3& a) {
-  Mat3 S;
-  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return S;
-}
-
-// Element rigid-body modes about the origin: u = v + w x x_i, theta = w.
-MatrixXd rigid_modes(const std::vector<Vec3>& x) {
-  MatrixXd R = MatrixXd::Zero(6 * x.size(), 6);
-  for (size_t i = 0; i < x.size(); ++i) {
-    R.block<3, 3>(6 * i, 0) = Mat3::Identity();
-    R.block<3, 3>(6 * i, 3) = -skew3(x[i]);
-    R.block<3, 3>(6 * i + 3, 3) = Mat3::Identity();
-  }
-  return R;
-}
-
-// An orthonormal frame tilted against the model axes.
-Mat3 tilted_axes() {
-  return (Eigen::AngleAxisd(0.4, Vec3::UnitZ()) * Eigen::AngleAxisd(0.7, Vec3(1, 1, 0).normalized()))
-      .toRotationMatrix();
-}
 
 std::vector<Vec3> place(const std::vector<Eigen::Vector2d>& pts, const Mat3& axes, const Vec3& origin,
                         const std::vector<double>& out_of_plane = {}) {
@@ -252,7 +232,6 @@ Patch macneal_harder_patch(bool triangles) {
   p.inner = {4, 5, 6, 7};
   return p;
 }
-
 
 TEST(ShellElement, MembranePatchTestExact) {
   // Constant strain with a rigid rotation: u = 1e-3 (X + Y/2), v = 1e-3 (Y + X),

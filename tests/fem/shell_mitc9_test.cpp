@@ -32,6 +32,9 @@ using ::testing::HasSubstr;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using test::nodal_field;
+using test::rigid_modes;
+using test::skew3;
+using test::tilted_axes;
 using test::Patch;
 using test::patch_error;
 using test::Grid;
@@ -46,27 +49,6 @@ constexpr double kPi = std::numbers::pi;
 
 Material steel() { return Material{"steel", 2.1e11, 0.3, 7800}; }
 double deg(double d) { return d * kPi / 180.0; }
-
-Mat3 skew3(const Vec3& a) {
-  Mat3 S;
-  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return S;
-}
-
-MatrixXd rigid_modes(const std::vector<Vec3>& x) {
-  MatrixXd R = MatrixXd::Zero(6 * x.size(), 6);
-  for (size_t i = 0; i < x.size(); ++i) {
-    R.block<3, 3>(6 * i, 0) = Mat3::Identity();
-    R.block<3, 3>(6 * i, 3) = -skew3(x[i]);
-    R.block<3, 3>(6 * i + 3, 3) = Mat3::Identity();
-  }
-  return R;
-}
-
-Mat3 tilted_axes() {
-  return (Eigen::AngleAxisd(0.4, Vec3::UnitZ()) * Eigen::AngleAxisd(0.7, Vec3(1, 1, 0).normalized()))
-      .toRotationMatrix();
-}
 
 // A 9-node element from a map (r, s) -> x, nodes in gmsh order.
 std::vector<Vec3> element9(const std::function<Vec3(double, double)>& map) {
@@ -151,8 +133,6 @@ TEST(Mitc9Element, ConsistentMassReproducesRigidMassOfFlatPlate) {
   const VectorXd f = shell_pressure_load(x, 2.0, 1);
   EXPECT_LT(((R.transpose() * f).head<3>() - 2.0 * A * n).norm(), kTol * 2.0 * A);
 }
-
-
 
 // Constant membrane strain (with a rigid rotation) and constant curvature,
 // in patch axes (X, Y): u = 1e-3 (X + Y/2), v = 1e-3 (Y + X), rZ = (v,X - u,Y)/2;

@@ -1,7 +1,8 @@
 #pragma once
-// The shell patch test's harness, shared by the MITC4/DKT and MITC9 tests: a
-// patch of elements with inner nodes, an exact field imposed on its boundary
-// nodes, and the inner nodes' error after a static solve.
+// The shell element tests' shared harness (MITC4/DKT and MITC9): a patch of
+// elements with inner nodes, an exact field imposed on its boundary nodes and
+// the inner nodes' error after a static solve; rigid-body modes of a node set;
+// a frame tilted against the model axes.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <functional>
@@ -11,6 +12,30 @@
 #include "fem/model.hpp"
 
 namespace fmbd::fem::test {
+
+inline Eigen::Matrix3d skew3(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d S;
+  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return S;
+}
+
+// Rigid-body modes of nodes x_i about the origin: u = v + w x x_i, theta = w.
+inline Eigen::MatrixXd rigid_modes(const std::vector<Eigen::Vector3d>& x) {
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(6 * x.size(), 6);
+  for (size_t i = 0; i < x.size(); ++i) {
+    R.block<3, 3>(6 * i, 0) = Eigen::Matrix3d::Identity();
+    R.block<3, 3>(6 * i, 3) = -skew3(x[i]);
+    R.block<3, 3>(6 * i + 3, 3) = Eigen::Matrix3d::Identity();
+  }
+  return R;
+}
+
+// An orthonormal frame tilted against the model axes.
+inline Eigen::Matrix3d tilted_axes() {
+  return (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized()))
+      .toRotationMatrix();
+}
 
 struct Patch {
   Model model;
