@@ -55,6 +55,21 @@ if(NOT TARGET CLI11::CLI11)
   target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
 endif()
 
+# Each library sees only the folders it may include: its include directory is a
+# view (build/include-view/<folder>/) holding one symlink to its own folder, and
+# linking a library brings its view. multibody links the modal-file library, not
+# fem, so an #include "fem/..." there fails to compile: the layering is enforced
+# by the build, not by review. Tools and tests also see tools/ and tests/.
+function(fmbd_include_view target scope)
+  foreach(folder ${ARGN})
+    set(view ${PROJECT_BINARY_DIR}/include-view/${folder})
+    file(MAKE_DIRECTORY ${view})
+    if(NOT EXISTS ${view}/${folder})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${view}/${folder} SYMBOLIC)
+    endif()
+    target_include_directories(${target} ${scope} ${view})
+  endforeach()
+endfunction()
 add_subdirectory(core)
 add_subdirectory(fem)
 add_subdirectory(modes)

@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fcntl.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -60,6 +62,36 @@ void require_output_file(const std::string& path, const std::string& what, bool 
 }
 
 std::string temporary_name(const std::string& path) { return msg(path, ".tmp-", ::getpid()); }
+
+AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)), temporary_(temporary_name(path_)) {}
+
+AtomicOutput::~AtomicOutput() {
+  if (committed_) return;
+  std::error_code ignored;
+  fs::remove(temporary_, ignored);
+}
+
+void AtomicOutput::commit() {
+  const int fd = ::open(temporary_.c_str(), O_RDONLY);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  if (fd >= 0 && ::close(fd) != 0 && synced)
+    throw InputError(msg(path_, ": cannot sync ", temporary_, ": ", std::strerror(errno)));
+  if (!synced) throw InputError(msg(path_, ": cannot sync ", temporary_, ": ", std::strerror(errno)));
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
+    throw InputError(msg(path_, ": cannot rename ", temporary_, " to it: ", std::strerror(errno)));
+  committed_ = true;
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  AtomicOutput out(path);
+  {
+    std::ofstream f(out.temporary(), std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) throw InputError(msg(path, ": cannot be written (", out.temporary(), ": ", std::strerror(errno), ")"));
+  }
+  out.commit();
+}
 
 std::vector<std::string> remove_stale_temporaries(const std::string& path) {
   std::vector<std::string> removed;

@@ -28,6 +28,31 @@ void require_output_file(const std::string& path, const std::string& what, bool 
 /// "<path>.tmp-<pid>" for this process.
 std::string temporary_name(const std::string& path);
 
+/// One output being written, the only way outputs reach their final names:
+/// write to temporary(), then commit() flushes it to the disk (fsync, so the
+/// rename never publishes bytes still only in the page cache) and renames it
+/// onto path(). Without a commit (an error, an exception) the destructor
+/// removes the temporary. commit() throws InputError "<path>: cannot sync |
+/// cannot rename <temporary> to it: <reason>".
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(std::string path);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+  const std::string& path() const { return path_; }
+  const std::string& temporary() const { return temporary_; }
+  void commit();
+
+ private:
+  std::string path_, temporary_;
+  bool committed_ = false;
+};
+
+/// Writes `text` through an AtomicOutput; throws InputError "<path>: cannot be
+/// written (<reason>)" (the temporary is removed).
+void write_text_file(const std::string& path, const std::string& text);
+
 /// Removes "<path>.tmp-<pid>" files whose process no longer runs (kill(pid, 0)
 /// fails with ESRCH); returns their names. Temporaries of live processes (a
 /// concurrent writer) are left alone.

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "fem/beam_element.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/element_scatter.hpp"
 #include "fem/shell_element.hpp"
 

@@ -17,7 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 namespace fmbd::fem {
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/model.hpp"
 
 namespace fmbd::fem {

@@ -3,16 +3,14 @@
 #include <Eigen/Dense>
 #include <map>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
+#include "core/so3.hpp"
 
 namespace fmbd::fem {
+
+using core::skew;
 namespace {
 
-Mat3 skew(const Vec3& v) {
-  Mat3 S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
 
 // Orthonormal basis (columns) of the span of `dirs`; throws on zero vectors.
 Eigen::MatrixXd span_basis(const std::vector<Vec3>& dirs, const std::string& where) {

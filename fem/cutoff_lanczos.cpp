@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/huge_pages.hpp"
 
 namespace fmbd::fem {

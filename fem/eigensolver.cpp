@@ -11,7 +11,7 @@
 #include <limits>
 #include <numeric>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/cholmod_factor.hpp"
 #include "fem/cutoff_lanczos.hpp"
 #include "fem/sturm_count.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/model.hpp"
 
 namespace fmbd::fem::detail {

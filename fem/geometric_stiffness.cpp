@@ -4,7 +4,7 @@
 
 #include <Eigen/Dense>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/element_scatter.hpp"
 #include "fem/shell_common.hpp"
 #include "fem/shell_element.hpp"

@@ -9,7 +9,7 @@
 #include <unordered_map>
 
 #include "core/validate.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/mesh.hpp"
 
 namespace fmbd::fem {

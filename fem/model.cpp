@@ -3,9 +3,12 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
+#include "core/so3.hpp"
 
 namespace fmbd::fem {
+
+using core::skew;
 
 int Model::node_index(long tag) const {
   // Tags are usually 1..N in order; fall back to a search.
@@ -39,11 +42,6 @@ int Model::add_node(const Vec3& x, long tag) {
   return static_cast<int>(nodes.size()) - 1;
 }
 
-static Mat3 skew(const Vec3& v) {
-  Mat3 S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
 
 Mat6 point_mass_matrix(double m, const Mat3& I_c, const Vec3& offset) {
   if (!(m > 0) || !std::isfinite(m)) throw InputError(msg("concentrated mass: expected mass > 0, got ", m));

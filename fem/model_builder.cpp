@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <set>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 namespace fmbd::fem {
 

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/shell_element.hpp"
 
 namespace fmbd::fem {

@@ -3,16 +3,11 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/shell_element.hpp"
 
 namespace fmbd::fem::shell {
 
-Mat3 skew(const Vec3& a) {
-  Mat3 S;
-  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return S;
-}
 
 Eigen::Vector4d quad_shape(double xi, double eta) {
   return 0.25 * Eigen::Vector4d((1 - xi) * (1 - eta), (1 + xi) * (1 - eta), (1 + xi) * (1 + eta),

@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "core/so3.hpp"
 #include "fem/model.hpp"
 
 namespace fmbd::fem::shell {
@@ -39,8 +40,7 @@ void check_shell_material(const Material& mat, double thickness, long tag);
 /// Plane-stress elasticity [sxx, syy, sxy] = C [exx, eyy, 2exy].
 Eigen::Matrix3d plane_stress(const Material& mat);
 
-/// 3x3 skew matrix: skew(a) b = a x b.
-Mat3 skew(const Vec3& a);
+using core::skew;  // skew(a) b = a x b
 
 /// Element-local stiffness, 24 x 24: MITC4 bending/shear + QM6 membrane + drilling.
 Eigen::MatrixXd mitc4_local_stiffness(const ShellFrame& f, const Material& mat, double thickness);

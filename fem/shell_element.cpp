@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/shell_common.hpp"
 
 namespace fmbd::fem {

@@ -71,7 +71,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/shell_common.hpp"
 #include "fem/shell_element.hpp"
 

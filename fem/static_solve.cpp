@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/cholmod_factor.hpp"
 
 namespace fmbd::fem {

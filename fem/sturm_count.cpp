@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/huge_pages.hpp"
 
 namespace fmbd::fem {

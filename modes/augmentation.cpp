@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/constraints.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"

@@ -9,12 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "core/files.hpp"
 #include "core/validate.hpp"
-#include "fem/check.hpp"
+#include "core/yaml_fields.hpp"
+#include "core/errors.hpp"
 #include "modes/augmentation.hpp"
 
 namespace fmbd::modes {
@@ -23,98 +25,16 @@ namespace {
 /// Largest magnitude of a mesh parameter that is not a count (gmsh takes it as given).
 constexpr double kMaxMeshParameter = 1e9;
 
-// Field access with the file and line in every message, and a check that a
-// map holds only the fields we know (a mistyped field is an error, not ignored).
-class Spec {
+// The component spec's field reader: core::YamlFields and the spec's own value kinds.
+class Spec : public core::YamlFields {
  public:
-  explicit Spec(std::string file) : file_(std::move(file)) {}
-  /// The document is an included file's text (its first `lines` lines) followed by the spec's.
-  Spec(std::string file, std::string included, int lines)
-      : file_(std::move(file)), included_(std::move(included)), included_lines_(lines) {}
+  using YamlFields::YamlFields;
 
-  std::string where(const YAML::Node& n) const { return where_line(n.Mark().line); }
-  std::string where_line(int line0) const {
-    if (line0 < 0) return file_;
-    if (line0 < included_lines_) return msg(included_, ":", line0 + 1);
-    return msg(file_, ":", line0 - included_lines_ + 1);
-  }
-  bool from_included(const YAML::Node& n) const { return n.Mark().line >= 0 && n.Mark().line < included_lines_; }
-  const std::string& file() const { return file_; }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
-    throw InputError(msg(where(n), ": ", what));
-  }
-  void only(const YAML::Node& map, const std::string& what, std::initializer_list<const char*> allowed) const {
-    if (!map.IsMap()) fail(map, msg(what, ": expected a map of fields"));
-    std::set<std::string> ok(allowed.begin(), allowed.end());
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) fail(kv.first, msg("unknown field '", dump(kv.first), "' in ", what, " (a key must be a name)"));
-      const std::string key = kv.first.as<std::string>();
-      if (!ok.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(kv.first, msg("unknown field '", key, "' in ", what, " (expected one of: ", list, ")"));
-      }
-    }
-  }
-  YAML::Node need(const YAML::Node& map, const char* key, const std::string& what) const {
-    const YAML::Node n = map[key];
-    if (!n) fail(map, msg(what, ": missing field '", key, "'"));
-    return n;
-  }
-  double number(const YAML::Node& n, const std::string& what) const {
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(n, msg(what, ": expected a finite number, got '", dump(n), "'"));
-      return v;
-    } catch (const YAML::Exception&) {
-      fail(n, msg(what, ": expected a number, got '", dump(n), "'"));
-    }
-  }
-  /// The map's keys as names (a key that is a list or map is an error).
-  std::string key(const YAML::Node& k, const std::string& what) const {
-    if (!k.IsScalar()) fail(k, msg(what, ": expected a name as key, got '", dump(k), "'"));
-    return k.Scalar();
-  }
   /// A name that becomes part of an output file name (core/validate.hpp).
   std::string file_name_part(const YAML::Node& n, const std::string& what) const {
     const std::string v = text(n, what);
-    try {
-      core::require_file_name_safe(v, what);
-    } catch (const InputError& e) {
-      fail(n, e.what());
-    }
+    check(n, [&] { core::require_file_name_safe(v, what); });
     return v;
-  }
-  double positive(const YAML::Node& n, const std::string& what) const {
-    const double v = number(n, what);
-    if (!(v > 0)) fail(n, msg(what, ": expected a value > 0, got ", v));
-    return v;
-  }
-  int integer(const YAML::Node& n, const std::string& what) const {
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
-      return n.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(n, msg(what, ": expected an integer, got '", dump(n), "'"));
-    }
-  }
-  bool flag(const YAML::Node& n, const std::string& what) const {
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, msg(what, ": expected true or false, got '", dump(n), "'"));
-    }
-  }
-  std::string text(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, msg(what, ": expected a string, got '", dump(n), "'"));
-    return n.as<std::string>();
-  }
-  Vec3 vec3(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsSequence() || n.size() != 3)
-      fail(n, msg(what, ": expected 3 numbers [x, y, z], got '", dump(n), "'"));
-    return Vec3(number(n[0], what), number(n[1], what), number(n[2], what));
   }
   Vec3 axis(const YAML::Node& n, const std::string& what) const {
     const Vec3 a = vec3(n, what);
@@ -124,14 +44,10 @@ class Spec {
   /// A rigid inertia: symmetric, positive semi-definite, principal moments
   /// obeying the triangle inequality (core/validate.hpp).
   void physical_inertia(const YAML::Node& n, const Mat3& I, const std::string& what) const {
-    try {
-      core::require_physical_inertia(I, what, false);
-    } catch (const InputError& e) {
-      fail(n, e.what());
-    }
+    check(n, [&] { core::require_physical_inertia(I, what, false); });
   }
   // [a, b, c] diagonal or [[...],[...],[...]] full.
-  Mat3 mat3(const YAML::Node& n, const std::string& what) const {
+  Mat3 diagonal_or_full(const YAML::Node& n, const std::string& what) const {
     if (n.IsSequence() && n.size() == 3 && n[0].IsScalar()) {
       const Vec3 d = vec3(n, what);
       return d.asDiagonal();
@@ -166,10 +82,6 @@ class Spec {
     return e.c_str();
   }
 
- private:
-  std::string file_;
-  std::string included_;
-  int included_lines_ = 0;
 };
 
 fem::BeamSection beam_section(const Spec& s, const YAML::Node& n, const std::string& what, double nu) {
@@ -179,18 +91,18 @@ fem::BeamSection beam_section(const Spec& s, const YAML::Node& n, const std::str
   if (n["circular_tube"]) {
     const YAML::Node t = n["circular_tube"];
     s.only(t, what + ".circular_tube", {"outer_diameter", "wall"});
-    sec = fem::BeamSection::circular_tube(s.positive(s.need(t, "outer_diameter", what), what + ".outer_diameter"),
-                                          s.positive(s.need(t, "wall", what), what + ".wall"), nu);
+    sec = fem::BeamSection::circular_tube(s.positive(s.required(t, "outer_diameter", what), what + ".outer_diameter"),
+                                          s.positive(s.required(t, "wall", what), what + ".wall"), nu);
   } else if (n["rectangle"]) {
     const YAML::Node t = n["rectangle"];
     s.only(t, what + ".rectangle", {"width", "height"});
-    sec = fem::BeamSection::rectangle(s.positive(s.need(t, "width", what), what + ".width"),
-                                      s.positive(s.need(t, "height", what), what + ".height"), nu);
+    sec = fem::BeamSection::rectangle(s.positive(s.required(t, "width", what), what + ".width"),
+                                      s.positive(s.required(t, "height", what), what + ".height"), nu);
   } else {
-    sec.A = s.positive(s.need(n, "A", what), what + ".A");
-    sec.Iy = s.positive(s.need(n, "Iy", what), what + ".Iy");
-    sec.Iz = s.positive(s.need(n, "Iz", what), what + ".Iz");
-    sec.J = s.positive(s.need(n, "J", what), what + ".J");
+    sec.A = s.positive(s.required(n, "A", what), what + ".A");
+    sec.Iy = s.positive(s.required(n, "Iy", what), what + ".Iy");
+    sec.Iz = s.positive(s.required(n, "Iz", what), what + ".Iz");
+    sec.J = s.positive(s.required(n, "J", what), what + ".J");
   }
   const std::string theory = n["theory"] ? s.text(n["theory"], what + ".theory") : "euler-bernoulli";
   if (theory == "timoshenko") {
@@ -248,9 +160,9 @@ BoundarySpec boundary(const Spec& s, const YAML::Node& n, const std::string& wha
 
 // {mass, inertia about the centre, centre offset from the node} as a 6x6 about the node.
 Mat6 rigid_point_mass(const Spec& s, const YAML::Node& n, const std::string& what, std::string& description) {
-  const double m = s.number(s.need(n, "mass", what), what + ".mass");
+  const double m = s.number(s.required(n, "mass", what), what + ".mass");
   if (!(m > 0)) s.fail(n["mass"], msg(what, ".mass: expected a value > 0, got ", m));
-  const Mat3 I = n["inertia"] ? s.mat3(n["inertia"], what + ".inertia") : Mat3::Zero();
+  const Mat3 I = n["inertia"] ? s.diagonal_or_full(n["inertia"], what + ".inertia") : Mat3::Zero();
   if (n["inertia"]) {
     Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (I + I.transpose()));
     if ((I - I.transpose()).norm() > 1e-12 * I.norm() || !(es.eigenvalues().minCoeff() > 0))
@@ -280,7 +192,7 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
         src.spec_path = e.as<std::string>();
       } else {
         s.only(e, what + ".rigid_of", {"spec", "mode_set", "about"});
-        src.spec_path = s.text(s.need(e, "spec", what + ".rigid_of"), what + ".rigid_of.spec");
+        src.spec_path = s.text(s.required(e, "spec", what + ".rigid_of"), what + ".rigid_of.spec");
         if (e["mode_set"]) src.mode_set = s.text(e["mode_set"], what + ".rigid_of.mode_set");
         if (e["about"]) src.about = s.text(e["about"], what + ".rigid_of.about");
       }
@@ -329,8 +241,8 @@ AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::str
     a.interface = name;
     a.line = f.Mark().line + 1;
     const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
-    a.scene_path = (dir / s.text(s.need(f, "scene", what + ".from_scene"), what + ".from_scene.scene")).string();
-    a.scene_body = s.text(s.need(f, "body", what + ".from_scene"), what + ".from_scene.body");
+    a.scene_path = (dir / s.text(s.required(f, "scene", what + ".from_scene"), what + ".from_scene.scene")).string();
+    a.scene_body = s.text(s.required(f, "body", what + ".from_scene"), what + ".from_scene.body");
     if (!std::filesystem::exists(a.scene_path))
       s.fail(f, msg(what, ".from_scene: scene '", a.scene_path, "' does not exist"));
     sources.push_back(a.scene_path);
@@ -492,7 +404,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (!included.empty()) {
     // The include alone first, so that a field it may not hold is named as such
     // (not as a duplicate of the spec's own field).
-    core::refuse_duplicate_keys(included_text, [&](int line0) { return s.where_line(line0); });
+    core::refuse_duplicate_keys(included_text, [&](int line0) { return s.at_line(line0); });
     try {
       const YAML::Node inc = YAML::Load(included_text);
       if (inc.IsMap())
@@ -505,11 +417,11 @@ ComponentSpec read_component_spec(const std::string& path) {
   }
   {
     const std::string all = included_text + text;
-    core::refuse_duplicate_keys(all, [&](int line0) { return s.where_line(line0); });
+    core::refuse_duplicate_keys(all, [&](int line0) { return s.at_line(line0); });
     try {
       root = YAML::Load(all);
     } catch (const YAML::Exception& e) {
-      throw InputError(msg(s.where_line(e.mark.line), ": not valid YAML: ", e.msg));
+      throw InputError(msg(s.at_line(e.mark.line), ": not valid YAML: ", e.msg));
     }
   }
   ComponentSpec spec;
@@ -529,20 +441,20 @@ ComponentSpec read_component_spec(const std::string& path) {
     if (definitions > 1) s.fail(root, "'definitions' is given both in the spec and in its include; keep one");
   }
   // The body and set names make the output file names <body>.<set>.h5.
-  spec.body = s.file_name_part(s.need(root, "body", "the component spec"), "body");
-  spec.units = s.text(s.need(root, "units", "the component spec"), "units");
+  spec.body = s.file_name_part(s.required(root, "body", "the component spec"), "body");
+  spec.units = s.text(s.required(root, "units", "the component spec"), "units");
   try {
     core::require_known_units(spec.units, "units");
   } catch (const InputError& e) {
     s.fail(root["units"], e.what());
   }
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  spec.mesh_path = (dir / s.text(s.need(root, "mesh", "the component spec"), "mesh")).string();
+  spec.mesh_path = (dir / s.text(s.required(root, "mesh", "the component spec"), "mesh")).string();
   if (const YAML::Node mo = root["mesh_options"]) {
     s.only(mo, "mesh_options", {"element_size", "recombine", "parameters"});
     if (mo["element_size"]) {
       spec.mesh_options.element_size = s.positive(mo["element_size"], "mesh_options.element_size");
-      spec.mesh_options.element_size_origin = s.where(mo["element_size"]);
+      spec.mesh_options.element_size_origin = s.at(mo["element_size"]);
     }
     if (mo["recombine"]) {
       try {
@@ -582,7 +494,7 @@ ComponentSpec read_component_spec(const std::string& path) {
 
   // Materials.
   std::map<std::string, fem::Material> materials;
-  const YAML::Node mats = s.need(root, "materials", "the component spec");
+  const YAML::Node mats = s.required(root, "materials", "the component spec");
   if (!mats.IsMap()) s.fail(mats, "materials: expected a map name: {E, nu, density}");
   for (const auto& kv : mats) {
     const std::string name = s.key(kv.first, "materials");
@@ -590,21 +502,21 @@ ComponentSpec read_component_spec(const std::string& path) {
     s.only(kv.second, what, {"E", "nu", "density"});
     fem::Material m;
     m.name = name;
-    m.E = s.positive(s.need(kv.second, "E", what), what + ".E");
-    m.nu = s.number(s.need(kv.second, "nu", what), what + ".nu");
+    m.E = s.positive(s.required(kv.second, "E", what), what + ".E");
+    m.nu = s.number(s.required(kv.second, "nu", what), what + ".nu");
     if (!(m.nu > -1 && m.nu < 0.5)) s.fail(kv.second["nu"], msg(what, ".nu: expected -1 < nu < 0.5, got ", m.nu));
-    m.rho = s.positive(s.need(kv.second, "density", what), what + ".density");
+    m.rho = s.positive(s.required(kv.second, "density", what), what + ".density");
     materials[name] = m;
   }
 
   // Element sets by Physical group.
-  const YAML::Node sets = s.need(root, "sets", "the component spec");
+  const YAML::Node sets = s.required(root, "sets", "the component spec");
   if (!sets.IsMap()) s.fail(sets, "sets: expected a map group: {material, beam|shell}");
   for (const auto& kv : sets) {
     const std::string group = s.key(kv.first, "sets");
     const std::string what = "set '" + group + "'";
     s.only(kv.second, what, {"material", "beam", "shell"});
-    const std::string mname = s.text(s.need(kv.second, "material", what), what + ".material");
+    const std::string mname = s.text(s.required(kv.second, "material", what), what + ".material");
     if (!materials.count(mname)) s.fail(kv.second["material"], msg(what, ": unknown material '", mname, "'"));
     const fem::Material& mat = materials[mname];
     if (kv.second["beam"] && kv.second["shell"]) s.fail(kv.second, what + ": give beam or shell, not both");
@@ -623,7 +535,7 @@ ComponentSpec read_component_spec(const std::string& path) {
         s.fail(sh, msg(what, ".shell.element: every shell set of one mesh must use the same element (set '",
                        spec.recipe.shells.front().group, "' uses the other one); gmsh meshes at one order"));
       spec.recipe.shells.push_back(
-          {group, mat, s.positive(s.need(sh, "thickness", what), what + ".shell.thickness"), form});
+          {group, mat, s.positive(s.required(sh, "thickness", what), what + ".shell.thickness"), form});
       if (form == fem::ShellFormulation::Mitc9) spec.mesh_options.element_order = 2;
     } else {
       s.fail(kv.second, what + ": missing field 'beam' or 'shell'");
@@ -636,12 +548,12 @@ ComponentSpec read_component_spec(const std::string& path) {
       const std::string what = "concentrated mass";
       s.only(m, what, {"name", "node", "mass", "inertia", "offset"});
       fem::ConcentratedMassRecipe r;
-      r.name = s.text(s.need(m, "name", what), what + ".name");
+      r.name = s.text(s.required(m, "name", what), what + ".name");
       const std::string w = "concentrated mass '" + r.name + "'";
-      r.node = s.node_ref(s.need(m, "node", w), w + ".node");
-      r.mass = s.positive(s.need(m, "mass", w), w + ".mass");
+      r.node = s.node_ref(s.required(m, "node", w), w + ".node");
+      r.mass = s.positive(s.required(m, "mass", w), w + ".mass");
       if (m["inertia"]) {
-        r.inertia = s.mat3(m["inertia"], w + ".inertia");
+        r.inertia = s.diagonal_or_full(m["inertia"], w + ".inertia");
         s.physical_inertia(m["inertia"], r.inertia, w + ".inertia");
       }
       if (m["offset"]) r.offset = s.vec3(m["offset"], w + ".offset");
@@ -653,10 +565,10 @@ ComponentSpec read_component_spec(const std::string& path) {
     for (const auto& l : rl) {
       s.only(l, "rigid link", {"name", "reference", "nodes"});
       fem::RigidLinkRecipe r;
-      r.name = s.text(s.need(l, "name", "rigid link"), "rigid link.name");
+      r.name = s.text(s.required(l, "name", "rigid link"), "rigid link.name");
       const std::string w = "rigid link '" + r.name + "'";
-      r.reference = s.node_ref(s.need(l, "reference", w), w + ".reference");
-      r.dependents_group = s.text(s.need(l, "nodes", w), w + ".nodes");
+      r.reference = s.node_ref(s.required(l, "reference", w), w + ".reference");
+      r.dependents_group = s.text(s.required(l, "nodes", w), w + ".nodes");
       spec.recipe.rigid_links.push_back(r);
     }
   }
@@ -666,23 +578,23 @@ ComponentSpec read_component_spec(const std::string& path) {
   }
 
   // Interfaces.
-  const YAML::Node ifs = s.need(root, "interfaces", "the component spec");
+  const YAML::Node ifs = s.required(root, "interfaces", "the component spec");
   if (!ifs.IsSequence() || ifs.size() == 0) s.fail(ifs, "interfaces: expected a list with one inboard interface");
   int inboard = 0;
   for (const auto& i : ifs) {
     s.only(i, "interface", {"name", "node", "role", "joint"});
     InterfaceSpec is;
     is.line = i.Mark().line + 1;
-    is.name = s.text(s.need(i, "name", "interface"), "interface.name");
+    is.name = s.text(s.required(i, "name", "interface"), "interface.name");
     const std::string w = "interface '" + is.name + "'";
-    is.node = s.node_ref(s.need(i, "node", w), w + ".node");
-    is.role = s.text(s.need(i, "role", w), w + ".role");
+    is.node = s.node_ref(s.required(i, "node", w), w + ".node");
+    is.role = s.text(s.required(i, "role", w), w + ".role");
     if (is.role != "inboard" && is.role != "outboard")
       s.fail(i["role"], msg(w, ".role: expected 'inboard' or 'outboard', got '", is.role, "'"));
     inboard += is.role == "inboard";
     if (const YAML::Node j = i["joint"]) {
       s.only(j, w + ".joint", {"type", "axis", "axes"});
-      is.joint.type = s.text(s.need(j, "type", w + ".joint"), w + ".joint.type");
+      is.joint.type = s.text(s.required(j, "type", w + ".joint"), w + ".joint.type");
       static const std::set<std::string> types{"free", "fixed", "locked", "revolute", "spherical", "unspecified"};
       if (!types.count(is.joint.type))
         s.fail(j["type"], msg(w, ".joint.type: expected free, fixed, locked, revolute or spherical, got '",
@@ -710,14 +622,14 @@ ComponentSpec read_component_spec(const std::string& path) {
   };
 
   // Mode sets.
-  const YAML::Node sets_node = s.need(root, "mode_sets", "the component spec");
+  const YAML::Node sets_node = s.required(root, "mode_sets", "the component spec");
   if (!sets_node.IsSequence() || sets_node.size() == 0) s.fail(sets_node, "mode_sets: expected a non-empty list");
   for (const auto& m : sets_node) {
     s.only(m, "mode set", {"name", "boundary", "augmentation", "modes", "cutoff_hz", "damping", "geometric_stiffness",
                            "craig_bampton", "residual_flexibility", "basis"});
     ModeSetSpec ms;
     ms.line = m.Mark().line + 1;
-    ms.name = s.file_name_part(s.need(m, "name", "mode set"), "mode set.name");
+    ms.name = s.file_name_part(s.required(m, "name", "mode set"), "mode set.name");
     const std::string w = "mode set '" + ms.name + "'";
     for (const auto& other : spec.mode_sets)
       if (other.name == ms.name) s.fail(m, w + " is declared twice");
@@ -743,8 +655,10 @@ ComponentSpec read_component_spec(const std::string& path) {
       }
     }
     if (m["modes"]) {
-      ms.num_modes = s.integer(m["modes"], w + ".modes");
-      if (ms.num_modes <= 0) s.fail(m["modes"], msg(w, ".modes: expected a count > 0, got ", ms.num_modes));
+      const long n = s.integer(m["modes"], w + ".modes");
+      if (n <= 0 || n > std::numeric_limits<int>::max())
+        s.fail(m["modes"], msg(w, ".modes: expected a count > 0, got ", n));
+      ms.num_modes = static_cast<int>(n);
     }
     if (m["cutoff_hz"]) ms.cutoff_hz = s.positive(m["cutoff_hz"], w + ".cutoff_hz");
     if (ms.num_modes == 0 && ms.cutoff_hz == 0) s.fail(m, w + ": give modes (a count) or cutoff_hz (or both)");

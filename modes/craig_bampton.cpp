@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/cholmod_factor.hpp"
 
 namespace fmbd::modes {

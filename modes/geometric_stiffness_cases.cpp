@@ -7,12 +7,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/cholmod_factor.hpp"
 #include "fem/geometric_stiffness.hpp"
 #include "modes/modal_layout.hpp"
+#include "core/so3.hpp"
 
 namespace fmbd::modes {
+
+using core::skew;
 namespace {
 
 using Kind = GeometricStiffnessCase::Kind;
@@ -30,11 +33,6 @@ struct LoadCase {
   int dof = -1;
 };
 
-Mat3 skew(const Vec3& a) {
-  Mat3 S;
-  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return S;
-}
 
 LoadCase make_case(Kind kind, int a, int b = 0, const std::string& interface = "") {
   LoadCase lc;

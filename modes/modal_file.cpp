@@ -14,8 +14,8 @@
 #include <map>
 #include <set>
 
-#include "fem/check.hpp"
-#include "modes/hdf5_io.hpp"
+#include "core/errors.hpp"
+#include "core/hdf5_io.hpp"
 #include "modes/modal_layout.hpp"
 
 namespace fmbd::modes {
@@ -90,27 +90,6 @@ void write_contents(const Group& root, const ModalData& d) {
       set.write_string_attribute("interface", c.interface);
   }
 }
-
-// Flushes the file's bytes to the disk, so the rename never publishes a file
-// whose contents are still only in the page cache.
-bool sync_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) return false;
-  const bool ok = ::fsync(fd) == 0;
-  return ::close(fd) == 0 && ok;
-}
-
-// Removes the temporary unless disarmed (on success it has been renamed).
-struct RemoveOnExit {
-  std::string path;
-  bool armed = true;
-  ~RemoveOnExit() {
-    if (armed) {
-      std::error_code ignored;
-      fs::remove(path, ignored);
-    }
-  }
-};
 
 void check_folder(const std::string& path) {
   const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
@@ -325,21 +304,19 @@ void write_modal_file(const std::string& path, const ModalData& data) {
   validate_modal_data(data, msg("cannot write modal file ", path));
   check_folder(path);
 
-  RemoveOnExit temporary{core::temporary_name(path)};
+  core::AtomicOutput out(path);
   try {
-    Group root = h5::create_file(temporary.path);
+    Group root = h5::create_file(out.temporary());
     write_contents(root, data);
     root.close();
   } catch (const InputError& e) {
-    throw InputError(msg("cannot write modal file ", path, " (writing ", temporary.path, "): ", e.what()));
+    throw InputError(msg("cannot write modal file ", path, " (writing ", out.temporary(), "): ", e.what()));
   }
-  if (!sync_file(temporary.path))
-    throw InputError(msg("cannot write modal file ", path, ": cannot sync ", temporary.path, ": ",
-                         std::strerror(errno)));
-  if (std::rename(temporary.path.c_str(), path.c_str()) != 0)
-    throw InputError(msg("cannot write modal file ", path, ": cannot rename ", temporary.path, " to it: ",
-                         std::strerror(errno)));
-  temporary.armed = false;
+  try {
+    out.commit();
+  } catch (const InputError& e) {
+    throw InputError(msg("cannot write modal file ", e.what()));
+  }
 }
 
 ModalData read_modal_file(const std::string& path) {

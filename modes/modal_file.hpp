@@ -177,7 +177,7 @@ ModalData read_modal_file_image(const std::string& bytes, const std::string& nam
 namespace h5 {
 class Group;
 }
-/// The same on a file the caller has open (modes/hdf5_io.hpp), e.g. one it
+/// The same on a file the caller has open (core/hdf5_io.hpp), e.g. one it
 /// edited in memory; `name` stands for the file in messages.
 ModalData read_modal_root(const h5::Group& root, const std::string& name);
 

@@ -5,12 +5,15 @@
 #include <array>
 
 #include "fem/beam_element.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/constraints.hpp"
 #include "fem/shell_common.hpp"
 #include "fem/shell_element.hpp"
+#include "core/so3.hpp"
 
 namespace fmbd::modes {
+
+using core::skew;
 namespace {
 
 using Field = Eigen::Matrix<double, 3, Eigen::Dynamic>;  // 3 x NM, one column per mode
@@ -39,22 +42,17 @@ struct RotaryPoints {
   }
 };
 
-Mat3 skew3(const Vec3& a) {
-  Mat3 S;
-  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return S;
-}
 
 // The rotary integrands of the header, per element of inertia J, for rotation
 // fields x = theta_i, y = theta_k. One place for each formula.
 Mat3 rotary_M(const Mat3& J, const Vec3& x) {  // M_i: 1/2([x]J - J[x]) + 1/2 [J x]x
-  return 0.5 * (skew3(x) * J - J * skew3(x)) + 0.5 * skew3(J * x);
+  return 0.5 * (skew(x) * J - J * skew(x)) + 0.5 * skew(J * x);
 }
 Vec3 rotary_Y(const Mat3& J, const Vec3& x, const Vec3& y) {  // Y_ik: x x (J y) - 1/2 J (x x y)
   return x.cross(J * y) - 0.5 * J * x.cross(y);
 }
 Mat3 rotary_P(const Mat3& J, const Vec3& x, const Vec3& y) {  // P_ik: 1/2([x][y]J + J[y][x]) - [x]J[y]
-  return 0.5 * (skew3(x) * skew3(y) * J + J * skew3(y) * skew3(x)) - skew3(x) * J * skew3(y);
+  return 0.5 * (skew(x) * skew(y) * J + J * skew(y) * skew(x)) - skew(x) * J * skew(y);
 }
 
 // Rotation field of a beam element at xi in [0, 1], 3 x 12 in model axes: the
@@ -194,7 +192,7 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
     for (int i = 0; i < Phi.cols(); ++i) u.col(i) += Vec3(th.col(i)).cross(c);
     pts.add(model.nodes[pm.node] + c - xq, m, u);
     // Inertia about the centre: the rotation block is I_c - m [c]x[c]x.
-    const Mat3 C = skew3(c);
+    const Mat3 C = skew(c);
     rot.add(pm.M.block<3, 3>(3, 3) + m * C * C, th);
   }
 }

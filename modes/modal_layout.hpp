@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "modes/hdf5_io.hpp"
+#include "core/hdf5_io.hpp"
 #include "modes/modal_file.hpp"
 
 namespace fmbd::modes::layout {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <set>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "modes/modal_layout.hpp"
 

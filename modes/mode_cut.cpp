@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 namespace fmbd::modes {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <optional>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
 #include "fem/strain_energy.hpp"

@@ -4,7 +4,7 @@
 #include <Eigen/Dense>
 #include <limits>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/cholmod_factor.hpp"
 #include "modes/geometric_stiffness_cases.hpp"
 

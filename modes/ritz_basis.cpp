@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 namespace fmbd::modes {
 namespace {

@@ -1,4 +1,5 @@
-# multibody: the articulated flexible multibody engine. Reads modal files through modes/modal_file.hpp only.
+# multibody: the articulated flexible multibody engine. It links the modal-file
+# library (fmbd_modal), not fem: an include of fem/ does not compile here.
 # Time integration by SUNDIALS (Debian libsundials-dev 6.x: CVODE, ARKODE, serial N_Vector, dense solver).
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 foreach(lib sundials_cvode sundials_arkode sundials_nvecserial sundials_sunlinsoldense sundials_sunmatrixdense)
@@ -9,7 +10,7 @@ endforeach()
 file(GLOB MB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(MB_SOURCES)
   add_library(fmbd_multibody ${MB_SOURCES})
-  target_include_directories(fmbd_multibody PUBLIC ${PROJECT_SOURCE_DIR})
+  fmbd_include_view(fmbd_multibody PUBLIC multibody)
   target_include_directories(fmbd_multibody PRIVATE ${SUNDIALS_INCLUDE_DIR})
-  target_link_libraries(fmbd_multibody PUBLIC fmbd_modes Eigen3::Eigen yaml-cpp PRIVATE ${SUNDIALS_LIBRARIES})
+  target_link_libraries(fmbd_multibody PUBLIC fmbd_modal Eigen3::Eigen yaml-cpp PRIVATE ${SUNDIALS_LIBRARIES})
 endif()

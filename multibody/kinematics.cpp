@@ -120,7 +120,6 @@ Propagated<T> propagate(const System& sys, const VX<T>& q, const MX<T>& U) {
 
 }  // namespace
 
-Mat3 skew(const Vec3& a) { return kin::skew<double>(a); }
 Mat3 rotation_exp(const Vec3& theta) { return kin::exp_so3<double>(theta); }
 Mat3 left_jacobian(const Vec3& theta) { return kin::jl_so3<double>(theta); }
 Mat3 quaternion_to_rotation(const Eigen::Vector4d& q) {

@@ -13,6 +13,7 @@
 // exp([theta]) is J_l(theta) theta_dot, J_l the left Jacobian of SO(3)).
 // The bias Jdot u is obtained by forward-mode differentiation of the same
 // code along q_dot (a dual number), so it is exact and consistent with J.
+#include "core/so3.hpp"
 #include "multibody/workspace.hpp"
 
 namespace fmbd::multibody {
@@ -36,8 +37,7 @@ void node_motion(const BodyModel& b, int iface, const Eigen::Ref<const VectorXd>
 NodeFrame interface_frame(const System& sys, const Workspace& ws, const VectorXd& q,
                           const VectorXd& u, int body, int iface);
 
-/// [a]x, the cross-product matrix: skew(a) b = a x b.
-Mat3 skew(const Vec3& a);
+using core::skew;  // skew(a) b = a x b
 
 /// exp([theta]) (Rodrigues) and the left Jacobian J_l(theta); series near 0.
 Mat3 rotation_exp(const Vec3& theta);

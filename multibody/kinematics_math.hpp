@@ -1,10 +1,11 @@
 #pragma once
 // The kinematic primitives over a scalar T (double, or Dual for the bias
-// accelerations): skew matrices, exp and the left Jacobian of SO(3), joint
+// accelerations): exp and the left Jacobian of SO(3), joint
 // transforms and motion subspaces. Internal header of kinematics.cpp and
 // hinge_kinematics.cpp, so that both passes use one copy of each formula.
 #include <cmath>
 
+#include "core/so3.hpp"
 #include "multibody/dual.hpp"
 #include "multibody/system.hpp"
 
@@ -19,12 +20,7 @@ template <class T> using V3 = Eigen::Matrix<T, 3, 1>;
 template <class T> using MX = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
 template <class T> using VX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
-template <class T>
-M3<T> skew(const V3<T>& a) {
-  M3<T> S;
-  S << T(0), -a(2), a(1), a(2), T(0), -a(0), -a(1), a(0), T(0);
-  return S;
-}
+using core::skew;
 
 // exp([theta]) = I + sin(a)/a K + (1-cos a)/a^2 K^2, a = |theta|; series below 1e-4.
 template <class T>

@@ -1,4 +1,4 @@
-// Signal expansion and sampling; HDF5 (through modes/hdf5_io) and CSV writers.
+// Signal expansion and sampling; HDF5 (through core/hdf5_io) and CSV writers.
 #include "multibody/output.hpp"
 
 #include "core/files.hpp"
@@ -12,7 +12,8 @@
 #include <fstream>
 
 #include "core/errors.hpp"
-#include "modes/hdf5_io.hpp"
+#include "core/hdf5_io.hpp"
+#include "core/so3.hpp"
 #include "multibody/energy.hpp"
 #include "multibody/kinematics.hpp"
 
@@ -145,14 +146,14 @@ void Sampler::sample(const State& x) {
         const BodyFrame& f = ws_.frames[it.index];
         put(f.p_WB);
         put(quaternion_of(f.R_WB));
-        put(Vec3(rotation_to_euler(it.euler, f.R_WB) * kRadToDeg));
+        put(Vec3(core::rotation_to_euler(it.euler, f.R_WB) * kRadToDeg));
         break;
       }
       case SignalSpec::Kind::Node: {
         const NodeFrame n = interface_frame(sys_, ws_, x.q, x.u, it.index, it.iface);
         put(n.p_WN);
         put(quaternion_of(n.R_WN));
-        put(Vec3(rotation_to_euler(it.euler, n.R_WN) * kRadToDeg));
+        put(Vec3(core::rotation_to_euler(it.euler, n.R_WN) * kRadToDeg));
         put(n.deflection_B);
         put(n.rotation_B);
         break;

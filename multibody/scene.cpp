@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "core/files.hpp"
+#include "core/so3.hpp"
+#include "core/yaml_fields.hpp"
 #include "core/validate.hpp"
 #include "core/errors.hpp"
 #include "modes/modal_file.hpp"
@@ -28,97 +30,10 @@ constexpr double kInertiaSymmetryTolerance = 1e-9;
 
 using Keys = std::initializer_list<const char*>;
 
-// Reads typed values from YAML nodes, naming the scene file and line.
-struct Reader {
-  std::string name;  // scene file, for messages
+// The scene's field reader: core::YamlFields and the scene's own value kinds.
+struct Reader : core::YamlFields {
+  using YamlFields::YamlFields;
 
-  std::string at(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    return m.line >= 0 ? msg(name, ":", m.line + 1) : name;
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const { throw InputError(at(n) + ": " + what); }
-
-  static std::string found(const YAML::Node& n) {
-    if (n.IsScalar()) return "'" + n.Scalar() + "'";
-    if (n.IsSequence()) return msg("a list of ", n.size());
-    if (n.IsMap()) return "a map";
-    return "nothing";
-  }
-
-  // A map whose keys are all in `allowed`.
-  void only(const YAML::Node& n, const std::string& what, Keys allowed) const {
-    if (!n.IsMap()) fail(n, msg(what, ": expected a map of fields, found ", found(n)));
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      bool ok = false;
-      std::string list;
-      for (const char* a : allowed) {
-        ok = ok || key == a;
-        list += (list.empty() ? "" : ", ") + std::string(a);
-      }
-      if (!ok) fail(it->first, msg(what, ": unknown field '", key, "' (expected one of: ", list, ")"));
-    }
-  }
-  YAML::Node required(const YAML::Node& map, const char* key, const std::string& what) const {
-    if (!map[key]) fail(map, msg(what, ": missing field '", key, "'"));
-    return map[key];
-  }
-
-  double number(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar()) fail(n, msg(what, ": expected a number, found ", found(n)));
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, msg(what, ": expected a number, found ", found(n)));
-    }
-    if (!std::isfinite(v)) fail(n, msg(what, ": expected a finite number, found ", found(n)));
-    return v;
-  }
-  double positive(const YAML::Node& n, const std::string& what) const {
-    const double v = number(n, what);
-    if (!(v > 0)) fail(n, msg(what, ": expected a positive number, found ", v));
-    return v;
-  }
-  long integer(const YAML::Node& n, const std::string& what) const {
-    const double v = number(n, what);
-    if (v != std::floor(v)) fail(n, msg(what, ": expected an integer, found ", found(n)));
-    if (std::abs(v) > 1e15) fail(n, msg(what, ": expected an integer of magnitude at most 1e15, found ", found(n)));
-    return static_cast<long>(v);
-  }
-  // Runs a core/validate.hpp check, its message located at node n.
-  template <class F>
-  auto check(const YAML::Node& n, F&& f) const {
-    try {
-      return f();
-    } catch (const InputError& e) {
-      fail(n, e.what());
-    }
-  }
-  std::string text(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar() || n.Scalar().empty()) fail(n, msg(what, ": expected a name, found ", found(n)));
-    return n.Scalar();
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& what, int expected = -1) const {
-    std::vector<double> v;
-    if (n.IsScalar() && expected < 0) return {number(n, what)};
-    if (!n.IsSequence()) fail(n, msg(what, ": expected a list of numbers, found ", found(n)));
-    if (expected >= 0 && static_cast<int>(n.size()) != expected)
-      fail(n, msg(what, ": expected ", expected, " values, found ", n.size()));
-    for (size_t k = 0; k < n.size(); ++k) v.push_back(number(n[k], msg(what, "[", k, "]")));
-    return v;
-  }
-  VectorXd vector(const YAML::Node& n, const std::string& what, int expected = -1) const {
-    const auto v = numbers(n, what, expected);
-    return Eigen::Map<const VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-  }
-  Vec3 vec3(const YAML::Node& n, const std::string& what) const { return vector(n, what, 3); }
-  Mat3 mat3(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsSequence() || n.size() != 3) fail(n, msg(what, ": expected 3 rows of 3 numbers, found ", found(n)));
-    Mat3 m;
-    for (int r = 0; r < 3; ++r) m.row(r) = vec3(n[r], msg(what, " row ", r + 1)).transpose();
-    return m;
-  }
   TermChoice term(const YAML::Node& n, const std::string& what) const {
     const std::string s = n.IsScalar() ? n.Scalar() : "";
     if (s == "on" || s == "true" || s == "yes") return TermChoice::On;
@@ -130,9 +45,9 @@ struct Reader {
   Mat3 orientation(const YAML::Node& n, const std::string& what) const {
     only(n, what, {"sequence", "angles"});
     const std::string seq = n["sequence"] ? text(n["sequence"], what + ": sequence") : "123";
-    euler_sequence_axes(seq, at(n) + ": " + what + ": sequence");
+    core::euler_sequence_axes(seq, at(n) + ": " + what + ": sequence");
     const Vec3 a = vec3(required(n, "angles", what), what + ": angles") * kDeg;
-    return euler_to_rotation(seq, a);
+    return core::euler_to_rotation(seq, a);
   }
 };
 
@@ -382,7 +297,7 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
   } else if (type == "euler") {
     if (n["sequence"] && n["axes"]) rd.fail(n, w + ": give either 'sequence' or 'axes', not both");
     if (n["sequence"]) {
-      j.rotation_axes = euler_sequence_axes(rd.text(n["sequence"], w + ": sequence"), rd.at(n["sequence"]) + ": " + w + ": sequence");
+      j.rotation_axes = core::euler_sequence_axes(rd.text(n["sequence"], w + ": sequence"), rd.at(n["sequence"]) + ": " + w + ": sequence");
     } else {
       const YAML::Node ax = rd.required(n, "axes", w);
       if (!ax.IsSequence() || ax.size() == 0) rd.fail(ax, w + ": axes: expected a list of [x, y, z] axes");
@@ -537,7 +452,7 @@ void check_tree(const Reader& rd, const YAML::Node& joints, const std::vector<Jo
   }
   for (const auto& [name, info] : bodies)
     if (!joint_of.count(name))
-      throw InputError(msg(rd.name, ":", info.line, ": body '", name, "': no joint has it as child (every body needs an inboard joint)"));
+      throw InputError(msg(rd.file(), ":", info.line, ": body '", name, "': no joint has it as child (every body needs an inboard joint)"));
   // Loops: follow parents from each body; a chain longer than the body count never reaches world.
   for (size_t k = 0; k < js.size(); ++k) {
     std::string b = js[k].child_body;
@@ -619,7 +534,7 @@ void parse_output(const Reader& rd, const YAML::Node& n, Scene& sc, const std::m
   if (n["interval"]) sc.output.interval = rd.positive(n["interval"], "output: interval");
   if (n["euler"]) {
     sc.output.euler = rd.text(n["euler"], "output: euler");
-    euler_sequence_axes(sc.output.euler, rd.at(n["euler"]) + ": output: euler");
+    core::euler_sequence_axes(sc.output.euler, rd.at(n["euler"]) + ": output: euler");
   }
   if (!n["signals"]) return;
   const YAML::Node s = n["signals"];
@@ -666,7 +581,7 @@ void parse_output(const Reader& rd, const YAML::Node& n, Scene& sc, const std::m
     std::string euler;
     if (e["euler"]) {
       euler = rd.text(e["euler"], w + ": euler");
-      euler_sequence_axes(euler, rd.at(e["euler"]) + ": " + w + ": euler");
+      core::euler_sequence_axes(euler, rd.at(e["euler"]) + ": " + w + ": euler");
     }
     if (e["joint"]) {
       const std::string j = rd.text(e["joint"], w + ": joint");
@@ -695,43 +610,6 @@ void parse_output(const Reader& rd, const YAML::Node& n, Scene& sc, const std::m
 }
 
 }  // namespace
-
-// ---------------------------------------------------------------- Euler angles
-
-std::vector<Vec3> euler_sequence_axes(const std::string& seq, const std::string& where) {
-  bool ok = seq.size() == 3;
-  for (char c : seq) ok = ok && c >= '1' && c <= '3';
-  ok = ok && seq[0] != seq[1] && seq[1] != seq[2];
-  if (!ok)
-    throw InputError(msg(where, ": expected an Euler sequence of three axes 1-3 with no two neighbours equal (e.g. 123, 321, 313), found '",
-                         seq, "'"));
-  std::vector<Vec3> axes;
-  for (char c : seq) axes.push_back(Vec3::Unit(c - '1'));
-  return axes;
-}
-
-Mat3 euler_to_rotation(const std::string& seq, const Vec3& a) {
-  Mat3 R = Mat3::Identity();
-  for (int k = 0; k < 3; ++k) R = R * Eigen::AngleAxisd(a(k), Vec3::Unit(seq[k] - '1')).toRotationMatrix();
-  return R;
-}
-
-Vec3 rotation_to_euler(const std::string& seq, const Mat3& R) {
-  const int i = seq[0] - '1', j = seq[1] - '1';
-  const int k = 3 - i - j;  // the third axis (Tait-Bryan) or the one not used (proper Euler)
-  const double s = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;  // parity of (i, j, k)
-  Vec3 a;
-  if (seq[2] != seq[0]) {  // Tait-Bryan, R = R_i(a) R_j(b) R_k(c)
-    a(1) = std::asin(std::clamp(s * R(i, k), -1.0, 1.0));
-    a(0) = std::atan2(-s * R(j, k), R(k, k));
-    a(2) = std::atan2(-s * R(i, j), R(i, i));
-  } else {  // proper Euler, R = R_i(a) R_j(b) R_i(c)
-    a(1) = std::acos(std::clamp(R(i, i), -1.0, 1.0));
-    a(0) = std::atan2(R(j, i), -s * R(k, i));
-    a(2) = std::atan2(R(i, j), s * R(i, k));
-  }
-  return a;
-}
 
 // ------------------------------------------------------------------- the scene
 

@@ -80,13 +80,4 @@ void check_scene_limits(const Scene& scene);
 /// joint or load prefixed by "SCENE:LINE: ".
 System build_scene_system(const Scene& scene);
 
-/// Rotation axes l_1..l_3 of an Euler sequence "123", "321", "313" (digits
-/// 1..3 = body x, y, z; no two neighbours equal); throws InputError.
-std::vector<Vec3> euler_sequence_axes(const std::string& sequence, const std::string& where);
-/// R = R(l_1, a_1) R(l_2, a_2) R(l_3, a_3) (intrinsic), angles in radians.
-Mat3 euler_to_rotation(const std::string& sequence, const Vec3& angles);
-/// The inverse of euler_to_rotation: angles in radians, the middle one in
-/// [-pi/2, pi/2] (Tait-Bryan, e.g. "123") or [0, pi] (proper Euler, e.g. "313").
-Vec3 rotation_to_euler(const std::string& sequence, const Mat3& R);
-
 }  // namespace fmbd::multibody

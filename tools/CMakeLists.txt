@@ -1,12 +1,13 @@
 # Command-line programs. Each tools/<name>.cpp with a main() becomes a program;
 # the ones listed here link the engine as well (genmodes for augmentation from
 # a scene), the rest only the FE and modal libraries.
-set(FMBD_ENGINE_TOOLS first_order_study genmodes mbrun mbsweep srms_compare stiff_report)
+set(FMBD_ENGINE_TOOLS first_order_study genmodes mbrun mbsweep srms_compare)
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE fmbd_modes CLI11::CLI11 nlohmann_json::nlohmann_json)
+  fmbd_include_view(${name} PRIVATE tools)
   target_compile_definitions(${name} PRIVATE FMBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(name IN_LIST FMBD_ENGINE_TOOLS)
     if(NOT TARGET fmbd_multibody)

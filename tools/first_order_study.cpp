@@ -26,10 +26,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/mode_cut.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
+#include "multibody/scene_overrides.hpp"
 #include "tools/cli_parse.hpp"
 #include "tools/report_files.hpp"
 
@@ -86,30 +87,22 @@ void extract(const mb::Scene& sc, const mb::RunReport& rep, Run& r);
 
 Run run(const std::string& path, const std::string& modal_dir, mb::TermChoice first_order, const Options& o) {
   mb::Scene sc = mb::read_scene(path, modal_dir);
-  if (o.t_end > 0) sc.t_end = o.t_end;
-  if (o.interval > 0) sc.output.interval = o.interval;
-  if (o.rtol > 0) sc.integrator.rtol = o.rtol;
-  if (o.atol > 0) sc.integrator.atol = o.atol;
-  sc.integrator.rtol *= o.tolerance_factor;
-  sc.integrator.atol *= o.tolerance_factor;
-  sc.spec.first_order = first_order;
-  sc.spec.geometric_stiffness = o.stiffening;
+  mb::SceneOverrides ov;
+  if (o.t_end > 0) ov.t_end = o.t_end;
+  if (o.interval > 0) ov.output_interval = o.interval;
+  if (o.rtol > 0) ov.rtol = o.rtol;
+  if (o.atol > 0) ov.atol = o.atol;
+  ov.tolerance_scale = o.tolerance_factor;
+  ov.first_order = first_order;  // the system-wide choices rule
+  ov.geometric_stiffness = o.stiffening;
+  // Whole degenerate multiplets only (modes/mode_cut.hpp); notes go to stderr.
+  if (o.cut_hz > 0) ov.cut_all = fmbd::modes::CutRequest::cutoff(o.cut_hz);
+  const size_t notes = sc.notes.size();
+  mb::apply_overrides(sc, ov);
+  for (size_t i = notes; i < sc.notes.size(); ++i) std::cerr << "first_order_study: " << sc.notes[i] << "\n";
   Run r;
-  for (auto& b : sc.spec.bodies) {
-    b.first_order.reset();  // the system-wide choices rule
-    b.geometric_stiffness.reset();
-    if (b.source == "rigid") continue;
-    if (o.cut_hz > 0) {
-      // Whole degenerate multiplets only (modes/mode_cut.hpp); the note goes to stderr.
-      const fmbd::modes::ModeCut cut =
-          fmbd::modes::cut_modes(b.data->frequency_hz, fmbd::modes::CutRequest::cutoff(o.cut_hz));
-      if (!cut.note.empty()) std::cerr << "first_order_study: body " << b.name << ": " << cut.note << "\n";
-      const int k = cut.kept;
-      b.modes_kept = k;
-      if (b.damping_ratio) b.damping_ratio = b.damping_ratio->head(k).eval();
-    }
-    r.modes[b.name] = b.modes_kept < 0 ? b.data->num_modes() : b.modes_kept;
-  }
+  for (const auto& b : sc.spec.bodies)
+    if (b.source != "rigid") r.modes[b.name] = b.modes_kept < 0 ? b.data->num_modes() : b.modes_kept;
   const mb::System sys = mb::build_scene_system(sc);
   const mb::RunReport rep = mb::run_scene(sys, sc, [&](double t, double te) {
     std::cerr << "first_order_study:   t = " << t << " / " << te << "\n";

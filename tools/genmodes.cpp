@@ -11,7 +11,7 @@
 #include "core/files.hpp"
 #include "fem/assembly.hpp"
 #include "tools/cli_parse.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
 #include "modes/component_spec.hpp"

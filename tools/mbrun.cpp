@@ -17,9 +17,10 @@
 #include "tools/cli_parse.hpp"
 #include "core/files.hpp"
 #include "core/validate.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
+#include "multibody/scene_overrides.hpp"
 
 namespace mb = fmbd::multibody;
 
@@ -34,29 +35,28 @@ int main(int argc, char** argv) {
   app.add_flag("-l,--linearize", linearize, "linearise at the initial state instead of running");
   app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
   app.add_flag("-c,--csv", csv, "also write the time histories as CSV (<output>.csv)");
-  app.add_option("-t,--t-end", t_end, "end time (overrides the scene's t_end)");
+  app.add_option("-t,--t-end", t_end, "end time (overrides the scene's t_end)")->check(CLI::PositiveNumber);
   app.add_option("-i,--integrator", integrator, "cvode-bdf, arkode-erk, fixed-erk, fixed-dirk or generalized-alpha");
   app.add_option("--jacobian", jacobian, "Newton Jacobian of the implicit methods: modal or difference-quotient");
-  app.add_option("--rtol", rtol, "relative tolerance");
-  app.add_option("--atol", atol, "absolute tolerance");
-  app.add_option("--max-steps", max_steps, "most integrator steps");
+  app.add_option("--rtol", rtol, "relative tolerance, in (0, 0.5]")->check(CLI::Range(1e-300, 0.5));
+  app.add_option("--atol", atol, "absolute tolerance")->check(CLI::PositiveNumber);
+  app.add_option("--max-steps", max_steps, "most integrator steps")
+      ->check(CLI::Range(1.0, fmbd::core::kMaxSteps.value()));
   app.add_option("-m,--modal-dir", modal_dir, "folder of the scene's modal files (default: the scene's folder)");
   app.add_flag("-q,--quiet", quiet, "no options or progress lines");
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "mbrun")) return *status;
 
   try {
     mb::Scene scene = mb::read_scene(scene_path, modal_dir);
-    if (t_end) scene.t_end = fmbd::core::require_positive(*t_end, "--t-end");
-    if (!integrator.empty()) scene.integrator.method = mb::method_from_name(integrator);
-    if (!jacobian.empty()) scene.integrator.jacobian = mb::jacobian_from_name(jacobian);
-    if (rtol)
-      scene.integrator.rtol = fmbd::core::require_in_range(*rtol, 0, 0.5, "--rtol", "a relative tolerance in (0, 0.5]");
-    if (rtol && !(*rtol > 0)) throw fmbd::InputError(fmbd::msg("--rtol: expected a positive number, found ", *rtol));
-    if (atol) scene.integrator.atol = fmbd::core::require_positive(*atol, "--atol");
-    if (max_steps)
-      scene.integrator.max_steps = fmbd::core::require_count(
-          *max_steps, 1, static_cast<long>(fmbd::core::kMaxSteps.value()), "--max-steps");
-    fmbd::multibody::check_scene_limits(scene);
+    mb::SceneOverrides o;
+    o.t_end = t_end;
+    if (!integrator.empty()) o.method = mb::method_from_name(integrator);
+    if (!jacobian.empty()) o.jacobian = mb::jacobian_from_name(jacobian);
+    o.rtol = rtol;
+    o.atol = atol;
+    if (max_steps) o.max_steps = static_cast<long>(*max_steps);
+    o.modal_dir = modal_dir;
+    mb::apply_overrides(scene, o);
     if (out_path.empty()) out_path = std::filesystem::path(scene_path).stem().string() + ".h5";
     const std::string csv_path = std::filesystem::path(out_path).replace_extension(".csv").string();
     // Outputs checked before any work: not a folder, never an input (the scene

@@ -68,9 +68,11 @@
 #include "tools/cli_parse.hpp"
 #include "core/files.hpp"
 #include "core/validate.hpp"
-#include "fem/check.hpp"
+#include "core/yaml_fields.hpp"
+#include "core/errors.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
+#include "multibody/scene_overrides.hpp"
 
 namespace mb = fmbd::multibody;
 namespace fs = std::filesystem;
@@ -86,43 +88,10 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 // ------------------------------------------------------------ sweep file
 
 // Messages "SWEEP:LINE: field: what".
-struct Where {
-  std::string file;
-  std::string at(const YAML::Node& n) const { return msg(file, ":", n.Mark().line + 1, ": "); }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const { throw InputError(at(n) + what); }
-  void only(const YAML::Node& n, const std::string& what, std::initializer_list<const char*> allowed) const {
-    if (!n.IsMap()) fail(n, what + ": expected a map of fields");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; }) == allowed.end()) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(kv.first, msg(what, ": unknown field '", k, "' (expected one of ", list, ")"));
-      }
-    }
-  }
-  double number(const YAML::Node& n, const std::string& what) const {
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, what + ": expected a number");
-    }
-  }
-  double positive(const YAML::Node& n, const std::string& what) const {
-    const double v = number(n, what);
-    if (!(v > 0)) fail(n, msg(what, ": expected a positive number, found ", v));
-    return v;
-  }
-  // A scalar or a list of scalars, as strings (the caller converts).
-  std::vector<YAML::Node> list(const YAML::Node& n, const std::string& what) const {
-    std::vector<YAML::Node> out;
-    if (n.IsScalar()) out.push_back(n);
-    else if (n.IsSequence()) for (const auto& e : n) out.push_back(e);
-    else fail(n, what + ": expected a value or a list of values");
-    if (out.empty()) fail(n, what + ": the list is empty");
-    return out;
-  }
-};
+using Where = fmbd::core::YamlFields;
+
+// A variant's changes to the scene's bodies (the scene layer's overrides).
+using BodyChanges = std::map<std::string, mb::BodyOverride>;
 
 // The method's name, with rho_inf for generalized-alpha: runs that differ in it
 // are different methods in the tables and the plot.
@@ -144,7 +113,7 @@ struct Variant {
   std::string name;        // as in the file
   std::string label;       // name plus the swept values
   std::string scene_path;  // resolved
-  YAML::Node bodies;       // map body -> fields to set (clone)
+  BodyChanges bodies;      // the variant's body fields
   std::optional<int> modes;
   std::string first_order, second_order;  // "" = as the scene says
   int index = 0;           // order listed
@@ -160,7 +129,8 @@ struct Sweep {
   std::vector<Variant> variants;
   // reference
   std::string ref_scene_path;  // "" = none named
-  YAML::Node ref_bodies;
+  BodyChanges ref_bodies;
+  std::string ref_bodies_text;  // as written, for the report
   std::optional<IntegratorSetting> ref_integrator;
   std::vector<std::string> ref_signals;  // the signals' names in the reference (a truth model's bodies); "" = same
 };
@@ -195,7 +165,7 @@ std::vector<IntegratorSetting> parse_integrator(const Where& w, const YAML::Node
   if (n["rho_inf"]) {
     if (!galpha) w.fail(n["rho_inf"], what + ": rho_inf is for generalized-alpha only");
     rhos.clear();
-    for (const auto& r : w.list(n["rho_inf"], what + ".rho_inf")) {
+    for (const auto& r : w.scalars(n["rho_inf"], what + ".rho_inf")) {
       const double v = w.number(r, what + ".rho_inf");
       if (!(v >= 0 && v <= 1)) w.fail(r, msg(what, ".rho_inf: expected a number in [0, 1], found ", v));
       rhos.push_back(v);
@@ -206,7 +176,7 @@ std::vector<IntegratorSetting> parse_integrator(const Where& w, const YAML::Node
     if (!n["step"]) w.fail(n, what + ": a fixed-step method needs 'step' (a value or a list)");
     if (n["rtol"]) w.fail(n["rtol"], what + ": rtol has no meaning for a fixed-step method; give 'step'");
     for (double rho : rhos)
-      for (const auto& s : w.list(n["step"], what + ".step")) {
+      for (const auto& s : w.scalars(n["step"], what + ".step")) {
         IntegratorSetting is{o, true, 0};
         is.opt.rho_inf = rho;
         is.opt.step = w.positive(s, what + ".step");
@@ -217,10 +187,10 @@ std::vector<IntegratorSetting> parse_integrator(const Where& w, const YAML::Node
   }
   if (n["step"]) w.fail(n["step"], what + ": an adaptive method takes 'rtol' (and 'atol'), not 'step'");
   if (!n["rtol"]) w.fail(n, what + ": an adaptive method needs 'rtol' (a value or a list)");
-  const auto rtols = w.list(n["rtol"], what + ".rtol");
+  const auto rtols = w.scalars(n["rtol"], what + ".rtol");
   std::vector<YAML::Node> atols;
   if (n["atol"]) {
-    atols = w.list(n["atol"], what + ".atol");
+    atols = w.scalars(n["atol"], what + ".atol");
     if (atols.size() != 1 && atols.size() != rtols.size())
       w.fail(n["atol"], msg(what, ".atol: expected one value or ", rtols.size(), " (one per rtol), found ", atols.size()));
   }
@@ -236,11 +206,35 @@ std::vector<IntegratorSetting> parse_integrator(const Where& w, const YAML::Node
   return out;
 }
 
-void check_bodies(const Where& w, const YAML::Node& n, const std::string& what) {
+mb::TermChoice term_choice(const std::string& t) {
+  return t == "on" ? mb::TermChoice::On : t == "off" ? mb::TermChoice::Off : mb::TermChoice::Auto;
+}
+
+// {BODY: {modal_file, modes | cutoff_hz, first_order, second_order, geometric_stiffness}}:
+// the body fields a variant may change, checked as the scene's own.
+BodyChanges body_changes(const Where& w, const YAML::Node& n, const std::string& what) {
   if (!n.IsMap()) w.fail(n, what + ": expected a map {BODY: {field: value, ...}}");
-  for (const auto& kv : n)
-    if (!kv.second.IsMap())
-      w.fail(kv.second, msg(what, ".", kv.first.as<std::string>(), ": expected a map of scene body fields"));
+  BodyChanges out;
+  for (const auto& kv : n) {
+    const std::string name = w.key(kv.first, what);
+    const std::string wb = what + "." + name;
+    const YAML::Node f = kv.second;
+    w.only(f, wb, {"modal_file", "modes", "cutoff_hz", "first_order", "second_order", "geometric_stiffness"});
+    mb::BodyOverride& b = out[name];
+    if (f["modal_file"]) b.modal_file = w.text(f["modal_file"], wb + ".modal_file");
+    if (f["modes"] && f["cutoff_hz"]) w.fail(f, wb + ": give either 'modes' or 'cutoff_hz', not both");
+    if (f["modes"]) {
+      const long k = w.integer(f["modes"], wb + ".modes");
+      if (k < 0 || k > 1000000) w.fail(f["modes"], msg(wb, ".modes: expected a count in [0, 1e6], found ", k));
+      b.cut = fmbd::modes::CutRequest::modes(static_cast<int>(k));
+    }
+    if (f["cutoff_hz"]) b.cut = fmbd::modes::CutRequest::cutoff(w.positive(f["cutoff_hz"], wb + ".cutoff_hz"));
+    if (f["first_order"]) b.first_order = term_choice(term_text(w, f["first_order"], wb + ".first_order"));
+    if (f["second_order"]) b.second_order = term_choice(term_text(w, f["second_order"], wb + ".second_order"));
+    if (f["geometric_stiffness"])
+      b.geometric_stiffness = term_choice(term_text(w, f["geometric_stiffness"], wb + ".geometric_stiffness"));
+  }
+  return out;
 }
 
 Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
@@ -272,7 +266,7 @@ Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
     if (!(s.window->second > s.window->first)) w.fail(n, "window: expected t_start < t_end");
   }
   if (!root["signals"]) w.fail(root, "missing field 'signals' (output datasets to compare, e.g. [pin.q])");
-  for (const auto& e : w.list(root["signals"], "signals")) s.signals.push_back(e.as<std::string>());
+  for (const auto& e : w.scalars(root["signals"], "signals")) s.signals.push_back(e.as<std::string>());
   if (!root["integrators"] || !root["integrators"].IsSequence() || root["integrators"].size() == 0)
     w.fail(root, "integrators: expected a list of {method, rtol | step, ...}");
   int k = 0;
@@ -300,14 +294,13 @@ Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
           w.fail(n["name"], msg(what, ": name: variant '", v.name, "' is named twice (expected a new name; the ",
                                 "rows and the plot tell variants apart by name)"));
       v.scene_path = n["scene"] ? resolve(s.dir, n["scene"].as<std::string>()) : s.scene_path;
-      v.bodies = n["bodies"] ? YAML::Clone(n["bodies"]) : YAML::Node(YAML::NodeType::Map);
-      if (n["bodies"]) check_bodies(w, v.bodies, what + ".bodies");
+      if (n["bodies"]) v.bodies = body_changes(w, n["bodies"], what + ".bodies");
       if ((n["modes"] || n["first_order"] || n["second_order"]) && v.bodies.size() == 0)
         w.fail(n, what + ": modes / first_order / second_order apply to the bodies in 'bodies'; name them there");
       std::vector<std::optional<int>> modes = {std::nullopt};
       if (n["modes"]) {
         modes.clear();
-        for (const auto& m : w.list(n["modes"], what + ".modes")) {
+        for (const auto& m : w.scalars(n["modes"], what + ".modes")) {
           const double x = w.number(m, what + ".modes");
           if (x < 0 || x != std::floor(x)) w.fail(m, msg(what, ".modes: expected counts >= 0, found ", x));
           modes.push_back(static_cast<int>(x));
@@ -316,17 +309,16 @@ Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
       std::vector<std::string> fo = {""}, so = {""};
       if (n["first_order"]) {
         fo.clear();
-        for (const auto& t : w.list(n["first_order"], what + ".first_order")) fo.push_back(term_text(w, t, what + ".first_order"));
+        for (const auto& t : w.scalars(n["first_order"], what + ".first_order")) fo.push_back(term_text(w, t, what + ".first_order"));
       }
       if (n["second_order"]) {
         so.clear();
-        for (const auto& t : w.list(n["second_order"], what + ".second_order")) so.push_back(term_text(w, t, what + ".second_order"));
+        for (const auto& t : w.scalars(n["second_order"], what + ".second_order")) so.push_back(term_text(w, t, what + ".second_order"));
       }
       for (const auto& m : modes)
         for (const auto& f : fo)
           for (const auto& g : so) {
             Variant x = v;
-            x.bodies = YAML::Clone(v.bodies);
             x.modes = m;
             x.first_order = f;
             x.second_order = g;
@@ -350,8 +342,8 @@ Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
     }
     if (r["scene"]) s.ref_scene_path = resolve(s.dir, r["scene"].as<std::string>());
     if (r["bodies"]) {
-      s.ref_bodies = YAML::Clone(r["bodies"]);
-      check_bodies(w, s.ref_bodies, "reference.bodies");
+      s.ref_bodies = body_changes(w, r["bodies"], "reference.bodies");
+      s.ref_bodies_text = YAML::Dump(r["bodies"]);
       if (s.ref_scene_path.empty()) s.ref_scene_path = s.scene_path;
     }
     if (r["integrator"]) {
@@ -365,53 +357,28 @@ Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
 
 // ------------------------------------------------------------ the scene of a variant
 
-// The scene file with the variant's body fields set, parsed by the scene layer
-// (so every check and default of a scene applies to the variant too).
-mb::Scene variant_scene(const Sweep& sw, const std::string& scene_path, const YAML::Node& bodies,
+// The scene with the variant's changes applied by the scene layer
+// (multibody/scene_overrides.hpp: every check of the scene's own fields applies).
+mb::Scene variant_scene(const Sweep& sw, const std::string& scene_path, const BodyChanges& bodies,
                         const std::optional<int>& modes, const std::string& fo, const std::string& so,
                         const std::string& label, const std::string& modal_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(scene_path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(msg("scene ", scene_path, ": cannot be read: ", e.what()));
+  mb::SceneOverrides o;
+  o.modal_dir = modal_dir;
+  o.bodies = bodies;
+  for (auto& [name, b] : o.bodies) {
+    if (modes) b.cut = fmbd::modes::CutRequest::modes(*modes);
+    if (!fo.empty()) b.first_order = term_choice(fo);
+    if (!so.empty()) b.second_order = term_choice(so);
   }
-  if (bodies && bodies.size() > 0) {
-    YAML::Node list = root["bodies"];
-    for (const auto& kv : bodies) {
-      const std::string name = kv.first.as<std::string>();
-      long at = -1;
-      for (size_t i = 0; list.IsSequence() && i < list.size(); ++i)
-        if (list[i]["name"] && list[i]["name"].as<std::string>() == name) at = static_cast<long>(i);
-      if (at < 0) throw InputError(msg(sw.path, ": variant '", label, "': scene ", scene_path, " has no body '", name, "'"));
-      YAML::Node body = list[at];
-      for (const auto& f : kv.second) body[f.first.as<std::string>()] = YAML::Clone(f.second);
-      if (modes) {
-        body["modes"] = *modes;
-        if (body["cutoff_hz"]) body.remove("cutoff_hz");
-      }
-      if (!fo.empty()) body["first_order"] = fo;
-      if (!so.empty()) body["second_order"] = so;
-    }
-  }
-  YAML::Emitter out;
-  out << root;
-  const std::string d = fs::path(scene_path).parent_path().string();
-  const std::string base = !modal_dir.empty() ? modal_dir : d.empty() ? "." : d;
-  mb::Scene sc;
+  o.t_end = sw.t_end;
+  o.output_interval = sw.interval;
   try {
-    sc = mb::parse_scene(out.c_str(), scene_path + " (variant '" + label + "')", base);
+    mb::Scene sc = mb::read_scene(scene_path, modal_dir);
+    mb::apply_overrides(sc, o);
+    return sc;
   } catch (const InputError& e) {
     throw InputError(msg(sw.path, ": variant '", label, "': ", e.what()));
   }
-  if (sw.t_end) sc.t_end = *sw.t_end;
-  if (sw.interval) sc.output.interval = *sw.interval;
-  try {
-    mb::check_scene_limits(sc);
-  } catch (const InputError& e) {
-    throw InputError(msg(sw.path, ": t_end / interval: ", e.what()));
-  }
-  return sc;
 }
 
 int total_modes(const mb::System& sys) {
@@ -573,22 +540,6 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-void write_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = msg(path, ".tmp-", ::getpid());
-  {
-    std::ofstream f(tmp);
-    if (!f) throw InputError(msg("output ", path, ": cannot be written (", tmp, ")"));
-    f << text;
-    if (!f.flush()) throw InputError(msg("output ", path, ": write failed"));
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(msg("output ", path, ": cannot be renamed from ", tmp));
-  }
-}
-
 std::string csv_text(const std::vector<Row>& rows, const std::vector<std::string>& signals) {
   std::ostringstream os;
   os << std::setprecision(10);
@@ -747,12 +698,14 @@ int main(int argc, char** argv) {
     std::optional<mb::System> ref_sys;
     if (!truth.empty()) {
       ref_scene = mb::read_scene(truth, modal_dir);
-      if (sw.t_end) ref_scene.t_end = *sw.t_end;
-      if (sw.interval) ref_scene.output.interval = *sw.interval;
+      mb::SceneOverrides o;
+      o.t_end = sw.t_end;
+      o.output_interval = sw.interval;
+      mb::apply_overrides(ref_scene, o);
       ref_text = "truth scene " + truth;
     } else if (!sw.ref_scene_path.empty()) {
       ref_scene = variant_scene(sw, sw.ref_scene_path, sw.ref_bodies, std::nullopt, "", "", "reference", modal_dir);
-      ref_text = "truth model " + sw.ref_scene_path + (sw.ref_bodies ? " with " + YAML::Dump(sw.ref_bodies) : "");
+      ref_text = "truth model " + sw.ref_scene_path + (sw.ref_bodies.empty() ? "" : " with " + sw.ref_bodies_text);
       for (char& c : ref_text)
         if (c == '\n') c = ' ';
     } else {
@@ -809,8 +762,8 @@ int main(int argc, char** argv) {
     }
 
     const std::string csv = prefix + ".csv", md = prefix + ".md", png = prefix + ".png";
-    write_atomic(csv, csv_text(rows, sw.signals));
-    write_atomic(md, markdown_text(sw, rows, ref_text, options));
+    fmbd::core::write_text_file(csv, csv_text(rows, sw.signals));
+    fmbd::core::write_text_file(md, markdown_text(sw, rows, ref_text, options));
     std::cout << "mbsweep: " << rows.size() << " runs; written: " << csv << ", " << md;
     if (!no_plot) {
       const std::string cmd = msg("'", python, "' '", plot_script, "' '", csv, "' '", png, "' --title '",

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/files.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 namespace fmbd::tools {
 

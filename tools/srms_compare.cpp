@@ -45,11 +45,12 @@
 
 #include "tools/cli_parse.hpp"
 #include "tools/report_files.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "modes/mode_cut.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"
+#include "multibody/scene_overrides.hpp"
 
 namespace mb = fmbd::multibody;
 namespace fs = std::filesystem;
@@ -108,34 +109,26 @@ Signals run(const std::string& scene_path, const std::string& modal_dir, double 
             const Tolerances& tol, const std::string& wbody, const std::string& ebody, const std::string& sbody,
             bool per_cut = false) {
   mb::Scene sc = mb::read_scene(scene_path, modal_dir);
-  sc.t_end = t_end;
-  if (tol.rtol > 0) sc.integrator.rtol = tol.rtol;
-  if (tol.atol > 0) sc.integrator.atol = tol.atol;
-  if (!tol.jacobian.empty()) sc.integrator.jacobian = mb::jacobian_from_name(tol.jacobian);
+  mb::SceneOverrides o;
+  o.t_end = t_end;
+  if (tol.rtol > 0) o.rtol = tol.rtol;
+  if (tol.atol > 0) o.atol = tol.atol;
+  if (!tol.jacobian.empty()) o.jacobian = mb::jacobian_from_name(tol.jacobian);
+  for (const auto& b : sc.spec.bodies) {
+    if (b.source == "rigid" || !per_cut) continue;
+    // Craig-Bampton and residual-flexibility sets are cut when generated (the
+    // static shapes lie above any cut): the set generated at this cut, all of it.
+    o.bodies[b.name].modal_file = std::filesystem::absolute(per_cut_file(b.source, cut_hz)).string();
+  }
+  // Otherwise whole degenerate multiplets only (modes/mode_cut.hpp); notes go to stderr.
+  if (!per_cut && cut_hz > 0) o.cut_all = fmbd::modes::CutRequest::cutoff(cut_hz);
+  const size_t notes = sc.notes.size();
+  mb::apply_overrides(sc, o);
+  for (size_t i = notes; i < sc.notes.size(); ++i) std::cerr << "srms_compare: " << sc.notes[i] << "\n";
   Signals s;
   s.jacobian = mb::jacobian_name(sc.integrator.jacobian);
-  for (auto& b : sc.spec.bodies) {
-    if (b.data->num_modes() == 0 && b.source == "rigid") continue;
-    if (per_cut) {
-      // Craig-Bampton and residual-flexibility sets are cut when generated (the
-      // static shapes lie above any cut): the set generated at this cut, all of it.
-      const std::string file = per_cut_file(b.source, cut_hz);
-      b.data = std::make_shared<const fmbd::modes::ModalData>(fmbd::modes::read_modal_file(file));
-      b.source = file;
-      b.modes_kept = -1;
-      if (b.damping_ratio)
-        b.damping_ratio = Eigen::VectorXd::Constant(b.data->num_modes(), b.damping_ratio->size() ? (*b.damping_ratio)(0) : 0.0);
-    } else if (cut_hz > 0) {
-      // Whole degenerate multiplets only (modes/mode_cut.hpp); the note goes to stderr.
-      const fmbd::modes::ModeCut cut =
-          fmbd::modes::cut_modes(b.data->frequency_hz, fmbd::modes::CutRequest::cutoff(cut_hz));
-      if (!cut.note.empty()) std::cerr << "srms_compare: body " << b.name << ": " << cut.note << "\n";
-      const int k = cut.kept;
-      b.modes_kept = k;
-      if (b.damping_ratio) b.damping_ratio = b.damping_ratio->head(k).eval();
-    }
-    s.modes[b.name] = b.modes_kept < 0 ? b.data->num_modes() : b.modes_kept;
-  }
+  for (const auto& b : sc.spec.bodies)
+    if (b.source != "rigid") s.modes[b.name] = b.modes_kept < 0 ? b.data->num_modes() : b.modes_kept;
   const mb::System sys = mb::build_scene_system(sc);
   const auto t0 = std::chrono::steady_clock::now();
   const mb::RunReport rep = mb::run_scene(sys, sc);

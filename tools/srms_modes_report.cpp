@@ -23,7 +23,7 @@
 #include <sstream>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
 #include "modes/component_spec.hpp"

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "fem/beam_element.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/model.hpp"
 
 namespace fmbd::fem {

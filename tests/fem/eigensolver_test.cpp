@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 namespace fmbd::fem {
 namespace {

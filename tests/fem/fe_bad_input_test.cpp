@@ -16,7 +16,7 @@
 #include <string>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
 #include "fem/mesh.hpp"

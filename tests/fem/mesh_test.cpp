@@ -14,7 +14,7 @@
 #include <algorithm>
 #include <unistd.h>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
 

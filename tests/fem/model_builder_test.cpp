@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/model_builder.hpp"
 
 namespace fmbd::fem {

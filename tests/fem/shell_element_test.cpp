@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/shell_element.hpp"
 #include "tests/fem/shell_patch.hpp"
 #include "tests/fem/shell_test_meshes.hpp"

@@ -16,7 +16,7 @@
 #include <numbers>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
 #include "fem/geometric_stiffness.hpp"

@@ -17,7 +17,7 @@
 #include <numbers>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/constraints.hpp"
 #include "fem/pressure_load.hpp"
 #include "fem/shell_element.hpp"

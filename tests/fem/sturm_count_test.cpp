@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
 #include "fem/model.hpp"

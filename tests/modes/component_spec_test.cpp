@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
 #include "modes/component_spec.hpp"

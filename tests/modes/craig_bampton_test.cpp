@@ -22,7 +22,7 @@
 
 #include "component_modes.hpp"
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/mode_set.hpp"
 
 namespace fmbd::modes {

@@ -27,8 +27,8 @@
 #include <string>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
-#include "modes/hdf5_io.hpp"
+#include "core/errors.hpp"
+#include "core/hdf5_io.hpp"
 #include "modes/mode_set.hpp"
 #include "uniform_beam.hpp"
 

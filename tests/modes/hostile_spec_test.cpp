@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/component_spec.hpp"
 
 namespace fmbd::modes {

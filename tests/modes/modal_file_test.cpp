@@ -16,7 +16,7 @@
 #include <optional>
 #include <sstream>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 namespace fmbd::modes {
 namespace {

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <functional>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 
 namespace fmbd::modes {

@@ -7,7 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 namespace fmbd::modes {
 namespace {

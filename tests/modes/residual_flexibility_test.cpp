@@ -20,7 +20,7 @@
 
 #include "component_modes.hpp"
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/constraints.hpp"
 #include "modes/mode_set.hpp"
 

@@ -18,7 +18,7 @@
 #include <unistd.h>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
 #include "modes/component_spec.hpp"

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "beam_stiffening.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/hinge_kinematics.hpp"
 #include "multibody/kinematics.hpp"

@@ -14,7 +14,7 @@
 #include <fstream>
 
 #include "beam_modes.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "multibody/integrate.hpp"
 #include "multibody/run.hpp"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "beam_modes.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/integrate.hpp"
 #include "multibody/system.hpp"

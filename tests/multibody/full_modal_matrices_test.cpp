@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/mode_set.hpp"
 #include "multibody/linearize.hpp"
 #include "multibody/system.hpp"

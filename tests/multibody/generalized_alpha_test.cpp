@@ -21,7 +21,7 @@
 #include <cmath>
 
 #include "beam_modes.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/energy.hpp"
 #include "multibody/integrate.hpp"

@@ -11,7 +11,7 @@
 
 #include "beam_stiffening.hpp"
 #include "stiff_cases.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "multibody/energy.hpp"
 #include "multibody/integrate.hpp"
 #include "multibody/kinematics.hpp"

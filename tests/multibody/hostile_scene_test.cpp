@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "multibody/linearize.hpp"
 #include "multibody/scene.hpp"

@@ -10,7 +10,7 @@
 #include <limits>
 #include <random>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/integrate.hpp"
 #include "multibody/rhs_jacobian.hpp"

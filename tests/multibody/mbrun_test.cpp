@@ -16,7 +16,7 @@
 #include <sstream>
 
 #include "beam_modes.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "multibody/run.hpp"
 #include "multibody/scene.hpp"

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/model.hpp"
 #include "multibody/outboard_inertia.hpp"
 

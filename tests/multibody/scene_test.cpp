@@ -11,7 +11,8 @@
 #include <functional>
 
 #include "beam_modes.hpp"
-#include "fem/check.hpp"
+#include "core/so3.hpp"
+#include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "multibody/profiles.hpp"
 #include "multibody/scene.hpp"
@@ -180,18 +181,18 @@ TEST(Profiles, BadParameters) {
 TEST(Euler, RoundTrip) {
   const Eigen::Vector3d a(0.3, -0.7, 1.9);
   for (std::string seq : {"123", "321", "231", "312", "132", "213"}) {
-    const Eigen::Matrix3d R = mb::euler_to_rotation(seq, a);
-    EXPECT_LT((mb::rotation_to_euler(seq, R) - a).norm(), kRoundTripTolerance) << seq;
+    const Eigen::Matrix3d R = fmbd::core::euler_to_rotation(seq, a);
+    EXPECT_LT((fmbd::core::rotation_to_euler(seq, R) - a).norm(), kRoundTripTolerance) << seq;
   }
   const Eigen::Vector3d b(0.3, 0.7, -1.9);  // proper Euler: middle angle in [0, pi]
   for (std::string seq : {"313", "121", "232", "131", "212", "323"}) {
-    const Eigen::Matrix3d R = mb::euler_to_rotation(seq, b);
-    EXPECT_LT((mb::rotation_to_euler(seq, R) - b).norm(), kRoundTripTolerance) << seq;
+    const Eigen::Matrix3d R = fmbd::core::euler_to_rotation(seq, b);
+    EXPECT_LT((fmbd::core::rotation_to_euler(seq, R) - b).norm(), kRoundTripTolerance) << seq;
   }
   // "321": yaw about z first
-  const Eigen::Matrix3d Rz = mb::euler_to_rotation("321", Eigen::Vector3d(0.5, 0, 0));
+  const Eigen::Matrix3d Rz = fmbd::core::euler_to_rotation("321", Eigen::Vector3d(0.5, 0, 0));
   EXPECT_NEAR(Rz(1, 0), std::sin(0.5), kRoundTripTolerance);
-  EXPECT_THROW(mb::euler_sequence_axes("112", "x"), fmbd::InputError);
+  EXPECT_THROW(fmbd::core::euler_sequence_axes("112", "x"), fmbd::InputError);
 }
 
 // ------------------------------------------------------------- good scenes

@@ -1,7 +1,7 @@
 #pragma once
 // The stiff and extreme cases of issue 7 item 2, built from closed-form beam
 // modes (beam_modes.hpp): shared by the tests tests/multibody/stiff_*_test.cpp
-// and the report writer tools/stiff_report.cpp, so that both run the same models.
+// and the report writer tests/multibody/stiff_report.cpp, so that both run the same models.
 #include <cmath>
 #include <string>
 #include <vector>

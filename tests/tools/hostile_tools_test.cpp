@@ -19,7 +19,7 @@
 #include <sstream>
 #include <thread>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "multibody/output.hpp"
 

@@ -39,7 +39,7 @@
 #include <vector>
 
 #include "fem/assembly.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/cholmod_factor.hpp"
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"

@@ -21,6 +21,7 @@ foreach(src ${FUZZ_SOURCES})
                          ENVIRONMENT "FMBD_FUZZ_DATA=${PROJECT_SOURCE_DIR}/tests/fuzz")
   endif()
   target_link_libraries(${name} PRIVATE fmbd_multibody fmbd_modes)
+  fmbd_include_view(${name} PRIVATE tools)
   target_compile_definitions(${name} PRIVATE FMBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 

@@ -17,7 +17,7 @@
 #include <sstream>
 #include <vector>
 
-#include "modes/hdf5_io.hpp"
+#include "core/hdf5_io.hpp"
 #include "modes/modal_file.hpp"
 #include "tools/fuzz/fuzz_common.hpp"
 

@@ -1,10 +1,10 @@
-#include "modes/hdf5_io.hpp"
+#include "core/hdf5_io.hpp"
 
 #include <filesystem>
 #include <utility>
 
 #include "core/files.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 namespace fmbd::modes::h5 {
 

@@ -21,14 +21,14 @@
 #include "tools/report_files.hpp"
 #include "core/files.hpp"
 #include "core/validate.hpp"
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/energy.hpp"
 #include "multibody/integrate.hpp"
 #include "multibody/kinematics.hpp"
 #include "multibody/linearize.hpp"
 #include "multibody/run.hpp"
-#include "tests/multibody/stiff_cases.hpp"
+#include "stiff_cases.hpp"
 
 namespace mb = fmbd::multibody;
 namespace sc = stiffcases;
@@ -311,7 +311,7 @@ int main(int argc, char** argv) {
     std::cout << "stiff_report: output " << out << ", long-run periods " << periods << std::endl;
     const auto t0 = std::chrono::steady_clock::now();
     std::ostringstream os;
-    os << "# Stiff and extreme cases (issue 7 item 2)\n\nWritten by tools/stiff_report; the same cases are checked by "
+    os << "# Stiff and extreme cases (issue 7 item 2)\n\nWritten by stiff_report (tests/multibody/stiff_report.cpp); the same cases are checked by "
           "tests/multibody/stiff_*_test.cpp.\n\n";
     const std::vector<std::pair<const char*, std::function<void(std::ostream&)>>> parts = {
         {"cantilever modes", cantilever}, {"mass ratios", mass_ratio}, {"tube", tube},
