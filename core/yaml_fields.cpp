@@ -56,7 +56,13 @@ double YamlFields::positive(const YAML::Node& n, const std::string& what) const 
 }
 
 long YamlFields::integer(const YAML::Node& n, const std::string& what) const {
-  const double v = number(n, what);
+  double v = 0;
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "");
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(n, msg(what, ": expected an integer, found ", found(n)));
+  }
   if (v != std::floor(v)) fail(n, msg(what, ": expected an integer, found ", found(n)));
   if (std::abs(v) > 1e15) fail(n, msg(what, ": expected an integer of magnitude at most 1e15, found ", found(n)));
   return static_cast<long>(v);

@@ -19,6 +19,7 @@ if(TARGET fmbd_multibody)
   add_executable(stiff_report ${CMAKE_CURRENT_SOURCE_DIR}/multibody/stiff_report.cpp)
   target_link_libraries(stiff_report PRIVATE fmbd_multibody fmbd_modes CLI11::CLI11)
   fmbd_include_view(stiff_report PRIVATE tests tools)
+  target_compile_definitions(stiff_report PRIVATE FMBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 # The layering is enforced by the include views (CMakeLists.txt): a source that
 # sees what the engine sees cannot include fem/. Each probe is built only by its

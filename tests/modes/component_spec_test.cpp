@@ -206,10 +206,10 @@ TEST_F(ComponentSpecTest, MistypedFieldIsNamedWithItsLine) {
   std::string e = error(18, "    modes: four");
   EXPECT_THAT(e, HasSubstr("spec.yaml:18"));
   EXPECT_THAT(e, HasSubstr("modes"));
-  EXPECT_THAT(e, HasSubstr("expected an integer, got 'four'"));
+  EXPECT_THAT(e, HasSubstr("expected an integer, found 'four'"));
   e = error(7, "  unit: {E: stiff, nu: 0.3, density: 1.0}");
   EXPECT_THAT(e, HasSubstr("spec.yaml:7"));
-  EXPECT_THAT(e, HasSubstr("E: expected a number, got 'stiff'"));
+  EXPECT_THAT(e, HasSubstr("E: expected a number, found 'stiff'"));
   e = error(22, "      tip: {mass: 0.5, offset: [0.1, 0]}");
   EXPECT_THAT(e, HasSubstr("spec.yaml:22"));
   EXPECT_THAT(e, HasSubstr("expected 3 numbers"));

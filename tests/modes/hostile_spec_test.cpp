@@ -73,7 +73,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Edit{"duplicate_key", "E: 1.0e6,", "E: 5, E: 1.0e8,", ":6: duplicate key 'E'"},
         Edit{"body_escapes", "body: beam", "body: ../../escape", ":2: body: expected a name usable in a file name"},
-        Edit{"body_empty", "body: beam", "body: \"\"", "found '': it is empty"},
+        Edit{"body_empty", "body: beam", "body: \"\"", "body: expected a name, found ''"},
         Edit{"set_hidden", "name: pinned\n", "name: .hidden\n", "mode set.name: expected a name usable in a file name"},
         Edit{"units", "units: SI", "units: furlongs", ":3: units: expected one of SI, slug-ft-s"},
         Edit{"n_elements_zero", "mesh: beam.geo", "mesh: beam.geo\nmesh_options: {parameters: {n_elements: 0}}",
@@ -100,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
              "violate the triangle inequality"},
         Edit{"offset_nan", "tip: {mass: 0.5}", "tip: {mass: 0.5, offset: [.nan, 0, 0]}", "expected a finite number"},
         Edit{"list_as_key", "materials:\n", "materials:\n  [a, b]: {E: 1, nu: 0.3, density: 1}\n",
-             "materials: expected a name as key, got '[a, b]'"},
+             "materials: expected a name as key, found a list of 2"},
         Edit{"include_device", "body: beam", "include: /dev/zero\nbody: beam", "is not a regular file"},
         Edit{"cb_unknown_interface", "    modes: 4\n", "    modes: 4\n    craig_bampton: {elbow: all}\n", "craig_bampton: 'elbow' is not a declared interface (expected one of: root, tip)"},
         Edit{"cb_bad_dof", "    modes: 4\n", "    modes: 4\n    craig_bampton: {tip: [ux, wz]}\n", "craig_bampton.tip: expected DOF names ux, uy, uz, rx, ry, rz, found 'wz'"},

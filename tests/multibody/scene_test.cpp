@@ -382,7 +382,7 @@ TEST(SceneErrors, UnitsAndModes) {
   EXPECT_THAT(e2, HasSubstr("has only 3 modes"));
   std::string eta = kFlexible;
   eta.replace(eta.find("eta0: [0.1, 0]"), 14, "eta0: [0.1]");
-  EXPECT_THAT(scene_error(eta, dir), HasSubstr("expected 2 values, found 1"));
+  EXPECT_THAT(scene_error(eta, dir), HasSubstr("expected 2 numbers, found a list of 1"));
   std::string missing = kFlexible;
   missing.replace(missing.find("beam.h5"), 7, "nothere.h5");
   EXPECT_THAT(scene_error(missing, dir), HasSubstr("nothere.h5"));

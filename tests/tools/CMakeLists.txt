@@ -45,7 +45,7 @@ add_test(NAME genmodes.missing_spec
 add_test(NAME genmodes.unknown_field
          COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/bad_unknown_field.yaml|-o|${out}/unknown" -DEXPECT=nonzero
                  -DCLEAN=${out}/unknown -DNO_FILES=${out}/unknown
-                 "-DREGEX=bad_unknown_field\\.yaml:16: unknown field 'modez'"
+                 "-DREGEX=bad_unknown_field\\.yaml:16: mode set: unknown field 'modez'"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
 add_test(NAME genmodes.cutoff_keeps_no_mode
          COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/bad_cutoff.yaml|-o|${out}/cutoff" -DEXPECT=nonzero
