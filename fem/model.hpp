@@ -103,6 +103,15 @@ struct RigidLink {
   std::vector<int> dependents;
 };
 
+/// A single-point constraint of an imported deck (NASTRAN SPC/SPC1, an Abaqus
+/// node set clamped): the listed components of `node` are fixed along the
+/// node's displacement axes (NASTRAN GRID CD; model axes otherwise).
+struct NodeSpc {
+  int node = -1;
+  Mat3 axes = Mat3::Identity();  ///< columns: the node's displacement axes, in model axes
+  std::array<bool, 6> fixed{};   ///< components 1-6: translations then rotations along `axes`
+};
+
 struct Model {
   std::string source;                 ///< file or description, for messages
   std::vector<Vec3> nodes;            ///< undeformed node positions
@@ -113,6 +122,9 @@ struct Model {
   std::vector<PointMass> masses;
   std::vector<RigidLink> rigid_links;
   std::map<std::string, std::vector<int>> node_sets;  ///< named node sets (node indices)
+  /// Imported decks only: constraint sets a mode set may select by name
+  /// (field `spc`), e.g. "100" for NASTRAN SPC/SPC1 SID 100 (fem/fe_deck.hpp).
+  std::map<std::string, std::vector<NodeSpc>> spc_sets;
 
   int num_nodes() const { return static_cast<int>(nodes.size()); }
   int num_dofs() const { return kDofsPerNode * num_nodes(); }

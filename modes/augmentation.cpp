@@ -6,6 +6,7 @@
 #include "fem/constraints.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
+#include "modes/component_model.hpp"
 #include "modes/component_spec.hpp"
 #include "modes/mode_set.hpp"
 
@@ -58,8 +59,7 @@ RigidMass rigid_mass_of(const RigidSource& src, const std::string& interface_nam
   } pop;
 
   const ComponentSpec spec = read_component_spec(src.spec_path);
-  const fem::Mesh mesh = fem::read_mesh(spec.mesh_path, spec.mesh_options);
-  const fem::Model model = fem::build_model(mesh, spec.recipe);
+  const fem::Model model = build_component_model(spec);
   fem::SparseMatrix M = fem::assemble(model, spec.mass).M;
 
   RigidMass out;

@@ -359,6 +359,28 @@ AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::str
   return a;
 }
 
+// `mesh: FILE` or `mesh: {file: FILE, format: gmsh|nastran|abaqus}`; a deck's INCLUDEs become sources.
+void read_mesh_field(const Spec& s, const YAML::Node& n, const std::filesystem::path& dir, ComponentSpec& spec) {
+  std::string file, format;
+  if (n.IsMap()) {
+    s.only(n, "mesh", {"file", "format"});
+    file = s.text(s.need(n, "file", "mesh"), "mesh.file");
+    if (n["format"]) format = s.text(n["format"], "mesh.format");
+  } else {
+    file = s.text(n, "mesh");
+  }
+  spec.mesh_path = (dir / file).string();
+  try {
+    spec.mesh_format = fem::mesh_format(spec.mesh_path, format);
+    if (spec.mesh_format != fem::MeshFormat::Gmsh) {
+      const auto files = fem::fe_deck_files(spec.mesh_path, spec.mesh_format);
+      spec.sources.insert(spec.sources.end(), files.begin() + 1, files.end());
+    }
+  } catch (const InputError& e) {
+    s.fail(n, msg("mesh: ", e.what()));
+  }
+}
+
 // The text of a top-level `include: FILE` line, or empty.
 std::string include_line(const std::string& text) {
   static const std::regex re(R"(^include:[ \t]*["']?([^"'#\r\n]*?)["']?[ \t]*(#.*)?$)");
@@ -537,7 +559,12 @@ ComponentSpec read_component_spec(const std::string& path) {
     s.fail(root["units"], e.what());
   }
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  spec.mesh_path = (dir / s.text(s.need(root, "mesh", "the component spec"), "mesh")).string();
+  read_mesh_field(s, s.need(root, "mesh", "the component spec"), dir, spec);
+  const bool deck = spec.mesh_format != fem::MeshFormat::Gmsh;
+  for (const char* field : {"materials", "sets", "mesh_options", "node_sets"})
+    if (deck && root[field])
+      s.fail(root[field], msg(field, ": the deck ", spec.mesh_path, " defines the materials, sections and sets; ",
+                              "expected no '", field, "' in the spec (see fem/fe_deck.hpp)"));
   if (const YAML::Node mo = root["mesh_options"]) {
     s.only(mo, "mesh_options", {"element_size", "recombine", "parameters"});
     if (mo["element_size"]) {
@@ -582,7 +609,7 @@ ComponentSpec read_component_spec(const std::string& path) {
 
   // Materials.
   std::map<std::string, fem::Material> materials;
-  const YAML::Node mats = s.need(root, "materials", "the component spec");
+  const YAML::Node mats = deck ? YAML::Node(YAML::NodeType::Map) : s.need(root, "materials", "the component spec");
   if (!mats.IsMap()) s.fail(mats, "materials: expected a map name: {E, nu, density}");
   for (const auto& kv : mats) {
     const std::string name = s.key(kv.first, "materials");
@@ -598,7 +625,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   }
 
   // Element sets by Physical group.
-  const YAML::Node sets = s.need(root, "sets", "the component spec");
+  const YAML::Node sets = deck ? YAML::Node(YAML::NodeType::Map) : s.need(root, "sets", "the component spec");
   if (!sets.IsMap()) s.fail(sets, "sets: expected a map group: {material, beam|shell}");
   for (const auto& kv : sets) {
     const std::string group = s.key(kv.first, "sets");
@@ -714,7 +741,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (!sets_node.IsSequence() || sets_node.size() == 0) s.fail(sets_node, "mode_sets: expected a non-empty list");
   for (const auto& m : sets_node) {
     s.only(m, "mode set", {"name", "boundary", "augmentation", "modes", "cutoff_hz", "damping", "geometric_stiffness",
-                           "craig_bampton", "residual_flexibility", "basis"});
+                           "craig_bampton", "residual_flexibility", "basis", "spc"});
     ModeSetSpec ms;
     ms.line = m.Mark().line + 1;
     ms.name = s.file_name_part(s.need(m, "name", "mode set"), "mode set.name");
@@ -757,6 +784,10 @@ ComponentSpec read_component_spec(const std::string& path) {
         if (!(z >= 0 && z < 1)) s.fail(d, msg(w, ".damping: ratios must lie in [0, 1), got ", z));
     }
     if (const YAML::Node g = m["geometric_stiffness"]) ms.geometric_stiffness = s.flag(g, w + ".geometric_stiffness");
+    if (const YAML::Node c = m["spc"]) {
+      if (!deck) s.fail(c, w + ".spc: constraint sets come from a NASTRAN or Abaqus deck; this spec's mesh is gmsh's");
+      ms.spc = s.text(c, w + ".spc");
+    }
     component_modes(s, m, w, spec, ms);
     spec.mode_sets.push_back(ms);
   }

@@ -62,6 +62,7 @@
 #include <string>
 #include <vector>
 
+#include "fem/fe_deck.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
 
@@ -128,6 +129,9 @@ struct ModeSetSpec {
   /// Field `basis: raw`: keep the Craig-Bampton or residual-flexibility basis
   /// as built (each shape mass-normalised) instead of orthogonalising it.
   bool raw_basis = false;
+  /// Field `spc`: an imported deck's constraint set fixed in this set as well
+  /// (NASTRAN SPC/SPC1 SID, or an Abaqus NSET clamped; fem/fe_deck.hpp).
+  std::string spc;
   int line = 0;
 };
 
@@ -136,6 +140,12 @@ struct ComponentSpec {
   std::string body;
   std::string units;
   std::string mesh_path;     ///< resolved against the spec's folder
+  /// `mesh: FILE` by extension, or `mesh: {file: FILE, format: gmsh|nastran|abaqus}`.
+  /// A NASTRAN or Abaqus deck (fem/fe_deck.hpp) brings its own materials,
+  /// sections, masses, rigid links and sets: the spec then gives no
+  /// `materials`, `sets`, `mesh_options` or `node_sets`, and its `masses` and
+  /// `rigid_links` (by deck node id or deck node set) are added to the deck's.
+  fem::MeshFormat mesh_format = fem::MeshFormat::Gmsh;
   fem::MeshOptions mesh_options;
   fem::MassFormulation mass = fem::MassFormulation::Consistent;
   fem::ModelRecipe recipe;

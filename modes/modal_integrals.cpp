@@ -103,6 +103,7 @@ Eigen::MatrixXd element_dofs(const Eigen::MatrixXd& Phi, const int* nodes, int n
 Vec3 centre_offset(const fem::Mat6& M) {
   // M = [m U, -m[c]x; m[c]x, ...] (fem::point_mass_matrix).
   const double m = M(0, 0);
+  if (m == 0) return Vec3::Zero();  // a rotary inertia alone (Abaqus ROTARYI): no centre to place
   const Mat3 C = M.block<3, 3>(3, 0) / m;
   return Vec3(C(2, 1), C(0, 2), C(1, 0));
 }

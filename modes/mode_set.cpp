@@ -160,6 +160,24 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       d.boundary.push_back(r);
     }
   }
+  // An imported deck's constraint set (field `spc`): each listed component fixed along the node's axes.
+  if (!set.spc.empty()) {
+    const auto it = model.spc_sets.find(set.spc);
+    if (it == model.spc_sets.end())
+      throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': spc '", set.spc,
+                           "' is not a constraint set of the model"));
+    for (const auto& spc : it->second) {
+      fem::NodeCondition c;
+      c.node = spc.node;
+      c.name = msg("spc ", set.spc);
+      for (int k = 0; k < 3; ++k) {
+        if (!spc.fixed[k]) c.free_translations.push_back(spc.axes.col(k));
+        if (!spc.fixed[3 + k]) c.free_rotations.push_back(spc.axes.col(k));
+      }
+      conds.push_back(c);
+    }
+    d.attributes["spc"] = set.spc;
+  }
   const fem::Reduction red = fem::build_reduction(model, conds);
   // Craig-Bampton: the normal modes are those with the boundary DOFs fixed as well.
   std::vector<BoundaryDof> cb_dofs;

@@ -14,6 +14,7 @@
 #include "fem/check.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
+#include "modes/component_model.hpp"
 #include "modes/component_spec.hpp"
 #include "modes/modal_file.hpp"
 #include "modes/mode_set.hpp"
@@ -177,8 +178,7 @@ int main(int argc, char** argv) {
       }
       if (!model) {
         progress("reading mesh " + spec.mesh_path);
-        const auto mesh = fmbd::fem::read_mesh(spec.mesh_path, spec.mesh_options);
-        model = fmbd::fem::build_model(mesh, spec.recipe);
+        model = fmbd::modes::build_component_model(spec);
         progress(fmbd::msg("model: ", model->num_nodes(), " nodes, ", model->beams.size(), " beams, ",
                            model->shells.size(), " shells, ", model->masses.size(), " masses, ",
                            model->rigid_links.size(), " rigid links; assembling"));

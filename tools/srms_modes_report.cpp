@@ -26,6 +26,7 @@
 #include "fem/check.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
+#include "modes/component_model.hpp"
 #include "modes/component_spec.hpp"
 #include "modes/mode_set.hpp"
 #include "tools/report_files.hpp"
@@ -68,7 +69,7 @@ Clamped clamped_modes(const std::string& spec_path) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const modes::ComponentSpec spec = modes::read_component_spec(spec_path);
-    const fem::Model model = fem::build_model(fem::read_mesh(spec.mesh_path, spec.mesh_options), spec.recipe);
+    const fem::Model model = modes::build_component_model(spec);
     const fem::SystemMatrices KM = fem::assemble(model, spec.mass);
     modes::ModeSetSpec set;
     set.name = "clamped-" + spec.inboard().name;

@@ -1,0 +1,348 @@
+// Issue 17 item 1: the SRMS beam links written by a small converter (below,
+// from our own gmsh-route models) as a NASTRAN deck (free field; PBAR from the
+// section's numbers, or PBEAML TUBE from the tube's dimensions; CONM2, RBE2,
+// SPC1, ASET1) and as an Abaqus deck (B31 with PIPE, MASS and ROTARYI, *RIGID
+// BODY, NSETs), then read back through the spec: every mode set gives the same
+// modal data as the gmsh route, to kTolerance in frequencies and in every
+// dataset. Mode signs and degenerate pairs (the tube bends alike in y and z)
+// are arbitrary, so each group of equal frequencies is first aligned by the
+// orthogonal map (Procrustes, from the one-mode datasets) that takes the gmsh
+// route's modes to the deck's; datasets with two mode indices transform with it
+// on both sides. A constraint set of the deck (SPC1 / NSET, field `spc`) gives
+// the same set as the interface boundary `fixed`.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <unistd.h>
+
+#include "fem/assembly.hpp"
+#include "modes/component_model.hpp"
+#include "modes/component_spec.hpp"
+#include "modes/mode_set.hpp"
+
+namespace fmbd::modes {
+namespace {
+
+namespace fs = std::filesystem;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+// Same model through two readers: equal to round-off, amplified by the eigen
+// solution and the integrals' sums (seen: ~1e-13).
+constexpr double kTolerance = 1e-10;
+// Frequencies closer than this (relative) form one degenerate group.
+constexpr double kDegenerate = 1e-6;
+
+const std::string kDir = std::string(FMBD_SOURCE_DIR) + "/meshes/srms/";
+// The boom tube of meshes/srms/srms_common.yaml, written out here (ft).
+constexpr double kOuterDiameter = 13.0 / 12.0, kWall = 0.08 / 12.0;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  std::string s = os.str();
+  if (s.find_first_of(".eE") == std::string::npos) s += ".";  // NASTRAN reals carry a point
+  return s;
+}
+
+struct Route {
+  ComponentSpec spec;
+  fem::Model model;
+};
+
+Route gmsh_route(const std::string& file) {
+  Route r{read_component_spec(kDir + file), {}};
+  r.model = build_component_model(r.spec);
+  return r;
+}
+
+int node_of(const Route& r, const fem::NodeRef& ref) {
+  return ref.group.empty() ? r.model.node_index(ref.node_id) : r.model.node_set(ref.group).front();
+}
+
+// The converter: our model (one beam set of the tube, the spec's masses, the
+// rigid links) as NASTRAN free-field bulk data.
+void write_bdf(const Route& g, const std::string& path, bool pbeaml) {
+  std::ofstream out(path);
+  const fem::ElementSet& set = g.model.sets.at(0);
+  out << "$ " << g.spec.body << " written from the gmsh route\nSOL 103\nCEND\nBEGIN BULK\n";
+  out << "MAT1,1," << num(set.material.E) << ",," << num(set.material.nu) << "," << num(set.material.rho) << "\n";
+  if (pbeaml) {
+    out << "PBEAML,10,1,,TUBE\n+," << num(kOuterDiameter / 2) << "," << num(kOuterDiameter / 2 - kWall) << "\n";
+  } else {
+    const fem::BeamSection& s = set.beam;
+    out << "PBAR,10,1," << num(s.A) << "," << num(s.Iz) << "," << num(s.Iy) << "," << num(s.J) << "\n+\n+,"
+        << num(s.ky) << "," << num(s.kz) << "\n";
+  }
+  for (int n = 0; n < g.model.num_nodes(); ++n)
+    out << "GRID," << g.model.node_tags[n] << ",," << num(g.model.nodes[n].x()) << "," << num(g.model.nodes[n].y())
+        << "," << num(g.model.nodes[n].z()) << "\n";
+  const Vec3 v = set.beam.orientation;
+  for (const auto& b : g.model.beams)
+    out << (pbeaml ? "CBEAM," : "CBAR,") << b.tag << ",10," << g.model.node_tags[b.nodes[0]] << "," << g.model.node_tags[b.nodes[1]] << ","
+        << num(v.x()) << "," << num(v.y()) << "," << num(v.z()) << "\n";
+  long eid = 900000;
+  for (const auto& m : g.spec.recipe.masses) {
+    const Mat3& I = m.inertia;
+    out << "CONM2," << ++eid << "," << g.model.node_tags[node_of(g, m.node)] << ",," << num(m.mass) << ","
+        << num(m.offset.x()) << "," << num(m.offset.y()) << "," << num(m.offset.z()) << "\n+," << num(I(0, 0)) << ","
+        << num(-I(1, 0)) << "," << num(I(1, 1)) << "," << num(-I(2, 0)) << "," << num(-I(2, 1)) << "," << num(I(2, 2))
+        << "\n";
+  }
+  for (const auto& l : g.model.rigid_links) {
+    out << "RBE2," << ++eid << "," << g.model.node_tags[l.reference] << ",123456";
+    for (size_t k = 0; k < l.dependents.size(); ++k) out << (k == 5 ? "\n+," : ",") << g.model.node_tags[l.dependents[k]];
+    out << "\n";
+  }
+  out << "SPC1,100,123456," << g.model.node_tags[interface_node(g.model, g.spec.inboard())] << "\nASET1,123456";
+  for (const auto& i : g.spec.interfaces) out << "," << g.model.node_tags[interface_node(g.model, i)];
+  out << "\nENDDATA\n";
+}
+
+// The same model as Abaqus input: B31 / PIPE, MASS + ROTARYI elements, *RIGID BODY.
+void write_inp(const Route& g, const std::string& path) {
+  std::ofstream out(path);
+  const fem::ElementSet& set = g.model.sets.at(0);
+  out << "*HEADING\n" << g.spec.body << " written from the gmsh route\n** a comment\n*NODE, NSET=NALL\n";
+  for (int n = 0; n < g.model.num_nodes(); ++n)
+    out << g.model.node_tags[n] << ", " << num(g.model.nodes[n].x()) << ", " << num(g.model.nodes[n].y()) << ", "
+        << num(g.model.nodes[n].z()) << "\n";
+  out << "*ELEMENT, TYPE=B31, ELSET=BOOM\n";
+  for (const auto& b : g.model.beams)
+    out << b.tag << ", " << g.model.node_tags[b.nodes[0]] << ", " << g.model.node_tags[b.nodes[1]] << "\n";
+  long eid = 900000;
+  int k = 0;
+  for (const auto& m : g.spec.recipe.masses) {
+    EXPECT_EQ(m.offset.norm(), 0.0) << "the converter writes masses at their node";
+    const long node = g.model.node_tags[node_of(g, m.node)];
+    ++k;
+    out << "*ELEMENT, TYPE=MASS, ELSET=M" << k << "\n" << ++eid << ", " << node << "\n";
+    out << "*ELEMENT, TYPE=ROTARYI, ELSET=R" << k << "\n" << ++eid << ", " << node << "\n";
+    out << "*MASS, ELSET=M" << k << "\n" << num(m.mass) << "\n*ROTARY INERTIA, ELSET=R" << k << "\n";
+    const Mat3& I = m.inertia;
+    out << num(I(0, 0)) << ", " << num(I(1, 1)) << ", " << num(I(2, 2)) << ", " << num(I(0, 1)) << ", "
+        << num(I(0, 2)) << ", " << num(I(1, 2)) << "\n";
+  }
+  for (const auto& i : g.spec.interfaces)
+    out << "*NSET, NSET=" << i.name << "\n" << g.model.node_tags[interface_node(g.model, i)] << "\n";
+  k = 0;
+  for (const auto& l : g.model.rigid_links) {
+    out << "*NSET, NSET=DEP" << ++k << "\n";
+    for (size_t d = 0; d < l.dependents.size(); ++d) out << (d ? ", " : "") << g.model.node_tags[l.dependents[d]];
+    out << "\n*RIGID BODY, REF NODE=" << g.model.node_tags[l.reference] << ", TIE NSET=DEP" << k << "\n";
+  }
+  const Vec3 v = set.beam.orientation;
+  out << "*BEAM SECTION, ELSET=BOOM, MATERIAL=BOOM, SECTION=PIPE\n"
+      << num(kOuterDiameter / 2) << ", " << num(kWall) << "\n"
+      << num(v.x()) << ", " << num(v.y()) << ", " << num(v.z()) << "\n";
+  out << "*MATERIAL, NAME=BOOM\n*ELASTIC\n" << num(set.material.E) << ", " << num(set.material.nu) << "\n*DENSITY\n"
+      << num(set.material.rho) << "\n";
+  out << "*STEP\n*FREQUENCY\n10\n*BOUNDARY\nE, 1, 6\n*END STEP\n";
+}
+
+// The deck's spec: the interfaces by deck node (id for NASTRAN, NSET for Abaqus) and `sets`.
+std::string write_spec(const Route& g, const std::string& dir, const std::string& deck, bool by_nset,
+                       const std::string& sets) {
+  const std::string path = dir + "/" + g.spec.body + "_" + fs::path(deck).extension().string().substr(1) + ".yaml";
+  std::ofstream out(path);
+  out << "body: " << g.spec.body << "\nunits: " << g.spec.units << "\nmesh: " << deck << "\ninterfaces:\n";
+  for (const auto& i : g.spec.interfaces) {
+    out << "  - {name: " << i.name << ", node: ";
+    if (by_nset) out << i.name;
+    else out << g.model.node_tags[interface_node(g.model, i)];
+    out << ", role: " << i.role << "}\n";
+  }
+  out << "mode_sets:\n" << sets;
+  return path;
+}
+
+ModalData compute(const Route& r, const std::string& set) {
+  const fem::SystemMatrices KM = fem::assemble(r.model, r.spec.mass);
+  return compute_mode_set(r.spec, r.model, KM, r.spec.mode_set(set)).data;
+}
+
+// One row of features per mode: the datasets with one mode index.
+MatrixXd features(const ModalData& d) {
+  const int nm = d.num_modes();
+  const int nf = 15 + 6 * static_cast<int>(d.interfaces.size());
+  MatrixXd F(nm, nf);
+  for (int i = 0; i < nm; ++i) {
+    F.block(i, 0, 1, 3) = d.alpha.row(i);
+    F.block(i, 3, 1, 3) = d.h.row(i);
+    for (int a = 0; a < 9; ++a) F(i, 6 + a) = d.M[i](a / 3, a % 3);
+    for (size_t k = 0; k < d.interfaces.size(); ++k) {
+      F.block(i, 15 + 6 * k, 1, 3) = d.interfaces[k].phi.row(i);
+      F.block(i, 18 + 6 * k, 1, 3) = d.interfaces[k].phi_rot.row(i);
+    }
+  }
+  return F;
+}
+
+// Q (block diagonal over groups of equal frequency, orthogonal): mode k of b = sum_i Q_ik mode i of a.
+MatrixXd alignment(const ModalData& a, const ModalData& b) {
+  const int nm = a.num_modes();
+  const MatrixXd Fa = features(a), Fb = features(b);
+  MatrixXd Q = MatrixXd::Zero(nm, nm);
+  for (int i = 0; i < nm;) {
+    int j = i + 1;
+    while (j < nm && std::abs(a.frequency_hz(j) - a.frequency_hz(i)) <= kDegenerate * std::abs(a.frequency_hz(j))) ++j;
+    const int g = j - i;
+    // min ||Q^T Fa - Fb|| over orthogonal Q: Fb Fa^T = U S V^T, Q = V U^T.
+    Eigen::JacobiSVD<MatrixXd> svd(Fb.middleRows(i, g) * Fa.middleRows(i, g).transpose(),
+                                   Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Q.block(i, i, g, g) = svd.matrixV() * svd.matrixU().transpose();
+    i = j;
+  }
+  return Q;
+}
+
+void expect_close(const std::string& what, const MatrixXd& got, const MatrixXd& want) {
+  ASSERT_EQ(got.rows(), want.rows()) << what;
+  ASSERT_EQ(got.cols(), want.cols()) << what;
+  const double scale = std::max(want.norm(), 1e-300);
+  EXPECT_LE((got - want).norm(), kTolerance * scale) << what << ": relative difference " << (got - want).norm() / scale;
+}
+
+// Every dataset of `b` against `a` taken to b's modes by Q.
+void expect_same_modal_data(const ModalData& a, const ModalData& b) {
+  ASSERT_EQ(a.num_modes(), b.num_modes());
+  ASSERT_GT(a.num_modes(), 0);
+  const int nm = a.num_modes();
+  for (int i = 0; i < nm; ++i)
+    EXPECT_LE(std::abs(a.frequency_hz(i) - b.frequency_hz(i)), kTolerance * std::abs(b.frequency_hz(i)))
+        << "mode " << i + 1 << ": " << a.frequency_hz(i) << " Hz vs " << b.frequency_hz(i) << " Hz";
+  const MatrixXd Q = alignment(a, b);
+  EXPECT_LE((Q.transpose() * Q - MatrixXd::Identity(nm, nm)).norm(), 1e-12);
+  // The alignment is meaningful: the one-mode datasets then agree (checked below).
+  expect_close("mass", MatrixXd::Constant(1, 1, a.mass), MatrixXd::Constant(1, 1, b.mass));
+  expect_close("r_qc", a.r_qc, b.r_qc);
+  expect_close("I_q", a.I_q, b.I_q);
+  auto two = [&](const MatrixXd& X) -> MatrixXd { return Q.transpose() * X * Q; };
+  expect_close("modal_mass", two(a.modal_mass), b.modal_mass);
+  expect_close("modal_stiffness", two(a.modal_stiffness), b.modal_stiffness);
+  expect_close("modal_damping", two(a.modal_damping), b.modal_damping);
+  expect_close("alpha", Q.transpose() * a.alpha, b.alpha);
+  expect_close("h", Q.transpose() * a.h, b.h);
+  for (int c = 0; c < 9; ++c) {
+    VectorXd ma(nm), mb(nm);
+    for (int i = 0; i < nm; ++i) {
+      ma(i) = a.M[i](c / 3, c % 3);
+      mb(i) = b.M[i](c / 3, c % 3);
+    }
+    expect_close("M", Q.transpose() * ma, mb);
+  }
+  for (int c = 0; c < 3; ++c) {
+    MatrixXd ya(nm, nm), yb(nm, nm);
+    for (int i = 0; i < nm; ++i)
+      for (int k = 0; k < nm; ++k) {
+        ya(i, k) = a.Y[i][k](c);
+        yb(i, k) = b.Y[i][k](c);
+      }
+    expect_close("Y", two(ya), yb);
+  }
+  for (int c = 0; c < 9; ++c) {
+    MatrixXd pa(nm, nm), pb(nm, nm);
+    for (int i = 0; i < nm; ++i)
+      for (int k = 0; k < nm; ++k) {
+        pa(i, k) = a.P[i][k](c / 3, c % 3);
+        pb(i, k) = b.P[i][k](c / 3, c % 3);
+      }
+    expect_close("P", two(pa), pb);
+  }
+  ASSERT_EQ(a.interfaces.size(), b.interfaces.size());
+  for (size_t k = 0; k < a.interfaces.size(); ++k) {
+    EXPECT_EQ(a.interfaces[k].name, b.interfaces[k].name);
+    expect_close("interface " + a.interfaces[k].name + " phi", Q.transpose() * a.interfaces[k].phi,
+                 b.interfaces[k].phi);
+    expect_close("interface " + a.interfaces[k].name + " phi_rot", Q.transpose() * a.interfaces[k].phi_rot,
+                 b.interfaces[k].phi_rot);
+  }
+  // Geometric stiffness cases by name; a set clamped by `spc` also has the
+  // load cases of its (nominally free) clamped interface, which the other lacks.
+  int common = 0;
+  for (const auto& ga : a.geometric_stiffness)
+    for (const auto& gb : b.geometric_stiffness)
+      if (ga.name == gb.name) {
+        ++common;
+        expect_close("geometric stiffness " + ga.name, two(ga.K), gb.K);
+      }
+  EXPECT_EQ(common, static_cast<int>(std::min(a.geometric_stiffness.size(), b.geometric_stiffness.size())));
+}
+
+class FeImportRoundTrip : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = (fs::temp_directory_path() / ("fmbd_fe_import_" + std::to_string(getpid()))).string();
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string dir_;
+};
+
+const char* const kLowerSets =
+    "  - {name: fixed, boundary: {E: fixed}, cutoff_hz: 1000}\n"
+    "  - {name: fixed-spc, spc: SPCNAME, cutoff_hz: 1000}\n"
+    "  - {name: fixed-augmented, boundary: {E: fixed}, cutoff_hz: 1000,\n"
+    "     augmentation: {W: {mass: 100.0, inertia: [100.0, 100.0, 100.0], offset: [1.5, 0.0, 0.0]}}}\n"
+    "  - {name: craig-bampton-100, boundary: {E: fixed}, craig_bampton: {W: all}, cutoff_hz: 100}\n";
+const char* const kUpperSets =
+    "  - {name: free-free, cutoff_hz: 1000}\n"
+    "  - {name: residual-100, residual_flexibility: [E], cutoff_hz: 100}\n";
+
+std::string with_spc(const std::string& sets, const std::string& name) {
+  std::string s = sets;
+  const size_t at = s.find("SPCNAME");
+  if (at != std::string::npos) s.replace(at, 7, name);
+  return s;
+}
+
+void check_link(const std::string& dir, const std::string& file, const std::string& sets,
+                const std::vector<std::pair<std::string, std::string>>& compare) {
+  const Route g = gmsh_route(file);
+  // The converter writes the tube by its dimensions: they are this model's section.
+  const fem::BeamSection tube = fem::BeamSection::circular_tube(kOuterDiameter, kWall, g.model.sets[0].material.nu);
+  ASSERT_NEAR(tube.A, g.model.sets[0].beam.A, 1e-15 * tube.A);
+  ASSERT_NEAR(tube.Iy, g.model.sets[0].beam.Iy, 1e-15 * tube.Iy);
+  ASSERT_NEAR(tube.ky, g.model.sets[0].beam.ky, 1e-15);
+
+  struct Deck {
+    std::string name;
+    bool pbeaml, abaqus;
+  };
+  for (const Deck& d : {Deck{g.spec.body + ".bdf", false, false}, Deck{g.spec.body + "_pbeaml.dat", true, false},
+                        Deck{g.spec.body + ".inp", false, true}}) {
+    SCOPED_TRACE(d.name);
+    if (d.abaqus) write_inp(g, dir + "/" + d.name);
+    else write_bdf(g, dir + "/" + d.name, d.pbeaml);
+    const std::string spec_path =
+        write_spec(g, dir, d.name, d.abaqus, with_spc(sets, d.abaqus ? g.spec.inboard().name : "\"100\""));
+    const ComponentSpec spec = read_component_spec(spec_path);
+    EXPECT_EQ(spec.mesh_format, d.abaqus ? fem::MeshFormat::Abaqus : fem::MeshFormat::Nastran);
+    const Route r{spec, build_component_model(spec)};
+    EXPECT_EQ(r.model.num_nodes(), g.model.num_nodes());
+    EXPECT_EQ(r.model.beams.size(), g.model.beams.size());
+    EXPECT_EQ(r.model.rigid_links.size(), g.model.rigid_links.size());
+    for (const auto& [gmsh_set, deck_set] : compare) {
+      SCOPED_TRACE("mode set " + deck_set + " against the gmsh route's " + gmsh_set);
+      expect_same_modal_data(compute(g, gmsh_set), compute(r, deck_set));
+    }
+  }
+}
+
+TEST_F(FeImportRoundTrip, LowerArmBeamAsBdfPbeamlAndInpGivesTheGmshRoutesModalData) {
+  check_link(dir_, "lower_arm_beam.yaml", kLowerSets,
+             {{"fixed", "fixed"}, {"fixed", "fixed-spc"}, {"fixed-augmented", "fixed-augmented"},
+              {"craig-bampton-100", "craig-bampton-100"}});
+}
+
+TEST_F(FeImportRoundTrip, UpperArmBeamAsBdfPbeamlAndInpGivesTheGmshRoutesModalData) {
+  check_link(dir_, "upper_arm_beam.yaml", kUpperSets, {{"free-free", "free-free"}, {"residual-100", "residual-100"}});
+}
+
+}  // namespace
+}  // namespace fmbd::modes
