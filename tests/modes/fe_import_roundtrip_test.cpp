@@ -11,12 +11,15 @@
 // on both sides. A constraint set of the deck (SPC1 / NSET, field `spc`) gives
 // the same set as the interface boundary `fixed`.
 #include <gmock/gmock.h>
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
+#include <numbers>
 #include <sstream>
 #include <unistd.h>
 
@@ -201,66 +204,89 @@ MatrixXd alignment(const ModalData& a, const ModalData& b) {
   return Q;
 }
 
+// Largest relative difference seen and the degenerate or sign-flipped groups
+// aligned, printed per deck (the figures the README quotes).
+double g_worst = 0;
+int g_rotated = 0;
+
 void expect_close(const std::string& what, const MatrixXd& got, const MatrixXd& want) {
   ASSERT_EQ(got.rows(), want.rows()) << what;
   ASSERT_EQ(got.cols(), want.cols()) << what;
   const double scale = std::max(want.norm(), 1e-300);
+  g_worst = std::max(g_worst, (got - want).norm() / scale);
   EXPECT_LE((got - want).norm(), kTolerance * scale) << what << ": relative difference " << (got - want).norm() / scale;
 }
 
-// Every dataset of `b` against `a` taken to b's modes by Q.
-void expect_same_modal_data(const ModalData& a, const ModalData& b) {
-  ASSERT_EQ(a.num_modes(), b.num_modes());
-  ASSERT_GT(a.num_modes(), 0);
+// `a`'s data in the modes Q^T: mode k becomes sum_i Q_ik (mode i of a). The
+// datasets with one mode index transform with Q on one side, those with two on both.
+ModalData rotated(const ModalData& a, const MatrixXd& Q) {
   const int nm = a.num_modes();
-  for (int i = 0; i < nm; ++i)
-    EXPECT_LE(std::abs(a.frequency_hz(i) - b.frequency_hz(i)), kTolerance * std::abs(b.frequency_hz(i)))
-        << "mode " << i + 1 << ": " << a.frequency_hz(i) << " Hz vs " << b.frequency_hz(i) << " Hz";
-  const MatrixXd Q = alignment(a, b);
+  ModalData r = a;
+  auto two = [&](const MatrixXd& X) -> MatrixXd { return Q.transpose() * X * Q; };
+  r.modal_mass = two(a.modal_mass);
+  r.modal_stiffness = two(a.modal_stiffness);
+  r.modal_damping = two(a.modal_damping);
+  r.alpha = Q.transpose() * a.alpha;
+  r.h = Q.transpose() * a.h;
+  for (int k = 0; k < nm; ++k) {
+    r.M[k].setZero();
+    for (int i = 0; i < nm; ++i) r.M[k] += Q(i, k) * a.M[i];
+  }
+  for (int k = 0; k < nm; ++k)
+    for (int l = 0; l < nm; ++l) {
+      r.Y[k][l].setZero();
+      r.P[k][l].setZero();
+      for (int i = 0; i < nm; ++i)
+        for (int j = 0; j < nm; ++j) {
+          r.Y[k][l] += Q(i, k) * Q(j, l) * a.Y[i][j];
+          r.P[k][l] += Q(i, k) * Q(j, l) * a.P[i][j];
+        }
+    }
+  for (auto& i : r.interfaces) {
+    i.phi = Q.transpose() * i.phi;
+    i.phi_rot = Q.transpose() * i.phi_rot;
+  }
+  for (auto& g : r.geometric_stiffness) g.K = two(g.K);
+  return r;
+}
+
+// Every dataset of `b` against `a` taken to b's modes by the alignment.
+void expect_same_modal_data(const ModalData& a0, const ModalData& b) {
+  ASSERT_EQ(a0.num_modes(), b.num_modes());
+  ASSERT_GT(a0.num_modes(), 0);
+  const int nm = a0.num_modes();
+  for (int i = 0; i < nm; ++i) {
+    EXPECT_LE(std::abs(a0.frequency_hz(i) - b.frequency_hz(i)), kTolerance * std::abs(b.frequency_hz(i)))
+        << "mode " << i + 1 << ": " << a0.frequency_hz(i) << " Hz vs " << b.frequency_hz(i) << " Hz";
+    g_worst = std::max(g_worst, std::abs(a0.frequency_hz(i) - b.frequency_hz(i)) / std::abs(b.frequency_hz(i)));
+  }
+  const MatrixXd Q = alignment(a0, b);
+  for (int i = 0; i < nm; ++i) g_rotated += Q(i, i) < 1 - 1e-9;
   EXPECT_LE((Q.transpose() * Q - MatrixXd::Identity(nm, nm)).norm(), 1e-12);
-  // The alignment is meaningful: the one-mode datasets then agree (checked below).
+  const ModalData a = rotated(a0, Q);
   expect_close("mass", MatrixXd::Constant(1, 1, a.mass), MatrixXd::Constant(1, 1, b.mass));
   expect_close("r_qc", a.r_qc, b.r_qc);
   expect_close("I_q", a.I_q, b.I_q);
-  auto two = [&](const MatrixXd& X) -> MatrixXd { return Q.transpose() * X * Q; };
-  expect_close("modal_mass", two(a.modal_mass), b.modal_mass);
-  expect_close("modal_stiffness", two(a.modal_stiffness), b.modal_stiffness);
-  expect_close("modal_damping", two(a.modal_damping), b.modal_damping);
-  expect_close("alpha", Q.transpose() * a.alpha, b.alpha);
-  expect_close("h", Q.transpose() * a.h, b.h);
-  for (int c = 0; c < 9; ++c) {
-    VectorXd ma(nm), mb(nm);
-    for (int i = 0; i < nm; ++i) {
-      ma(i) = a.M[i](c / 3, c % 3);
-      mb(i) = b.M[i](c / 3, c % 3);
-    }
-    expect_close("M", Q.transpose() * ma, mb);
-  }
-  for (int c = 0; c < 3; ++c) {
-    MatrixXd ya(nm, nm), yb(nm, nm);
+  expect_close("modal_mass", a.modal_mass, b.modal_mass);
+  expect_close("modal_stiffness", a.modal_stiffness, b.modal_stiffness);
+  expect_close("modal_damping", a.modal_damping, b.modal_damping);
+  expect_close("alpha", a.alpha, b.alpha);
+  expect_close("h", a.h, b.h);
+  auto stack = [&](const ModalData& d, int c, int which) {  // M (0), Y (1), P (2) component c as a matrix
+    MatrixXd X = MatrixXd::Zero(nm, which == 0 ? 1 : nm);
     for (int i = 0; i < nm; ++i)
-      for (int k = 0; k < nm; ++k) {
-        ya(i, k) = a.Y[i][k](c);
-        yb(i, k) = b.Y[i][k](c);
-      }
-    expect_close("Y", two(ya), yb);
-  }
-  for (int c = 0; c < 9; ++c) {
-    MatrixXd pa(nm, nm), pb(nm, nm);
-    for (int i = 0; i < nm; ++i)
-      for (int k = 0; k < nm; ++k) {
-        pa(i, k) = a.P[i][k](c / 3, c % 3);
-        pb(i, k) = b.P[i][k](c / 3, c % 3);
-      }
-    expect_close("P", two(pa), pb);
-  }
+      for (int k = 0; k < X.cols(); ++k)
+        X(i, k) = which == 0 ? d.M[i](c / 3, c % 3) : which == 1 ? d.Y[i][k](c) : d.P[i][k](c / 3, c % 3);
+    return X;
+  };
+  for (int c = 0; c < 9; ++c) expect_close("M", stack(a, c, 0), stack(b, c, 0));
+  for (int c = 0; c < 3; ++c) expect_close("Y", stack(a, c, 1), stack(b, c, 1));
+  for (int c = 0; c < 9; ++c) expect_close("P", stack(a, c, 2), stack(b, c, 2));
   ASSERT_EQ(a.interfaces.size(), b.interfaces.size());
   for (size_t k = 0; k < a.interfaces.size(); ++k) {
     EXPECT_EQ(a.interfaces[k].name, b.interfaces[k].name);
-    expect_close("interface " + a.interfaces[k].name + " phi", Q.transpose() * a.interfaces[k].phi,
-                 b.interfaces[k].phi);
-    expect_close("interface " + a.interfaces[k].name + " phi_rot", Q.transpose() * a.interfaces[k].phi_rot,
-                 b.interfaces[k].phi_rot);
+    expect_close("interface " + a.interfaces[k].name + " phi", a.interfaces[k].phi, b.interfaces[k].phi);
+    expect_close("interface " + a.interfaces[k].name + " phi_rot", a.interfaces[k].phi_rot, b.interfaces[k].phi_rot);
   }
   // Geometric stiffness cases by name; a set clamped by `spc` also has the
   // load cases of its (nominally free) clamped interface, which the other lacks.
@@ -269,7 +295,7 @@ void expect_same_modal_data(const ModalData& a, const ModalData& b) {
     for (const auto& gb : b.geometric_stiffness)
       if (ga.name == gb.name) {
         ++common;
-        expect_close("geometric stiffness " + ga.name, two(ga.K), gb.K);
+        expect_close("geometric stiffness " + ga.name, ga.K, gb.K);
       }
   EXPECT_EQ(common, static_cast<int>(std::min(a.geometric_stiffness.size(), b.geometric_stiffness.size())));
 }
@@ -327,10 +353,17 @@ void check_link(const std::string& dir, const std::string& file, const std::stri
     EXPECT_EQ(r.model.num_nodes(), g.model.num_nodes());
     EXPECT_EQ(r.model.beams.size(), g.model.beams.size());
     EXPECT_EQ(r.model.rigid_links.size(), g.model.rigid_links.size());
+    g_worst = 0;
+    g_rotated = 0;
+    int modes = 0;
     for (const auto& [gmsh_set, deck_set] : compare) {
       SCOPED_TRACE("mode set " + deck_set + " against the gmsh route's " + gmsh_set);
-      expect_same_modal_data(compute(g, gmsh_set), compute(r, deck_set));
+      const ModalData a = compute(g, gmsh_set), b = compute(r, deck_set);
+      modes += b.num_modes();
+      expect_same_modal_data(a, b);
     }
+    std::cout << d.name << ": " << compare.size() << " mode sets, " << modes << " modes, largest relative difference "
+              << g_worst << ", " << g_rotated << " modes re-aligned (sign or degenerate pair)\n";
   }
 }
 
@@ -342,6 +375,30 @@ TEST_F(FeImportRoundTrip, LowerArmBeamAsBdfPbeamlAndInpGivesTheGmshRoutesModalDa
 
 TEST_F(FeImportRoundTrip, UpperArmBeamAsBdfPbeamlAndInpGivesTheGmshRoutesModalData) {
   check_link(dir_, "upper_arm_beam.yaml", kUpperSets, {{"free-free", "free-free"}, {"residual-100", "residual-100"}});
+}
+
+// The comparison itself: data taken to other modes by a known orthogonal map
+// (every sign flipped, the first pair of equal frequencies rotated by 30 deg)
+// compare equal after the alignment, which recovers the map; a change of one
+// dataset by 1e-8 is caught.
+TEST(FeImportComparison, AlignsSignsAndDegeneratePairsAndCatchesADifference) {
+  const Route g = gmsh_route("lower_arm_beam.yaml");
+  const ModalData a = compute(g, "fixed");
+  const int nm = a.num_modes();
+  MatrixXd Q0 = -MatrixXd::Identity(nm, nm);
+  int pair = -1;
+  for (int i = 0; i + 1 < nm && pair < 0; ++i)
+    if (std::abs(a.frequency_hz(i + 1) - a.frequency_hz(i)) <= kDegenerate * a.frequency_hz(i)) pair = i;
+  ASSERT_GE(pair, 0) << "the tube's bending modes come in pairs of equal frequency";
+  const double c = std::cos(std::numbers::pi / 6), s = std::sin(std::numbers::pi / 6);
+  Q0.block(pair, pair, 2, 2) << c, -s, s, c;
+  const ModalData b = rotated(a, Q0);
+  expect_same_modal_data(a, b);
+  EXPECT_LT((alignment(a, b) - Q0).norm(), 1e-9);
+  ModalData changed = b;
+  changed.P[1][2](0, 1) *= 1 + 1e-8;
+  changed.P[1][2](0, 1) += 1e-8 * changed.P[0][0].norm();
+  EXPECT_NONFATAL_FAILURE(expect_same_modal_data(a, changed), "P: relative difference");
 }
 
 }  // namespace
