@@ -97,6 +97,48 @@ void check_joint_match(const ComponentSpec& spec, const ModeSetSpec& set, ModeSe
   }
 }
 
+// An imported deck's constraint set (field `spc`, fem/fe_deck.hpp): each
+// listed component fixed along the node's axes. At an interface node it
+// becomes that interface's boundary condition (so the /boundary record, the
+// joint checks and the load cases see it); elsewhere a node condition.
+ModeSetSpec with_spc(const ComponentSpec& spec, const fem::Model& model, const ModeSetSpec& set,
+                     std::vector<fem::NodeCondition>& others) {
+  if (set.spc.empty()) return set;
+  const auto it = model.spc_sets.find(set.spc);
+  if (it == model.spc_sets.end())
+    throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': spc '", set.spc,
+                         "' is not a constraint set of the model"));
+  ModeSetSpec out = set;
+  for (const auto& spc : it->second) {
+    BoundarySpec b;
+    for (int k = 0; k < 3; ++k) {
+      if (!spc.fixed[k]) b.free_translations.push_back(spc.axes.col(k));
+      if (!spc.fixed[3 + k]) b.free_rotations.push_back(spc.axes.col(k));
+    }
+    const bool all = b.free_translations.empty() && b.free_rotations.empty();
+    b.condition = all ? "fixed" : "general";
+    const InterfaceSpec* at = nullptr;
+    for (const auto& i : spec.interfaces)
+      if (interface_node(model, i) == spc.node) at = &i;
+    if (!at) {
+      fem::NodeCondition c;
+      c.node = spc.node;
+      c.name = msg("spc ", set.spc);
+      c.free_translations = b.free_translations;
+      c.free_rotations = b.free_rotations;
+      others.push_back(c);
+      continue;
+    }
+    for (const auto& [name, given] : set.boundary)
+      if (name == at->name)
+        throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': interface '", name,
+                             "' has a boundary condition and is constrained by spc '", set.spc,
+                             "' too; expected one of them"));
+    out.boundary.emplace_back(at->name, b);
+  }
+  return out;
+}
+
 }  // namespace
 
 int interface_node(const fem::Model& model, const InterfaceSpec& i) {
@@ -121,7 +163,9 @@ int interface_node(const fem::Model& model, const InterfaceSpec& i) {
 }
 
 ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model, const fem::SystemMatrices& KM,
-                               const ModeSetSpec& set, const std::function<void(const std::string&)>& progress) {
+                               const ModeSetSpec& set_in, const std::function<void(const std::string&)>& progress) {
+  std::vector<fem::NodeCondition> spc_conditions;
+  const ModeSetSpec set = with_spc(spec, model, set_in, spc_conditions);
   ModeSetResult res;
   ModeSetReport& rep = res.report;
   ModalData& d = res.data;
@@ -160,24 +204,8 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       d.boundary.push_back(r);
     }
   }
-  // An imported deck's constraint set (field `spc`): each listed component fixed along the node's axes.
-  if (!set.spc.empty()) {
-    const auto it = model.spc_sets.find(set.spc);
-    if (it == model.spc_sets.end())
-      throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': spc '", set.spc,
-                           "' is not a constraint set of the model"));
-    for (const auto& spc : it->second) {
-      fem::NodeCondition c;
-      c.node = spc.node;
-      c.name = msg("spc ", set.spc);
-      for (int k = 0; k < 3; ++k) {
-        if (!spc.fixed[k]) c.free_translations.push_back(spc.axes.col(k));
-        if (!spc.fixed[3 + k]) c.free_rotations.push_back(spc.axes.col(k));
-      }
-      conds.push_back(c);
-    }
-    d.attributes["spc"] = set.spc;
-  }
+  for (const auto& c : spc_conditions) conds.push_back(c);
+  if (!set.spc.empty()) d.attributes["spc"] = set.spc;
   const fem::Reduction red = fem::build_reduction(model, conds);
   // Craig-Bampton: the normal modes are those with the boundary DOFs fixed as well.
   std::vector<BoundaryDof> cb_dofs;

@@ -16,6 +16,7 @@
 
 #include <Eigen/SVD>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -23,6 +24,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "core/errors.hpp"
 #include "fem/assembly.hpp"
 #include "modes/component_model.hpp"
 #include "modes/component_spec.hpp"
@@ -58,8 +60,8 @@ struct Route {
   fem::Model model;
 };
 
-Route gmsh_route(const std::string& file) {
-  Route r{read_component_spec(kDir + file), {}};
+Route gmsh_route(const std::string& path) {
+  Route r{read_component_spec(path), {}};
   r.model = build_component_model(r.spec);
   return r;
 }
@@ -68,27 +70,42 @@ int node_of(const Route& r, const fem::NodeRef& ref) {
   return ref.group.empty() ? r.model.node_index(ref.node_id) : r.model.node_set(ref.group).front();
 }
 
-// The converter: our model (one beam set of the tube, the spec's masses, the
-// rigid links) as NASTRAN free-field bulk data.
+// The converter: our model (its element sets, the spec's masses, the rigid
+// links) as NASTRAN free-field bulk data. Set k is PID and MID 10 + k; beams
+// are CBARs with PBAR (the section's numbers) or CBEAMs with PBEAML TUBE (the
+// tube's dimensions); shells CQUAD4 / CTRIA3 with PSHELL.
 void write_bdf(const Route& g, const std::string& path, bool pbeaml) {
   std::ofstream out(path);
-  const fem::ElementSet& set = g.model.sets.at(0);
   out << "$ " << g.spec.body << " written from the gmsh route\nSOL 103\nCEND\nBEGIN BULK\n";
-  out << "MAT1,1," << num(set.material.E) << ",," << num(set.material.nu) << "," << num(set.material.rho) << "\n";
-  if (pbeaml) {
-    out << "PBEAML,10,1,,TUBE\n+," << num(kOuterDiameter / 2) << "," << num(kOuterDiameter / 2 - kWall) << "\n";
-  } else {
-    const fem::BeamSection& s = set.beam;
-    out << "PBAR,10,1," << num(s.A) << "," << num(s.Iz) << "," << num(s.Iy) << "," << num(s.J) << "\n+\n+,"
-        << num(s.ky) << "," << num(s.kz) << "\n";
+  for (size_t k = 0; k < g.model.sets.size(); ++k) {
+    const fem::ElementSet& set = g.model.sets[k];
+    const int pid = 10 + static_cast<int>(k);
+    out << "MAT1," << pid << "," << num(set.material.E) << ",," << num(set.material.nu) << ","
+        << num(set.material.rho) << "\n";
+    if (set.kind == fem::SetKind::Shell) {
+      out << "PSHELL," << pid << "," << pid << "," << num(set.shell.thickness) << "," << pid << "\n";
+    } else if (pbeaml) {
+      out << "PBEAML," << pid << "," << pid << ",,TUBE\n+," << num(kOuterDiameter / 2) << ","
+          << num(kOuterDiameter / 2 - kWall) << "\n";
+    } else {
+      const fem::BeamSection& s = set.beam;
+      out << "PBAR," << pid << "," << pid << "," << num(s.A) << "," << num(s.Iz) << "," << num(s.Iy) << ","
+          << num(s.J) << "\n+\n+," << num(s.ky) << "," << num(s.kz) << "\n";
+    }
   }
   for (int n = 0; n < g.model.num_nodes(); ++n)
     out << "GRID," << g.model.node_tags[n] << ",," << num(g.model.nodes[n].x()) << "," << num(g.model.nodes[n].y())
         << "," << num(g.model.nodes[n].z()) << "\n";
-  const Vec3 v = set.beam.orientation;
-  for (const auto& b : g.model.beams)
-    out << (pbeaml ? "CBEAM," : "CBAR,") << b.tag << ",10," << g.model.node_tags[b.nodes[0]] << "," << g.model.node_tags[b.nodes[1]] << ","
-        << num(v.x()) << "," << num(v.y()) << "," << num(v.z()) << "\n";
+  for (const auto& b : g.model.beams) {
+    const Vec3 v = g.model.sets[b.set].beam.orientation;
+    out << (pbeaml ? "CBEAM," : "CBAR,") << b.tag << "," << 10 + b.set << "," << g.model.node_tags[b.nodes[0]] << ","
+        << g.model.node_tags[b.nodes[1]] << "," << num(v.x()) << "," << num(v.y()) << "," << num(v.z()) << "\n";
+  }
+  for (const auto& e : g.model.shells) {
+    out << (e.num_nodes == 4 ? "CQUAD4," : "CTRIA3,") << e.tag << "," << 10 + e.set;
+    for (int k = 0; k < e.num_nodes; ++k) out << "," << g.model.node_tags[e.nodes[k]];
+    out << "\n";
+  }
   long eid = 900000;
   for (const auto& m : g.spec.recipe.masses) {
     const Mat3& I = m.inertia;
@@ -97,9 +114,10 @@ void write_bdf(const Route& g, const std::string& path, bool pbeaml) {
         << num(-I(1, 0)) << "," << num(I(1, 1)) << "," << num(-I(2, 0)) << "," << num(-I(2, 1)) << "," << num(I(2, 2))
         << "\n";
   }
-  for (const auto& l : g.model.rigid_links) {
+  for (const auto& l : g.model.rigid_links) {  // 5 dependents on the first line, 8 on each continuation
     out << "RBE2," << ++eid << "," << g.model.node_tags[l.reference] << ",123456";
-    for (size_t k = 0; k < l.dependents.size(); ++k) out << (k == 5 ? "\n+," : ",") << g.model.node_tags[l.dependents[k]];
+    for (size_t k = 0; k < l.dependents.size(); ++k)
+      out << (k >= 5 && (k - 5) % 8 == 0 ? "\n+," : ",") << g.model.node_tags[l.dependents[k]];
     out << "\n";
   }
   out << "SPC1,100,123456," << g.model.node_tags[interface_node(g.model, g.spec.inboard())] << "\nASET1,123456";
@@ -107,17 +125,40 @@ void write_bdf(const Route& g, const std::string& path, bool pbeaml) {
   out << "\nENDDATA\n";
 }
 
-// The same model as Abaqus input: B31 / PIPE, MASS + ROTARYI elements, *RIGID BODY.
+// The same model as Abaqus input: B31 / PIPE or S4 / S3 / *SHELL SECTION per
+// set, MASS + ROTARYI elements, *RIGID BODY, an NSET per interface.
 void write_inp(const Route& g, const std::string& path) {
   std::ofstream out(path);
-  const fem::ElementSet& set = g.model.sets.at(0);
   out << "*HEADING\n" << g.spec.body << " written from the gmsh route\n** a comment\n*NODE, NSET=NALL\n";
   for (int n = 0; n < g.model.num_nodes(); ++n)
     out << g.model.node_tags[n] << ", " << num(g.model.nodes[n].x()) << ", " << num(g.model.nodes[n].y()) << ", "
         << num(g.model.nodes[n].z()) << "\n";
-  out << "*ELEMENT, TYPE=B31, ELSET=BOOM\n";
-  for (const auto& b : g.model.beams)
-    out << b.tag << ", " << g.model.node_tags[b.nodes[0]] << ", " << g.model.node_tags[b.nodes[1]] << "\n";
+  for (size_t k = 0; k < g.model.sets.size(); ++k) {
+    const fem::ElementSet& set = g.model.sets[k];
+    if (set.kind == fem::SetKind::Beam) {
+      out << "*ELEMENT, TYPE=B31, ELSET=SET" << k << "\n";
+      for (const auto& b : g.model.beams)
+        if (b.set == static_cast<int>(k))
+          out << b.tag << ", " << g.model.node_tags[b.nodes[0]] << ", " << g.model.node_tags[b.nodes[1]] << "\n";
+      const Vec3 v = set.beam.orientation;
+      out << "*BEAM SECTION, ELSET=SET" << k << ", MATERIAL=MAT" << k << ", SECTION=PIPE\n"
+          << num(kOuterDiameter / 2) << ", " << num(kWall) << "\n"
+          << num(v.x()) << ", " << num(v.y()) << ", " << num(v.z()) << "\n";
+    } else {
+      for (int nn : {4, 3}) {
+        out << "*ELEMENT, TYPE=" << (nn == 4 ? "S4" : "S3") << ", ELSET=SET" << k << "\n";
+        for (const auto& e : g.model.shells) {
+          if (e.set != static_cast<int>(k) || e.num_nodes != nn) continue;
+          out << e.tag;
+          for (int a = 0; a < nn; ++a) out << ", " << g.model.node_tags[e.nodes[a]];
+          out << "\n";
+        }
+      }
+      out << "*SHELL SECTION, ELSET=SET" << k << ", MATERIAL=MAT" << k << "\n" << num(set.shell.thickness) << "\n";
+    }
+    out << "*MATERIAL, NAME=MAT" << k << "\n*ELASTIC\n" << num(set.material.E) << ", " << num(set.material.nu)
+        << "\n*DENSITY\n" << num(set.material.rho) << "\n";
+  }
   long eid = 900000;
   int k = 0;
   for (const auto& m : g.spec.recipe.masses) {
@@ -134,17 +175,12 @@ void write_inp(const Route& g, const std::string& path) {
   for (const auto& i : g.spec.interfaces)
     out << "*NSET, NSET=" << i.name << "\n" << g.model.node_tags[interface_node(g.model, i)] << "\n";
   k = 0;
-  for (const auto& l : g.model.rigid_links) {
+  for (const auto& l : g.model.rigid_links) {  // 8 ids a line, each but the last ending with a comma
     out << "*NSET, NSET=DEP" << ++k << "\n";
-    for (size_t d = 0; d < l.dependents.size(); ++d) out << (d ? ", " : "") << g.model.node_tags[l.dependents[d]];
-    out << "\n*RIGID BODY, REF NODE=" << g.model.node_tags[l.reference] << ", TIE NSET=DEP" << k << "\n";
+    for (size_t d = 0; d < l.dependents.size(); ++d)
+      out << g.model.node_tags[l.dependents[d]] << (d + 1 == l.dependents.size() ? "\n" : d % 8 == 7 ? ",\n" : ", ");
+    out << "*RIGID BODY, REF NODE=" << g.model.node_tags[l.reference] << ", TIE NSET=DEP" << k << "\n";
   }
-  const Vec3 v = set.beam.orientation;
-  out << "*BEAM SECTION, ELSET=BOOM, MATERIAL=BOOM, SECTION=PIPE\n"
-      << num(kOuterDiameter / 2) << ", " << num(kWall) << "\n"
-      << num(v.x()) << ", " << num(v.y()) << ", " << num(v.z()) << "\n";
-  out << "*MATERIAL, NAME=BOOM\n*ELASTIC\n" << num(set.material.E) << ", " << num(set.material.nu) << "\n*DENSITY\n"
-      << num(set.material.rho) << "\n";
   out << "*STEP\n*FREQUENCY\n10\n*BOUNDARY\nE, 1, 6\n*END STEP\n";
 }
 
@@ -288,16 +324,21 @@ void expect_same_modal_data(const ModalData& a0, const ModalData& b) {
     expect_close("interface " + a.interfaces[k].name + " phi", a.interfaces[k].phi, b.interfaces[k].phi);
     expect_close("interface " + a.interfaces[k].name + " phi_rot", a.interfaces[k].phi_rot, b.interfaces[k].phi_rot);
   }
-  // Geometric stiffness cases by name; a set clamped by `spc` also has the
-  // load cases of its (nominally free) clamped interface, which the other lacks.
-  int common = 0;
-  for (const auto& ga : a.geometric_stiffness)
-    for (const auto& gb : b.geometric_stiffness)
-      if (ga.name == gb.name) {
-        ++common;
-        expect_close("geometric stiffness " + ga.name, ga.K, gb.K);
-      }
-  EXPECT_EQ(common, static_cast<int>(std::min(a.geometric_stiffness.size(), b.geometric_stiffness.size())));
+  // The boundary records (an interface clamped by `spc` is recorded fixed, as `boundary: fixed` is).
+  ASSERT_EQ(a.boundary.size(), b.boundary.size());
+  for (size_t k = 0; k < a.boundary.size(); ++k) {
+    EXPECT_EQ(a.boundary[k].interface, b.boundary[k].interface);
+    EXPECT_EQ(a.boundary[k].condition, b.boundary[k].condition) << a.boundary[k].interface;
+    EXPECT_EQ(a.boundary[k].free_translations.size(), b.boundary[k].free_translations.size());
+    EXPECT_EQ(a.boundary[k].free_rotations.size(), b.boundary[k].free_rotations.size());
+    expect_close("augmentation at " + a.boundary[k].interface, a.boundary[k].augmentation, b.boundary[k].augmentation);
+  }
+  ASSERT_EQ(a.geometric_stiffness.size(), b.geometric_stiffness.size());
+  for (size_t k = 0; k < a.geometric_stiffness.size(); ++k) {
+    EXPECT_EQ(a.geometric_stiffness[k].name, b.geometric_stiffness[k].name);
+    expect_close("geometric stiffness " + a.geometric_stiffness[k].name, a.geometric_stiffness[k].K,
+                 b.geometric_stiffness[k].K);
+  }
 }
 
 class FeImportRoundTrip : public ::testing::Test {
@@ -332,9 +373,11 @@ void check_link(const std::string& dir, const std::string& file, const std::stri
   const Route g = gmsh_route(file);
   // The converter writes the tube by its dimensions: they are this model's section.
   const fem::BeamSection tube = fem::BeamSection::circular_tube(kOuterDiameter, kWall, g.model.sets[0].material.nu);
-  ASSERT_NEAR(tube.A, g.model.sets[0].beam.A, 1e-15 * tube.A);
-  ASSERT_NEAR(tube.Iy, g.model.sets[0].beam.Iy, 1e-15 * tube.Iy);
-  ASSERT_NEAR(tube.ky, g.model.sets[0].beam.ky, 1e-15);
+  if (g.model.sets[0].kind == fem::SetKind::Beam) {
+    ASSERT_NEAR(tube.A, g.model.sets[0].beam.A, 1e-15 * tube.A);
+    ASSERT_NEAR(tube.Iy, g.model.sets[0].beam.Iy, 1e-15 * tube.Iy);
+    ASSERT_NEAR(tube.ky, g.model.sets[0].beam.ky, 1e-15);
+  }
 
   struct Deck {
     std::string name;
@@ -343,6 +386,7 @@ void check_link(const std::string& dir, const std::string& file, const std::stri
   for (const Deck& d : {Deck{g.spec.body + ".bdf", false, false}, Deck{g.spec.body + "_pbeaml.dat", true, false},
                         Deck{g.spec.body + ".inp", false, true}}) {
     SCOPED_TRACE(d.name);
+    if (d.pbeaml && g.model.beams.empty()) continue;  // the same deck as the PBAR one
     if (d.abaqus) write_inp(g, dir + "/" + d.name);
     else write_bdf(g, dir + "/" + d.name, d.pbeaml);
     const std::string spec_path =
@@ -352,6 +396,7 @@ void check_link(const std::string& dir, const std::string& file, const std::stri
     const Route r{spec, build_component_model(spec)};
     EXPECT_EQ(r.model.num_nodes(), g.model.num_nodes());
     EXPECT_EQ(r.model.beams.size(), g.model.beams.size());
+    EXPECT_EQ(r.model.shells.size(), g.model.shells.size());
     EXPECT_EQ(r.model.rigid_links.size(), g.model.rigid_links.size());
     g_worst = 0;
     g_rotated = 0;
@@ -368,13 +413,85 @@ void check_link(const std::string& dir, const std::string& file, const std::stri
 }
 
 TEST_F(FeImportRoundTrip, LowerArmBeamAsBdfPbeamlAndInpGivesTheGmshRoutesModalData) {
-  check_link(dir_, "lower_arm_beam.yaml", kLowerSets,
+  check_link(dir_, kDir + "lower_arm_beam.yaml", kLowerSets,
              {{"fixed", "fixed"}, {"fixed", "fixed-spc"}, {"fixed-augmented", "fixed-augmented"},
               {"craig-bampton-100", "craig-bampton-100"}});
 }
 
 TEST_F(FeImportRoundTrip, UpperArmBeamAsBdfPbeamlAndInpGivesTheGmshRoutesModalData) {
-  check_link(dir_, "upper_arm_beam.yaml", kUpperSets, {{"free-free", "free-free"}, {"residual-100", "residual-100"}});
+  check_link(dir_, kDir + "upper_arm_beam.yaml", kUpperSets, {{"free-free", "free-free"}, {"residual-100", "residual-100"}});
+}
+
+// The shell link: meshes/srms/lower_arm_shell.geo at a coarse mesh (8 around,
+// 12 along: the test's speed), the shipped spec's numbers; CQUAD4 / S4 shells and
+// the two ring RBE2s with continuation lines (8 ring nodes each).
+TEST_F(FeImportRoundTrip, LowerArmShellAsBdfAndInpGivesTheGmshRoutesModalData) {
+  const std::string spec = dir_ + "/lower_arm_shell.yaml";
+  std::ofstream(spec) << "body: lower_arm\nunits: slug-ft-s\nmesh: " << kDir << "lower_arm_shell.geo\n"
+                      << "mesh_options: {parameters: {outer_diameter: " << num(kOuterDiameter) << ", wall: "
+                      << num(kWall) << ", n_around: 8, n_along_lower: 12}}\n"
+                      << "materials: {boom: {E: 2.506e9, nu: 0.3, density: 3.221}}\n"
+                      << "sets: {boom: {material: boom, shell: {thickness: " << num(kWall) << "}}}\n"
+                      << "masses: [{name: wrist, node: W, mass: 10.0, inertia: [1.2, 1.2, 1.2]}]\n"
+                      << "rigid_links:\n  - {name: elbow ring, reference: E, nodes: ring_inboard}\n"
+                      << "  - {name: wrist ring, reference: W, nodes: ring_outboard}\n"
+                      << "interfaces:\n  - {name: E, node: E, role: inboard, joint: {type: fixed}}\n"
+                      << "  - {name: W, node: W, role: outboard}\nmode_sets:\n"
+                      << "  - {name: fixed, boundary: {E: fixed}, cutoff_hz: 300}\n"
+                      << "  - {name: fixed-augmented, boundary: {E: fixed}, cutoff_hz: 300,\n"
+                      << "     augmentation: {W: {mass: 100.0, inertia: [100.0, 100.0, 100.0], offset: [1.5, 0.0, 0.0]}}}\n";
+  const std::string sets =
+      "  - {name: fixed, boundary: {E: fixed}, cutoff_hz: 300}\n"
+      "  - {name: fixed-spc, spc: SPCNAME, cutoff_hz: 300}\n"
+      "  - {name: fixed-augmented, boundary: {E: fixed}, cutoff_hz: 300,\n"
+      "     augmentation: {W: {mass: 100.0, inertia: [100.0, 100.0, 100.0], offset: [1.5, 0.0, 0.0]}}}\n";
+  check_link(dir_, spec, sets, {{"fixed", "fixed"}, {"fixed", "fixed-spc"}, {"fixed-augmented", "fixed-augmented"}});
+}
+
+// The spec against the deck: what it may not give, and references it must get right.
+TEST_F(FeImportRoundTrip, SpecRefusesWhatTheDeckOwnsAndReferencesTheDeckLacks) {
+  const Route g = gmsh_route(kDir + "lower_arm_beam.yaml");
+  write_bdf(g, dir_ + "/arm.bdf", false);
+  const long e = g.model.node_tags[interface_node(g.model, g.spec.inboard())];
+  auto spec = [&](const std::string& extra, const std::string& interfaces, const std::string& sets) {
+    std::ofstream(dir_ + "/arm.yaml") << "body: arm\nunits: SI\nmesh: arm.bdf\n" << extra << "interfaces:\n"
+                                      << interfaces << "mode_sets:\n" << sets;
+    return dir_ + "/arm.yaml";
+  };
+  const std::string ifs = "  - {name: E, node: " + std::to_string(e) + ", role: inboard}\n  - {name: W, node: " +
+                          std::to_string(g.model.node_tags[interface_node(g.model, g.spec.interfaces[1])]) +
+                          ", role: outboard}\n";
+  const std::string fixed = "  - {name: fixed, boundary: {E: fixed}, modes: 2}\n";
+  auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_THAT(message([&] { read_component_spec(spec("materials: {m: {E: 1, nu: 0.3, density: 1}}\n", ifs, fixed)); }),
+              ::testing::HasSubstr("arm.yaml:4: materials: the deck"));
+  EXPECT_THAT(message([&] { read_component_spec(spec("mesh_options: {element_size: 0.1}\n", ifs, fixed)); }),
+              ::testing::HasSubstr("expected no 'mesh_options'"));
+  EXPECT_THAT(message([&] { build_component_model(read_component_spec(spec("", ifs, "  - {name: s, spc: \"7\", modes: 2}\n"))); }),
+              ::testing::AllOf(::testing::HasSubstr("spc '7' is not a constraint set"), ::testing::HasSubstr("100")));
+  EXPECT_THAT(message([&] {
+                build_component_model(read_component_spec(
+                    spec("", "  - {name: E, node: " + std::to_string(e) + ", role: inboard}\n", fixed)));
+              }),
+              ::testing::HasSubstr("expected the interfaces to be exactly these grids"));
+  EXPECT_THAT(message([&] {
+                build_component_model(read_component_spec(spec("", "  - {name: E, node: 77777, role: inboard}\n", fixed)));
+              }),
+              ::testing::HasSubstr("arm.yaml:5: interface 'E': node id 77777 is not a node of the deck"));
+  EXPECT_THAT(message([&] { read_component_spec(kDir + "../beams/cantilever.yaml"); }), ::testing::HasSubstr("accepted"));
+  std::ofstream(dir_ + "/gmsh.yaml") << "body: b\nunits: SI\nmesh: x.geo\nmaterials: {m: {E: 1, nu: 0.3, density: 1}}\n"
+                                        "sets: {b: {material: m, beam: {A: 1, Iy: 1, Iz: 1, J: 1}}}\n"
+                                        "interfaces: [{name: q, node: 1, role: inboard}]\n"
+                                        "mode_sets: [{name: s, spc: \"1\", modes: 2}]\n";
+  EXPECT_THAT(message([&] { read_component_spec(dir_ + "/gmsh.yaml"); }),
+              ::testing::HasSubstr("gmsh.yaml:7: mode set 's'.spc: constraint sets come from a NASTRAN or Abaqus deck"));
 }
 
 // The comparison itself: data taken to other modes by a known orthogonal map
@@ -382,7 +499,7 @@ TEST_F(FeImportRoundTrip, UpperArmBeamAsBdfPbeamlAndInpGivesTheGmshRoutesModalDa
 // compare equal after the alignment, which recovers the map; a change of one
 // dataset by 1e-8 is caught.
 TEST(FeImportComparison, AlignsSignsAndDegeneratePairsAndCatchesADifference) {
-  const Route g = gmsh_route("lower_arm_beam.yaml");
+  const Route g = gmsh_route(kDir + "lower_arm_beam.yaml");
   const ModalData a = compute(g, "fixed");
   const int nm = a.num_modes();
   MatrixXd Q0 = -MatrixXd::Identity(nm, nm);

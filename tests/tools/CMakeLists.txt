@@ -127,3 +127,13 @@ if(TARGET srms_modes_report)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   set_tests_properties(srms_modes_report.output_onto_input PROPERTIES TIMEOUT 60)
 endif()
+
+# Issue 17 item 1: a NASTRAN deck as the mesh (fem/fe_deck.hpp), and a deck card refused by name and line.
+add_test(NAME genmodes.nastran_deck
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/deck_beam.yaml|-o|${out}/deck|--force|--json" -DCLEAN=${out}/deck
+                 "-DREGEX=deck_beam\\.clamped\\.h5.*frequencies_hz" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.deck_card_refused
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/bad_deck.yaml|-o|${out}/bad_deck" -DEXPECT=nonzero
+                 -DCLEAN=${out}/bad_deck -DNO_FILES=${out}/bad_deck "-DREGEX=bad_deck\\.bdf:4: CELAS1: card CELAS1 is not supported"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+set_tests_properties(genmodes.nastran_deck genmodes.deck_card_refused PROPERTIES TIMEOUT 60)
