@@ -15,6 +15,7 @@
 #include "core/errors.hpp"
 #include "core/files.hpp"
 #include "core/validate.hpp"
+#include "fem/deck_text.hpp"
 #include "fem/fe_deck.hpp"
 #include "fem/library_sections.hpp"
 
@@ -25,22 +26,10 @@ const char* const kKeywords =
     "*HEADING, *NODE, *ELEMENT, *NSET, *ELSET, *BEAM SECTION, *SHELL SECTION, *MATERIAL, *ELASTIC, *DENSITY, *MASS, "
     "*ROTARY INERTIA, *RIGID BODY (and *STEP ... *END STEP, not read)";
 
-std::string trim(const std::string& s) {
-  size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
-
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // Keyword names compare without blanks: "*Beam Section" = "*BEAMSECTION".
 std::string squeeze(const std::string& s) {
   std::string out;
-  for (char c : upper(s))
+  for (char c : upper_case(s))
     if (!std::isspace(static_cast<unsigned char>(c))) out += c;
   return out;
 }
@@ -49,7 +38,7 @@ std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
   std::string tok;
   std::istringstream in(s);
-  while (std::getline(in, tok, ',')) out.push_back(trim(tok));
+  while (std::getline(in, tok, ',')) out.push_back(trim_blanks(tok));
   if (!s.empty() && s.back() == ',') out.push_back("");
   return out;
 }
@@ -152,7 +141,7 @@ class AbaqusReader {
     while (std::getline(in, l)) {
       ++ln;
       if (!l.empty() && l.back() == '\r') l.pop_back();
-      const std::string t = trim(l);
+      const std::string t = trim_blanks(l);
       if (t.empty() || t.rfind("**", 0) == 0) continue;
       if (continue_keyword) {  // the keyword line's parameters go on
         add_params(blocks_.back(), t, ln);
@@ -160,7 +149,7 @@ class AbaqusReader {
         continue;
       }
       if (t[0] == '*') {
-        const std::string head = trim(t.substr(0, t.find(',')));
+        const std::string head = trim_blanks(t.substr(0, t.find(',')));
         const std::string key = squeeze(head);
         if (in_step) {
           if (key == "*ENDSTEP") in_step = false;
@@ -210,7 +199,7 @@ class AbaqusReader {
       if (p.empty()) continue;
       const size_t eq = p.find('=');
       const std::string name = squeeze(p.substr(0, eq));
-      const std::string value = eq == std::string::npos ? "" : trim(p.substr(eq + 1));
+      const std::string value = eq == std::string::npos ? "" : trim_blanks(p.substr(eq + 1));
       if (b.params.count(name)) throw InputError(msg(where(ln), ": ", b.keyword, ": parameter ", name, " given twice"));
       b.params[name] = value;
     }
@@ -275,7 +264,7 @@ class AbaqusReader {
 
   void nodes(const Block& b) {
     only(b, {"NSET", "SYSTEM"});
-    if (b.params.count("SYSTEM") && upper(b.params.at("SYSTEM")) != "R")
+    if (b.params.count("SYSTEM") && upper_case(b.params.at("SYSTEM")) != "R")
       fail(b, b.line, msg("SYSTEM=", b.params.at("SYSTEM"), " is not supported; expected rectangular coordinates (R)"));
     std::vector<std::pair<long, Vec3>> read;
     for (const DataLine& d : b.data) {
@@ -293,7 +282,7 @@ class AbaqusReader {
     model_.node_tags.clear();
     index_.clear();
     for (const auto& [id, xl] : pending_) index_[id] = model_.add_node(xl.first, id);
-    if (const std::string set = upper(param(b, "NSET", false)); !set.empty())
+    if (const std::string set = upper_case(param(b, "NSET", false)); !set.empty())
       for (const auto& r : read) pending_nset_[set].push_back(r.first);
   }
   std::map<long, std::pair<Vec3, int>> pending_;
@@ -301,14 +290,14 @@ class AbaqusReader {
 
   void elements(const Block& b) {
     only(b, {"TYPE", "ELSET"});
-    const std::string type = upper(param(b, "TYPE", true));
+    const std::string type = upper_case(param(b, "TYPE", true));
     static const std::map<std::string, int> counts{{"B31", 2}, {"S4", 4}, {"S4R", 4}, {"S3", 3},
                                                    {"MASS", 1}, {"ROTARYI", 1}};
     auto it = counts.find(type);
     if (it == counts.end())
       fail(b, b.line, msg("element TYPE=", param(b, "TYPE", true),
                           " is not supported (expected B31, S4, S4R, S3, MASS or ROTARYI)"));
-    const std::string set = upper(param(b, "ELSET", false));
+    const std::string set = upper_case(param(b, "ELSET", false));
     for (const DataLine& d : b.data) {
       const long eid = integer(b, d, 0, "element number");
       if (eid <= 0) fail(b, d.line, msg("expected an element number > 0, got ", eid));
@@ -351,7 +340,7 @@ class AbaqusReader {
           if (!exists(id)) fail(b, d.line, msg("number ", id, " is not defined"));
           out.push_back(id);
         } else {
-          auto it = sets.find(upper(s));
+          auto it = sets.find(upper_case(s));
           if (it == sets.end()) fail(b, d.line, msg("set '", s, "' is not defined before this line"));
           out.insert(out.end(), it->second.begin(), it->second.end());
         }
@@ -362,7 +351,7 @@ class AbaqusReader {
   std::map<std::string, std::vector<long>> nset_ids_;
   void nset(const Block& b) {
     only(b, {"NSET", "GENERATE"});
-    const std::string name = upper(param(b, "NSET", true));
+    const std::string name = upper_case(param(b, "NSET", true));
     auto& ids = nset_ids_[name];
     set_data(b, b.params.count("GENERATE") > 0, ids, nset_ids_, [&](long id) { return index_.count(id) > 0; });
   }
@@ -377,7 +366,7 @@ class AbaqusReader {
   }
   void elset(const Block& b) {
     only(b, {"ELSET", "GENERATE"});
-    const std::string name = upper(param(b, "ELSET", true));
+    const std::string name = upper_case(param(b, "ELSET", true));
     auto& ids = elsets_[name];
     set_data(b, b.params.count("GENERATE") > 0, ids, elsets_, [&](long id) { return elements_.count(id) > 0; });
   }
@@ -395,7 +384,7 @@ class AbaqusReader {
       if (b.key == "*MATERIAL") {
         close();
         only(b, {"NAME"});
-        name = upper(param(b, "NAME", true));
+        name = upper_case(param(b, "NAME", true));
         if (materials_.count(name))
           fail(b, b.line, msg("material ", name, " is defined twice (also at line ", material_lines_[name], ")"));
         current = &b;
@@ -416,7 +405,7 @@ class AbaqusReader {
       Material& m = materials_[name];
       if (b.key == "*ELASTIC") {
         only(b, {"TYPE"});
-        if (b.params.count("TYPE") && upper(b.params.at("TYPE")) != "ISOTROPIC")
+        if (b.params.count("TYPE") && upper_case(b.params.at("TYPE")) != "ISOTROPIC")
           fail(b, b.line, msg("TYPE=", b.params.at("TYPE"), " is not supported; expected ISOTROPIC"));
         no_more(b, d, 2);
         m.E = number(b, d, 0, "E");
@@ -434,7 +423,7 @@ class AbaqusReader {
   }
 
   const Material& material(const Block& b) const {
-    const std::string name = upper(param(b, "MATERIAL", true));
+    const std::string name = upper_case(param(b, "MATERIAL", true));
     auto it = materials_.find(name);
     if (it == materials_.end()) fail(b, b.line, msg("material ", name, " is not defined by a *MATERIAL"));
     return it->second;
@@ -442,7 +431,7 @@ class AbaqusReader {
 
   // The elements of ELSET=, each of `type` (or one of `types`) and given one property.
   std::vector<long> members(const Block& b, std::initializer_list<const char*> types) {
-    const std::string name = upper(param(b, "ELSET", true));
+    const std::string name = upper_case(param(b, "ELSET", true));
     auto it = elsets_.find(name);
     if (it == elsets_.end()) fail(b, b.line, msg("element set ", name, " is not defined"));
     std::vector<long> ids = it->second;
@@ -466,7 +455,7 @@ class AbaqusReader {
   void beam_section(const Block& b) {
     only(b, {"ELSET", "MATERIAL", "SECTION"});
     const Material& m = material(b);
-    const std::string type = upper(param(b, "SECTION", true));
+    const std::string type = upper_case(param(b, "SECTION", true));
     if (b.data.empty() || b.data.size() > 2)
       fail(b, b.line, msg("expected the section's dimensions and optionally n1 (2 data lines), got ", b.data.size(),
                           " lines"));
@@ -474,7 +463,7 @@ class AbaqusReader {
     std::vector<double> dim;
     for (size_t i = 0; i < d.fields.size(); ++i) dim.push_back(number(b, d, i, msg("dimension ", i + 1)));
     ElementSet es;
-    es.name = upper(param(b, "ELSET", true));
+    es.name = upper_case(param(b, "ELSET", true));
     es.kind = SetKind::Beam;
     es.material = m;
     try {
@@ -502,7 +491,7 @@ class AbaqusReader {
     const DataLine& d = b.data.front();
     no_more(b, d, 2);  // thickness, integration points (not used)
     ElementSet es;
-    es.name = upper(param(b, "ELSET", true));
+    es.name = upper_case(param(b, "ELSET", true));
     es.kind = SetKind::Shell;
     es.material = material(b);
     es.shell.thickness = number(b, d, 0, "thickness");
@@ -565,7 +554,7 @@ class AbaqusReader {
     if (!b.data.empty()) fail(b, b.data[0].line, "expected no data lines");
     RigidLink link;
     const std::string ref = param(b, "REFNODE", true);
-    const std::string set = upper(param(b, "TIENSET", true));
+    const std::string set = upper_case(param(b, "TIENSET", true));
     long id = 0;
     size_t pos = 0;
     try {
@@ -578,7 +567,7 @@ class AbaqusReader {
       if (it == index_.end()) fail(b, b.line, msg("REF NODE=", ref, ": node ", id, " is not defined by *NODE"));
       link.reference = it->second;
     } else {
-      auto it = nsets_.find(upper(ref));
+      auto it = nsets_.find(upper_case(ref));
       if (it == nsets_.end() || it->second.size() != 1)
         fail(b, b.line, msg("REF NODE=", ref, ": expected a node number or a node set of one node"));
       link.reference = it->second.front();

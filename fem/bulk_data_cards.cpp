@@ -8,23 +8,12 @@
 
 #include "core/errors.hpp"
 #include "core/files.hpp"
+#include "fem/deck_text.hpp"
 
 namespace fmbd::fem {
 namespace {
 
 constexpr int kMaxIncludeDepth = 32;
-
-std::string trim(const std::string& s) {
-  size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
-
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
 
 bool starts_with_word(const std::string& upper_trimmed, const std::string& word) {
   return upper_trimmed.rfind(word, 0) == 0 &&
@@ -59,8 +48,8 @@ struct Reader {
     size_t first = 0;
     if (top)
       for (size_t i = 0; i < lines.size(); ++i)
-        if (starts_with_word(upper(trim(lines[i])), "BEGIN")) {
-          const std::string u = upper(trim(lines[i]));
+        if (starts_with_word(upper_case(trim_blanks(lines[i])), "BEGIN")) {
+          const std::string u = upper_case(trim_blanks(lines[i]));
           if (u.find("BULK") != std::string::npos) first = i + 1;
           break;
         }
@@ -72,12 +61,12 @@ struct Reader {
     const std::string where = msg(file, ":", ln);
     const size_t dollar = text.find('$');
     if (dollar != std::string::npos) text.erase(dollar);
-    if (trim(text).empty()) return;
+    if (trim_blanks(text).empty()) return;
     if (text.find('\t') != std::string::npos)
       throw InputError(msg(where, ": a tab character; expected spaces (a tab's field column is ambiguous)"));
-    const std::string u = upper(trim(text));
+    const std::string u = upper_case(trim_blanks(text));
     if (starts_with_word(u, "INCLUDE")) {
-      std::string name = trim(trim(text).substr(7));
+      std::string name = trim_blanks(trim_blanks(text).substr(7));
       if (name.size() >= 2 && (name.front() == '\'' || name.front() == '"') && name.back() == name.front())
         name = name.substr(1, name.size() - 2);
       if (name.empty()) throw InputError(msg(where, ": INCLUDE without a file name"));
@@ -107,7 +96,7 @@ struct Reader {
       std::vector<std::string> tokens;
       std::string tok;
       std::istringstream in(text);
-      while (std::getline(in, tok, ',')) tokens.push_back(trim(tok));
+      while (std::getline(in, tok, ',')) tokens.push_back(trim_blanks(tok));
       if (text.back() == ',') tokens.push_back("");
       head = tokens.front();
       large = !head.empty() && (head.back() == '*' || head.front() == '*');
@@ -120,13 +109,13 @@ struct Reader {
       if (fields.size() == n + 1) fields.pop_back();  // the continuation marker
       fields.resize(n);
     } else {
-      head = trim(text.substr(0, std::min<size_t>(8, text.size())));
+      head = trim_blanks(text.substr(0, std::min<size_t>(8, text.size())));
       const bool continuation = head.empty() || head.front() == '+' || head.front() == '*';
       large = continuation ? !head.empty() && head.front() == '*' : head.back() == '*';
       const size_t width = large ? 16 : 8, n = large ? 4 : 8;
       for (size_t k = 0; k < n; ++k) {
         const size_t col = 8 + k * width;
-        fields.push_back(col < text.size() ? trim(text.substr(col, std::min(width, text.size() - col))) : "");
+        fields.push_back(col < text.size() ? trim_blanks(text.substr(col, std::min(width, text.size() - col))) : "");
       }
     }
     const bool continuation = head.empty() || head.front() == '+' || head.front() == '*';
@@ -140,7 +129,7 @@ struct Reader {
       return;
     }
     BulkCard c;
-    c.name = upper(head);
+    c.name = upper_case(head);
     if (!c.name.empty() && c.name.back() == '*') c.name.pop_back();
     c.fields = fields;
     c.field_lines.assign(fields.size(), ln);

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "fem/bulk_data_cards.hpp"
+#include "fem/deck_text.hpp"
 #include "fem/fe_deck.hpp"
 #include "fem/library_sections.hpp"
 
@@ -37,8 +38,7 @@ std::string refusal_reason(const std::string& name) {
 // NASTRAN numbers: "1.5", "1.5E3", "1.5D3", and the exponent without E: "1.5+3", "-2.-4".
 bool parse_real(const std::string& s0, double& v) {
   if (s0.empty()) return false;
-  std::string s;
-  for (char c : s0) s += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  std::string s = upper_case(s0);
   std::replace(s.begin(), s.end(), 'D', 'E');
   if (s.find('E') == std::string::npos)
     for (size_t i = 1; i < s.size(); ++i)
@@ -117,11 +117,7 @@ struct Fields {
     }
     return f;
   }
-  std::string upper_text(size_t i) const {
-    std::string s = text(i);
-    for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-    return s;
-  }
+  std::string upper_text(size_t i) const { return upper_case(text(i)); }
 };
 
 struct Coord {
