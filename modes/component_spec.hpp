@@ -20,6 +20,14 @@
 //     - {name: pinned-augmented, boundary: {root: {pinned: [[0,0,1]]}},
 //        augmentation: {tip: {mass: 5, inertia: [1,1,1], offset: [0.2,0,0]}}, cutoff_hz: 500}
 //
+// FE models from other tools (docs/fe-import.md, fem/fe_deck.hpp): `mesh:` a
+// NASTRAN bulk data deck (.bdf, .dat, .nas, .blk, .bulk) or an Abaqus/CalculiX
+// .inp, or `mesh: {file: F, format: gmsh|nastran|abaqus}`. The deck brings
+// materials, sections, masses, rigid links and sets (the spec then gives no
+// materials, sets, mesh_options, node_sets); interfaces name deck node ids or
+// one-node deck sets; a mode set's `spc: NAME` also fixes the deck's
+// constraint set NAME (NASTRAN SPC/SPC1 SID, Abaqus NSET).
+//
 // Shell sets: `shell: {thickness: T, element: mitc4|mitc9}`. mitc4 (the
 // default) takes the first-order mesh's 4-node quadrilaterals (MITC4) and
 // 3-node triangles (DKT); mitc9 the 9-node quadrilaterals of a complete

@@ -485,7 +485,16 @@ TEST_F(FeImportRoundTrip, SpecRefusesWhatTheDeckOwnsAndReferencesTheDeckLacks) {
                 build_component_model(read_component_spec(spec("", "  - {name: E, node: 77777, role: inboard}\n", fixed)));
               }),
               ::testing::HasSubstr("arm.yaml:5: interface 'E': node id 77777 is not a node of the deck"));
-  EXPECT_THAT(message([&] { read_component_spec(kDir + "../beams/cantilever.yaml"); }), ::testing::HasSubstr("accepted"));
+  // The format by name, whatever the extension.
+  fs::copy_file(dir_ + "/arm.bdf", dir_ + "/arm.deck");
+  std::ofstream(dir_ + "/named.yaml") << "body: arm\nunits: SI\nmesh: {file: arm.deck, format: nastran}\ninterfaces:\n"
+                                      << ifs << "mode_sets:\n" << fixed;
+  const ComponentSpec named = read_component_spec(dir_ + "/named.yaml");
+  EXPECT_EQ(named.mesh_format, fem::MeshFormat::Nastran);
+  EXPECT_EQ(build_component_model(named).beams.size(), g.model.beams.size());
+  std::ofstream(dir_ + "/unknown.yaml") << "body: arm\nunits: SI\nmesh: {file: arm.deck, format: ansys}\n";
+  EXPECT_THAT(message([&] { read_component_spec(dir_ + "/unknown.yaml"); }),
+              ::testing::HasSubstr("unknown.yaml:3: mesh: mesh format 'ansys' is not known"));
   std::ofstream(dir_ + "/gmsh.yaml") << "body: b\nunits: SI\nmesh: x.geo\nmaterials: {m: {E: 1, nu: 0.3, density: 1}}\n"
                                         "sets: {b: {material: m, beam: {A: 1, Iy: 1, Iz: 1, J: 1}}}\n"
                                         "interfaces: [{name: q, node: 1, role: inboard}]\n"
