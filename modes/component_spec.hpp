@@ -20,6 +20,14 @@
 //     - {name: pinned-augmented, boundary: {root: {pinned: [[0,0,1]]}},
 //        augmentation: {tip: {mass: 5, inertia: [1,1,1], offset: [0.2,0,0]}}, cutoff_hz: 500}
 //
+// FE models from other tools (docs/fe-import.md, fem/fe_deck.hpp): `mesh:` a
+// NASTRAN bulk data deck (.bdf, .dat, .nas, .blk, .bulk) or an Abaqus/CalculiX
+// .inp, or `mesh: {file: F, format: gmsh|nastran|abaqus}`. The deck brings
+// materials, sections, masses, rigid links and sets (the spec then gives no
+// materials, sets, mesh_options, node_sets); interfaces name deck node ids or
+// one-node deck sets; a mode set's `spc: NAME` also fixes the deck's
+// constraint set NAME (NASTRAN SPC/SPC1 SID, Abaqus NSET).
+//
 // Shell sets: `shell: {thickness: T, element: mitc4|mitc9}`. mitc4 (the
 // default) takes the first-order mesh's 4-node quadrilaterals (MITC4) and
 // 3-node triangles (DKT); mitc9 the 9-node quadrilaterals of a complete
@@ -62,6 +70,7 @@
 #include <string>
 #include <vector>
 
+#include "fem/fe_deck.hpp"
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
 
@@ -128,6 +137,9 @@ struct ModeSetSpec {
   /// Field `basis: raw`: keep the Craig-Bampton or residual-flexibility basis
   /// as built (each shape mass-normalised) instead of orthogonalising it.
   bool raw_basis = false;
+  /// Field `spc`: an imported deck's constraint set fixed in this set as well
+  /// (NASTRAN SPC/SPC1 SID, or an Abaqus NSET clamped; fem/fe_deck.hpp).
+  std::string spc;
   int line = 0;
 };
 
@@ -136,6 +148,12 @@ struct ComponentSpec {
   std::string body;
   std::string units;
   std::string mesh_path;     ///< resolved against the spec's folder
+  /// `mesh: FILE` by extension, or `mesh: {file: FILE, format: gmsh|nastran|abaqus}`.
+  /// A NASTRAN or Abaqus deck (fem/fe_deck.hpp) brings its own materials,
+  /// sections, masses, rigid links and sets: the spec then gives no
+  /// `materials`, `sets`, `mesh_options` or `node_sets`, and its `masses` and
+  /// `rigid_links` (by deck node id or deck node set) are added to the deck's.
+  fem::MeshFormat mesh_format = fem::MeshFormat::Gmsh;
   fem::MeshOptions mesh_options;
   fem::MassFormulation mass = fem::MassFormulation::Consistent;
   fem::ModelRecipe recipe;
