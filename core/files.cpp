@@ -61,6 +61,23 @@ void require_output_file(const std::string& path, const std::string& what, bool 
 
 std::string temporary_name(const std::string& path) { return msg(path, ".tmp-", ::getpid()); }
 
+void write_atomically(const std::string& path, const std::string& what,
+                      const std::function<void(const std::string& temporary)>& write) {
+  const std::string tmp = temporary_name(path);
+  std::error_code ec;
+  try {
+    write(tmp);
+  } catch (...) {
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(msg(what, " ", path, ": cannot rename ", tmp, " to it: ", ec.message()));
+  }
+}
+
 std::vector<std::string> remove_stale_temporaries(const std::string& path) {
   std::vector<std::string> removed;
   const fs::path p(path);

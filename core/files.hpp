@@ -7,6 +7,7 @@
 //   writer of the same path, and named so that the user knows;
 // - input text is read only from regular files of bounded size, with a clear
 //   message for a folder, a device, a symlink loop or a missing file.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,13 @@ void require_output_file(const std::string& path, const std::string& what, bool 
 
 /// "<path>.tmp-<pid>" for this process.
 std::string temporary_name(const std::string& path);
+
+/// Writes `path` atomically: `write` fills temporary_name(path), which is then
+/// renamed to `path`; when `write` throws or the rename fails the temporary is
+/// removed and a previous file under `path` is left as it was. `what` starts
+/// the message ("mode views", "MBDyn FEM file").
+void write_atomically(const std::string& path, const std::string& what,
+                      const std::function<void(const std::string& temporary)>& write);
 
 /// Removes "<path>.tmp-<pid>" files whose process no longer runs (kill(pid, 0)
 /// fails with ESRCH); returns their names. Temporaries of live processes (a

@@ -140,6 +140,33 @@ void Group::write_long(const std::string& name, long value) const {
     fail("dataset", child_path(name), "HDF5 could not write it");
 }
 
+void Group::write_longs(const std::string& name, const std::vector<long>& values, const Shape& shape) const {
+  FMBD_CHECK(values.size() == element_count(shape), name);
+  Handle space = simple_space(shape);
+  Handle set(H5Dcreate2(id(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             H5Dclose);
+  if (!set.valid()) fail("dataset", child_path(name), "HDF5 could not create it");
+  if (!values.empty() && H5Dwrite(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    fail("dataset", child_path(name), "HDF5 could not write it");
+}
+
+void Group::write_bytes(const std::string& name, const std::vector<unsigned char>& values, const Shape& shape) const {
+  FMBD_CHECK(values.size() == element_count(shape), name);
+  Handle space = simple_space(shape);
+  Handle set(H5Dcreate2(id(), name.c_str(), H5T_STD_U8LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             H5Dclose);
+  if (!set.valid()) fail("dataset", child_path(name), "HDF5 could not create it");
+  if (!values.empty() && H5Dwrite(set.get(), H5T_NATIVE_UCHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    fail("dataset", child_path(name), "HDF5 could not write it");
+}
+
+void Group::write_longs_attribute(const std::string& name, const std::vector<long>& values) const {
+  Handle space = simple_space({values.size()});
+  Handle attr(H5Acreate2(id(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_LONG, values.data()) < 0)
+    fail("attribute", attribute_label(name, path_), "HDF5 could not write it");
+}
+
 void Group::write_string_attribute(const std::string& name, const std::string& value) const {
   Handle type = string_type();
   Handle space = scalar_space();
@@ -246,6 +273,18 @@ long Group::read_long(const std::string& name) const {
   if (H5Dread(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
     fail("dataset", child_path(name), "HDF5 could not read it (file damaged?)");
   return value;
+}
+
+std::vector<long> Group::read_longs_any(const std::string& name, Shape& shape) const {
+  shape = dataset_shape(name);
+  Handle set = open_dataset(name);
+  Handle type(H5Dget_type(set.get()), H5Tclose);
+  if (!type.valid() || H5Tget_class(type.get()) != H5T_INTEGER)
+    fail("dataset", child_path(name), "expected integers, found another type");
+  std::vector<long> values(element_count(shape));
+  if (!values.empty() && H5Dread(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    fail("dataset", child_path(name), "HDF5 could not read it (file damaged?)");
+  return values;
 }
 
 bool Group::has_attribute(const std::string& name) const {

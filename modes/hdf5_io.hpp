@@ -70,6 +70,12 @@ class Group {
   void write_doubles(const std::string& name, const std::vector<double>& values,
                      const Shape& shape) const;
   void write_long(const std::string& name, long value) const;  ///< scalar int64
+  /// Integer datasets (mesh connectivity of the view files, modes/mode_views.hpp):
+  /// int64, or uint8 for VTK cell types; values.size() == element_count(shape).
+  void write_longs(const std::string& name, const std::vector<long>& values, const Shape& shape) const;
+  void write_bytes(const std::string& name, const std::vector<unsigned char>& values, const Shape& shape) const;
+  /// An int64 array attribute (VTKHDF's `Version`).
+  void write_longs_attribute(const std::string& name, const std::vector<long>& values) const;
   void write_string_attribute(const std::string& name, const std::string& value) const;
   void write_long_attribute(const std::string& name, long value) const;
 
@@ -88,6 +94,8 @@ class Group {
   /// Reads a float dataset of any shape; `shape` receives it.
   std::vector<double> read_doubles_any(const std::string& name, Shape& shape) const;
   long read_long(const std::string& name) const;  ///< scalar integer dataset
+  /// Reads an integer dataset of any integer type and shape; `shape` receives it.
+  std::vector<long> read_longs_any(const std::string& name, Shape& shape) const;
 
   bool has_attribute(const std::string& name) const;
   std::vector<std::string> attribute_names() const;

@@ -410,6 +410,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
                                "': the rigid-elastic mass block is singular (smallest eigenvalue ", lmin,
                                "); the modes span a rigid motion (likely a full set of constrained modes)"));
   check_joint_match(spec, set, rep);
+  res.Phi = std::move(Phi);
   return res;
 }
 

@@ -53,6 +53,10 @@ struct ModeSetReport {
 struct ModeSetResult {
   ModalData data;
   ModeSetReport report;
+  /// The retained shapes over every FE DOF [6 NN, NM] (node n: rows 6n..6n+5),
+  /// rigid-link dependents recovered by the constraint transformation: what
+  /// the view files and exports show (modes/mode_views.hpp).
+  Eigen::MatrixXd Phi;
 };
 
 /// Resolves an interface's node (a one-node Physical group or a node id).

@@ -2,6 +2,13 @@
 // mode set out (../shared/spec/modal-file.md), with a summary of the checks.
 //
 //   genmodes SPEC.yaml [--set NAME] [-o DIR] [--json] [--force] [--quiet]
+//            [--views] [--export mbdyn]
+//
+// --views (off by default: a view file holds every node's shapes, often ten
+// times the modal file, and the multibody stage does not need it) also writes
+// <body>.<set>.modes.hdf (VTKHDF, ParaView) and <body>.<set>.modes.msh (gmsh),
+// modes/mode_views.hpp; --export mbdyn writes <body>.<set>.fem for MBDyn's
+// modal element, modes/mbdyn_export.hpp.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
@@ -15,6 +22,9 @@
 #include "fem/mesh.hpp"
 #include "fem/model_builder.hpp"
 #include "modes/component_spec.hpp"
+#include "modes/gmsh_views.hpp"
+#include "modes/mbdyn_export.hpp"
+#include "modes/mode_views.hpp"
 #include "modes/modal_file.hpp"
 #include "modes/mode_set.hpp"
 #include "multibody/outboard_inertia.hpp"
@@ -87,13 +97,17 @@ void print_summary(std::ostream& os, const fmbd::modes::ModeSetReport& r, const 
 int main(int argc, char** argv) {
   CLI::App app{"genmodes: component modes and modal integrals from a mesh and a component spec"};
   std::string spec_path, set_name, out_dir = ".";
-  bool json = false, force = false, quiet = false;
+  bool json = false, force = false, quiet = false, views = false;
+  std::string export_format;
   app.add_option("spec", spec_path, "component spec (YAML)")->required();
   app.add_option("-s,--set", set_name, "compute only this mode set");
   app.add_option("-o,--output", out_dir, "folder for the modal files (default: .)");
   app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
   app.add_flag("-f,--force", force, "recompute sets whose file is up to date");
   app.add_flag("-q,--quiet", quiet, "no progress lines");
+  app.add_flag("-w,--views", views, "also write the mode shapes for ParaView (.modes.hdf) and gmsh (.modes.msh)");
+  app.add_option("-e,--export", export_format, "also write the set for another program: mbdyn (.fem)")
+      ->check(CLI::IsMember({"mbdyn"}));
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "genmodes")) return *status;
 
   auto progress = [&](const std::string& line) {
@@ -126,7 +140,8 @@ int main(int argc, char** argv) {
     }
     const std::string hash = fmbd::modes::source_sha256(spec);
     progress(fmbd::msg("spec ", spec_path, ", body '", spec.body, "', units ", spec.units, ", mesh ", spec.mesh_path,
-                       ", output ", out_dir, force ? ", --force" : ""));
+                       ", output ", out_dir, force ? ", --force" : "", views ? ", --views" : "",
+                       export_format.empty() ? "" : ", --export " + export_format));
 
     std::vector<const fmbd::modes::ModeSetSpec*> sets;
     if (!set_name.empty()) sets.push_back(&spec.mode_set(set_name));
@@ -135,6 +150,13 @@ int main(int argc, char** argv) {
     auto file_of = [&](const fmbd::modes::ModeSetSpec& set) {
       return (std::filesystem::path(out_dir) / (spec.body + "." + set.name + ".h5")).string();
     };
+    // The view and export files of a set, beside its modal file.
+    auto extras_of = [&](const std::string& file) {
+      std::vector<std::string> extra;
+      if (views) extra = {fmbd::modes::mode_views_path(file), fmbd::modes::mode_views_msh_path(file)};
+      if (export_format == "mbdyn") extra.push_back(fmbd::modes::mbdyn_fem_path(file));
+      return extra;
+    };
     // Every output checked before any work: never one of the inputs (the spec,
     // its mesh, include and rigid_of sources), never a folder; temporaries that
     // killed runs left beside it are removed and named.
@@ -142,11 +164,14 @@ int main(int argc, char** argv) {
       std::vector<std::string> inputs{spec_path, spec.mesh_path};
       inputs.insert(inputs.end(), spec.sources.begin(), spec.sources.end());
       for (const auto* set : sets) {
-        const std::string file = file_of(*set);
-        fmbd::core::require_output_file(file, "output");
-        fmbd::core::refuse_output_onto_inputs(file, inputs, "output");
-        for (const auto& stale : fmbd::core::remove_stale_temporaries(file))
-          progress("removed " + stale + ", left by a run that no longer runs");
+        std::vector<std::string> files = extras_of(file_of(*set));
+        files.insert(files.begin(), file_of(*set));
+        for (const std::string& file : files) {
+          fmbd::core::require_output_file(file, "output");
+          fmbd::core::refuse_output_onto_inputs(file, inputs, "output");
+          for (const auto& stale : fmbd::core::remove_stale_temporaries(file))
+            progress("removed " + stale + ", left by a run that no longer runs");
+        }
       }
     }
 
@@ -161,7 +186,11 @@ int main(int argc, char** argv) {
     std::optional<fmbd::fem::SystemMatrices> KM;
     for (const auto* set : sets) {
       const std::string file = file_of(*set);
-      if (!force && std::filesystem::exists(file)) {
+      // A set whose view or export files are asked for and missing is recomputed
+      // (they need the shapes over the whole mesh, which the modal file does not hold).
+      bool extras_present = true;
+      for (const std::string& extra : extras_of(file)) extras_present = extras_present && std::filesystem::exists(extra);
+      if (!force && extras_present && std::filesystem::exists(file)) {
         try {
           const auto old = fmbd::modes::read_modal_file(file);
           if (old.source_sha256 == hash && old.generator == kGenerator) {
@@ -208,10 +237,24 @@ int main(int argc, char** argv) {
       res.data.attributes["spec"] = spec_path;
       res.data.attributes["mass_matrix"] = spec.mass == fmbd::fem::MassFormulation::Lumped ? "lumped" : "consistent";
       fmbd::modes::write_modal_file(file, res.data);
+      nlohmann::json extra_files = nlohmann::json::array();
+      if (views || !export_format.empty()) {
+        const fmbd::modes::ModeViews v = fmbd::modes::make_mode_views(*model, res.Phi, res.data);
+        if (views) {
+          fmbd::modes::write_mode_views(fmbd::modes::mode_views_path(file), v);
+          fmbd::modes::write_mode_views_msh(fmbd::modes::mode_views_msh_path(file), v);
+        }
+        if (export_format == "mbdyn") fmbd::modes::write_mbdyn_fem(fmbd::modes::mbdyn_fem_path(file), res.data, v);
+        for (const std::string& extra : extras_of(file)) {
+          progress(fmbd::msg("mode set '", set->name, "': wrote ", extra));
+          extra_files.push_back(extra);
+        }
+      }
       auto j = report_json(res.report);
       j["name"] = set->name;
       j["file"] = file;
       j["skipped"] = false;
+      j["extra_files"] = extra_files;
       out["sets"].push_back(j);
       if (!json) print_summary(std::cout, res.report, file);
     }

@@ -1,0 +1,211 @@
+#include "modes/mode_views.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/files.hpp"
+#include "modes/hdf5_io.hpp"
+
+namespace fmbd::modes {
+namespace {
+
+constexpr const char* kViewsFormat = "fmbd-mode-views";
+constexpr char kFieldSeparator = '|';
+
+void add_cell(ViewMesh& m, ViewCell type, const std::vector<long>& nodes, ViewCellKind kind, double radius,
+              double thickness) {
+  m.types.push_back(type);
+  m.connectivity.insert(m.connectivity.end(), nodes.begin(), nodes.end());
+  m.offsets.push_back(static_cast<long>(m.connectivity.size()));
+  m.kind.push_back(static_cast<int>(kind));
+  m.section_radius.push_back(radius);
+  m.thickness.push_back(thickness);
+}
+
+std::string join(const std::vector<std::string>& parts) {
+  std::string s;
+  for (const auto& p : parts) s += (s.empty() ? "" : std::string(1, kFieldSeparator)) + p;
+  return s;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : s) {
+    if (c == kFieldSeparator) {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!s.empty()) parts.push_back(cur);
+  return parts;
+}
+
+std::vector<double> row_major(const MatrixXd& A) {
+  std::vector<double> v(A.size());
+  for (int r = 0; r < A.rows(); ++r)
+    for (int c = 0; c < A.cols(); ++c) v[r * A.cols() + c] = A(r, c);
+  return v;
+}
+
+}  // namespace
+
+ModeViews make_mode_views(const fem::Model& model, const MatrixXd& Phi, const ModalData& data) {
+  const int nn = model.num_nodes();
+  FMBD_CHECK(Phi.rows() == model.num_dofs() && Phi.cols() == data.num_modes());
+  ModeViews v;
+  v.body = data.body;
+  v.mode_set = data.mode_set;
+  v.units = data.units;
+  v.source_sha256 = data.source_sha256;
+  v.frequency_hz = data.frequency_hz;
+  ViewMesh& m = v.mesh;
+  m.nodes.resize(nn, 3);
+  for (int n = 0; n < nn; ++n) m.nodes.row(n) = model.nodes[n].transpose();
+  m.node_tags = model.node_tags;
+  m.origin = model.nodes[model.node_index(data.inboard().node)];
+  m.offsets.push_back(0);
+  for (const auto& b : model.beams) {
+    const fem::BeamSection& s = model.sets[b.set].beam;
+    const double radius = s.A > 0 ? std::sqrt((s.Iy + s.Iz) / s.A) : 0.0;
+    add_cell(m, ViewCell::Line, {b.nodes[0], b.nodes[1]}, ViewCellKind::Beam, radius, 0.0);
+  }
+  for (const auto& sh : model.shells) {
+    const double t = model.sets[sh.set].shell.thickness;
+    const ViewCell type = sh.num_nodes == 3 ? ViewCell::Triangle : sh.num_nodes == 4 ? ViewCell::Quad : ViewCell::Quad9;
+    add_cell(m, type, std::vector<long>(sh.nodes.begin(), sh.nodes.begin() + sh.num_nodes), ViewCellKind::Shell, 0.0, t);
+  }
+  for (const auto& l : model.rigid_links)
+    for (int d : l.dependents) add_cell(m, ViewCell::Line, {l.reference, d}, ViewCellKind::RigidLink, 0.0, 0.0);
+  for (const auto& pm : model.masses) add_cell(m, ViewCell::Vertex, {pm.node}, ViewCellKind::PointMass, 0.0, 0.0);
+  for (int i = 0; i < data.num_modes(); ++i) {
+    MatrixXd s(nn, 6);
+    for (int n = 0; n < nn; ++n) s.row(n) = Phi.block(fem::kDofsPerNode * n, i, 6, 1).transpose();
+    v.shapes.push_back(std::move(s));
+  }
+  return v;
+}
+
+std::string mode_views_path(const std::string& modal_file) {
+  std::string stem = modal_file;
+  if (stem.size() > 3 && stem.compare(stem.size() - 3, 3, ".h5") == 0) stem.resize(stem.size() - 3);
+  return stem + ".modes.hdf";
+}
+
+std::string mode_field_name(int i, double frequency_hz, const std::string& what) {
+  std::ostringstream os;
+  os << "mode " << i + 1 << " (" << std::setprecision(5) << frequency_hz << " Hz) " << what;
+  return os.str();
+}
+
+void write_mode_views(const std::string& path, const ModeViews& v) {
+  const ViewMesh& m = v.mesh;
+  const auto nn = static_cast<hsize_t>(m.num_nodes()), nc = static_cast<hsize_t>(m.num_cells());
+  core::write_atomically(path, "mode views", [&](const std::string& tmp) {
+    h5::Group f = h5::create_file(tmp);
+    h5::Group g = f.create_group("VTKHDF", true);
+    g.write_longs_attribute("Version", {1, 0});
+    g.write_string_attribute("Type", "UnstructuredGrid");
+    g.write_longs("NumberOfPoints", {static_cast<long>(nn)}, {1});
+    g.write_longs("NumberOfCells", {static_cast<long>(nc)}, {1});
+    g.write_longs("NumberOfConnectivityIds", {static_cast<long>(m.connectivity.size())}, {1});
+    g.write_doubles("Points", row_major(m.nodes), {nn, 3});
+    std::vector<unsigned char> types;
+    for (ViewCell t : m.types) types.push_back(static_cast<unsigned char>(t));
+    g.write_bytes("Types", types, {nc});
+    g.write_longs("Connectivity", m.connectivity, {m.connectivity.size()});
+    g.write_longs("Offsets", m.offsets, {m.offsets.size()});
+    h5::Group pd = g.create_group("PointData", true);
+    std::vector<std::string> disp, rot;
+    for (int i = 0; i < v.num_modes(); ++i) {
+      disp.push_back(mode_field_name(i, v.frequency_hz(i), "displacement"));
+      rot.push_back(mode_field_name(i, v.frequency_hz(i), "rotation"));
+      pd.write_doubles(disp.back(), row_major(v.shapes[i].leftCols(3)), {nn, 3});
+      pd.write_doubles(rot.back(), row_major(v.shapes[i].rightCols(3)), {nn, 3});
+    }
+    h5::Group cd = g.create_group("CellData", true);
+    cd.write_doubles("section_radius", m.section_radius, {nc});
+    cd.write_doubles("thickness", m.thickness, {nc});
+    cd.write_doubles("kind", std::vector<double>(m.kind.begin(), m.kind.end()), {nc});
+    h5::Group fd = g.create_group("FieldData", true);
+    fd.write_doubles("frequency_hz", std::vector<double>(v.frequency_hz.data(), v.frequency_hz.data() + v.num_modes()),
+                     {static_cast<hsize_t>(v.num_modes())});
+    h5::Group x = f.create_group("fmbd", true);
+    x.write_string_attribute("format", kViewsFormat);
+    x.write_long_attribute("version", 1);
+    x.write_string_attribute("body", v.body);
+    x.write_string_attribute("mode_set", v.mode_set);
+    x.write_string_attribute("units", v.units);
+    x.write_string_attribute("source_sha256", v.source_sha256);
+    x.write_string_attribute("displacement_fields", join(disp));
+    x.write_string_attribute("rotation_fields", join(rot));
+    x.write_longs("node_tags", m.node_tags, {nn});
+    x.write_doubles("origin", {m.origin.x(), m.origin.y(), m.origin.z()}, {3});
+    f.close();
+  });
+}
+
+ModeViews read_mode_views(const std::string& path) {
+  ModeViews v;
+  try {
+    const h5::Group f = h5::open_file(path);
+    const h5::Group x = f.open_group("fmbd");
+    if (!x.has_attribute("format") || x.read_string_attribute("format") != kViewsFormat)
+      throw InputError(msg("group /fmbd: attribute format: expected \"", kViewsFormat, "\""));
+    v.body = x.read_string_attribute("body");
+    v.mode_set = x.read_string_attribute("mode_set");
+    v.units = x.read_string_attribute("units");
+    v.source_sha256 = x.read_string_attribute("source_sha256");
+    const h5::Group g = f.open_group("VTKHDF");
+    h5::Shape shape;
+    const std::vector<double> pts = g.read_doubles_any("Points", shape);
+    if (shape.size() != 2 || shape[1] != 3)
+      throw InputError(msg("dataset /VTKHDF/Points: expected shape [NN,3], found ", h5::shape_text(shape)));
+    const auto nn = static_cast<int>(shape[0]);
+    ViewMesh& m = v.mesh;
+    m.nodes = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(pts.data(), nn, 3);
+    m.node_tags = x.read_longs_any("node_tags", shape);
+    if (static_cast<int>(m.node_tags.size()) != nn)
+      throw InputError(msg("dataset /fmbd/node_tags: expected ", nn, " ids, found ", m.node_tags.size()));
+    const std::vector<double> o = x.read_doubles("origin", {3});
+    m.origin = Vec3(o[0], o[1], o[2]);
+    for (long t : g.read_longs_any("Types", shape)) m.types.push_back(static_cast<ViewCell>(t));
+    m.connectivity = g.read_longs_any("Connectivity", shape);
+    m.offsets = g.read_longs_any("Offsets", shape);
+    if (m.offsets.size() != m.types.size() + 1 || m.offsets.back() != static_cast<long>(m.connectivity.size()))
+      throw InputError(msg("dataset /VTKHDF/Offsets: expected ", m.types.size() + 1, " offsets ending at ",
+                           m.connectivity.size(), ", found ", m.offsets.size()));
+    for (long c : m.connectivity)
+      if (c < 0 || c >= nn) throw InputError(msg("dataset /VTKHDF/Connectivity: node index ", c, " outside 0..", nn - 1));
+    const h5::Group cd = g.open_group("CellData");
+    m.section_radius = cd.read_doubles("section_radius", {m.types.size()});
+    m.thickness = cd.read_doubles("thickness", {m.types.size()});
+    for (double k : cd.read_doubles("kind", {m.types.size()})) m.kind.push_back(static_cast<int>(k));
+    const std::vector<double> f_hz = g.open_group("FieldData").read_doubles_any("frequency_hz", shape);
+    v.frequency_hz = Eigen::Map<const VectorXd>(f_hz.data(), static_cast<Eigen::Index>(f_hz.size()));
+    const std::vector<std::string> disp = split(x.read_string_attribute("displacement_fields"));
+    const std::vector<std::string> rot = split(x.read_string_attribute("rotation_fields"));
+    if (disp.size() != f_hz.size() || rot.size() != f_hz.size())
+      throw InputError(msg("group /fmbd: ", disp.size(), " displacement and ", rot.size(), " rotation fields for ",
+                           f_hz.size(), " frequencies"));
+    const h5::Group pd = g.open_group("PointData");
+    using RowMat = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+    const auto n3 = static_cast<hsize_t>(nn);
+    for (size_t i = 0; i < disp.size(); ++i) {
+      const std::vector<double> d = pd.read_doubles(disp[i], {n3, 3}), r = pd.read_doubles(rot[i], {n3, 3});
+      MatrixXd s(nn, 6);
+      s.leftCols(3) = Eigen::Map<const RowMat>(d.data(), nn, 3);
+      s.rightCols(3) = Eigen::Map<const RowMat>(r.data(), nn, 3);
+      v.shapes.push_back(std::move(s));
+    }
+  } catch (const InputError& e) {
+    throw InputError(msg("mode views ", path, " (written by genmodes --views): ", e.what()));
+  }
+  return v;
+}
+
+}  // namespace fmbd::modes
