@@ -71,7 +71,7 @@ void write_mode_views_msh(const std::string& path, const ModeViews& v) {
     os << "$EndElements\n";
     for (int i = 0; i < v.num_modes(); ++i) {
       os << "$NodeData\n1\n\"" << mode_field_name(i, v.frequency_hz(i), "displacement") << "\"\n1\n"
-         << v.frequency_hz(i) << "\n3\n" << i << "\n3\n" << m.num_nodes() << "\n";
+         << v.frequency_hz(i) << "\n3\n0\n3\n" << m.num_nodes() << "\n";
       for (int n = 0; n < m.num_nodes(); ++n)
         os << m.node_tags[n] << " " << v.shapes[i](n, 0) << " " << v.shapes[i](n, 1) << " " << v.shapes[i](n, 2) << "\n";
       os << "$EndNodeData\n";

@@ -4,9 +4,8 @@
 // rigid links as 2-node lines on curve 1, shells as 3-node triangles, 4-node
 // or 9-node quadrilaterals on surface 1, point masses as points on point 1) and
 // one $NodeData view per mode: the mode's displacement (3 components) at every
-// node, named like the VTKHDF fields ("mode 1 (3.217 Hz) displacement"), its
-// time value the frequency in Hz and its time step the mode number - 1, so that
-// gmsh's time slider steps through the modes. Rotations are in the VTKHDF file.
+// node, named like the VTKHDF fields ("mode 1 (3.217 Hz) displacement"), one
+// step each, its time value the frequency in Hz. Rotations are in the VTKHDF file.
 //
 // Written as text rather than through gmsh's API: the API keeps one global
 // model per process (fem/gmsh_reader.cpp guards it for reading), and the

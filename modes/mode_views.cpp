@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/files.hpp"
+#include "fem/model.hpp"
 #include "modes/hdf5_io.hpp"
 
 namespace fmbd::modes {

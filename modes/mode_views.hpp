@@ -33,8 +33,11 @@
 #include <string>
 #include <vector>
 
-#include "fem/model.hpp"
 #include "modes/modal_file.hpp"
+
+namespace fmbd::fem {
+struct Model;  // the multibody layer reads views without including fem/
+}
 
 namespace fmbd::modes {
 

@@ -2,10 +2,11 @@
 //
 //   mbrun SCENE.yaml [-o OUT.h5] [--linearize] [--json] [--csv] [--t-end T]
 //         [--integrator NAME] [--jacobian modal|difference-quotient] [--rtol X] [--atol X]
-//         [--max-steps N] [--modal-dir DIR] [--quiet]
+//         [--max-steps N] [--modal-dir DIR] [--views] [--quiet]
 //
 // A run writes OUT.h5 (default: the scene's name with .h5, in the current
-// folder) and with --csv also OUT.csv; prints the resolved options at start,
+// folder) and with --csv also OUT.csv, with --views OUT.views.xdmf and
+// OUT.views.h5 for ParaView (multibody/run_views.hpp); prints the resolved options at start,
 // progress on long runs (stderr), and a summary (or JSON with --json). A run
 // that stops early writes what it has (complete = 0) and exits with 2.
 // Errors: one line on stderr, exit 1.
@@ -19,6 +20,7 @@
 #include "core/validate.hpp"
 #include "fem/check.hpp"
 #include "multibody/run.hpp"
+#include "multibody/run_views.hpp"
 #include "multibody/scene.hpp"
 
 namespace mb = fmbd::multibody;
@@ -26,7 +28,7 @@ namespace mb = fmbd::multibody;
 int main(int argc, char** argv) {
   CLI::App app{"mbrun: articulated flexible multibody dynamics of a scene"};
   std::string scene_path, out_path, integrator, jacobian, modal_dir;
-  bool linearize = false, json = false, csv = false, quiet = false;
+  bool linearize = false, json = false, csv = false, quiet = false, views = false;
   std::optional<double> t_end, rtol, atol;
   std::optional<double> max_steps;  // read as a number so that an overflow is refused, not wrapped
   app.add_option("scene", scene_path, "scene file (YAML)")->required();
@@ -41,6 +43,9 @@ int main(int argc, char** argv) {
   app.add_option("--atol", atol, "absolute tolerance");
   app.add_option("--max-steps", max_steps, "most integrator steps");
   app.add_option("-m,--modal-dir", modal_dir, "folder of the scene's modal files (default: the scene's folder)");
+  app.add_flag("-w,--views", views,
+               "also write the bodies' motion for ParaView (<output>.views.xdmf, .views.h5); flexible bodies need "
+               "the mode views of genmodes --views beside their modal files");
   app.add_flag("-q,--quiet", quiet, "no options or progress lines");
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "mbrun")) return *status;
 
@@ -59,13 +64,20 @@ int main(int argc, char** argv) {
     fmbd::multibody::check_scene_limits(scene);
     if (out_path.empty()) out_path = std::filesystem::path(scene_path).stem().string() + ".h5";
     const std::string csv_path = std::filesystem::path(out_path).replace_extension(".csv").string();
+    const std::string views_path = mb::run_views_path(out_path);
+    const std::string views_h5 = std::filesystem::path(views_path).replace_extension(".h5").string();
+    if (views && linearize) throw fmbd::InputError("--views: a linearisation has no motion to draw; drop --linearize");
+    if (views) mb::request_view_signals(scene);
     // Outputs checked before any work: not a folder, never an input (the scene
     // or a modal file it reads), stale temporaries of killed runs removed.
     if (!linearize) {
       std::vector<std::string> inputs{scene_path};
       for (const auto& b : scene.spec.bodies)
         if (b.source != "rigid") inputs.push_back(b.source);
-      for (const std::string& p : csv ? std::vector<std::string>{out_path, csv_path} : std::vector<std::string>{out_path}) {
+      std::vector<std::string> outputs{out_path};
+      if (csv) outputs.push_back(csv_path);
+      if (views) outputs.insert(outputs.end(), {views_path, views_h5});
+      for (const std::string& p : outputs) {
         fmbd::core::require_output_file(p, p == out_path ? "-o" : "CSV output");
         fmbd::core::refuse_output_onto_inputs(p, inputs, p == out_path ? "-o" : "CSV output");
         for (const auto& stale : fmbd::core::remove_stale_temporaries(p))
@@ -84,6 +96,9 @@ int main(int argc, char** argv) {
       info << std::endl;
     }
     const mb::System sys = mb::build_scene_system(scene);
+    // The views' meshes are read and checked before the run, so that a missing file costs no run time.
+    std::vector<std::optional<fmbd::modes::ModeViews>> body_views;
+    if (views) body_views = mb::load_body_views(scene, sys);
 
     if (linearize) {
       const mb::Linearization lin = mb::linearize(sys, mb::initial_state(sys), scene.linearize_inputs);
@@ -122,14 +137,17 @@ int main(int argc, char** argv) {
     }
     mb::write_history_hdf5(out_path, rep.history, scene.units, rep.result.complete, rep.result.message, attrs);
     if (csv) mb::write_history_csv(csv_path, rep.history, rep.result.complete);
+    if (views) mb::write_run_views(views_path, sys, rep.history, body_views);
     if (json) {
       auto j = mb::summary_json(scene, rep);
       j["options"] = options;
       j["output"] = out_path;
       if (csv) j["csv"] = csv_path;
+      if (views) j["views"] = views_path;
       std::cout << j.dump(2) << std::endl;
     } else {
-      std::cout << mb::summary_text(scene, rep) << "  written: " << out_path << (csv ? ", " + csv_path : "") << "\n";
+      std::cout << mb::summary_text(scene, rep) << "  written: " << out_path << (csv ? ", " + csv_path : "")
+                << (views ? ", " + views_path + " (" + views_h5 + ")" : "") << "\n";
     }
     if (!rep.result.complete) {
       std::cerr << "mbrun: error: the run stopped early: " << rep.result.message << " (partial output written, complete = 0)"
