@@ -190,15 +190,18 @@ void write_run_views(const std::string& xdmf_path, const System& sys, const Time
           const modes::ViewMesh& m = views[b]->mesh;
           const int nm = sys.bodies[b].nm;
           const Eigen::Map<const VectorXd> e(eta[b]->data() + static_cast<long>(nm) * k, nm);
-          std::vector<double> elastic;
+          std::vector<double> elastic, elastic_W;
           for (int n = 0; n < m.num_nodes(); ++n) {
             Vec3 u = Vec3::Zero();
             for (int i = 0; i < nm; ++i) u += e(i) * views[b]->shapes[i].row(n).head<3>().transpose();
             const Vec3 x = p_WB + R_WB * (m.nodes.row(n).transpose() - m.origin + u);
             points.insert(points.end(), {x.x(), x.y(), x.z()});
+            const Vec3 u_W = R_WB * u;
             elastic.insert(elastic.end(), {u.x(), u.y(), u.z()});
+            elastic_W.insert(elastic_W.end(), {u_W.x(), u_W.y(), u_W.z()});
           }
           g.write_doubles("elastic_displacement", elastic, {static_cast<hsize_t>(m.num_nodes()), 3});
+          g.write_doubles("elastic_displacement_W", elastic_W, {static_cast<hsize_t>(m.num_nodes()), 3});
         } else {
           for (const Vec3& r : rigid_points[b]) {
             const Vec3 x = p_WB + R_WB * r;
@@ -229,8 +232,9 @@ void write_run_views(const std::string& xdmf_path, const System& sys, const Time
            << "   <Geometry GeometryType=\"XYZ\">" << data_item(h5_name, step + "/points", msg(d.num_points, " 3"))
            << "</Geometry>\n";
         if (d.flexible)
-          os << "   <Attribute Name=\"elastic_displacement\" AttributeType=\"Vector\" Center=\"Node\">"
-             << data_item(h5_name, step + "/elastic_displacement", msg(d.num_points, " 3")) << "</Attribute>\n";
+          for (const char* field : {"elastic_displacement", "elastic_displacement_W"})
+            os << "   <Attribute Name=\"" << field << "\" AttributeType=\"Vector\" Center=\"Node\">"
+               << data_item(h5_name, step + "/" + field, msg(d.num_points, " 3")) << "</Attribute>\n";
         else
           os << "   <Attribute Name=\"axis\" AttributeType=\"Scalar\" Center=\"Cell\">"
              << data_item(h5_name, "/bodies/" + d.name + "/axis", std::to_string(d.num_cells)) << "</Attribute>\n";

@@ -7,8 +7,9 @@
 //     "<modal file>.modes.hdf" that genmodes --views wrote beside the modal
 //     file, modes/mode_views.hpp), each node at
 //       p_WN = p_WB + R_WB (rho_n + sum_i eta_i phi_i(n)),   rho_n = r_n - r_q,
-//     with the point field `elastic_displacement` (sum_i eta_i phi_i(n), body
-//     axes). The modal file holds the interface nodes only (modal-file.md), so
+//     with the point fields `elastic_displacement` (sum_i eta_i phi_i(n), body
+//     axes) and `elastic_displacement_W` (the same in W axes: ParaView's Warp By
+//     Vector on it magnifies the deformation). The modal file holds the interface nodes only (modal-file.md), so
 //     a flexible body without its views file is refused naming that file. The
 //     first NM modes of the views are those the scene keeps. The field is the
 //     linear one: with geometric stiffening on, the engine's own node signals
@@ -21,8 +22,8 @@
 // Cells are XDMF Mixed topology (polyvertex, polyline, triangle,
 // quadrilateral; 9-node quadrilaterals are drawn by their corners).
 // HDF5 layout: /time [nt]; /bodies/<body>/topology [L] (int64);
-// /steps/<k>/<body>/points [NN,3]; /steps/<k>/<body>/elastic_displacement
-// [NN,3] (flexible); /bodies/<body>/axis [NC] (rigid). Both files are written to
+// /steps/<k>/<body>/points [NN,3]; /steps/<k>/<body>/elastic_displacement and
+// elastic_displacement_W [NN,3] (flexible); /bodies/<body>/axis [NC] (rigid). Both files are written to
 // a temporary name and renamed, the HDF5 file first.
 #include <optional>
 #include <string>

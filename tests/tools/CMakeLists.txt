@@ -127,3 +127,18 @@ if(TARGET srms_modes_report)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   set_tests_properties(srms_modes_report.output_onto_input PROPERTIES TIMEOUT 60)
 endif()
+
+# The view and export files of genmodes --views / --export mbdyn and mbrun --views,
+# read by the readers users have: VTK's and gmsh's Python, one mode rendered off
+# screen under Xvfb (issue 17 items 2, 3, 5): tests/views/test_views.py.
+find_program(FMBD_XVFB_RUN xvfb-run)
+find_program(FMBD_PYTHON3 python3 HINTS /usr/bin)
+if(TARGET mbrun AND FMBD_XVFB_RUN AND FMBD_PYTHON3)
+  add_test(NAME views.python
+           COMMAND ${FMBD_XVFB_RUN} -a ${FMBD_PYTHON3} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/tests/views/test_views.py)
+  set_tests_properties(views.python PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "GENMODES_EXE=$<TARGET_FILE:genmodes>;MBRUN_EXE=$<TARGET_FILE:mbrun>;FMBD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "views.python not registered: needs mbrun, xvfb-run and python3 (tools/setup-deps installs them)")
+endif()

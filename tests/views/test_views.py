@@ -1,0 +1,262 @@
+"""The view and export files (issue 17 items 2, 3, 5), read by the readers users have.
+
+genmodes --views --export mbdyn on the tiny beam of tests/tools/data, then
+mbrun --views on a pinned beam carrying a rigid bob. Checked against what the
+modal file and the engine's own output signals say (h5py), never against the
+writers' earlier output:
+  - VTKHDF (VTK's vtkHDFReader, what ParaView uses): point and cell counts, the
+    section radius from the spec, interface positions and each mode's
+    displacement and rotation at the interface nodes against /interfaces;
+  - MSH 4.1 (gmsh's Python API): one view per mode, the same values;
+  - a mode rendered off screen (VTK, under Xvfb) is not blank;
+  - the MBDyn .fem file, re-read by the small parser below: modal mass,
+    stiffness and damping, mass, centre of mass, inertia (parallel-axis
+    theorem back to q), invariants 3 and 4 (alpha, h), shapes at interfaces;
+  - the run's XDMF time series (read as an XDMF reader does: the XML and the
+    HDF5 datasets it names; Debian 12's python3-vtk9 has no XDMF reader):
+    at t = 0 the undeformed mesh turned by the pin's q0, later the beam's tip
+    node where the engine's signal beam.tip.position puts it, and the rigid
+    bob's frame at the deformed tip, its triad along beam.tip.quaternion.
+Run by CTest as views.python (tests/tools/CMakeLists.txt) with GENMODES_EXE,
+MBRUN_EXE and FMBD_SOURCE_DIR set.
+"""
+import math
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+import pytest
+
+SOURCE = os.environ.get("FMBD_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "../.."))
+sys.path.insert(0, os.path.join(SOURCE, "tools"))
+import render_views  # noqa: E402
+
+GENMODES = os.environ.get("GENMODES_EXE", os.path.join(SOURCE, "build/release/tools/genmodes"))
+MBRUN = os.environ.get("MBRUN_EXE", os.path.join(SOURCE, "build/release/tools/mbrun"))
+TOL = 1e-12        # relative: values passed through text or HDF5 at full precision
+TOL_TEXT = 1e-13   # relative: %.17e text
+TOL_RUN = 1e-9     # relative to the beam length: two paths through the engine's kinematics
+Q0_DEG = 30.0      # the pin's initial angle in the scene below
+
+SCENE = """
+description: views test, pinned beam with a rigid bob at its tip
+units: SI
+terms: {first_order: on, second_order: on, geometric_stiffness: off}
+bodies:
+  - {name: beam, type: flexible, modal_file: beam.pinned-augmented.h5}
+  - {name: bob, type: rigid, mass: 0.5, centre: [0.05, 0, 0], inertia: [0.001, 0.001, 0.001],
+     interfaces: {end: [0.1, 0, 0]}}
+joints:
+  - {name: pin, type: revolute, parent: world, child: beam, axis: [0, 0, 1], q0: [%g], u0: [0]}
+  - {name: weld, type: locked, parent: beam, interface: tip, child: bob}
+loads:
+  - {name: push, body: beam, interface: tip, force: [0, 1.0, 0.2], frame: body,
+     profile: {type: pulse, amplitude: 1.0, start: 0, duration: 0.05}}
+integrator: {method: cvode-bdf, rtol: 1.0e-10, atol: 1.0e-13}
+t_end: 0.5
+output:
+  interval: 0.05
+  signals: [joints, {body: beam, interface: tip}]
+""" % Q0_DEG
+
+
+@pytest.fixture(scope="module")
+def out(tmp_path_factory):
+    d = tmp_path_factory.mktemp("views")
+    subprocess.run([GENMODES, os.path.join(SOURCE, "tests/tools/data/beam.yaml"), "-o", str(d), "--views",
+                    "--export", "mbdyn", "-q"], check=True, stdout=subprocess.DEVNULL)
+    return d
+
+
+def modal(path):
+    with h5py.File(path, "r") as f:
+        d = {k: f[k][()] for k in ("/modes/frequency_hz", "/modes/modal_mass", "/modes/modal_stiffness",
+                                   "/modes/modal_damping", "/zeroth/alpha", "/zeroth/h", "/rigid/mass",
+                                   "/rigid/r_qc", "/rigid/I_q")}
+        d["interfaces"] = {n: {k: f[f"/interfaces/{n}/{k}"][()] for k in ("node", "position", "phi", "phi_rot")}
+                           for n in f["/interfaces"]}
+    return d
+
+
+def close(a, b, tol, scale=None):
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    s = scale if scale is not None else max(np.abs(b).max(), 1e-300)
+    return np.abs(a - b).max() <= tol * s
+
+
+@pytest.mark.parametrize("mode_set", ["pinned", "pinned-augmented"])
+def test_vtkhdf_opens_in_vtk_and_matches_the_modal_file(out, mode_set):
+    path = str(out / f"beam.{mode_set}.modes.hdf")
+    g = render_views.load_mode_grid(path)
+    m = modal(str(out / f"beam.{mode_set}.h5"))
+    # tests/tools/data/beam.geo: a unit line of 10 beam elements.
+    assert g.GetNumberOfPoints() == 11 and g.GetNumberOfCells() == 10
+    radius = g.GetCellData().GetArray("section_radius")
+    # sqrt((Iy + Iz) / A) of the spec's section
+    assert all(abs(radius.GetValue(c) - math.sqrt(5.0e-6)) < 1e-15 for c in range(10))
+    disp, rot, freq = render_views.mode_fields(path)
+    assert close(freq, m["/modes/frequency_hz"], TOL)
+    for i, f in enumerate(m["/modes/frequency_hz"]):
+        assert f"({f:.5g} Hz)" in disp[i]
+    with h5py.File(path, "r") as f:
+        tags = list(f["fmbd/node_tags"][()])
+        origin = f["fmbd/origin"][()]
+    pts = np.array([g.GetPoint(i) for i in range(g.GetNumberOfPoints())])
+    for name, itf in m["interfaces"].items():
+        n = tags.index(itf["node"])
+        assert close(pts[n] - origin, itf["position"], TOL, scale=1.0), name
+        for i in range(len(freq)):
+            u = g.GetPointData().GetArray(disp[i]).GetTuple3(n)
+            r = g.GetPointData().GetArray(rot[i]).GetTuple3(n)
+            assert close(u, itf["phi"][i], TOL, scale=np.abs(itf["phi"]).max() + 1e-300), (name, i)
+            assert close(r, itf["phi_rot"][i], TOL, scale=np.abs(itf["phi_rot"]).max() + 1e-300), (name, i)
+
+
+def test_msh_opens_in_gmsh_with_one_view_per_mode(out):
+    gmsh = pytest.importorskip("gmsh")
+    m = modal(str(out / "beam.pinned.h5"))
+    gmsh.initialize()
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.open(str(out / "beam.pinned.modes.msh"))
+        views = gmsh.view.getTags()
+        assert len(views) == len(m["/modes/frequency_hz"])
+        node_tags, coords, _ = gmsh.model.mesh.getNodes()
+        assert len(node_tags) == 11
+        xyz = dict(zip(node_tags, np.asarray(coords).reshape(-1, 3)))
+        for i, v in enumerate(views):
+            name = gmsh.option.getString(f"View[{gmsh.view.getIndex(v)}].Name")
+            assert name.startswith(f"mode {i + 1} (")
+            _, tags, data, time, ncomp = gmsh.view.getModelData(v, 0)
+            assert ncomp == 3 and abs(time - m["/modes/frequency_hz"][i]) <= TOL * time
+            by_tag = dict(zip(tags, np.asarray(data).reshape(-1, 3)))
+            for itf in m["interfaces"].values():
+                assert close(by_tag[itf["node"]], itf["phi"][i], TOL, scale=np.abs(itf["phi"]).max())
+        # the root interface (q) sits at the mesh's own coordinates, the tip 1 further along x
+        assert close(xyz[m["interfaces"]["tip"]["node"]] - xyz[m["interfaces"]["root"]["node"]],
+                     m["interfaces"]["tip"]["position"], TOL, scale=1.0)
+    finally:
+        gmsh.finalize()
+
+
+def test_one_mode_renders_off_screen_to_a_picture_that_is_not_blank(out, tmp_path):
+    actors, _ = render_views.mode_actor(str(out / "beam.pinned.modes.hdf"), 0, (0.8, 0.2, 0.1))
+    png = str(tmp_path / "mode1.png")
+    render_views.render_png([("mode 1", actors)], png, size=(300, 200))
+    assert render_views.non_background_fraction(png) > 0.01
+    blank = str(tmp_path / "blank.png")
+    render_views.render_png([("", [])], blank, size=(300, 200))
+    assert render_views.non_background_fraction(blank) < 0.001  # the check itself can fail
+
+
+def read_fem(path):
+    """MBDyn FEM file (input manual, "FEM File Format"): record groups by their '** RECORD GROUP n' lines."""
+    groups, current = {}, None
+    for line in open(path):
+        if line.startswith("** RECORD GROUP"):
+            current = int(line.split()[3].rstrip(","))
+            groups[current] = []
+        elif line.startswith("**") or current is None:
+            continue
+        else:
+            groups[current].append(line.split())
+    rev, nn, nnormal, nattached, nconstraint, nrejected = groups[1][0]
+    nn, nm = int(nn), int(nnormal) + int(nattached) + int(nconstraint) - int(nrejected)
+    num = lambda g: np.array([float(x) for row in groups[g] for x in row])
+    fem = {"rev": rev, "nn": nn, "nm": nm, "labels": [int(x) for row in groups[2] for x in row],
+           "xyz": np.column_stack([num(5), num(6), num(7)]), "shapes": num(8).reshape(nm, nn, 6),
+           "M": num(9).reshape(nm, nm), "K": num(10).reshape(nm, nm), "D": num(13).reshape(nm, nm),
+           "inv3": num(14).reshape(3, nm), "inv4": num(15).reshape(3, nm)}
+    rigid = num(12)
+    fem["mass"], fem["x_cm"], fem["J_cm"] = rigid[0], rigid[1:4], rigid[4:13].reshape(3, 3)
+    assert len(num(3)) == nm and not num(3).any() and not num(4).any()
+    return fem
+
+
+@pytest.mark.parametrize("mode_set", ["pinned", "pinned-augmented"])
+def test_mbdyn_fem_file_matches_the_modal_file(out, mode_set):
+    fem = read_fem(str(out / f"beam.{mode_set}.fem"))
+    m = modal(str(out / f"beam.{mode_set}.h5"))
+    nm = len(m["/modes/frequency_hz"])
+    assert fem["nm"] == nm and fem["nn"] == 11 and len(fem["labels"]) == 11
+    for key, ours in (("M", "/modes/modal_mass"), ("K", "/modes/modal_stiffness"), ("D", "/modes/modal_damping")):
+        assert close(fem[key], m[ours], TOL_TEXT, scale=np.abs(m[ours]).max() + 1e-300), key
+    # omega^2 of the stiffness diagonal over the mass-normalised-with-augmentation modes: K_ii = (2 pi f_i)^2
+    assert close(np.diag(fem["K"]), (2 * np.pi * m["/modes/frequency_hz"]) ** 2, 1e-10)
+    assert close(fem["mass"], m["/rigid/mass"], TOL_TEXT)
+    assert close(fem["x_cm"], m["/rigid/r_qc"], TOL_TEXT, scale=1.0)
+    r = m["/rigid/r_qc"]
+    I_q = fem["J_cm"] + fem["mass"] * (r @ r * np.eye(3) - np.outer(r, r))  # parallel axes back to q
+    assert close(I_q, m["/rigid/I_q"], 1e-12)
+    assert close(fem["inv3"].T, m["/zeroth/alpha"], TOL_TEXT, scale=np.abs(m["/zeroth/alpha"]).max())
+    assert close(fem["inv4"].T, m["/zeroth/h"], TOL_TEXT, scale=np.abs(m["/zeroth/h"]).max())
+    for name, itf in m["interfaces"].items():
+        n = fem["labels"].index(itf["node"])
+        assert close(fem["xyz"][n], itf["position"], TOL_TEXT, scale=1.0), name
+        assert close(fem["shapes"][:, n, :3], itf["phi"], TOL_TEXT, scale=np.abs(itf["phi"]).max() + 1e-300), name
+        assert close(fem["shapes"][:, n, 3:], itf["phi_rot"], TOL_TEXT, scale=np.abs(itf["phi_rot"]).max() + 1e-300)
+
+
+@pytest.fixture(scope="module")
+def run(out):
+    (out / "scene.yaml").write_text(SCENE)
+    subprocess.run([MBRUN, str(out / "scene.yaml"), "-o", str(out / "run.h5"), "--views", "-q"], check=True,
+                   stdout=subprocess.DEVNULL, cwd=str(out))
+    return out
+
+
+def rot_z(deg):
+    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def quat_matrix(w, x, y, z):
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def test_run_views_follow_the_engine(run):
+    steps = render_views.xdmf_steps(str(run / "run.views.xdmf"))
+    with h5py.File(run / "run.h5", "r") as f:
+        time = f["time"][()]
+        tip = f["signals/beam.tip.position"][()]
+        tip_q = f["signals/beam.tip.quaternion"][()]
+    assert len(steps) == len(time) and close([t for t, _ in steps], time, TOL, scale=1.0)
+    g = render_views.load_mode_grid(str(run / "beam.pinned-augmented.modes.hdf"))
+    x0 = np.array([g.GetPoint(i) for i in range(g.GetNumberOfPoints())])
+    with h5py.File(run / "beam.pinned-augmented.modes.hdf", "r") as f:
+        origin, tags = f["fmbd/origin"][()], list(f["fmbd/node_tags"][()])
+    with h5py.File(run / "beam.pinned-augmented.h5", "r") as f:
+        tip_node = int(f["/interfaces/tip/node"][()])
+    # t = 0: the undeformed mesh about q, turned by the pin's q0 about z at W's origin
+    beam0 = steps[0][1]["beam"]
+    assert len(beam0["cells"]) == 10 and beam0["points"].shape == (11, 3)
+    assert close(beam0["points"], (rot_z(Q0_DEG) @ (x0 - origin).T).T, TOL_RUN, scale=1.0)
+    assert not np.abs(beam0["elastic_displacement"]).any()
+    moved = 0
+    for k, (t, bodies) in enumerate(steps):
+        n = tags.index(tip_node)
+        assert close(bodies["beam"]["points"][n], tip[k], TOL_RUN, scale=1.0), t
+        # the bob's frame origin (point 0) is the deformed tip; its x triad (cells 0..2 from point 0) along R_WN x
+        bob = bodies["bob"]
+        assert close(bob["points"][0], tip[k], TOL_RUN, scale=1.0), t
+        R = quat_matrix(*tip_q[k])
+        x_axis = bob["points"][bob["cells"][0][1][1]] - bob["points"][0]
+        assert close(x_axis / np.linalg.norm(x_axis), R[:, 0], TOL_RUN, scale=1.0), t
+        moved = max(moved, np.abs(bodies["beam"]["elastic_displacement"]).max())
+    assert moved > 1e-4  # the push deflects the beam: the comparison above saw elastic motion
+
+
+def test_run_views_refuse_a_body_without_mode_views(run, tmp_path):
+    # the modal file alone, copied without its views
+    import shutil
+    shutil.copy(run / "beam.pinned-augmented.h5", tmp_path)
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    p = subprocess.run([MBRUN, str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "run.h5"), "--views", "-q"],
+                       capture_output=True, text=True, cwd=str(tmp_path))
+    assert p.returncode == 1
+    assert "beam.pinned-augmented.modes.hdf" in p.stderr and "genmodes --views" in p.stderr
+    assert not (tmp_path / "run.views.xdmf").exists() and not (tmp_path / "run.h5").exists()
