@@ -4,8 +4,8 @@
 //   genmodes SPEC.yaml [--set NAME] [-o DIR] [--json] [--force] [--quiet]
 //            [--views] [--export mbdyn]
 //
-// --views (off by default: a view file holds every node's shapes, often ten
-// times the modal file, and the multibody stage does not need it) also writes
+// --views (off by default: the view files hold every node's shapes, growing
+// with the mesh, and only mbrun --views needs them) also writes
 // <body>.<set>.modes.hdf (VTKHDF, ParaView) and <body>.<set>.modes.msh (gmsh),
 // modes/mode_views.hpp; --export mbdyn writes <body>.<set>.fem for MBDyn's
 // modal element, modes/mbdyn_export.hpp.

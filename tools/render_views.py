@@ -156,15 +156,18 @@ def actor(data, radius, color):
     return a
 
 
-def render_png(panels, path, size=(900, 450), view_up=(0, 1, 0), direction=(0, 0, -1)):
-    """panels: [(title, [actors])], drawn side by side, each camera fitted to its actors."""
+def render_png(panels, path, size=(900, 450), view_up=(0, 1, 0), direction=(0, 0, -1), columns=None):
+    """panels: [(title, [actors])], drawn side by side in rows of `columns`, each camera fitted to its actors."""
     w = vtk.vtkRenderWindow()
     w.SetOffScreenRendering(1)
     w.SetSize(*size)
     n = len(panels)
+    nc = columns or n
+    nr = (n + nc - 1) // nc
     for k, (title, actors) in enumerate(panels):
         ren = vtk.vtkRenderer()
-        ren.SetViewport(k / n, 0, (k + 1) / n, 1)
+        r, c = divmod(k, nc)
+        ren.SetViewport(c / nc, 1 - (r + 1) / nr, (c + 1) / nc, 1 - r / nr)
         ren.SetBackground(*BACKGROUND)
         for a in actors:
             ren.AddActor(a)
@@ -172,7 +175,7 @@ def render_png(panels, path, size=(900, 450), view_up=(0, 1, 0), direction=(0, 0
         text.SetInput(title)
         text.GetTextProperty().SetColor(0, 0, 0)
         text.GetTextProperty().SetFontSize(16)
-        text.SetPosition(10, size[1] - 30)
+        text.SetPosition(10, size[1] // nr - 30)
         ren.AddActor2D(text)
         cam = ren.GetActiveCamera()
         cam.SetFocalPoint(0, 0, 0)
@@ -207,14 +210,52 @@ def grid_size(grid):
     return max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
 
 
-def mode_actor(path, mode, color, magnify=0.1):
-    """Mode `mode` (0-based) of a .modes.hdf, largest displacement `magnify` of the size, and the undeformed mesh."""
+def mode_actor(path, modes, color, magnify=0.1, view_axis=2):
+    """Mode modes[0] (0-based) of a .modes.hdf, or for a degenerate pair (i, j) the combination of the two
+    that does not move along `view_axis` (also a mode: the pair shares its frequency), drawn with its largest
+    displacement `magnify` of the size, over the undeformed mesh."""
     g = load_mode_grid(path)
     disp, _, freq = mode_fields(path)
     size = grid_size(g)
-    u = np.array([g.GetPointData().GetArray(disp[mode]).GetTuple3(i) for i in range(g.GetNumberOfPoints())])
+    field = lambda i: np.array([g.GetPointData().GetArray(disp[i]).GetTuple3(n) for n in range(g.GetNumberOfPoints())])
+    u = field(modes[0])
+    if len(modes) == 2:
+        v = field(modes[1])
+        ab = np.linalg.svd(np.column_stack([u[:, view_axis], v[:, view_axis]]))[2][-1]
+        u = ab[0] * u + ab[1] * v
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    arr = numpy_to_vtk(np.ascontiguousarray(u), deep=1)
+    arr.SetName("shown")
+    g.GetPointData().AddArray(arr)
     scale = magnify * size / max(np.linalg.norm(u, axis=1).max(), 1e-300)
-    return [actor(g, 0.004 * size, (0.7, 0.7, 0.7)), actor(warped(g, disp[mode], scale), 0.008 * size, color)], freq[mode]
+    return [actor(g, 0.004 * size, (0.7, 0.7, 0.7)), actor(warped(g, "shown", scale), 0.008 * size, color)], freq[modes[0]]
+
+
+def bending_pairs(path, tol=1e-6):
+    """Degenerate pairs (i, i+1) of modes that move across the axis (not torsion or axial modes)."""
+    g = load_mode_grid(path)
+    disp, _, freq = mode_fields(path)
+    pairs, i = [], 0
+    while i + 1 < len(freq):
+        u = np.abs([g.GetPointData().GetArray(disp[i]).GetTuple3(n) for n in range(g.GetNumberOfPoints())]).max(axis=0)
+        if abs(freq[i + 1] - freq[i]) <= tol * freq[i] and u[1:].max() > 0.5 * u.max():
+            pairs.append((i, i + 1))
+            i += 2
+        else:
+            i += 1
+    return pairs
+
+
+def in_plane_modes(path, axis):
+    """Modes (0-based) whose largest displacement is along `axis`: those seen from the other axis."""
+    g = load_mode_grid(path)
+    disp, _, _ = mode_fields(path)
+    out = []
+    for i, name in enumerate(disp):
+        u = np.abs([g.GetPointData().GetArray(name).GetTuple3(n) for n in range(g.GetNumberOfPoints())]).max(axis=0)
+        if u[axis] >= u.max():
+            out.append(i)
+    return out
 
 
 def readme_pictures(root, build):
@@ -225,14 +266,19 @@ def readme_pictures(root, build):
     for spec in ("lower_arm", "upper_arm"):
         subprocess.run([os.path.join(bin_, "genmodes"), os.path.join(root, f"meshes/srms/{spec}_beam.yaml"), "-o", modes,
                         "--views", "-q"], check=True, stdout=subprocess.DEVNULL)
-    # The lower arm's first mode, fixed at the elbow, with and without the payload's augmentation at the wrist.
+    # The lower arm's first two bending modes (the tube's come in degenerate pairs: the combination seen
+    # in the x-y plane is drawn), fixed at the elbow, without and with the payload's augmentation at the
+    # wrist: with the payload the wrist end barely moves in the second bending mode.
     panels = []
-    for name, color in (("fixed", (0.1, 0.3, 0.8)), ("fixed-augmented", (0.8, 0.2, 0.1))):
-        actors, f = mode_actor(os.path.join(modes, f"lower_arm.{name}.modes.hdf"), 0, color)
-        panels.append((f"lower arm, {name}: mode 1, {f:.3g} Hz", actors))
+    for k in range(2):
+        for name, color in (("fixed", (0.1, 0.3, 0.8)), ("fixed-augmented", (0.8, 0.2, 0.1))):
+            path = os.path.join(modes, f"lower_arm.{name}.modes.hdf")
+            pair = bending_pairs(path)[k]
+            actors, f = mode_actor(path, pair, color)
+            panels.append((f"lower arm, {name}: modes {pair[0] + 1}-{pair[1] + 1}, {f:.3g} Hz", actors))
     docs = os.path.join(root, "docs")
-    render_png(panels, os.path.join(docs, "srms_mode_augmented_vs_plain.png"), size=(1000, 420), view_up=(0, 1, 0),
-               direction=(0, 0, -1))
+    render_png(panels, os.path.join(docs, "srms_mode_augmented_vs_plain.png"), size=(1000, 500), view_up=(0, 1, 0),
+               direction=(0, 0, -1), columns=2)
     out = os.path.join(run, "augmented.h5")
     subprocess.run([os.path.join(bin_, "mbrun"), os.path.join(root, "meshes/srms/scenes/augmented.yaml"), "-m", modes,
                     "-o", out, "--views", "-q"], check=True, stdout=subprocess.DEVNULL)

@@ -56,6 +56,11 @@ add_test(NAME genmodes.unknown_set
                  -DEXPECT=nonzero -DCLEAN=${out}/unknown_set -DNO_FILES=${out}/unknown_set
                  "-DREGEX=no mode set named 'cantilever'.*pinned, pinned-augmented"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.unknown_export
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/beam.yaml|--export|adams|-o|${out}/unknown_export"
+                 -DEXPECT=nonzero -DCLEAN=${out}/unknown_export -DNO_FILES=${out}/unknown_export
+                 "-DREGEX=--export.*adams.*mbdyn" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+set_tests_properties(genmodes.unknown_export PROPERTIES TIMEOUT 120)
 set_tests_properties(genmodes.smoke genmodes.one_set genmodes.bad_flag genmodes.bad_flag_prints_usage
                      genmodes.missing_spec genmodes.unknown_field genmodes.cutoff_keeps_no_mode genmodes.unknown_set
                      PROPERTIES TIMEOUT 120)

@@ -142,7 +142,7 @@ def test_msh_opens_in_gmsh_with_one_view_per_mode(out):
 
 
 def test_one_mode_renders_off_screen_to_a_picture_that_is_not_blank(out, tmp_path):
-    actors, _ = render_views.mode_actor(str(out / "beam.pinned.modes.hdf"), 0, (0.8, 0.2, 0.1))
+    actors, _ = render_views.mode_actor(str(out / "beam.pinned.modes.hdf"), (0,), (0.8, 0.2, 0.1))
     png = str(tmp_path / "mode1.png")
     render_views.render_png([("mode 1", actors)], png, size=(300, 200))
     assert render_views.non_background_fraction(png) > 0.01
@@ -260,3 +260,15 @@ def test_run_views_refuse_a_body_without_mode_views(run, tmp_path):
     assert p.returncode == 1
     assert "beam.pinned-augmented.modes.hdf" in p.stderr and "genmodes --views" in p.stderr
     assert not (tmp_path / "run.views.xdmf").exists() and not (tmp_path / "run.h5").exists()
+
+
+def test_run_views_refuse_mode_views_of_another_set(run, tmp_path):
+    # the pinned set's views under the augmented set's name: same mesh and source, other frequencies
+    import shutil
+    shutil.copy(run / "beam.pinned-augmented.h5", tmp_path)
+    shutil.copy(run / "beam.pinned.modes.hdf", tmp_path / "beam.pinned-augmented.modes.hdf")
+    (tmp_path / "scene.yaml").write_text(SCENE)
+    p = subprocess.run([MBRUN, str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "run.h5"), "--views", "-q"],
+                       capture_output=True, text=True, cwd=str(tmp_path))
+    assert p.returncode == 1 and "mode 1 at" in p.stderr and "the modal file has" in p.stderr, p.stderr
+    assert not (tmp_path / "run.views.xdmf").exists()
