@@ -117,17 +117,27 @@ Group Group::create_group(const std::string& name, bool track_order) const {
   return Group(std::move(group), file_, child_path(name));
 }
 
+void Group::write_raw(const std::string& name, const void* values, std::size_t count, const Shape& shape,
+                      hid_t file_type, hid_t memory_type) const {
+  FMBD_CHECK(count == element_count(shape), name);
+  Handle space = simple_space(shape);
+  Handle set(H5Dcreate2(id(), name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (!set.valid()) fail("dataset", child_path(name), "HDF5 could not create it");
+  if (count > 0 && H5Dwrite(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values) < 0)
+    fail("dataset", child_path(name), "HDF5 could not write it");
+}
+
 void Group::write_doubles(const std::string& name, const std::vector<double>& values,
                           const Shape& shape) const {
-  FMBD_CHECK(values.size() == element_count(shape), name);
-  Handle space = simple_space(shape);
-  Handle set(H5Dcreate2(id(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                        H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose);
-  if (!set.valid()) fail("dataset", child_path(name), "HDF5 could not create it");
-  if (!values.empty() &&
-      H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    fail("dataset", child_path(name), "HDF5 could not write it");
+  write_raw(name, values.data(), values.size(), shape, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+}
+
+void Group::write_longs(const std::string& name, const std::vector<long>& values, const Shape& shape) const {
+  write_raw(name, values.data(), values.size(), shape, H5T_STD_I64LE, H5T_NATIVE_LONG);
+}
+
+void Group::write_bytes(const std::string& name, const std::vector<unsigned char>& values, const Shape& shape) const {
+  write_raw(name, values.data(), values.size(), shape, H5T_STD_U8LE, H5T_NATIVE_UCHAR);
 }
 
 void Group::write_long(const std::string& name, long value) const {
@@ -137,26 +147,6 @@ void Group::write_long(const std::string& name, long value) const {
              H5Dclose);
   if (!set.valid() ||
       H5Dwrite(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
-    fail("dataset", child_path(name), "HDF5 could not write it");
-}
-
-void Group::write_longs(const std::string& name, const std::vector<long>& values, const Shape& shape) const {
-  FMBD_CHECK(values.size() == element_count(shape), name);
-  Handle space = simple_space(shape);
-  Handle set(H5Dcreate2(id(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose);
-  if (!set.valid()) fail("dataset", child_path(name), "HDF5 could not create it");
-  if (!values.empty() && H5Dwrite(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    fail("dataset", child_path(name), "HDF5 could not write it");
-}
-
-void Group::write_bytes(const std::string& name, const std::vector<unsigned char>& values, const Shape& shape) const {
-  FMBD_CHECK(values.size() == element_count(shape), name);
-  Handle space = simple_space(shape);
-  Handle set(H5Dcreate2(id(), name.c_str(), H5T_STD_U8LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose);
-  if (!set.valid()) fail("dataset", child_path(name), "HDF5 could not create it");
-  if (!values.empty() && H5Dwrite(set.get(), H5T_NATIVE_UCHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
     fail("dataset", child_path(name), "HDF5 could not write it");
 }
 

@@ -107,6 +107,8 @@ class Group {
   [[noreturn]] void fail(const std::string& what, const std::string& name,
                          const std::string& problem) const;
   Handle open_dataset(const std::string& name) const;
+  void write_raw(const std::string& name, const void* values, std::size_t count, const Shape& shape, hid_t file_type,
+                 hid_t memory_type) const;
   Handle open_attribute(const std::string& name) const;
 
   Handle handle_;

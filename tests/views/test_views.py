@@ -272,3 +272,55 @@ def test_run_views_refuse_mode_views_of_another_set(run, tmp_path):
                        capture_output=True, text=True, cwd=str(tmp_path))
     assert p.returncode == 1 and "mode 1 at" in p.stderr and "the modal file has" in p.stderr, p.stderr
     assert not (tmp_path / "run.views.xdmf").exists()
+
+
+@pytest.fixture(scope="module")
+def plate(tmp_path_factory):
+    d = tmp_path_factory.mktemp("plate")
+    subprocess.run([GENMODES, os.path.join(SOURCE, "tests/views/data/plate.yaml"), "-o", str(d), "--views", "-q"],
+                   check=True, stdout=subprocess.DEVNULL)
+    return d
+
+
+def test_shell_views_hold_the_faces_and_the_rigid_link_motion(plate):
+    import vtkmodules.all as vtk
+    path = str(plate / "plate.free.modes.hdf")
+    g = render_views.load_mode_grid(path)
+    types = [g.GetCellType(c) for c in range(g.GetNumberOfCells())]
+    # tests/views/data/plate.geo: 4 x 2 quadrilaterals, triangles in the second surface, 3 edge nodes tied to root
+    assert types.count(vtk.VTK_QUAD) == 8 and types.count(vtk.VTK_TRIANGLE) > 0
+    assert types.count(vtk.VTK_LINE) == 3
+    kind = g.GetCellData().GetArray("kind")
+    thickness = g.GetCellData().GetArray("thickness")
+    for c, t in enumerate(types):
+        assert (kind.GetValue(c) == 1) == (t != vtk.VTK_LINE)
+        assert thickness.GetValue(c) == (0.01 if t != vtk.VTK_LINE else 0.0)
+    disp, rot, _ = render_views.mode_fields(path)
+    with h5py.File(path, "r") as f:
+        tags = list(f["fmbd/node_tags"][()])
+    m = modal(str(plate / "plate.free.h5"))
+    r = tags.index(m["interfaces"]["root"]["node"])
+    x = np.array([g.GetPoint(i) for i in range(g.GetNumberOfPoints())])
+    links = [g.GetCell(c) for c in range(g.GetNumberOfCells()) if types[c] == vtk.VTK_LINE]
+    for i in range(len(disp)):
+        u = np.array([g.GetPointData().GetArray(disp[i]).GetTuple3(n) for n in range(len(x))])
+        w = np.array([g.GetPointData().GetArray(rot[i]).GetTuple3(n) for n in range(len(x))])
+        scale = np.abs(u).max()
+        assert scale > 0
+        for cell in links:
+            a, b = cell.GetPointId(0), cell.GetPointId(1)
+            assert a == r
+            # RBE2: the dependent follows the reference's rigid motion
+            assert close(u[b], u[a] + np.cross(w[a], x[b] - x[a]), 1e-10, scale=scale)
+            assert close(w[b], w[a], 1e-10, scale=np.abs(w).max())
+    gmsh = pytest.importorskip("gmsh")
+    gmsh.initialize()
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.open(str(plate / "plate.free.modes.msh"))
+        etypes, etags, _ = gmsh.model.mesh.getElements()
+        counts = dict(zip(etypes, (len(t) for t in etags)))
+        assert counts.get(3) == 8 and counts.get(2, 0) == types.count(vtk.VTK_TRIANGLE) and counts.get(1) == 3
+        assert len(gmsh.view.getTags()) == len(disp)
+    finally:
+        gmsh.finalize()
