@@ -1,5 +1,6 @@
 #include "modes/hdf5_io.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <utility>
 
@@ -148,6 +149,18 @@ void Group::write_long(const std::string& name, long value) const {
   if (!set.valid() ||
       H5Dwrite(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
     fail("dataset", child_path(name), "HDF5 could not write it");
+}
+
+void Group::write_ascii_attribute(const std::string& name, const std::string& value) const {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  if (!type.valid() || H5Tset_size(type.get(), std::max<std::size_t>(1, value.size())) < 0 ||
+      H5Tset_strpad(type.get(), H5T_STR_NULLPAD) < 0 || H5Tset_cset(type.get(), H5T_CSET_ASCII) < 0)
+    fail("attribute", attribute_label(name, path_), "HDF5 could not make its string type");
+  Handle space = scalar_space();
+  Handle attr(H5Acreate2(id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  std::string text = value.empty() ? std::string(1, '\0') : value;
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), text.data()) < 0)
+    fail("attribute", attribute_label(name, path_), "HDF5 could not write it");
 }
 
 void Group::write_longs_attribute(const std::string& name, const std::vector<long>& values) const {

@@ -74,6 +74,9 @@ class Group {
   /// int64, or uint8 for VTK cell types; values.size() == element_count(shape).
   void write_longs(const std::string& name, const std::vector<long>& values, const Shape& shape) const;
   void write_bytes(const std::string& name, const std::vector<unsigned char>& values, const Shape& shape) const;
+  /// A fixed-length ASCII string attribute (VTKHDF's `Type`: ParaView 5.11's
+  /// reader refuses the variable-length UTF-8 strings of write_string_attribute).
+  void write_ascii_attribute(const std::string& name, const std::string& value) const;
   /// An int64 array attribute (VTKHDF's `Version`).
   void write_longs_attribute(const std::string& name, const std::vector<long>& values) const;
   void write_string_attribute(const std::string& name, const std::string& value) const;

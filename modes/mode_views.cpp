@@ -110,7 +110,7 @@ void write_mode_views(const std::string& path, const ModeViews& v) {
     h5::Group f = h5::create_file(tmp);
     h5::Group g = f.create_group("VTKHDF", true);
     g.write_longs_attribute("Version", {1, 0});
-    g.write_string_attribute("Type", "UnstructuredGrid");
+    g.write_ascii_attribute("Type", "UnstructuredGrid");
     g.write_longs("NumberOfPoints", {static_cast<long>(nn)}, {1});
     g.write_longs("NumberOfCells", {static_cast<long>(nc)}, {1});
     g.write_longs("NumberOfConnectivityIds", {static_cast<long>(m.connectivity.size())}, {1});

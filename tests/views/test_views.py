@@ -12,6 +12,9 @@ writers' earlier output:
   - the MBDyn .fem file, re-read by the small parser below: modal mass,
     stiffness and damping, mass, centre of mass, inertia (parallel-axis
     theorem back to q), invariants 3 and 4 (alpha, h), shapes at interfaces;
+  - with ParaView's Python (Debian python3-paraview; skipped when absent):
+    File > Open of the .modes.hdf (VTKHDF reader, "HDFReader") and of the
+    run's .views.xdmf (XDMF 3 reader), the latter's time steps and a node;
   - the run's XDMF time series (read as an XDMF reader does: the XML and the
     HDF5 datasets it names; Debian 12's python3-vtk9 has no XDMF reader):
     at t = 0 the undeformed mesh turned by the pin's q0, later the beam's tip
@@ -324,3 +327,43 @@ def test_shell_views_hold_the_faces_and_the_rigid_link_motion(plate):
         assert len(gmsh.view.getTags()) == len(disp)
     finally:
         gmsh.finalize()
+
+
+def paraview_open(path, time=None):
+    """What ParaView's readers make of a file (tests/views/paraview_open.py in its own process), or skip
+    when ParaView's Python (Debian python3-paraview) is not installed."""
+    import importlib.util
+    import json
+    if importlib.util.find_spec("paraview") is None:
+        pytest.skip("ParaView's Python (python3-paraview) is not installed")
+    cmd = [sys.executable, os.path.join(os.path.dirname(__file__), "paraview_open.py"), str(path)]
+    p = subprocess.run(cmd + ([] if time is None else [repr(time)]), capture_output=True, text=True, timeout=120)
+    for line in p.stdout.splitlines():
+        if line.startswith("PARAVIEW_JSON "):
+            return json.loads(line[len("PARAVIEW_JSON "):])
+    raise AssertionError(f"ParaView could not open {path}: {p.stdout[-2000:]} {p.stderr[-2000:]}")
+
+
+def test_paraview_opens_the_mode_views_by_their_extension(out):
+    got = paraview_open(out / "beam.pinned.modes.hdf")
+    disp, rot, _ = render_views.mode_fields(str(out / "beam.pinned.modes.hdf"))
+    assert got["reader"] == "HDFReader" and got["points"] == 11 and got["cells"] == 10
+    assert set(disp + rot) <= set(got["point_arrays"])
+    assert {"section_radius", "thickness", "kind"} <= set(got["cell_arrays"])
+
+
+def test_paraview_plays_the_run_views(run):
+    with h5py.File(run / "run.h5", "r") as f:
+        time = f["time"][()]
+        tip = f["signals/beam.tip.position"][()]
+    k = len(time) // 2
+    got = paraview_open(run / "run.views.xdmf", time[k])
+    assert close(got["times"], time, TOL, scale=1.0)
+    assert got["points"] == 11 + 9 and got["cells"] == 10 + 7  # beam; bob: q and 'end', triads and one link
+    assert {"elastic_displacement", "elastic_displacement_W"} <= set(got["point_arrays"])
+    with h5py.File(run / "beam.pinned-augmented.modes.hdf", "r") as f:
+        tags = list(f["fmbd/node_tags"][()])
+    with h5py.File(run / "beam.pinned-augmented.h5", "r") as f:
+        tip_node = int(f["/interfaces/tip/node"][()])
+    beam = np.array(got["block_points"][0])
+    assert close(beam[tags.index(tip_node)], tip[k], TOL_RUN, scale=1.0)
