@@ -12,7 +12,8 @@ writers' earlier output:
   - the MBDyn .fem file, re-read by the small parser below: modal mass,
     stiffness and damping, mass, centre of mass, inertia (parallel-axis
     theorem back to q), invariants 3 and 4 (alpha, h), shapes at interfaces;
-  - with ParaView's Python (Debian python3-paraview; skipped when absent):
+  - with ParaView's Python (Debian python3-paraview, which replaces
+    python3-vtk9 when installed; skipped when absent):
     File > Open of the .modes.hdf (VTKHDF reader, "HDFReader") and of the
     run's .views.xdmf (XDMF 3 reader), the latter's time steps and a node;
   - the run's XDMF time series (read as an XDMF reader does: the XML and the
