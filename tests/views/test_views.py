@@ -368,3 +368,18 @@ def test_paraview_plays_the_run_views(run):
         tip_node = int(f["/interfaces/tip/node"][()])
     beam = np.array(got["block_points"][0])
     assert close(beam[tags.index(tip_node)], tip[k], TOL_RUN, scale=1.0)
+
+
+def test_views_asked_for_later_recompute_the_set_and_are_then_up_to_date(tmp_path):
+    import json
+    spec = os.path.join(SOURCE, "tests/tools/data/beam.yaml")
+    run = lambda *extra: json.loads(subprocess.run([GENMODES, spec, "-o", str(tmp_path), "--set", "pinned", "-q",
+                                                    "--json", *extra], check=True, capture_output=True,
+                                                   text=True).stdout)
+    assert not run()["sets"][0]["skipped"]
+    assert run()["sets"][0]["skipped"]  # up to date
+    again = run("--views")["sets"][0]  # the views are missing: the set is recomputed and they are written
+    assert not again["skipped"] and len(again["extra_files"]) == 2
+    assert all(os.path.exists(f) for f in again["extra_files"])
+    assert run("--views")["sets"][0]["skipped"]
+    assert not [f for f in os.listdir(tmp_path) if ".tmp-" in f]
