@@ -12,7 +12,8 @@
 //   8  mode shapes: per mode, per node (ux uy uz rx ry rz), the modal file's
 //      shapes (mass-normalised over the augmented mass, modal-file.md)
 //   9  modal mass Phi^T M Phi over the body alone, /modes/modal_mass (17)
-//   10 modal stiffness, /modes/modal_stiffness
+//   10 modal stiffness, /modes/modal_stiffness (the manual reads 9 column-major;
+//      ours are symmetric, as is the damping of 13, so the order does not matter)
 //   12 rigid body inertia: m (/rigid/mass), the centre of mass from q
 //      (r_qc, 18) and the inertia about the centre of mass,
 //      I_c = I_q - m (|r_qc|^2 1 - r_qc r_qc^T) (I_q of Eq. 13)
