@@ -35,10 +35,6 @@
 
 #include "modes/modal_file.hpp"
 
-namespace fmbd::fem {
-struct Model;  // the multibody layer reads views without including fem/
-}
-
 namespace fmbd::modes {
 
 /// VTK cell type numbers used by the views.
@@ -66,10 +62,8 @@ struct ModeViews {
   int num_modes() const { return static_cast<int>(shapes.size()); }
 };
 
-/// The mesh and shapes of a computed set: `Phi` [6 NN, NM] over every FE DOF
-/// (ModeSetResult::Phi), `data` the set's modal data (names, frequencies and
-/// the inboard node, whose id locates q).
-ModeViews make_mode_views(const fem::Model& model, const MatrixXd& Phi, const ModalData& data);
+// Made from an FE model by make_mode_views (modes/mode_views_from_model.hpp),
+// kept apart so that this file needs no fem/ and the engine can read views.
 
 /// "<modal file without .h5>.modes.hdf": where genmodes --views writes the
 /// views of a modal file and mbrun --views looks for them.

@@ -25,6 +25,7 @@
 #include "modes/gmsh_views.hpp"
 #include "modes/mbdyn_export.hpp"
 #include "modes/mode_views.hpp"
+#include "modes/mode_views_from_model.hpp"
 #include "modes/modal_file.hpp"
 #include "modes/mode_set.hpp"
 #include "multibody/outboard_inertia.hpp"
