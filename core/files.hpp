@@ -7,6 +7,7 @@
 //   writer of the same path, and named so that the user knows;
 // - input text is read only from regular files of bounded size, with a clear
 //   message for a folder, a device, a symlink loop or a missing file.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,13 @@ class AtomicOutput {
 /// Writes `text` through an AtomicOutput; throws InputError "<path>: cannot be
 /// written (<reason>)" (the temporary is removed).
 void write_text_file(const std::string& path, const std::string& text);
+
+/// Writes `path` through an AtomicOutput: `write` fills the temporary, then it
+/// is committed; when `write` throws the temporary is removed and a previous
+/// file under `path` is left as it was. `what` starts a commit's message
+/// ("mode views", "MBDyn FEM file").
+void write_atomically(const std::string& path, const std::string& what,
+                      const std::function<void(const std::string& temporary)>& write);
 
 /// Removes "<path>.tmp-<pid>" files whose process no longer runs (kill(pid, 0)
 /// fails with ESRCH); returns their names. Temporaries of live processes (a

@@ -1,5 +1,6 @@
 #include "core/hdf5_io.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <utility>
 
@@ -117,17 +118,27 @@ Group Group::create_group(const std::string& name, bool track_order) const {
   return Group(std::move(group), file_, child_path(name));
 }
 
+void Group::write_raw(const std::string& name, const void* values, std::size_t count, const Shape& shape,
+                      hid_t file_type, hid_t memory_type) const {
+  FMBD_CHECK(count == element_count(shape), name);
+  Handle space = simple_space(shape);
+  Handle set(H5Dcreate2(id(), name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (!set.valid()) fail("dataset", child_path(name), "HDF5 could not create it");
+  if (count > 0 && H5Dwrite(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values) < 0)
+    fail("dataset", child_path(name), "HDF5 could not write it");
+}
+
 void Group::write_doubles(const std::string& name, const std::vector<double>& values,
                           const Shape& shape) const {
-  FMBD_CHECK(values.size() == element_count(shape), name);
-  Handle space = simple_space(shape);
-  Handle set(H5Dcreate2(id(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                        H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose);
-  if (!set.valid()) fail("dataset", child_path(name), "HDF5 could not create it");
-  if (!values.empty() &&
-      H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    fail("dataset", child_path(name), "HDF5 could not write it");
+  write_raw(name, values.data(), values.size(), shape, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+}
+
+void Group::write_longs(const std::string& name, const std::vector<long>& values, const Shape& shape) const {
+  write_raw(name, values.data(), values.size(), shape, H5T_STD_I64LE, H5T_NATIVE_LONG);
+}
+
+void Group::write_bytes(const std::string& name, const std::vector<unsigned char>& values, const Shape& shape) const {
+  write_raw(name, values.data(), values.size(), shape, H5T_STD_U8LE, H5T_NATIVE_UCHAR);
 }
 
 void Group::write_long(const std::string& name, long value) const {
@@ -138,6 +149,25 @@ void Group::write_long(const std::string& name, long value) const {
   if (!set.valid() ||
       H5Dwrite(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
     fail("dataset", child_path(name), "HDF5 could not write it");
+}
+
+void Group::write_ascii_attribute(const std::string& name, const std::string& value) const {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  if (!type.valid() || H5Tset_size(type.get(), std::max<std::size_t>(1, value.size())) < 0 ||
+      H5Tset_strpad(type.get(), H5T_STR_NULLPAD) < 0 || H5Tset_cset(type.get(), H5T_CSET_ASCII) < 0)
+    fail("attribute", attribute_label(name, path_), "HDF5 could not make its string type");
+  Handle space = scalar_space();
+  Handle attr(H5Acreate2(id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  std::string text = value.empty() ? std::string(1, '\0') : value;
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), text.data()) < 0)
+    fail("attribute", attribute_label(name, path_), "HDF5 could not write it");
+}
+
+void Group::write_longs_attribute(const std::string& name, const std::vector<long>& values) const {
+  Handle space = simple_space({values.size()});
+  Handle attr(H5Acreate2(id(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_LONG, values.data()) < 0)
+    fail("attribute", attribute_label(name, path_), "HDF5 could not write it");
 }
 
 void Group::write_string_attribute(const std::string& name, const std::string& value) const {
@@ -246,6 +276,18 @@ long Group::read_long(const std::string& name) const {
   if (H5Dread(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
     fail("dataset", child_path(name), "HDF5 could not read it (file damaged?)");
   return value;
+}
+
+std::vector<long> Group::read_longs_any(const std::string& name, Shape& shape) const {
+  shape = dataset_shape(name);
+  Handle set = open_dataset(name);
+  Handle type(H5Dget_type(set.get()), H5Tclose);
+  if (!type.valid() || H5Tget_class(type.get()) != H5T_INTEGER)
+    fail("dataset", child_path(name), "expected integers, found another type");
+  std::vector<long> values(element_count(shape));
+  if (!values.empty() && H5Dread(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    fail("dataset", child_path(name), "HDF5 could not read it (file damaged?)");
+  return values;
 }
 
 bool Group::has_attribute(const std::string& name) const {

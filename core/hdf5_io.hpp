@@ -70,6 +70,15 @@ class Group {
   void write_doubles(const std::string& name, const std::vector<double>& values,
                      const Shape& shape) const;
   void write_long(const std::string& name, long value) const;  ///< scalar int64
+  /// Integer datasets (mesh connectivity of the view files, modes/mode_views.hpp):
+  /// int64, or uint8 for VTK cell types; values.size() == element_count(shape).
+  void write_longs(const std::string& name, const std::vector<long>& values, const Shape& shape) const;
+  void write_bytes(const std::string& name, const std::vector<unsigned char>& values, const Shape& shape) const;
+  /// A fixed-length ASCII string attribute (VTKHDF's `Type`: ParaView 5.11's
+  /// reader refuses the variable-length UTF-8 strings of write_string_attribute).
+  void write_ascii_attribute(const std::string& name, const std::string& value) const;
+  /// An int64 array attribute (VTKHDF's `Version`).
+  void write_longs_attribute(const std::string& name, const std::vector<long>& values) const;
   void write_string_attribute(const std::string& name, const std::string& value) const;
   void write_long_attribute(const std::string& name, long value) const;
 
@@ -88,6 +97,8 @@ class Group {
   /// Reads a float dataset of any shape; `shape` receives it.
   std::vector<double> read_doubles_any(const std::string& name, Shape& shape) const;
   long read_long(const std::string& name) const;  ///< scalar integer dataset
+  /// Reads an integer dataset of any integer type and shape; `shape` receives it.
+  std::vector<long> read_longs_any(const std::string& name, Shape& shape) const;
 
   bool has_attribute(const std::string& name) const;
   std::vector<std::string> attribute_names() const;
@@ -99,6 +110,8 @@ class Group {
   [[noreturn]] void fail(const std::string& what, const std::string& name,
                          const std::string& problem) const;
   Handle open_dataset(const std::string& name) const;
+  void write_raw(const std::string& name, const void* values, std::size_t count, const Shape& shape, hid_t file_type,
+                 hid_t memory_type) const;
   Handle open_attribute(const std::string& name) const;
 
   Handle handle_;

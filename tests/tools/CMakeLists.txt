@@ -56,6 +56,11 @@ add_test(NAME genmodes.unknown_set
                  -DEXPECT=nonzero -DCLEAN=${out}/unknown_set -DNO_FILES=${out}/unknown_set
                  "-DREGEX=no mode set named 'cantilever'.*pinned, pinned-augmented"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME genmodes.unknown_export
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}|${data}/beam.yaml|--export|adams|-o|${out}/unknown_export"
+                 -DEXPECT=nonzero -DCLEAN=${out}/unknown_export -DNO_FILES=${out}/unknown_export
+                 "-DREGEX=--export.*adams.*mbdyn" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+set_tests_properties(genmodes.unknown_export PROPERTIES TIMEOUT 120)
 set_tests_properties(genmodes.smoke genmodes.one_set genmodes.bad_flag genmodes.bad_flag_prints_usage
                      genmodes.missing_spec genmodes.unknown_field genmodes.cutoff_keeps_no_mode genmodes.unknown_set
                      PROPERTIES TIMEOUT 120)
@@ -137,3 +142,18 @@ add_test(NAME genmodes.deck_card_refused
                  -DCLEAN=${out}/bad_deck -DNO_FILES=${out}/bad_deck "-DREGEX=bad_deck\\.bdf:4: CELAS1: card CELAS1 is not supported"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
 set_tests_properties(genmodes.nastran_deck genmodes.deck_card_refused PROPERTIES TIMEOUT 60)
+
+# The view and export files of genmodes --views / --export mbdyn and mbrun --views,
+# read by the readers users have: VTK's and gmsh's Python, one mode rendered off
+# screen under Xvfb (issue 17 items 2, 3, 5): tests/views/test_views.py.
+find_program(FMBD_XVFB_RUN xvfb-run)
+find_program(FMBD_PYTHON3 python3 HINTS /usr/bin)
+if(TARGET mbrun AND FMBD_XVFB_RUN AND FMBD_PYTHON3)
+  add_test(NAME views.python
+           COMMAND ${FMBD_XVFB_RUN} -a ${FMBD_PYTHON3} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/tests/views/test_views.py)
+  set_tests_properties(views.python PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "GENMODES_EXE=$<TARGET_FILE:genmodes>;MBRUN_EXE=$<TARGET_FILE:mbrun>;FMBD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "views.python not registered: needs mbrun, xvfb-run and python3 (tools/setup-deps installs them)")
+endif()
