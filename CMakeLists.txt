@@ -55,6 +55,29 @@ if(NOT TARGET CLI11::CLI11)
   target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
 endif()
 
+# Optional distributed eigen backend (issue 18): PETSc/SLEPc (real scalars)
+# with MUMPS over MPI, found by pkg-config (Debian: petsc-dev, slepc-dev).
+# AUTO builds it when found; the default path (CHOLMOD, one machine) needs none of it.
+set(FMBD_WITH_SLEPC AUTO CACHE STRING "Build the PETSc/SLEPc eigen backend: AUTO (when found), ON, OFF")
+set(FMBD_HAVE_SLEPC OFF)
+if(NOT FMBD_WITH_SLEPC STREQUAL "OFF")
+  pkg_check_modules(SLEPC IMPORTED_TARGET SLEPc PETSc)
+  find_package(MPI COMPONENTS C)
+  if(SLEPC_FOUND AND MPI_C_FOUND)
+    set(FMBD_HAVE_SLEPC ON)
+    find_program(FMBD_MPIEXEC NAMES mpirun mpiexec)
+    message(STATUS "fmbd: SLEPc eigen backend ON (SLEPc ${SLEPC_SLEPc_VERSION}, PETSc ${SLEPC_PETSc_VERSION}, "
+                   "mpirun ${FMBD_MPIEXEC}): genmodes --backend slepc")
+  elseif(FMBD_WITH_SLEPC STREQUAL "ON")
+    message(FATAL_ERROR "fmbd: FMBD_WITH_SLEPC=ON but PETSc/SLEPc (pkg-config PETSc, SLEPc) or MPI was not found; "
+                        "install petsc-dev slepc-dev (tools/setup-deps) or configure with -DFMBD_WITH_SLEPC=OFF")
+  else()
+    message(STATUS "fmbd: SLEPc eigen backend OFF (PETSc/SLEPc or MPI not found; petsc-dev slepc-dev enable it)")
+  endif()
+else()
+  message(STATUS "fmbd: SLEPc eigen backend OFF (FMBD_WITH_SLEPC=OFF)")
+endif()
+
 add_subdirectory(core)
 add_subdirectory(fem)
 add_subdirectory(modes)

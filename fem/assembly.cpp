@@ -1,5 +1,6 @@
 #include "fem/assembly.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "fem/beam_element.hpp"
@@ -16,13 +17,16 @@ using detail::Triplets;
 
 }  // namespace
 
-SystemMatrices assemble(const Model& model, MassFormulation form) {
-  const int n = model.num_dofs();
-  Triplets tk, tm;
-  tk.reserve(model.beams.size() * 144 + model.shells.size() * 2916);
-  tm.reserve(tk.capacity() + model.masses.size() * 36);
+int num_element_items(const Model& model) {
+  return static_cast<int>(model.beams.size() + model.shells.size() + model.masses.size());
+}
 
-  for (const auto& e : model.beams) {
+void visit_elements(const Model& model, MassFormulation form, int first, int last, const ElementVisitor& visit) {
+  const int nb = static_cast<int>(model.beams.size()), ns = static_cast<int>(model.shells.size());
+  first = std::max(first, 0);
+  last = std::min(last, num_element_items(model));
+  for (int k = first; k < std::min(last, nb); ++k) {
+    const BeamElement& e = model.beams[k];
     FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
     const ElementSet& set = model.sets[e.set];
     if (set.kind != SetKind::Beam)
@@ -30,36 +34,51 @@ SystemMatrices assemble(const Model& model, MassFormulation form) {
     const Vec3& x1 = model.nodes[e.nodes[0]];
     const Vec3& x2 = model.nodes[e.nodes[1]];
     try {
-      scatter(tk, beam_stiffness(x1, x2, set.material, set.beam), e.nodes.data(), 2);
-      scatter(tm, beam_mass(x1, x2, set.material, set.beam, form), e.nodes.data(), 2);
+      const Eigen::MatrixXd Ke = beam_stiffness(x1, x2, set.material, set.beam);
+      const Eigen::MatrixXd Me = beam_mass(x1, x2, set.material, set.beam, form);
+      visit(e.nodes.data(), 2, &Ke, Me);
     } catch (const InputError& err) {
       throw InputError(element_where(model, "beam", e.tag, e.set) + err.what());
     }
   }
 
-  const std::vector<std::array<Vec3, 9>> directors = shell_directors(model);
-  std::vector<Vec3> xs;
-  for (size_t k = 0; k < model.shells.size(); ++k) {
-    const ShellElement& e = model.shells[k];
-    FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
-    const ElementSet& set = model.sets[e.set];
-    if (set.kind != SetKind::Shell)
-      throw InputError(element_where(model, "shell", e.tag, e.set) + "its set is not a shell set");
-    xs.clear();
-    for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
-    try {
-      const ShellMatrices sm = shell_matrices(xs, set.material, set.shell.thickness, form, e.tag, &directors[k]);
-      scatter(tk, sm.K, e.nodes.data(), e.num_nodes);
-      scatter(tm, sm.M, e.nodes.data(), e.num_nodes);
-    } catch (const InputError& err) {
-      throw InputError(element_where(model, "shell", e.tag, e.set) + err.what());
+  if (last > nb && first < nb + ns) {
+    const std::vector<std::array<Vec3, 9>> directors = shell_directors(model);
+    std::vector<Vec3> xs;
+    for (int k = std::max(first - nb, 0); k < std::min(last - nb, ns); ++k) {
+      const ShellElement& e = model.shells[k];
+      FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
+      const ElementSet& set = model.sets[e.set];
+      if (set.kind != SetKind::Shell)
+        throw InputError(element_where(model, "shell", e.tag, e.set) + "its set is not a shell set");
+      xs.clear();
+      for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
+      try {
+        const ShellMatrices sm = shell_matrices(xs, set.material, set.shell.thickness, form, e.tag, &directors[k]);
+        visit(e.nodes.data(), e.num_nodes, &sm.K, sm.M);
+      } catch (const InputError& err) {
+        throw InputError(element_where(model, "shell", e.tag, e.set) + err.what());
+      }
     }
   }
 
-  for (const auto& pm : model.masses) {
+  for (int k = std::max(first - nb - ns, 0); k < last - nb - ns; ++k) {
+    const PointMass& pm = model.masses[k];
     FMBD_CHECK(pm.node >= 0 && pm.node < model.num_nodes(), "concentrated mass ", pm.name);
-    scatter(tm, pm.M, &pm.node, 1);
+    visit(&pm.node, 1, nullptr, pm.M);
   }
+}
+
+SystemMatrices assemble(const Model& model, MassFormulation form) {
+  const int n = model.num_dofs();
+  Triplets tk, tm;
+  tk.reserve(model.beams.size() * 144 + model.shells.size() * 2916);
+  tm.reserve(tk.capacity() + model.masses.size() * 36);
+  visit_elements(model, form, 0, num_element_items(model),
+                 [&](const int* nodes, int num_nodes, const Eigen::MatrixXd* Ke, const Eigen::MatrixXd& Me) {
+                   if (Ke) scatter(tk, *Ke, nodes, num_nodes);
+                   scatter(tm, Me, nodes, num_nodes);
+                 });
 
   SystemMatrices out;
   out.K.resize(n, n);

@@ -2,6 +2,7 @@
 // Sparse symmetric assembly of the global stiffness and mass matrices over all
 // DOFs of the model (6 per node), before constraints.
 #include <Eigen/SparseCore>
+#include <functional>
 
 #include "fem/model.hpp"
 
@@ -18,6 +19,20 @@ struct SystemMatrices {
 /// matrices. Element errors (zero length, bad section, degenerate shells)
 /// propagate as InputError naming the element.
 SystemMatrices assemble(const Model& model, MassFormulation form = MassFormulation::Consistent);
+
+/// Element items: beams, then shells, then concentrated masses (the order of
+/// visit_elements' indices).
+int num_element_items(const Model& model);
+
+/// One item's matrices over its nodes' 6-DOF blocks: K is null for a
+/// concentrated mass. The matrices live only during the call.
+using ElementVisitor = std::function<void(const int* nodes, int num_nodes, const Eigen::MatrixXd* K,
+                                          const Eigen::MatrixXd& M)>;
+
+/// Calls `visit` for the items with index in [first, last): the assembly's loop,
+/// shared by the serial assembly and a rank's share of the distributed one
+/// (fem/slepc/petsc_assembly.hpp). Element errors as for assemble().
+void visit_elements(const Model& model, MassFormulation form, int first, int last, const ElementVisitor& visit);
 
 /// Mass matrix of the concentrated masses alone (used for augmentation).
 SparseMatrix assemble_point_masses(const Model& model, const std::vector<PointMass>& masses);

@@ -14,15 +14,13 @@
 #include "fem/check.hpp"
 #include "fem/cholmod_factor.hpp"
 #include "fem/cutoff_lanczos.hpp"
+#include "fem/eigen_pairs.hpp"
 #include "fem/sturm_count.hpp"
 
 namespace fmbd::fem {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
-// Rigid-free models: keep the automatic shift unless it lies more than this
-// many lambda_1 below zero (then refactorise at -0.01 lambda_1).
-constexpr double kFarShift = 1e3;
 // Cutoff requests: Lanczos runs with the found pairs locked, at most this many
 // (the first run finds them all unless a multiple eigenvalue hides a vector).
 constexpr int kMaxCutoffRuns = 20;
@@ -88,11 +86,6 @@ class ShiftInvertOp {
   bool factored_ = false;
 };
 
-struct RawPairs {
-  Eigen::VectorXd lambda;
-  Eigen::MatrixXd X;
-};
-
 // Lowest `nev` eigenpairs at shift sigma, ascending.
 RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma, double tol, int maxit,
                  EigenSolution& stats, const EigenRequest& req) {
@@ -139,16 +132,6 @@ RawPairs dense_pairs(const SparseMatrix& K, const SparseMatrix& M) {
   return {es.eigenvalues(), es.eigenvectors()};
 }
 
-// Upper estimate of the spectrum's scale: max K_ii / M_ii over DOFs with mass.
-double diagonal_ratio_max(const SparseMatrix& K, const SparseMatrix& M) {
-  const Eigen::VectorXd kd = K.diagonal(), md = M.diagonal();
-  const double mmax = md.cwiseAbs().maxCoeff();
-  double r = 0;
-  for (int i = 0; i < kd.size(); ++i)
-    if (md(i) > 1e-12 * mmax) r = std::max(r, kd(i) / md(i));
-  return r > 0 ? r : 1.0;
-}
-
 std::string top_dofs(const Eigen::VectorXd& x, const EigenRequest& req, int count) {
   std::vector<int> idx(x.size());
   std::iota(idx.begin(), idx.end(), 0);
@@ -162,6 +145,16 @@ std::string top_dofs(const Eigen::VectorXd& x, const EigenRequest& req, int coun
 }
 
 }  // namespace
+
+// Upper estimate of the spectrum's scale: max K_ii / M_ii over DOFs with mass.
+double diagonal_ratio_max(const SparseMatrix& K, const SparseMatrix& M) {
+  const Eigen::VectorXd kd = K.diagonal(), md = M.diagonal();
+  const double mmax = md.cwiseAbs().maxCoeff();
+  double r = 0;
+  for (int i = 0; i < kd.size(); ++i)
+    if (md(i) > 1e-12 * mmax) r = std::max(r, kd(i) / md(i));
+  return r > 0 ? r : 1.0;
+}
 
 Eigen::VectorXd EigenSolution::frequency_hz() const {
   return omega2.array().max(0.0).sqrt() / kTwoPi;
@@ -179,10 +172,9 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
   EigenSolution sol;
   const int rigid = std::max(0, req.expected_rigid);
   const double lambda_cut = req.cutoff_hz > 0 ? std::pow(kTwoPi * req.cutoff_hz, 2) : 0.0;
-  const int cap = req.num_modes > 0 ? req.num_modes : n;
   // A few extra pairs beyond the request: to see the gap after the rigid modes
   // and to find mechanisms (more near-zero modes than the constraints imply).
-  const int extra = 2;
+  const int extra = kExtraPairs;
   int nev = rigid + (req.num_modes > 0 ? req.num_modes : 20) + extra;
 
   ShiftInvertOp op(K, M, req, sol);
@@ -226,14 +218,11 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
     // is safely positive definite. Without a user shift, start from a scale
     // estimate and move the shift once the lowest elastic eigenvalue is known.
     const double scale = diagonal_ratio_max(K, M);
-    if (sigma == 0) sigma = -1e-9 * scale;
+    if (sigma == 0) sigma = shift_policy::initial(scale);
     if (req.shift == 0 && rigid > 0) {
       // Cheap first look at the bottom of the spectrum to place the shift.
       RawPairs probe = lanczos(op, M, std::min(rigid + 1, n - 1), sigma, 1e-6, req.max_iterations, sol, req);
-      const double lam1 = probe.lambda(probe.lambda.size() - 1);
-      if (lam1 > 1e3 * std::abs(sigma)) {
-        sigma = -1e-3 * lam1;
-      }
+      sigma = shift_policy::after_probe(sigma, probe.lambda(probe.lambda.size() - 1));
     }
     auto run = [&](int want) {
       if (by_count) {
@@ -278,13 +267,24 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
     // modes of the SRMS shell tube converge in the same number of solves at
     // sigma = -38 lambda_1 as at -0.01 lambda_1; tools/bench/README.md), while
     // moving it costs a second factorisation: move it only when it is far off.
-    if (req.shift == 0 && rigid == 0 && raw.lambda(0) > 0 && std::abs(sigma) > kFarShift * raw.lambda(0)) {
-      sigma = -0.01 * raw.lambda(0);
+    if (req.shift == 0 && rigid == 0 && shift_policy::rigid_free_move(sigma, raw.lambda(0)) != 0) {
+      sigma = shift_policy::rigid_free_move(sigma, raw.lambda(0));
       run(nev);
     }
     if (by_count) guard = extra;
   }
   sol.shift = sigma;
+  classify_eigenpairs(K, M, req, std::move(raw), guard, tiny, sol);
+  return sol;
+}
+
+void classify_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, const EigenRequest& req, RawPairs raw,
+                         int guard, bool tiny, EigenSolution& sol) {
+  const int n = static_cast<int>(K.rows());
+  const int rigid = std::max(0, req.expected_rigid);
+  const int extra = kExtraPairs;
+  const double lambda_cut = req.cutoff_hz > 0 ? std::pow(kTwoPi * req.cutoff_hz, 2) : 0.0;
+  const int cap = req.num_modes > 0 ? req.num_modes : n;
 
   // Mass-normalise (the Lanczos vectors are M-orthonormal; make it exact),
   // and the residual ||K x - lambda M x|| / ||K x|| of every pair, which the
@@ -370,7 +370,6 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
   if (req.progress)
     req.progress(msg("eigensolver: ", num_zero, " rigid and ", keep, " elastic modes, max residual ",
                      keep ? sol.residual.maxCoeff() : 0.0));
-  return sol;
 }
 
 }  // namespace fmbd::fem

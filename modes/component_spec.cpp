@@ -516,7 +516,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   spec.path = path;
   if (!included.empty()) spec.sources.push_back(included);
   s.only(root, "the component spec",
-         {"body", "units", "mesh", "mesh_options", "mass_matrix", "materials", "sets", "masses", "rigid_links",
+         {"body", "units", "mesh", "mesh_options", "mass_matrix", "eigen_backend", "materials", "sets", "masses", "rigid_links",
           "node_sets", "interfaces", "mode_sets", "include", "definitions"});
   if (!included.empty()) {
     int definitions = 0;
@@ -578,6 +578,11 @@ ComponentSpec read_component_spec(const std::string& path) {
     const std::string v = s.text(mm, "mass_matrix");
     if (v == "lumped") spec.mass = fem::MassFormulation::Lumped;
     else if (v != "consistent") s.fail(mm, msg("mass_matrix: expected 'consistent' or 'lumped', got '", v, "'"));
+  }
+  if (const YAML::Node eb = root["eigen_backend"]) {
+    spec.eigen_backend = s.text(eb, "eigen_backend");
+    if (spec.eigen_backend != "cholmod" && spec.eigen_backend != "slepc")
+      s.fail(eb, msg("eigen_backend: expected 'cholmod' or 'slepc', got '", spec.eigen_backend, "'"));
   }
 
   // Materials.

@@ -138,6 +138,9 @@ struct ComponentSpec {
   std::string mesh_path;     ///< resolved against the spec's folder
   fem::MeshOptions mesh_options;
   fem::MassFormulation mass = fem::MassFormulation::Consistent;
+  /// Eigen solver: "cholmod" (one machine, the default) or "slepc" (PETSc/SLEPc
+  /// over MPI, fem/slepc_eigensolver.hpp); genmodes --backend overrides it.
+  std::string eigen_backend = "cholmod";
   fem::ModelRecipe recipe;
   std::vector<InterfaceSpec> interfaces;
   std::vector<ModeSetSpec> mode_sets;

@@ -121,7 +121,8 @@ int interface_node(const fem::Model& model, const InterfaceSpec& i) {
 }
 
 ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model, const fem::SystemMatrices& KM,
-                               const ModeSetSpec& set, const std::function<void(const std::string&)>& progress) {
+                               const ModeSetSpec& set, const std::function<void(const std::string&)>& progress,
+                               const EigenBackend& backend) {
   ModeSetResult res;
   ModeSetReport& rep = res.report;
   ModalData& d = res.data;
@@ -214,7 +215,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   auto t0 = std::chrono::steady_clock::now();
   fem::EigenSolution sol;
   try {
-    sol = fem::solve_eigen(Kr, Mr, req);
+    sol = backend ? backend(red_eig.T, aug, Kr, Mr, req) : fem::solve_eigen(Kr, Mr, req);
   } catch (const InputError& e) {
     throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': ", e.what()));
   } catch (const NumericalError& e) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fem/assembly.hpp"
+#include "fem/eigensolver.hpp"
 #include "fem/model.hpp"
 #include "modes/component_spec.hpp"
 #include "modes/modal_file.hpp"
@@ -58,8 +59,18 @@ struct ModeSetResult {
 /// Resolves an interface's node (a one-node Physical group or a node id).
 int interface_node(const fem::Model& model, const InterfaceSpec& i);
 
+/// The eigen solve of a set: the reduced pencil Kr = T^T K T, Mr = T^T (M +
+/// extra masses) T and the request, with T and the extra (augmentation) masses
+/// for a backend that assembles the pencil itself (fem/slepc/slepc_eigensolver.hpp).
+/// Empty: fem::solve_eigen (CHOLMOD).
+using EigenBackend = std::function<fem::EigenSolution(const fem::SparseMatrix& T,
+                                                      const std::vector<fem::PointMass>& extra_masses,
+                                                      const fem::SparseMatrix& Kr, const fem::SparseMatrix& Mr,
+                                                      const fem::EigenRequest& req)>;
+
 /// Computes the set. K and M are the body's own assembled matrices.
 ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model, const fem::SystemMatrices& KM,
-                               const ModeSetSpec& set, const std::function<void(const std::string&)>& progress = {});
+                               const ModeSetSpec& set, const std::function<void(const std::string&)>& progress = {},
+                               const EigenBackend& backend = {});
 
 }  // namespace fmbd::modes

@@ -15,3 +15,6 @@ foreach(src ${TOOL_SOURCES})
     target_link_libraries(${name} PRIVATE fmbd_multibody)
   endif()
 endforeach()
+if(TARGET fmbd_fem_slepc)
+  target_link_libraries(genmodes PRIVATE fmbd_fem_slepc)  # genmodes --backend slepc
+endif()

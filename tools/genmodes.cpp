@@ -1,7 +1,8 @@
 // genmodes: a component spec (YAML) and its mesh in, one HDF5 modal file per
 // mode set out (../shared/spec/modal-file.md), with a summary of the checks.
 //
-//   genmodes SPEC.yaml [--set NAME] [-o DIR] [--json] [--force] [--quiet]
+//   genmodes SPEC.yaml [--set NAME] [-o DIR] [--json] [--force] [--quiet] [--backend cholmod|slepc]
+//   mpirun -n N genmodes SPEC.yaml --backend slepc ...   (the distributed eigen backend, README)
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
@@ -18,6 +19,10 @@
 #include "modes/modal_file.hpp"
 #include "modes/mode_set.hpp"
 #include "multibody/outboard_inertia.hpp"
+#ifdef FMBD_HAVE_SLEPC
+#include "fem/slepc/eigen_jobs.hpp"
+#include "fem/slepc/slepc_eigensolver.hpp"
+#endif
 
 namespace {
 
@@ -87,6 +92,7 @@ void print_summary(std::ostream& os, const fmbd::modes::ModeSetReport& r, const 
 int main(int argc, char** argv) {
   CLI::App app{"genmodes: component modes and modal integrals from a mesh and a component spec"};
   std::string spec_path, set_name, out_dir = ".";
+  std::string backend_flag;
   bool json = false, force = false, quiet = false;
   app.add_option("spec", spec_path, "component spec (YAML)")->required();
   app.add_option("-s,--set", set_name, "compute only this mode set");
@@ -94,13 +100,51 @@ int main(int argc, char** argv) {
   app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
   app.add_flag("-f,--force", force, "recompute sets whose file is up to date");
   app.add_flag("-q,--quiet", quiet, "no progress lines");
+  app.add_option("-b,--backend", backend_flag,
+                 "eigen solver: cholmod (one machine) or slepc (PETSc/SLEPc under mpirun); default: the spec's "
+                 "eigen_backend, else cholmod")
+      ->check(CLI::IsMember({"cholmod", "slepc"}));
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "genmodes")) return *status;
 
   auto progress = [&](const std::string& line) {
     if (!quiet) std::cerr << "genmodes: " << line << std::endl;
   };
+#ifdef FMBD_HAVE_SLEPC
+  std::optional<fmbd::fem::SlepcSession> session;  // only for --backend slepc
+#endif
+  fmbd::modes::EigenBackend eigen_backend;  // empty: CHOLMOD
   try {
     fmbd::modes::ComponentSpec spec = fmbd::modes::read_component_spec(spec_path);
+    const std::string backend = backend_flag.empty() ? spec.eigen_backend : backend_flag;
+    std::optional<fmbd::fem::Model> model;
+    std::optional<fmbd::fem::SystemMatrices> KM;
+    if (backend == "slepc") {
+#ifdef FMBD_HAVE_SLEPC
+      session.emplace();
+      if (session->rank() != 0) {  // the other ranks only join the eigen solves
+        fmbd::fem::serve_eigen_jobs(
+            [&]() -> const fmbd::fem::Model& {
+              if (!model) model = fmbd::fem::build_model(fmbd::fem::read_mesh(spec.mesh_path, spec.mesh_options), spec.recipe);
+              return *model;
+            },
+            spec.mass);
+        return 0;
+      }
+      eigen_backend = [&](const fmbd::fem::SparseMatrix& T, const std::vector<fmbd::fem::PointMass>& extra,
+                          const fmbd::fem::SparseMatrix& Kr, const fmbd::fem::SparseMatrix& Mr,
+                          const fmbd::fem::EigenRequest& req) {
+        if (session->size() > 1) fmbd::fem::broadcast_eigen_job(T, extra, req);
+        return fmbd::fem::solve_eigen_slepc(*model, spec.mass, T, extra, req, &Kr, &Mr);
+      };
+      progress(fmbd::msg("eigen backend: SLEPc Krylov-Schur with MUMPS on ", session->size(), " MPI rank",
+                         session->size() > 1 ? "s" : ""));
+#else
+      throw fmbd::InputError(fmbd::msg(
+          backend_flag.empty() ? spec_path + ": eigen_backend: slepc" : std::string("--backend slepc"),
+          ": this genmodes was built without the SLEPc backend (PETSc/SLEPc not found at configure time); "
+          "install petsc-dev and slepc-dev (tools/setup-deps) and reconfigure, or use the cholmod backend"));
+#endif
+    }
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
     if (ec || !std::filesystem::is_directory(out_dir))
@@ -157,8 +201,6 @@ int main(int argc, char** argv) {
     out["source_sha256"] = hash;
     out["sets"] = nlohmann::json::array();
 
-    std::optional<fmbd::fem::Model> model;
-    std::optional<fmbd::fem::SystemMatrices> KM;
     for (const auto* set : sets) {
       const std::string file = file_of(*set);
       if (!force && std::filesystem::exists(file)) {
@@ -190,7 +232,7 @@ int main(int argc, char** argv) {
       };
       auto res = [&] {
         try {
-          return fmbd::modes::compute_mode_set(spec, *model, *KM, *set, progress);
+          return fmbd::modes::compute_mode_set(spec, *model, *KM, *set, progress, eigen_backend);
         } catch (const fmbd::NumericalError& e) {
           throw fmbd::NumericalError(with_where(e.what()));
         } catch (const fmbd::InputError& e) {
@@ -215,8 +257,21 @@ int main(int argc, char** argv) {
       out["sets"].push_back(j);
       if (!json) print_summary(std::cout, res.report, file);
     }
+    out["eigen_backend"] = backend;
+#ifdef FMBD_HAVE_SLEPC
+    if (session && session->size() > 1) fmbd::fem::broadcast_no_more_jobs();
+    if (session) out["mpi_ranks"] = session->size();
+#endif
     if (json) std::cout << out.dump(2) << std::endl;
   } catch (const std::exception& e) {
+#ifdef FMBD_HAVE_SLEPC
+    // The other ranks wait in a collective call: end them all, never hang.
+    if (session && session->size() > 1) {
+      std::cerr << "genmodes: error on MPI rank " << session->rank() << " of " << session->size() << ": " << e.what()
+                << std::endl;
+      fmbd::fem::SlepcSession::abort_all();
+    }
+#endif
     std::cerr << "genmodes: error: " << e.what() << std::endl;
     return 1;
   }
