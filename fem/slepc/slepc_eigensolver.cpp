@@ -22,6 +22,8 @@ constexpr double kTwoPi = 6.283185307179586;
 // MUMPS: ICNTL(13) = 1 keeps ScaLAPACK off the root front, so that the
 // negative pivots (INFOG(12), MatGetInertia) are counted on every front.
 constexpr int kMumpsNoScalapackRoot = 13;
+// ICNTL(24) = 1: null pivots detected and counted (the zero part of the inertia).
+constexpr int kMumpsNullPivots = 24;
 constexpr int kMumpsFactorEntries = 29;  // INFOG(29): entries of the factors (negative: millions)
 
 using Clock = std::chrono::steady_clock;
@@ -136,6 +138,7 @@ Inertia inertia(const DistributedPencil& p, double lambda, EigenSolution& sol) {
   Mat F;
   FMBD_PETSC(PCFactorGetMatrix(pc, &F));
   FMBD_PETSC(MatMumpsSetIcntl(F, kMumpsNoScalapackRoot, 1));
+  FMBD_PETSC(MatMumpsSetIcntl(F, kMumpsNullPivots, 1));
   FMBD_PETSC(KSPSetUp(ksp.get()));
   Inertia in;
   PetscInt positive = 0;

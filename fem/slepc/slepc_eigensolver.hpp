@@ -12,7 +12,8 @@
 // - Cutoff requests: the number of eigenvalues below lambda_cut is the number
 //   of negative pivots of the MUMPS LDL^T factorisation of K - lambda_cut M
 //   (Sylvester's law of inertia, MatGetInertia; ICNTL(13) = 1 so that the
-//   root front is not factorised by ScaLAPACK, whose pivots MUMPS cannot count).
+//   root front is not factorised by ScaLAPACK, whose pivots MUMPS cannot count,
+//   and ICNTL(24) = 1 so that null pivots are counted as zero eigenvalues).
 //   Krylov-Schur then computes that many pairs and two more, and exactly that
 //   many must lie below the cutoff: a missed or duplicated mode is an error.
 // - The eigenvectors are gathered on rank 0 (n_r x pairs doubles there, as

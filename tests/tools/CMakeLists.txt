@@ -19,6 +19,14 @@ if(TARGET hostile_tools_test AND TARGET mbrun)
   target_compile_definitions(hostile_tools_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>"
                                                        MBRUN_EXE="$<TARGET_FILE:mbrun>")
 endif()
+# slepc_backend_test (issue 18) runs genmodes with both eigen backends, the SLEPc one under mpirun.
+if(TARGET slepc_backend_test)
+  add_dependencies(slepc_backend_test genmodes)
+  target_compile_definitions(slepc_backend_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>")
+  if(FMBD_HAVE_SLEPC)
+    target_compile_definitions(slepc_backend_test PRIVATE FMBD_HAVE_SLEPC=1 MPIEXEC="${FMBD_MPIEXEC}")
+  endif()
+endif()
 # mbsweep_test (tiny sweep of the pendulum scene) runs the mbsweep program.
 if(TARGET mbsweep_test AND TARGET mbsweep)
   add_dependencies(mbsweep_test mbsweep)
