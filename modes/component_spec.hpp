@@ -33,6 +33,10 @@
 // skips them (one static solve with ~18 + 6 per loaded interface right-hand
 // sides and as many K_G assemblies, which matters for large shell meshes).
 //
+// `eigen_backend: cholmod|slepc` (top level, default cholmod): the eigen
+// solver; slepc is the distributed PETSc/SLEPc one, run under mpirun
+// (fem/slepc/slepc_eigensolver.hpp); genmodes --backend overrides it.
+//
 // Shared numbers: `definitions:` is a top-level map the parser ignores; it holds
 // YAML anchors (&name) that the rest of the spec uses as aliases (*name), so a
 // number is written once. `include: FILE` (a top-level line `include: FILE`,

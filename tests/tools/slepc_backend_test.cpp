@@ -188,9 +188,12 @@ class SlepcBackend : public ::testing::TestWithParam<Case> {
 
 TEST_P(SlepcBackend, AgreesWithCholmodOnEveryModalFile) {
   const fs::path spec = fs::path(FMBD_SOURCE_DIR) / "tests/tools/data/slepc" / GetParam().spec;
-  const RunResult c = run(genmodes(spec, dir_ / "cholmod"), dir_);
+  // The shell link asks for slepc in its spec (eigen_backend), the beam link on the command line.
+  const bool by_spec = std::string(GetParam().spec) == "shell_link.yaml";
+  const RunResult c = run(genmodes(spec, dir_ / "cholmod") + (by_spec ? " --backend cholmod" : ""), dir_);
   ASSERT_EQ(c.status, 0) << c.err;
-  const RunResult s = run(mpi(GetParam().ranks) + genmodes(spec, dir_ / "slepc") + " --backend slepc", dir_);
+  const RunResult s =
+      run(mpi(GetParam().ranks) + genmodes(spec, dir_ / "slepc") + (by_spec ? "" : " --backend slepc"), dir_);
   ASSERT_EQ(s.status, 0) << s.err;
   int files = 0;
   for (const auto& f : fs::directory_iterator(dir_ / "cholmod")) {
@@ -223,6 +226,25 @@ TEST(SlepcBackendErrors, ErrorOnRankZeroEndsEveryRank) {
   EXPECT_THAT(r.err, HasSubstr("error on MPI rank 0 of 2"));
   EXPECT_THAT(r.err, HasSubstr("no elastic mode below the cutoff"));
   EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SlepcBackendErrors, UnknownBackendInTheSpecNamesTheLine) {
+  const fs::path dir = fs::temp_directory_path() / ("fmbd-slepc-bad-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path spec = fs::path(FMBD_SOURCE_DIR) / "tests/tools/data/slepc/bad_backend.yaml";
+  const RunResult r = run(genmodes(spec, dir / "out"), dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.err, HasSubstr("bad_backend.yaml:5"));
+  EXPECT_THAT(r.err, HasSubstr("eigen_backend: expected 'cholmod' or 'slepc', got 'petsc'"));
+  const RunResult f = run(genmodes(fs::path(FMBD_SOURCE_DIR) / "tests/tools/data/beam.yaml", dir / "out") +
+                              " --backend petsc", dir);
+  EXPECT_NE(f.status, 0);
+  EXPECT_THAT(f.err, HasSubstr("--backend"));
   fs::remove_all(dir);
 }
 
