@@ -1,6 +1,6 @@
 #pragma once
 // What the eigen backends share (fem/eigensolver.hpp with CHOLMOD,
-// fem/slepc_eigensolver.hpp with PETSc/SLEPc): the shift policy and the
+// fem/slepc/slepc_eigensolver.hpp with PETSc/SLEPc): the shift policy and the
 // classification of the computed pairs into rigid and elastic modes, so both
 // give the same modes for the same request.
 #include <Eigen/Core>

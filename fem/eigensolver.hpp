@@ -10,6 +10,10 @@
 // Lanczos run that stops when exactly that many pairs have converged
 // (fem/cutoff_lanczos.hpp); finding a different number is an error, so no
 // mode below the cutoff is missed or duplicated.
+//
+// The distributed backend (PETSc/SLEPc over MPI, fem/slepc/slepc_eigensolver.hpp)
+// takes the same request and gives the same answer; the shift policy and the
+// classification of the pairs are shared (fem/eigen_pairs.hpp).
 #include <functional>
 #include <string>
 #include <vector>

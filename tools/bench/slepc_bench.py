@@ -16,7 +16,6 @@ asserted.
 import argparse
 import json
 import os
-import re
 import subprocess
 import sys
 import tempfile
@@ -55,8 +54,7 @@ def run(size, request, backend, ranks, work):
     with open(spec, "w") as f:
         f.write(SPEC.format(srms=os.path.join(ROOT, "meshes/srms"), n_around=n_around, n_along=n_along))
     out = os.path.join(work, f"out_{size}_{request}_{backend}{ranks}")
-    timing = os.path.join(work, "time_%q{OMPI_COMM_WORLD_RANK}.txt")
-    cmd = ["/usr/bin/time", "-f", "%M %e %U %S", "-o", timing.replace("%q{OMPI_COMM_WORLD_RANK}", "0"),
+    cmd = ["/usr/bin/time", "-f", "%M %e %U %S", "-o", os.path.join(work, "time_0.txt"),
            GENMODES, spec, "--set", request, "-o", out, "--force", "--json"]
     if backend == "slepc":
         # each rank writes its own /usr/bin/time file, named by its rank
@@ -79,7 +77,6 @@ def run(size, request, backend, ranks, work):
         with open(os.path.join(work, f"time_{r}.txt")) as f:
             kib, _, user, sys_ = f.read().split()[-4:]
         per_rank.append((int(kib) / 1024.0, float(user) + float(sys_)))
-    factor = re.findall(r"nnz L (\d+)", p.stderr)
     return {"size": size, "request": request, "backend": backend, "ranks": ranks, "dofs": j["reduced_dofs"],
             "modes": len(j["frequencies_hz"]), "fmax": max(j["frequencies_hz"]), "eigen_s": j["seconds_eigen"],
             "wall": wall, "per_rank": per_rank, "load": load, "freqs": j["frequencies_hz"]}
@@ -93,7 +90,6 @@ def main():
     ap.add_argument("--no-cholmod", action="store_true")
     ap.add_argument("--json", help="append the results to this JSON-lines file")
     a = ap.parse_args()
-    rows = []
     with tempfile.TemporaryDirectory(prefix="fmbd-slepc-bench-") as work:
         for size in a.sizes:
             for request in a.requests:
@@ -117,7 +113,6 @@ def main():
                     if a.json:
                         with open(a.json, "a") as f:
                             f.write(json.dumps(r) + "\n")
-                    rows.append(r)
 
 
 if __name__ == "__main__":
