@@ -16,6 +16,10 @@ add_compile_options(-Wall -Wextra -Wno-deprecated-copy -Wno-class-memaccess)
 
 option(FMBD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FMBD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The Python module fmbd (python/): AUTO builds it when pybind11 and Python's
+# development files are found, ON requires them, OFF skips it.
+set(FMBD_PYTHON AUTO CACHE STRING "Build the Python module fmbd (AUTO, ON, OFF)")
+set_property(CACHE FMBD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 option(FMBD_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; see tools/fuzz/run)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -60,6 +64,9 @@ add_subdirectory(fem)
 add_subdirectory(modes)
 add_subdirectory(multibody)
 add_subdirectory(tools)
+if(NOT FMBD_PYTHON STREQUAL OFF)
+  add_subdirectory(python)
+endif()
 if(FMBD_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

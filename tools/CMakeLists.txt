@@ -2,6 +2,10 @@
 # the ones listed here link the engine as well (genmodes for augmentation from
 # a scene), the rest only the FE and modal libraries.
 set(FMBD_ENGINE_TOOLS first_order_study genmodes mbrun mbsweep srms_compare stiff_report)
+# The genmodes pipeline, shared by the genmodes program and the Python module.
+add_library(fmbd_genmodes_run STATIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/genmodes_run.cpp)
+set_target_properties(fmbd_genmodes_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(fmbd_genmodes_run PUBLIC fmbd_modes fmbd_multibody nlohmann_json::nlohmann_json)
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -13,5 +17,8 @@ foreach(src ${TOOL_SOURCES})
       message(FATAL_ERROR "tools/${name} needs the engine library fmbd_multibody")
     endif()
     target_link_libraries(${name} PRIVATE fmbd_multibody)
+  endif()
+  if(name STREQUAL genmodes)
+    target_link_libraries(${name} PRIVATE fmbd_genmodes_run)
   endif()
 endforeach()

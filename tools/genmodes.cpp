@@ -3,52 +3,18 @@
 //
 //   genmodes SPEC.yaml [--set NAME] [-o DIR] [--json] [--force] [--quiet]
 #include <CLI/CLI.hpp>
-#include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "core/files.hpp"
-#include "fem/assembly.hpp"
 #include "tools/cli_parse.hpp"
-#include "fem/check.hpp"
-#include "fem/mesh.hpp"
-#include "fem/model_builder.hpp"
-#include "modes/component_spec.hpp"
-#include "modes/modal_file.hpp"
+#include "tools/lib/genmodes_run.hpp"
 #include "modes/mode_set.hpp"
-#include "multibody/outboard_inertia.hpp"
 
 namespace {
 
-// 0.2.0: /geometric_stiffness load cases and rotary first- and second-order terms (issue 11);
-// files of an older generator are recomputed, not taken as up to date.
-constexpr const char* kGenerator = "fmbd genmodes 0.2.0";
+using fmbd::tools::mode_set_report_json;
 
 std::vector<double> to_vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
-
-nlohmann::json report_json(const fmbd::modes::ModeSetReport& r) {
-  nlohmann::json j;
-  j["frequencies_hz"] = to_vec(r.frequency_hz);
-  j["rigid_modes_found"] = r.rigid_frequency_hz.size();
-  j["rigid_modes_expected"] = r.expected_rigid;
-  j["rigid_frequencies_hz"] = to_vec(r.rigid_frequency_hz);
-  j["residuals"] = to_vec(r.residual);
-  for (const auto& c : r.joint_checks) j["joint_checks"].push_back({{"dof", c.dof}, {"body", c.body}, {"coupled", c.coupled}});
-  j["completeness"] = {{"mass", {r.completeness.mass.x(), r.completeness.mass.y(), r.completeness.mass.z()}},
-                       {"inertia", {r.completeness.inertia.x(), r.completeness.inertia.y(), r.completeness.inertia.z()}},
-                       {"first_moment", r.completeness.first_moment}};
-  j["rigid_elastic_condition"] = r.rigid_elastic_condition;
-  j["warnings"] = r.warnings;
-  j["notes"] = r.notes;
-  j["dofs"] = r.num_dofs;
-  j["reduced_dofs"] = r.num_reduced;
-  j["seconds_eigen"] = r.seconds_eigen;
-  j["seconds_integrals"] = r.seconds_integrals;
-  j["geometric_stiffness_cases"] = r.geometric_stiffness_cases;
-  j["seconds_geometric_stiffness"] = r.seconds_geometric_stiffness;
-  return j;
-}
 
 void print_summary(std::ostream& os, const fmbd::modes::ModeSetReport& r, const std::string& file) {
   os << "mode set '" << r.name << "' -> " << file << "\n";
@@ -100,121 +66,31 @@ int main(int argc, char** argv) {
     if (!quiet) std::cerr << "genmodes: " << line << std::endl;
   };
   try {
-    fmbd::modes::ComponentSpec spec = fmbd::modes::read_component_spec(spec_path);
-    std::error_code ec;
-    std::filesystem::create_directories(out_dir, ec);
-    if (ec || !std::filesystem::is_directory(out_dir))
-      throw fmbd::InputError(fmbd::msg("output folder '", out_dir, "' cannot be created: ", ec.message()));
-    // Augmentations from a scene (issue 6 item 1): the inertia outboard of the
-    // node, the outboard bodies' modal files read from the output folder.
-    for (auto& set : spec.mode_sets) {
-      if (!set_name.empty() && set.name != set_name) continue;
-      for (auto& a : set.augmentation) {
-        if (!a.needs_scene()) continue;
-        fmbd::multibody::OutboardInertia oi;
-        try {
-          oi = fmbd::multibody::outboard_inertia(a.scene_path, a.scene_body, a.interface, out_dir);
-        } catch (const fmbd::InputError& e) {
-          throw fmbd::InputError(fmbd::msg(spec_path, ":", a.line, ": mode set '", set.name, "': augmentation at ",
-                                           a.interface, ": ", e.what()));
-        }
-        a.M = oi.M;
-        a.description = oi.description;
-        spec.sources.insert(spec.sources.end(), oi.sources.begin() + 1, oi.sources.end());
-        progress(fmbd::msg("mode set '", set.name, "': augmentation at ", a.interface, " ", oi.description));
+    fmbd::tools::GenmodesOptions options;
+    options.set = set_name;
+    options.out_dir = out_dir;
+    options.force = force;
+    nlohmann::json sets = nlohmann::json::array();
+    const auto run = fmbd::tools::run_genmodes(spec_path, options, progress, [&](const fmbd::tools::GenmodesSet& s) {
+      if (s.skipped) {
+        sets.push_back({{"name", s.name}, {"file", s.file}, {"skipped", true},
+                        {"frequencies_hz", to_vec(s.data->frequency_hz)}});
+        if (!json && quiet) std::cout << "mode set '" << s.name << "' up to date: " << s.file << "\n";
+        return;
       }
-    }
-    const std::string hash = fmbd::modes::source_sha256(spec);
-    progress(fmbd::msg("spec ", spec_path, ", body '", spec.body, "', units ", spec.units, ", mesh ", spec.mesh_path,
-                       ", output ", out_dir, force ? ", --force" : ""));
-
-    std::vector<const fmbd::modes::ModeSetSpec*> sets;
-    if (!set_name.empty()) sets.push_back(&spec.mode_set(set_name));
-    else
-      for (const auto& s : spec.mode_sets) sets.push_back(&s);
-    auto file_of = [&](const fmbd::modes::ModeSetSpec& set) {
-      return (std::filesystem::path(out_dir) / (spec.body + "." + set.name + ".h5")).string();
-    };
-    // Every output checked before any work: never one of the inputs (the spec,
-    // its mesh, include and rigid_of sources), never a folder; temporaries that
-    // killed runs left beside it are removed and named.
-    {
-      std::vector<std::string> inputs{spec_path, spec.mesh_path};
-      inputs.insert(inputs.end(), spec.sources.begin(), spec.sources.end());
-      for (const auto* set : sets) {
-        const std::string file = file_of(*set);
-        fmbd::core::require_output_file(file, "output");
-        fmbd::core::refuse_output_onto_inputs(file, inputs, "output");
-        for (const auto& stale : fmbd::core::remove_stale_temporaries(file))
-          progress("removed " + stale + ", left by a run that no longer runs");
-      }
-    }
-
+      auto j = mode_set_report_json(*s.report);
+      j["name"] = s.name;
+      j["file"] = s.file;
+      j["skipped"] = false;
+      sets.push_back(j);
+      if (!json) print_summary(std::cout, *s.report, s.file);
+    });
     nlohmann::json out;
     out["spec"] = spec_path;
-    out["body"] = spec.body;
-    out["units"] = spec.units;
-    out["source_sha256"] = hash;
-    out["sets"] = nlohmann::json::array();
-
-    std::optional<fmbd::fem::Model> model;
-    std::optional<fmbd::fem::SystemMatrices> KM;
-    for (const auto* set : sets) {
-      const std::string file = file_of(*set);
-      if (!force && std::filesystem::exists(file)) {
-        try {
-          const auto old = fmbd::modes::read_modal_file(file);
-          if (old.source_sha256 == hash && old.generator == kGenerator) {
-            progress(fmbd::msg("mode set '", set->name, "': ", file, " is up to date (same source hash); skipped"));
-            out["sets"].push_back({{"name", set->name}, {"file", file}, {"skipped", true},
-                                   {"frequencies_hz", to_vec(old.frequency_hz)}});
-            if (!json && quiet) std::cout << "mode set '" << set->name << "' up to date: " << file << "\n";
-            continue;
-          }
-        } catch (const fmbd::InputError& e) {
-          progress(fmbd::msg("existing ", file, " is not usable (", e.what(), "); recomputing"));
-        }
-      }
-      if (!model) {
-        progress("reading mesh " + spec.mesh_path);
-        const auto mesh = fmbd::fem::read_mesh(spec.mesh_path, spec.mesh_options);
-        model = fmbd::fem::build_model(mesh, spec.recipe);
-        progress(fmbd::msg("model: ", model->num_nodes(), " nodes, ", model->beams.size(), " beams, ",
-                           model->shells.size(), " shells, ", model->masses.size(), " masses, ",
-                           model->rigid_links.size(), " rigid links; assembling"));
-        KM = fmbd::fem::assemble(*model, spec.mass);
-      }
-      // Solver failures (e.g. "eigen decomposition failed" for E = 1e-300) name the spec and set.
-      auto with_where = [&](const std::string& m) {
-        return m.rfind(spec_path, 0) == 0 ? m : fmbd::msg(spec_path, ":", set->line, ": mode set '", set->name, "': ", m);
-      };
-      auto res = [&] {
-        try {
-          return fmbd::modes::compute_mode_set(spec, *model, *KM, *set, progress);
-        } catch (const fmbd::NumericalError& e) {
-          throw fmbd::NumericalError(with_where(e.what()));
-        } catch (const fmbd::InputError& e) {
-          throw fmbd::InputError(with_where(e.what()));
-        } catch (const fmbd::InternalError&) {
-          throw;
-        } catch (const std::exception& e) {  // a solver library's own exception
-          throw fmbd::NumericalError(with_where(fmbd::msg(
-              "the eigen solution failed (", e.what(), "); check the material values and sections for sizes "
-              "far from the rest (e.g. E = 1e-300)")));
-        }
-      }();
-      res.data.generator = kGenerator;
-      res.data.source_sha256 = hash;
-      res.data.attributes["spec"] = spec_path;
-      res.data.attributes["mass_matrix"] = spec.mass == fmbd::fem::MassFormulation::Lumped ? "lumped" : "consistent";
-      fmbd::modes::write_modal_file(file, res.data);
-      auto j = report_json(res.report);
-      j["name"] = set->name;
-      j["file"] = file;
-      j["skipped"] = false;
-      out["sets"].push_back(j);
-      if (!json) print_summary(std::cout, res.report, file);
-    }
+    out["body"] = run.spec.body;
+    out["units"] = run.spec.units;
+    out["source_sha256"] = run.source_sha256;
+    out["sets"] = sets;
     if (json) std::cout << out.dump(2) << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "genmodes: error: " << e.what() << std::endl;

@@ -19,6 +19,7 @@
 #include "core/validate.hpp"
 #include "fem/check.hpp"
 #include "multibody/run.hpp"
+#include "multibody/run_overrides.hpp"
 #include "multibody/scene.hpp"
 
 namespace mb = fmbd::multibody;
@@ -46,17 +47,14 @@ int main(int argc, char** argv) {
 
   try {
     mb::Scene scene = mb::read_scene(scene_path, modal_dir);
-    if (t_end) scene.t_end = fmbd::core::require_positive(*t_end, "--t-end");
-    if (!integrator.empty()) scene.integrator.method = mb::method_from_name(integrator);
-    if (!jacobian.empty()) scene.integrator.jacobian = mb::jacobian_from_name(jacobian);
-    if (rtol)
-      scene.integrator.rtol = fmbd::core::require_in_range(*rtol, 0, 0.5, "--rtol", "a relative tolerance in (0, 0.5]");
-    if (rtol && !(*rtol > 0)) throw fmbd::InputError(fmbd::msg("--rtol: expected a positive number, found ", *rtol));
-    if (atol) scene.integrator.atol = fmbd::core::require_positive(*atol, "--atol");
-    if (max_steps)
-      scene.integrator.max_steps = fmbd::core::require_count(
-          *max_steps, 1, static_cast<long>(fmbd::core::kMaxSteps.value()), "--max-steps");
-    fmbd::multibody::check_scene_limits(scene);
+    mb::RunOverrides overrides;
+    overrides.t_end = t_end;
+    overrides.rtol = rtol;
+    overrides.atol = atol;
+    overrides.max_steps = max_steps;
+    if (!integrator.empty()) overrides.integrator = integrator;
+    if (!jacobian.empty()) overrides.jacobian = jacobian;
+    mb::apply_run_overrides(scene, overrides);
     if (out_path.empty()) out_path = std::filesystem::path(scene_path).stem().string() + ".h5";
     const std::string csv_path = std::filesystem::path(out_path).replace_extension(".csv").string();
     // Outputs checked before any work: not a folder, never an input (the scene
