@@ -41,7 +41,10 @@ of ModalData is also an attribute of the set: s.frequency_hz, s.alpha, s.M ...)"
                                if (!s.report) return py::none();
                                return to_python(tools::mode_set_report_json(*s.report));
                              })
-      .def("__getattr__", [](py::object self, const std::string& name) { return self.attr("modal").attr(name.c_str()); })
+      .def("__getattr__", [](const GenmodesSet& s, const std::string& name) -> py::object {
+        const py::object data = py::cast(std::const_pointer_cast<modes::ModalData>(s.data));
+        return data.attr(name.c_str());  // a py::object, not an accessor of the temporary
+      })
       .def("__repr__", [](const GenmodesSet& s) {
         return msg("<fmbd.ModeSet '", s.name, "' -> ", s.file, ": ", s.data->num_modes(), " modes",
                    s.skipped ? ", up to date (skipped)" : "", ">");

@@ -1,10 +1,15 @@
 """Closed-loop slew of the pinned beam (the paper's Example 1) from Python.
 
 A PD controller, run at 200 Hz with its torque held between samples, turns the
-flexible beam pinned at its root (rho A = L = EI = 1, meshes/beams/planar_beam.yaml,
-4 pinned-free modes) by 30 degrees. The loop is closed in Python through the
-step-wise simulator: read the pin angle and rate, set the torque load "tau",
-step. Writes pinned_beam_slew.png (angle, torque, tip deflection) into --output.
+flexible beam (rho A = L = EI = 1, meshes/beams/planar_beam.yaml) by 30 degrees
+about its pin. The beam is clamped to a rigid hub (inertia 1, three times the
+beam's) that turns on the pin, so its cantilever modes (4 kept) are the ones
+to use; the pin torque acts on the hub. (Without a hub the inertia the pin
+torque meets at high frequency is that of the root alone, and a sampled
+rate feedback of useful gain on the root angle is unstable.) The loop is
+closed in Python through the step-wise simulator: read the pin angle and
+rate, set the torque load "tau", step. Writes pinned_beam_slew.png (angle,
+torque, tip deflection) into --output.
 
     PYTHONPATH=build/release/python python3 examples/python/pinned_beam_slew.py --output out
 """
@@ -19,27 +24,36 @@ import fmbd
 SOURCE = pathlib.Path(__file__).resolve().parents[2]
 
 
-def pd_gains(inertia, bandwidth_hz=0.5, damping_ratio=0.9):
-    """kp, kd placing the rigid closed loop J s^2 + kd s + kp at the given frequency and damping."""
+def pd_gains(inertia, bandwidth_hz=0.1, damping_ratio=0.9):
+    """kp, kd placing the rigid closed loop J s^2 + kd s + kp at the given frequency and damping.
+
+    0.1 Hz sits well below the beam's first cantilever mode (0.56 Hz), so the
+    slew keeps the tip deflection near 2 % of the length (linear elasticity)."""
     w = 2 * math.pi * bandwidth_hz
     return inertia * w * w, 2 * damping_ratio * w * inertia
 
 
+HUB_INERTIA = 1.0  # about the pin, kg m^2
+
+
 def slew_scene(modal_file, modes=4, step=1e-3):
-    """The beam on a revolute pin about z with a pin torque 'tau' that the controller sets."""
+    """Hub on a revolute pin about z, the beam clamped to it, a pin torque 'tau' that the controller sets."""
     return {
         "units": "SI",
-        "bodies": [{"name": "beam", "type": "flexible", "modal_file": str(modal_file), "modes": modes}],
-        "joints": [{"name": "pin", "type": "revolute", "parent": "world", "child": "beam", "axis": [0, 0, 1]}],
+        "bodies": [{"name": "hub", "type": "rigid", "mass": 1.0, "inertia": [HUB_INERTIA] * 3,
+                    "interfaces": {"root": [0, 0, 0]}},
+                   {"name": "beam", "type": "flexible", "modal_file": str(modal_file), "modes": modes}],
+        "joints": [{"name": "pin", "type": "revolute", "parent": "world", "child": "hub", "axis": [0, 0, 1]},
+                   {"name": "clamp", "type": "locked", "parent": "hub", "interface": "root", "child": "beam"}],
         "loads": [{"name": "tau", "joint": "pin", "profile": {"type": "constant", "amplitude": 0.0}}],
         "integrator": {"method": "fixed-erk", "step": step, "order": 4},
         "output": {"signals": ["joints", "modal", "energy", {"body": "beam", "interface": "tip"}]},
     }
 
 
-def slew(modal_file, target_deg=30.0, t_end=6.0, dt=0.005, modes=4):
+def slew(modal_file, target_deg=30.0, t_end=12.0, dt=0.005, modes=4):
     """Runs the closed loop; returns the time histories and the controller's work."""
-    inertia = fmbd.read_modal(str(modal_file)).I_q[2, 2]  # about the pin axis z
+    inertia = HUB_INERTIA + fmbd.read_modal(str(modal_file)).I_q[2, 2]  # rigid, about the pin axis z
     kp, kd = pd_gains(inertia)
     target = math.radians(target_deg)
     sim = fmbd.Scene(slew_scene(modal_file, modes)).simulator()
@@ -63,7 +77,7 @@ def main():
     ap.add_argument("--output", default=".", help="folder for the modal file and the plot")
     args = ap.parse_args()
     out = pathlib.Path(args.output)
-    (modes,) = fmbd.genmodes(str(SOURCE / "meshes/beams/planar_beam.yaml"), set="pinned",
+    (modes,) = fmbd.genmodes(str(SOURCE / "meshes/beams/planar_beam.yaml"), set="cantilever",
                              out_dir=str(out / "modes"), progress=False)
     r = slew(modes.file)
     t = r["time"]
@@ -85,7 +99,7 @@ def main():
     ax[2].plot(t, r["tip"][:, 1] * 1e3)
     ax[2].set_ylabel("tip deflection y [mm]")
     ax[2].set_xlabel("time [s]")
-    fig.suptitle("Pinned beam (paper Example 1), PD slew closed from Python at 200 Hz")
+    fig.suptitle("PD slew closed from Python at 200 Hz\n(paper Example 1 beam clamped to a hub, 4 cantilever modes)", fontsize=11)
     fig.tight_layout()
     png = out / "pinned_beam_slew.png"
     fig.savefig(png, dpi=110)

@@ -37,6 +37,14 @@ def planar_beam(scratch):
     return s
 
 
+@pytest.fixture(scope="session")
+def planar_cantilever(scratch):
+    """The same beam's cantilever modes (clamped at the root), for the slew on a hub."""
+    (s,) = fmbd.genmodes(str(SOURCE / "meshes/beams/planar_beam.yaml"), set="cantilever",
+                         out_dir=str(scratch / "planar_beam"), progress=False)
+    return s
+
+
 def pinned_beam_scene(modal_file, modes, load_profile, **fields):
     """The beam pinned about z at its root, joint 'pin', a pin torque 'tau' (a dict scene)."""
     scene = {

@@ -1,9 +1,12 @@
 # A PD controller closing a loop on the pinned beam from Python (the example
-# examples/python/pinned_beam_slew.py, run here with its own function):
-#  - the slew reaches the target and settles (TARGET_TOLERANCE, 30 deg slew);
+# examples/python/pinned_beam_slew.py, run here with its own function: the
+# beam clamped to a rigid hub on the pin, 4 cantilever modes, 200 Hz control):
+#  - the slew reaches the target and settles: over the last second the angle
+#    stays within TARGET_TOLERANCE of the slew (the rigid closed loop has
+#    decayed to 0.2 %; what is left is the lightly damped elastic vibration);
 #  - energy balance: with the torque held over each control step its work is
 #    exactly tau * (angle turned), so kinetic + strain energy at every sample
-#    equals the summed work (undamped beam, no gravity) up to the integrator's
+#    equals the summed work (undamped beam, no gravity; the hub's energy included) up to the integrator's
 #    error (ENERGY_TOLERANCE, relative to the peak energy);
 #  - a 1 deg slew against the linear closed loop from Scene.linearize() (M, K,
 #    C, B, Eq. 32), discretised exactly with the torque held (zero-order hold):
@@ -20,7 +23,7 @@ import fmbd
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "examples/python"))
 from pinned_beam_slew import pd_gains, slew, slew_scene  # noqa: E402
 
-TARGET_TOLERANCE = 1e-3   # rad, after 6 s (5 closed-loop time constants)
+TARGET_TOLERANCE = 0.01   # of the 30 deg slew, over the last of 12 s
 ENERGY_TOLERANCE = 1e-6   # RK4 at 1e-3 s, relative to the peak energy
 LINEAR_TOLERANCE = 1e-3   # relative to the peak angle and tip deflection
 
@@ -38,20 +41,22 @@ def expm(A):
     return E
 
 
-def test_slew_reaches_the_target_with_the_energy_balanced(planar_beam):
-    r = slew(planar_beam.file, target_deg=30.0)
-    assert abs(r["theta"][-1] - r["target"]) < TARGET_TOLERANCE
-    assert abs(r["rate"][-1]) < TARGET_TOLERANCE
+def test_slew_reaches_the_target_with_the_energy_balanced(planar_cantilever):
+    r = slew(planar_cantilever.file, target_deg=30.0)
+    settled = r["time"] > r["time"][-1] - 1.0
+    assert np.abs(r["theta"][settled] - r["target"]).max() < TARGET_TOLERANCE * r["target"]
+    assert np.abs(r["rate"][settled]).max() < TARGET_TOLERANCE * r["target"]  # rad/s against rad per s
     mechanical = r["energy"][:, 0] + r["energy"][:, 1]  # kinetic + strain
     gap = np.abs(mechanical - mechanical[0] - r["work"]).max() / mechanical.max()
-    print(f"slew: final error {r['theta'][-1] - r['target']:.2e} rad, energy balance {gap:.2e} of the peak")
+    print(f"slew: largest error over the last second {np.abs(r['theta'][settled] - r['target']).max():.2e} rad, "
+          f"energy balance {gap:.2e} of the peak")
     assert gap < ENERGY_TOLERANCE
 
 
-def test_small_slew_follows_the_linear_closed_loop(planar_beam):
+def test_small_slew_follows_the_linear_closed_loop(planar_cantilever):
     dt, t_end, target = 0.005, 3.0, math.radians(1.0)
-    r = slew(planar_beam.file, target_deg=1.0, t_end=t_end, dt=dt)
-    lin = fmbd.Scene(slew_scene(planar_beam.file)).linearize(["tau"])
+    r = slew(planar_cantilever.file, target_deg=1.0, t_end=t_end, dt=dt)
+    lin = fmbd.Scene(slew_scene(planar_cantilever.file)).linearize(["tau"])
     assert lin.dof_names[0].startswith("pin")
     n = lin.M.shape[0]
     Minv = np.linalg.inv(lin.M)

@@ -4,7 +4,9 @@
 #    the integrator restarts at every step() but takes the same steps as the
 #    full run, so the histories agree to rounding (EXACT_AGREEMENT);
 #  - cvode-bdf, which restarts its order and step selection at every step():
-#    the two agree within a small multiple of the tolerances (ADAPTIVE_AGREEMENT).
+#    the stepped run is as accurate as the full one, its error against a run
+#    at rtol 1e-12 at most ADAPTIVE_RATIO times the full run's (measured 1.01
+#    at rtol 1e-8; both ~3e-5 of the peak rate, the integrators' global error).
 # Inputs set from Python replace the load's profile, state get/set round-trips,
 # and bad calls raise fmbd.InputError (a ValueError) naming what is wrong.
 import numpy as np
@@ -14,7 +16,7 @@ import fmbd
 from conftest import pinned_beam_scene
 
 EXACT_AGREEMENT = 1e-12     # relative to each signal's peak
-ADAPTIVE_AGREEMENT = 1e-5   # cvode-bdf, rtol 1e-8, 100 restarts; relative to the peak
+ADAPTIVE_RATIO = 2.0        # stepped error / full-run error, cvode-bdf at rtol 1e-8
 DT = 0.01
 T_END = 1.0
 PULSE = {"type": "half_sine", "amplitude": 0.01, "start": 0, "duration": 0.2}
@@ -33,7 +35,10 @@ def stepped(sc, inputs=None):
     return sim, sim.history()
 
 
-def worst(run, hist, names=("pin.q", "pin.u", "beam.eta", "beam.eta_dot", "energy")):
+NAMES = ("pin.q", "pin.u", "beam.eta", "beam.eta_dot", "energy")
+
+
+def worst(run, hist, names=NAMES):
     np.testing.assert_allclose(hist["time"], run.time, rtol=0, atol=1e-12)
     return max(np.abs(hist[n] - run[n]).max() / np.abs(run[n]).max() for n in names)
 
@@ -50,13 +55,16 @@ def test_fixed_step_stepping_reproduces_the_full_run(planar_beam):
     assert sim.stats["calls"] == 100
 
 
-def test_adaptive_stepping_agrees_within_the_tolerances(planar_beam):
-    sc = scene(planar_beam, {"method": "cvode-bdf", "rtol": 1e-8, "atol": 1e-10})
-    run = sc.run()
+def test_adaptive_stepping_is_as_accurate_as_the_full_run(planar_beam):
+    def cvode(rtol):
+        return scene(planar_beam, {"method": "cvode-bdf", "rtol": rtol, "atol": rtol * 1e-2})
+    reference = cvode(1e-12).run()
+    sc = cvode(1e-8)
+    full = worst(reference, {"time": reference.time, **{n: sc.run()[n] for n in NAMES}})
     _, hist = stepped(sc)
-    w = worst(run, hist)
-    print(f"cvode-bdf: largest difference {w:.3g} of the peak")
-    assert w <= ADAPTIVE_AGREEMENT
+    step = worst(reference, hist)
+    print(f"cvode-bdf rtol 1e-8 against rtol 1e-12: full run {full:.3g}, stepped {step:.3g} of the peak")
+    assert step <= ADAPTIVE_RATIO * full
 
 
 def test_inputs_replace_the_profile_and_release_restores_it(planar_beam):

@@ -35,7 +35,8 @@ def test_python_run_matches_mbrun_at_the_100_hz_cut(srms, scratch, source):
     cut_scene = scratch / "augmented-100.yaml"
     cut_scene.write_text(yaml.safe_dump(scene))
     out = scratch / "mbrun-100.h5"
-    subprocess.run([os.environ["FMBD_MBRUN"], str(cut_scene), "-m", str(srms), "-o", str(out), "-q"], check=True)
+    subprocess.run([os.environ["FMBD_MBRUN"], str(cut_scene), "-m", str(srms), "-o", str(out), "-q"],
+                   check=True, capture_output=True, text=True)
 
     run = fmbd.Scene(str(scene_path), modal_dir=str(srms),
                      cutoff_hz={"upper_arm": CUT_HZ, "lower_arm": CUT_HZ}).run()
