@@ -173,6 +173,20 @@ std::string summary_text(const Scene& sc, const RunReport& r) {
   return os.str();
 }
 
+nlohmann::json integrator_stats_json(const IntegratorStats& s) {
+  return {{"steps", s.steps},
+          {"rejected_steps", s.rejected_steps},
+          {"rhs_evaluations", s.rhs_evaluations},
+          {"jacobian_evaluations", s.jacobian_evaluations},
+          {"jacobian_rhs_evaluations", s.jacobian_rhs_evaluations},
+          {"nonlinear_iterations", s.nonlinear_iterations},
+          {"nonlinear_failures", s.nonlinear_failures},
+          {"mean_step", s.mean_step},
+          {"last_step", s.last_step},
+          {"stiff", s.stiff},
+          {"note", s.note}};
+}
+
 nlohmann::json summary_json(const Scene& sc, const RunReport& r) {
   const IntegratorStats& s = r.result.stats;
   nlohmann::json j;
@@ -180,19 +194,9 @@ nlohmann::json summary_json(const Scene& sc, const RunReport& r) {
   j["complete"] = r.result.complete;
   j["message"] = r.result.message;
   j["t_final"] = r.result.final_state.t;
-  j["integrator"] = {{"method", method_name(sc.integrator.method)},
-                     {"steps", s.steps},
-                     {"rejected_steps", s.rejected_steps},
-                     {"rhs_evaluations", s.rhs_evaluations},
-                     {"jacobian_evaluations", s.jacobian_evaluations},
-                     {"jacobian_rhs_evaluations", s.jacobian_rhs_evaluations},
-                     {"jacobian", jacobian_name(sc.integrator.jacobian)},
-                     {"nonlinear_iterations", s.nonlinear_iterations},
-                     {"nonlinear_failures", s.nonlinear_failures},
-                     {"mean_step", s.mean_step},
-                     {"last_step", s.last_step},
-                     {"stiff", s.stiff},
-                     {"note", s.note}};
+  j["integrator"] = integrator_stats_json(s);
+  j["integrator"]["method"] = method_name(sc.integrator.method);
+  j["integrator"]["jacobian"] = jacobian_name(sc.integrator.jacobian);
   j["run_seconds"] = r.wall_seconds;
   j["cpu_seconds"] = r.cpu_seconds;
   j["samples"] = r.history.samples();

@@ -55,6 +55,11 @@ RunReport run_scene(const System& sys, const Scene& scene, const ProgressCallbac
 /// The resolved options as strings (stored in the outputs, printed at start).
 std::map<std::string, std::string> resolved_options(const Scene& scene, const std::string& output_path);
 
+/// The integrator statistics as JSON (steps, rejected_steps, rhs_evaluations,
+/// jacobian_evaluations, jacobian_rhs_evaluations, nonlinear_iterations,
+/// nonlinear_failures, mean_step, last_step, stiff, note).
+nlohmann::json integrator_stats_json(const IntegratorStats& s);
+
 /// The one-screen summary.
 std::string summary_text(const Scene& scene, const RunReport& r);
 /// The same as JSON: integrator statistics, run time, terms, drifts, complete, message,

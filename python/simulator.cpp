@@ -6,6 +6,7 @@
 #include "core/errors.hpp"
 #include "multibody/energy.hpp"
 #include "multibody/output.hpp"
+#include "multibody/run.hpp"
 #include "multibody/stepper.hpp"
 #include "python/scene.hpp"
 
@@ -33,18 +34,7 @@ struct PySimulator {
   }
 };
 
-py::dict stats_dict(const mb::IntegratorStats& s) {
-  py::dict d;
-  d["steps"] = s.steps;
-  d["rejected_steps"] = s.rejected_steps;
-  d["rhs_evaluations"] = s.rhs_evaluations;
-  d["jacobian_evaluations"] = s.jacobian_evaluations;
-  d["jacobian_rhs_evaluations"] = s.jacobian_rhs_evaluations;
-  d["nonlinear_iterations"] = s.nonlinear_iterations;
-  d["nonlinear_failures"] = s.nonlinear_failures;
-  d["last_step"] = s.last_step;
-  return d;
-}
+py::object stats_dict(const mb::IntegratorStats& s) { return to_python(mb::integrator_stats_json(s)); }
 
 void set_inputs(PySimulator& s, const py::dict& inputs) {
   for (auto [k, v] : inputs) {
@@ -136,7 +126,7 @@ scene's output signals at the current state, history() returns them.)")
       }, "{\"time\": [nt], signal name: [nt, k]} of what sample() recorded (copies)")
       .def_property_readonly("last_stats", [](const PySimulator& s) { return stats_dict(s.stepper.last().stats); })
       .def_property_readonly("stats", [](const PySimulator& s) {
-        py::dict d = stats_dict(s.stepper.total_stats());
+        py::dict d = stats_dict(s.stepper.total_stats());  // counts summed over the step() calls
         d["calls"] = s.stepper.steps_taken();
         return d;
       }, "integrator statistics summed over the steps, and the number of step() calls");

@@ -40,31 +40,13 @@ constexpr double kPrintedTable2Tolerance = 1e-4;   // Table 2 as printed (4 deci
 constexpr double kComponentTolerance = 1e-5;       // FE frequencies vs lambda^2, 100 cubic elements
 constexpr double kDecouplingTolerance = 1e-8;      // H = 0 of pinned-free FE modes, relative
 constexpr double kRayleighSlack = 1e-9;            // system frequencies bound the FE pinned-free ones from above
-constexpr int kElements = 100;
 
 const std::vector<double> kTable2PinnedFree = {5.4004, 10.0085, 14.4386, 18.8823, 23.3251};
 
 const std::string kGenmodes = std::string(FMBD_BINARY_DIR) + "/tools/genmodes";
 
-// EI_z = E I_z = 1 in the x-y plane (orientation [0, 1, 0]: element y = W y).
-const char* kSpec = R"(body: beam
-units: nondimensional
-mesh: cantilever.geo
-mesh_options:
-  parameters: {length: 1.0, n_elements: ELEMENTS}
-materials:
-  unit: {E: 1.0e8, nu: 0.3, density: 1.0}
-sets:
-  beam:
-    material: unit
-    beam: {theory: euler-bernoulli, A: 1.0, Iy: 1.0e-3, Iz: 1.0e-8, J: 2.0e-3, orientation: [0, 1, 0]}
-interfaces:
-  - {name: root, node: root, role: inboard, joint: {type: revolute, axis: [0, 0, 1]}}
-  - {name: tip, node: tip, role: outboard}
-mode_sets:
-  - {name: cantilever, boundary: {root: fixed}, modes: 10}
-  - {name: pinned, boundary: {root: {pinned: [[0, 0, 1]]}}, modes: 10}
-)";
+// The spec (EI_z = 1 in the x-y plane, 100 elements), shared with tests/python/test_tables.py.
+const std::string kSpecFile = std::string(FMBD_SOURCE_DIR) + "/tests/multibody/data/example1_beam.yaml";
 
 std::string read_text(const std::string& path) {
   std::ifstream f(path);
@@ -82,9 +64,7 @@ class GenmodesTables : public ::testing::Test {
     fs::create_directories(dir);
     fs::copy_file(fs::path(FMBD_SOURCE_DIR) / "meshes/beams/cantilever.geo", dir / "cantilever.geo",
                   fs::copy_options::overwrite_existing);
-    std::string spec = kSpec;
-    spec.replace(spec.find("ELEMENTS"), 8, std::to_string(kElements));
-    std::ofstream(dir / "beam.yaml") << spec;
+    fs::copy_file(kSpecFile, dir / "beam.yaml", fs::copy_options::overwrite_existing);
     const std::string err = (dir / "genmodes.err").string();
     const std::string cmd = kGenmodes + " " + (dir / "beam.yaml").string() + " -q -o " + dir.string() + " > " +
                             (dir / "genmodes.out").string() + " 2> " + err;

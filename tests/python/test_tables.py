@@ -5,8 +5,9 @@
 # and |Phi^T B| of the pin torque (Table 2). References, computed here: the
 # continuum result of Eq. 32 with the closed-form cantilever modes (H_i = 2 /
 # lambda_i^2, Eq. 31; trusted over printed Table 1, whose NM = 5 entry 21.2565
-# should read 21.1301), and printed Table 2's pinned-free column. The spec and
-# tolerances are those of tests/multibody/genmodes_tables_test.cpp.
+# should read 21.1301), and printed Table 2's pinned-free column. The spec
+# (tests/multibody/data/example1_beam.yaml) and tolerances are those of
+# tests/multibody/genmodes_tables_test.cpp.
 import math
 
 import numpy as np
@@ -20,24 +21,6 @@ PRINTED_TABLE2_TOLERANCE = 1e-4  # Table 2 as printed (4 decimals)
 COMPONENT_TOLERANCE = 1e-5      # FE frequencies against lambda^2
 TABLE2_PINNED_FREE = [5.4004, 10.0085, 14.4386, 18.8823, 23.3251]
 
-SPEC = """body: beam
-units: nondimensional
-mesh: cantilever.geo
-mesh_options:
-  parameters: {length: 1.0, n_elements: 100}
-materials:
-  unit: {E: 1.0e8, nu: 0.3, density: 1.0}
-sets:
-  beam:
-    material: unit
-    beam: {theory: euler-bernoulli, A: 1.0, Iy: 1.0e-3, Iz: 1.0e-8, J: 2.0e-3, orientation: [0, 1, 0]}
-interfaces:
-  - {name: root, node: root, role: inboard, joint: {type: revolute, axis: [0, 0, 1]}}
-  - {name: tip, node: tip, role: outboard}
-mode_sets:
-  - {name: cantilever, boundary: {root: fixed}, modes: 10}
-  - {name: pinned, boundary: {root: {pinned: [[0, 0, 1]]}}, modes: 10}
-"""
 
 
 def newton(f, df, x):
@@ -77,7 +60,7 @@ def sets(scratch, source):
     d = scratch / "tables"
     d.mkdir()
     (d / "cantilever.geo").write_text((source / "meshes/beams/cantilever.geo").read_text())
-    (d / "beam.yaml").write_text(SPEC)
+    (d / "beam.yaml").write_text((source / "tests/multibody/data/example1_beam.yaml").read_text())
     return {s.name: s for s in fmbd.genmodes(str(d / "beam.yaml"), out_dir=str(d), progress=False)}
 
 
