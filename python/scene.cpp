@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/errors.hpp"
+#include "core/files.hpp"
 #include "multibody/run.hpp"
 #include "multibody/run_overrides.hpp"
 
@@ -199,6 +200,7 @@ cutoff_hz. Errors: fmbd.InputError (a ValueError) naming file, line and field.)"
       .def(
           "run",
           [](const PyScene& s, std::optional<std::string> output, bool progress) {
+            if (output) core::require_output_file(*output, "output");  // before the run, as mbrun -o
             auto r = std::make_shared<PyRun>();
             r->scene = s.scene;
             const mb::System sys = mb::build_scene_system(r->scene);

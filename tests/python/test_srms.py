@@ -38,8 +38,9 @@ def test_python_run_matches_mbrun_at_the_100_hz_cut(srms, scratch, source):
     subprocess.run([os.environ["FMBD_MBRUN"], str(cut_scene), "-m", str(srms), "-o", str(out), "-q"],
                    check=True, capture_output=True, text=True)
 
+    py_out = scratch / "python-100.h5"
     run = fmbd.Scene(str(scene_path), modal_dir=str(srms),
-                     cutoff_hz={"upper_arm": CUT_HZ, "lower_arm": CUT_HZ}).run()
+                     cutoff_hz={"upper_arm": CUT_HZ, "lower_arm": CUT_HZ}).run(output=str(py_out))
     assert run.complete, run.message
     assert any("override: 5 of" in n for n in fmbd.Scene(str(scene_path), modal_dir=str(srms),
                                                           cutoff_hz={"upper_arm": CUT_HZ}).notes)
@@ -57,5 +58,12 @@ def test_python_run_matches_mbrun_at_the_100_hz_cut(srms, scratch, source):
             worst = max(worst, np.abs(got - ref).max() / scale)
         print(f"{len(names)} signals x {len(run.time)} samples: largest difference {worst:.3g} of the peak")
         assert worst <= AGREEMENT
+    # Scene.run(output=...) writes mbrun's file: the same datasets and options
+    with h5py.File(out, "r") as f, h5py.File(py_out, "r") as g:
+        assert sorted(f.attrs) == sorted(g.attrs)
+        for name in f["signals"]:
+            np.testing.assert_array_equal(g["signals"][name][()], f["signals"][name][()])
+        for key in ("integrator", "rtol", "atol", "t_end", "terms", "units"):
+            assert f.attrs[key] == g.attrs[key], key
     # the statistics of the run are mbrun's
     assert run.stats["integrator"]["method"] == "cvode-bdf" and run.stats["integrator"]["steps"] > 0
