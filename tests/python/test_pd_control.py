@@ -11,7 +11,8 @@
 #  - a 1 deg slew against the linear closed loop from Scene.linearize() (M, K,
 #    C, B, Eq. 32), discretised exactly with the torque held (zero-order hold):
 #    rotation about a fixed axis without gravity is linear up to terms in the
-#    squared rate over the modal frequencies (~1e-6 here; LINEAR_TOLERANCE).
+#    squared rate over the modal frequencies; measured 1e-11 of the slew, the
+#    rounding of the finite-difference K and C (LINEAR_TOLERANCE).
 import math
 import pathlib
 import sys
@@ -25,7 +26,7 @@ from pinned_beam_slew import pd_gains, slew, slew_scene  # noqa: E402
 
 TARGET_TOLERANCE = 0.01   # of the 30 deg slew, over the last of 12 s
 ENERGY_TOLERANCE = 1e-6   # RK4 at 1e-3 s, relative to the peak energy
-LINEAR_TOLERANCE = 1e-3   # relative to the peak angle and tip deflection
+LINEAR_TOLERANCE = 1e-8   # relative to the slew
 
 
 def expm(A):
