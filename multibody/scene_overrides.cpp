@@ -88,8 +88,12 @@ void apply_overrides(Scene& sc, const SceneOverrides& o) {
                                     : std::filesystem::path(sc.path).parent_path().string();
   for (const auto& [name, bo] : o.bodies) {
     bool known = false;
-    for (const BodySpec& b : sc.spec.bodies) known = known || b.name == name;
-    if (!known) throw InputError(msg("body '", name, "': the scene ", sc.path, " has no such body"));
+    std::string names;
+    for (const BodySpec& b : sc.spec.bodies) {
+      known = known || b.name == name;
+      names += (names.empty() ? "" : ", ") + b.name;
+    }
+    if (!known) throw InputError(msg("body '", name, "': the scene ", sc.path, " has no such body (bodies: ", names, ")"));
   }
   for (BodySpec& b : sc.spec.bodies) {
     BodyOverride bo;

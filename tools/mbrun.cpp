@@ -21,8 +21,8 @@
 #include "core/errors.hpp"
 #include "multibody/run.hpp"
 #include "multibody/run_views.hpp"
-#include "multibody/scene.hpp"
 #include "multibody/scene_overrides.hpp"
+#include "multibody/scene.hpp"
 
 namespace mb = fmbd::multibody;
 
