@@ -91,6 +91,7 @@ void write_text_file(const std::string& path, const std::string& text) {
     if (!f) throw InputError(msg(path, ": cannot be written (", out.temporary(), ": ", std::strerror(errno), ")"));
   }
   out.commit();
+}
 
 void write_atomically(const std::string& path, const std::string& what,
                       const std::function<void(const std::string& temporary)>& write) {
@@ -101,7 +102,6 @@ void write_atomically(const std::string& path, const std::string& what,
   } catch (const InputError& e) {
     throw InputError(msg(what, " ", e.what()));
   }
-}
 }
 
 std::vector<std::string> remove_stale_temporaries(const std::string& path) {

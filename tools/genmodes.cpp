@@ -15,6 +15,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "core/errors.hpp"
 #include "tools/cli_parse.hpp"
 #include "tools/lib/genmodes_run.hpp"
 #include "modes/component_model.hpp"

@@ -2,7 +2,7 @@
 
 #include <petscsys.h>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 
 #include "fem/slepc/slepc_eigensolver.hpp"
 

@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/element_scatter.hpp"
 #include "fem/slepc/petsc_check.hpp"
 

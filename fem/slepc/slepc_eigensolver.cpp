@@ -10,7 +10,7 @@
 #include <fstream>
 #include <numeric>
 
-#include "fem/check.hpp"
+#include "core/errors.hpp"
 #include "fem/eigen_pairs.hpp"
 #include "fem/slepc/petsc_assembly.hpp"
 #include "fem/slepc/petsc_check.hpp"
