@@ -40,6 +40,9 @@ void apply_body(Scene& sc, BodySpec& b, const BodyOverride& bo, const std::strin
     if (bo.cut->kind == modes::CutRequest::Kind::Count && bo.cut->count > avail)
       throw InputError(msg(w, ": modes: ", bo.cut->count, " asked for, but ", b.source, " has only ", avail, " modes"));
     const modes::ModeCut cut = modes::cut_modes(b.data->frequency_hz, *bo.cut);
+    const std::string how = bo.cut->kind == modes::CutRequest::Kind::Count ? msg("modes: ", bo.cut->count)
+                                                                            : msg("cutoff_hz: ", bo.cut->cutoff_hz);
+    sc.notes.push_back(msg("body ", b.name, ": override: ", cut.kept, " of ", avail, " modes kept (", how, ")"));
     if (!cut.note.empty()) sc.notes.push_back(msg("body ", b.name, ": ", cut.note));
     b.modes_kept = cut.kept;
   }
