@@ -16,6 +16,7 @@
 #include "modes/modal_file.hpp"
 #include "multibody/profiles.hpp"
 #include "multibody/scene.hpp"
+#include "multibody/scene_overrides.hpp"
 
 namespace mb = fmbd::multibody;
 using ::testing::HasSubstr;
@@ -434,4 +435,54 @@ TEST(SceneErrors, IntegratorJacobian) {
   const std::string explicit_method = scene_error(with("{method: arkode-erk, jacobian: modal}"));
   EXPECT_THAT(explicit_method, HasSubstr("s.yaml:15:"));
   EXPECT_THAT(explicit_method, HasSubstr("arkode-erk is explicit and uses no Jacobian"));
+}
+
+// SceneOverrides (multibody/scene_overrides.hpp): a cut changes the kept mode
+// count, and every per-mode vector follows it: cut to the new count, a repeated
+// value (the scalar damping 0.02) extended, distinct values refused; the count
+// is checked against the file, as the scene's own `modes` is.
+TEST(SceneOverrides, CutCarriesPerModeData) {
+  const std::string dir = modal_folder();
+  mb::Scene sc = mb::parse_scene(kFlexible, "s.yaml", dir);
+  ASSERT_EQ(sc.spec.bodies[0].modes_kept, 2);
+  mb::SceneOverrides one;
+  one.bodies["beam"].cut = fmbd::modes::CutRequest::modes(1);
+  mb::apply_overrides(sc, one);
+  const mb::BodySpec& b = sc.spec.bodies[0];
+  EXPECT_EQ(b.modes_kept, 1);
+  ASSERT_EQ(b.eta0.size(), 1);
+  EXPECT_EQ(b.eta0(0), 0.1);
+  ASSERT_TRUE(b.damping_ratio.has_value());
+  EXPECT_EQ(b.damping_ratio->size(), 1);
+
+  mb::Scene up = mb::parse_scene(kFlexible, "s.yaml", dir);
+  mb::SceneOverrides three;
+  three.cut_all = fmbd::modes::CutRequest::modes(3);
+  std::string e;
+  try {
+    mb::apply_overrides(up, three);
+  } catch (const fmbd::InputError& x) {
+    e = x.what();
+  }
+  // eta0 = [0.1, 0] has two distinct values: no third can be made up.
+  EXPECT_THAT(e, HasSubstr("body 'beam': eta0: the scene gives 2 values"));
+
+  std::string no_eta = kFlexible;
+  no_eta.replace(no_eta.find(", eta0: [0.1, 0]"), 16, "");
+  mb::Scene ok = mb::parse_scene(no_eta, "s.yaml", dir);
+  mb::apply_overrides(ok, three);
+  EXPECT_EQ(ok.spec.bodies[0].modes_kept, 3);
+  ASSERT_TRUE(ok.spec.bodies[0].damping_ratio.has_value());
+  EXPECT_EQ(*ok.spec.bodies[0].damping_ratio, Eigen::VectorXd::Constant(3, 0.02));
+  EXPECT_NO_THROW(mb::build_scene_system(ok));  // the engine takes the carried data
+
+  mb::SceneOverrides many;
+  many.bodies["beam"].cut = fmbd::modes::CutRequest::modes(5);
+  try {
+    mb::apply_overrides(ok, many);
+    ADD_FAILURE() << "5 modes of a 3-mode file accepted";
+  } catch (const fmbd::InputError& x) {
+    EXPECT_THAT(x.what(), HasSubstr("modes: 5 asked for, but"));
+    EXPECT_THAT(x.what(), HasSubstr("has only 3 modes"));
+  }
 }
