@@ -209,19 +209,19 @@ int main(int argc, char** argv) {
   app.add_option("-m,--modal-dir", modal_dir, "folder of the modal files (genmodes output)")->required();
   app.add_option("-o,--output", out_dir, "report folder")->required();
   app.add_option("--cases", cases_text, "cases, comma-separated (scene names without .yaml)");
-  app.add_option("--cut", opt.cut_hz, "keep each flexible body's modes up to this frequency [Hz]; 0 = the scenes'");
+  app.add_option("--cut", opt.cut_hz, "keep each flexible body's modes up to this frequency [Hz]; 0 = the scenes'")
+      ->check(fmbd::tools::at_least(0, "a frequency >= 0 Hz"));
   app.add_option("-t,--t-end", opt.t_end, "simulated time [s] (default: the scenes')");
-  app.add_option("--interval", opt.interval, "output sampling interval [s] (default: the scenes')");
+  app.add_option("--interval", opt.interval, "output sampling interval [s] (default: the scenes')")
+      ->check(fmbd::tools::at_least(0, "a time >= 0 s"));
   app.add_option("--rtol", opt.rtol, "relative tolerance (default: the scenes')");
   app.add_option("--atol", opt.atol, "absolute tolerance (default: the scenes')");
-  app.add_flag("--plot", plot, "write first_order.png (python3, matplotlib)");
+  app.add_flag("--plot,!--no-plot", plot, "write first_order.png (python3, matplotlib); default --no-plot");
   std::string stiffening = "on";
   app.add_option("--stiffening", stiffening, "geometric stiffening in every run: on (default), off or auto")
       ->check(CLI::IsMember({"on", "off", "auto"}));
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "first_order_study")) return *status;
   try {
-    if (opt.cut_hz < 0) throw fmbd::InputError(msg("--cut: expected a frequency >= 0 Hz, found ", opt.cut_hz));
-    if (opt.interval < 0) throw fmbd::InputError(msg("--interval: expected a time >= 0 s, found ", opt.interval));
     std::vector<std::string> cases;
     {
       std::stringstream ss(cases_text);

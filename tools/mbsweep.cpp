@@ -608,7 +608,7 @@ int main(int argc, char** argv) {
   CLI::App app{"mbsweep: error against run time of a scene over integrators, tolerances and model variants"};
   std::string sweep_path, prefix, truth, modal_dir, plot_script, python;
   std::optional<int> repeats;
-  bool no_plot = false, quiet = false;
+  bool plot = true, quiet = false;
   app.add_option("sweep", sweep_path, "sweep file (YAML)")->required();
   app.add_option("-o,--output", prefix, "output prefix: PREFIX.csv, PREFIX.md, PREFIX.png (default: the sweep's name)");
   app.add_option("-r,--truth", truth, "reference scene (a truth model), run with the reference integrator");
@@ -616,7 +616,7 @@ int main(int argc, char** argv) {
   app.add_option("-m,--modal-dir", modal_dir, "folder of the modal files (default: each scene's folder)");
   app.add_option("-p,--plot-script", plot_script, "the plotting script (default: plot_work_precision.py beside this tool's source)");
   app.add_option("--python", python, "python3 with matplotlib (default: /usr/bin/python3 when present, else python3)");
-  app.add_flag("--no-plot", no_plot, "write no PNG");
+  app.add_flag("--plot,!--no-plot", plot, "write PREFIX.png (default) or not");
   app.add_flag("-q,--quiet", quiet, "no options or progress lines");
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "mbsweep")) return *status;
 
@@ -666,7 +666,7 @@ int main(int argc, char** argv) {
     std::map<std::string, std::string> options = {
         {"sweep", sweep_path}, {"scene", sw.scene_path}, {"repeats", msg(sw.repeats)},
         {"variants", msg(sw.variants.size())}, {"integrator settings", msg(sw.settings.size())},
-        {"output", prefix + ".csv, " + prefix + ".md" + (no_plot ? "" : ", " + prefix + ".png")}};
+        {"output", prefix + ".csv, " + prefix + ".md" + (plot ? ", " + prefix + ".png" : "")}};
     std::string sig_list;
     for (const auto& s : sw.signals) sig_list += (sig_list.empty() ? "" : ", ") + s;
     options["signals"] = sig_list;
@@ -765,7 +765,7 @@ int main(int argc, char** argv) {
     fmbd::core::write_text_file(csv, csv_text(rows, sw.signals));
     fmbd::core::write_text_file(md, markdown_text(sw, rows, ref_text, options));
     std::cout << "mbsweep: " << rows.size() << " runs; written: " << csv << ", " << md;
-    if (!no_plot) {
+    if (plot) {
       const std::string cmd = msg("'", python, "' '", plot_script, "' '", csv, "' '", png, "' --title '",
                                   fs::path(sweep_path).stem().string(), "'");
       const int rc = std::system(cmd.c_str());

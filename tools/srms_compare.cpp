@@ -188,13 +188,13 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", out_dir, "report folder")->required();
   std::string models_text = "nonaugmented,augmented,craig_bampton,residual_flexibility";
   app.add_option("--models", models_text, "three-body families to run, comma-separated (default: all four)");
-  app.add_option("--cuts", cuts_text, "modal cuts in Hz, comma-separated (the last is the finest)");
+  app.add_option("--cut,--cuts", cuts_text, "modal cuts in Hz, comma-separated (the last is the finest)");
   app.add_option("-t,--t-end", t_end, "simulated time [s]");
   app.add_option("--label", label, "model family in the report (beam, shell)");
   app.add_option("--rtol", tol.rtol, "relative tolerance (default: the scenes')");
   app.add_option("--atol", tol.atol, "absolute tolerance (default: the scenes')");
   app.add_option("--jacobian", tol.jacobian, "Newton Jacobian: modal or difference-quotient (default: the scenes')");
-  app.add_flag("--plot", plot, "write comparison.png (python3, matplotlib)");
+  app.add_flag("--plot,!--no-plot", plot, "write comparison.png (python3, matplotlib); default --no-plot");
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "srms_compare")) return *status;
   try {
     std::vector<double> cuts;

@@ -1,7 +1,7 @@
 // srms_modes_report: the SRMS-like arm's modes report (issue 3 item 4, issue 4
 // item 4) in markdown on stdout.
 //
-//   srms_modes_report [-d meshes/srms] [-j JSON ...] [--beam-only] [-o FILE]
+//   srms_modes_report [-d meshes/srms] [--genmodes-json JSON ...] [--beam-only] [-o FILE]
 //
 // 1. Each boom clamped at its inboard node (upper arm at S, lower arm at E),
 //    beam and shell models side by side, all modes below 1000 Hz. Shell modes
@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
   std::string out_path;
   bool beam_only = false;
   app.add_option("-d,--dir", dir, "folder of the SRMS specs (default: meshes/srms)");
-  app.add_option("-j,--json", json_files, "genmodes --json outputs to tabulate (one per spec)");
+  app.add_option("--genmodes-json", json_files, "genmodes --json outputs to tabulate (one per spec)");
   app.add_option("-o,--output", out_path, "also write the markdown to this file");
   app.add_flag("--beam-only", beam_only, "skip the shell models");
   CLI11_PARSE(app, argc, argv);
