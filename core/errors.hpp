@@ -11,12 +11,30 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace fmbd {
 
+/// The named part of a model an error is about ("body", "joint" or "load" and
+/// its name; empty when none), so that the layer that knows where that part
+/// was written (the scene's source map) can point at its line.
+struct ErrorSubject {
+  std::string kind;
+  std::string name;
+};
+
 class InputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit InputError(const std::string& what, ErrorSubject subject = {})
+      : std::runtime_error(what), subject_(std::move(subject)) {}
+  /// "<kind> '<name>': <what>", with the subject kept.
+  static InputError about(const std::string& kind, const std::string& name, const std::string& what) {
+    return InputError(kind + " '" + name + "': " + what, {kind, name});
+  }
+  const ErrorSubject& subject() const { return subject_; }
+
+ private:
+  ErrorSubject subject_;
 };
 
 class NumericalError : public std::runtime_error {

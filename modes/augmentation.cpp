@@ -1,5 +1,6 @@
 #include "modes/augmentation.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <filesystem>
 
 #include "core/errors.hpp"
@@ -13,9 +14,9 @@
 namespace fmbd::modes {
 namespace {
 
-// Specs being read through rigid_of on this thread, to refuse a cycle
-// (A needs B's rigid mass, B needs A's) instead of recursing forever.
-thread_local std::vector<std::string> g_reading;
+// The specs being resolved, outermost first: a spec whose rigid_of reaches
+// itself again is refused instead of recursing forever.
+using Chain = std::vector<std::string>;
 
 std::string canonical(const std::string& p) {
   std::error_code ec;
@@ -44,21 +45,31 @@ RigidProperties rigid_properties(const fem::Mat6& M) {
   return p;
 }
 
-RigidMass rigid_mass_of(const RigidSource& src, const std::string& interface_name) {
+namespace {
+
+void resolve_in(ComponentSpec& spec, const SceneInertiaSource* scene, const std::string& set_name, Chain& chain);
+
+RigidMass rigid_mass_in(const RigidSource& src, const std::string& interface_name, const SceneInertiaSource* scene,
+                        Chain& chain) {
   const std::string key = canonical(src.spec_path);
-  for (const auto& s : g_reading)
+  for (const auto& s : chain)
     if (s == key) {
-      std::string chain;
-      for (const auto& t : g_reading) chain += t + " -> ";
-      throw InputError(msg(src.spec_path, ": rigid_of forms a cycle (", chain, key,
+      std::string cycle;
+      for (const auto& t : chain) cycle += t + " -> ";
+      throw InputError(msg(src.spec_path, ": rigid_of forms a cycle (", cycle, key,
                            "): a component cannot be augmented with its own rigid mass"));
     }
-  g_reading.push_back(key);
+  chain.push_back(key);
   struct Pop {
-    ~Pop() { g_reading.pop_back(); }
-  } pop;
+    Chain& c;
+    ~Pop() { c.pop_back(); }
+  } pop{chain};
 
-  const ComponentSpec spec = read_component_spec(src.spec_path);
+  ComponentSpec spec = read_component_spec(src.spec_path);
+  if (!src.mode_set.empty()) {
+    (void)spec.mode_set(src.mode_set);  // throws listing the sets
+    resolve_in(spec, scene, src.mode_set, chain);
+  }
   const fem::Model model = build_component_model(spec);
   fem::SparseMatrix M = fem::assemble(model, spec.mass).M;
 
@@ -97,6 +108,68 @@ RigidMass rigid_mass_of(const RigidSource& src, const std::string& interface_nam
                         "' at ", vec_text(out.point), ": mass ", p.mass, ", centre at ", vec_text(p.centre),
                         " from it", extra);
   return out;
+}
+
+void resolve_in(ComponentSpec& spec, const SceneInertiaSource* scene, const std::string& set_name, Chain& chain) {
+  for (auto& set : spec.mode_sets) {
+    if (!set_name.empty() && set.name != set_name) continue;
+    for (auto& a : set.augmentation) {
+      if (a.resolved) continue;
+      const std::string where = msg(spec.path, ":", a.line, ": mode set '", set.name, "': augmentation at ", a.interface);
+      if (!a.scene_path.empty()) {
+        if (!scene)
+          throw InputError(msg(where, " comes from scene ", a.scene_path,
+                               ", which only the scene layer can read (genmodes resolves it)"));
+        SceneInertia r;
+        try {
+          r = scene->outboard(a.scene_path, a.scene_body, a.interface);
+        } catch (const InputError& e) {
+          throw InputError(msg(where, ": ", e.what()));
+        }
+        a.M = r.M;
+        a.description = r.description;
+        spec.sources.insert(spec.sources.end(), r.sources.begin(), r.sources.end());
+      } else {
+        // rigid_of: the other components' rigid masses, then the masses given here.
+        Mat6 M = Mat6::Zero();
+        std::string desc;
+        for (const auto& src : a.rigid_of) {
+          RigidMass r;
+          try {
+            r = rigid_mass_in(src, a.interface, scene, chain);
+          } catch (const InputError& e) {
+            throw InputError(msg(spec.path, ":", src.line, ": mode set '", set.name, "': augmentation at ",
+                                 a.interface, ": rigid_of: ", e.what()));
+          }
+          M += r.M;
+          // r.sources[0] is that spec, a source of this one since parsing.
+          spec.sources.insert(spec.sources.end(), r.sources.begin() + 1, r.sources.end());
+          desc += (desc.empty() ? "" : "; ") + r.description;
+        }
+        M += a.M;  // the masses given in the spec
+        a.M = 0.5 * (M + M.transpose());  // (M, not a.M, on the right: no aliasing)
+        if (!a.description.empty()) desc += (desc.empty() ? "" : "; ") + a.description;
+        a.description = desc;
+        Eigen::SelfAdjointEigenSolver<Mat6> es(a.M);
+        if (!(es.eigenvalues().minCoeff() > 0))
+          throw InputError(msg(where, ": the summed augmentation is not positive definite (eigenvalues ",
+                               es.eigenvalues().transpose(), "); add a body with rotary inertia"));
+      }
+      a.resolved = true;
+    }
+  }
+}
+
+}  // namespace
+
+RigidMass rigid_mass_of(const RigidSource& src, const std::string& interface_name, const SceneInertiaSource* scene) {
+  Chain chain;
+  return rigid_mass_in(src, interface_name, scene, chain);
+}
+
+void resolve_augmentations(ComponentSpec& spec, const SceneInertiaSource* scene, const std::string& set_name) {
+  Chain chain{canonical(spec.path)};
+  resolve_in(spec, scene, set_name, chain);
 }
 
 }  // namespace fmbd::modes

@@ -26,15 +26,10 @@
 
 #include "fem/assembly.hpp"
 #include "fem/model.hpp"
+#include "modes/component_spec.hpp"
+#include "modes/scene_inertia.hpp"
 
 namespace fmbd::modes {
-
-/// One component whose rigid mass goes into an augmentation.
-struct RigidSource {
-  std::string spec_path;  ///< component spec (YAML), as given (resolved by the caller)
-  std::string mode_set;   ///< optional: add this set's own augmentation
-  std::string about;      ///< optional: the interface of that spec to take the 6x6 about
-};
 
 struct RigidMass {
   fem::Mat6 M = fem::Mat6::Zero();  ///< about `point`, model axes
@@ -58,10 +53,21 @@ RigidProperties rigid_properties(const fem::Mat6& M);
 
 /// Reads the spec of `src`, meshes and builds its model, assembles the mass
 /// (the spec's mass formulation), adds the augmentation of `src.mode_set` when
-/// given, and returns the 6x6 about the interface `src.about`, else the one
-/// named `interface_name`, else its inboard interface. Throws InputError naming
-/// the spec for an unknown set or interface, and for a cycle (a spec that needs
-/// its own rigid mass through rigid_of).
-RigidMass rigid_mass_of(const RigidSource& src, const std::string& interface_name);
+/// given (resolved first, with `scene` for its from_scene parts), and returns
+/// the 6x6 about the interface `src.about`, else the one named
+/// `interface_name`, else its inboard interface. Throws InputError naming the
+/// spec for an unknown set or interface, and for a cycle (a spec that needs its
+/// own rigid mass through rigid_of).
+RigidMass rigid_mass_of(const RigidSource& src, const std::string& interface_name,
+                        const SceneInertiaSource* scene = nullptr);
+
+/// The resolve step after read_component_spec (parsing does no FE work and
+/// reads no other component or scene): completes every augmentation of the
+/// mode sets (only the set `set_name` when given) with the rigid masses of its
+/// `rigid_of` components and, for `from_scene`, what `scene` returns (null:
+/// refused, naming the set and line). The files read join spec.sources.
+/// Throws InputError "SPEC:LINE: ..." naming the set and interface.
+void resolve_augmentations(ComponentSpec& spec, const SceneInertiaSource* scene = nullptr,
+                           const std::string& set_name = "");
 
 }  // namespace fmbd::modes

@@ -17,7 +17,6 @@
 #include "core/validate.hpp"
 #include "core/yaml_fields.hpp"
 #include "core/errors.hpp"
-#include "modes/augmentation.hpp"
 
 namespace fmbd::modes {
 namespace {
@@ -175,12 +174,13 @@ Mat6 rigid_point_mass(const Spec& s, const YAML::Node& n, const std::string& wha
   return fem::point_mass_matrix(m, I, c);
 }
 
-// {rigid_of: [...], masses: [...]}: the rigid mass of other components plus
-// rigid masses at this node (modes/augmentation.hpp).
+// {rigid_of: [...], masses: [...]}: the rigid mass of other components (kept
+// as sources, resolved later) plus rigid masses at this node.
 AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, const std::string& name,
                                            const std::string& what, std::vector<std::string>& sources) {
   AugmentationSpec a;
   a.interface = name;
+  a.line = n.Mark().line + 1;
   const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
   std::string desc;
   if (const YAML::Node list = n["rigid_of"]) {
@@ -188,6 +188,7 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
       s.fail(list, what + ".rigid_of: expected a list of component specs [SPEC.yaml | {spec, mode_set, about}]");
     for (const auto& e : list) {
       RigidSource src;
+      src.line = e.Mark().line + 1;
       if (e.IsScalar()) {
         src.spec_path = e.as<std::string>();
       } else {
@@ -199,15 +200,8 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
       src.spec_path = (dir / src.spec_path).string();
       if (!std::filesystem::exists(src.spec_path))
         s.fail(e, msg(what, ".rigid_of: component spec '", src.spec_path, "' does not exist"));
-      RigidMass r;
-      try {
-        r = rigid_mass_of(src, name);
-      } catch (const InputError& err) {
-        s.fail(e, msg(what, ".rigid_of: ", err.what()));
-      }
-      a.M += r.M;
-      sources.insert(sources.end(), r.sources.begin(), r.sources.end());
-      desc += (desc.empty() ? "" : "; ") + r.description;
+      sources.push_back(src.spec_path);
+      a.rigid_of.push_back(src);
     }
   }
   if (const YAML::Node list = n["masses"]) {
@@ -221,11 +215,14 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
     }
   }
   a.M = 0.5 * (a.M + a.M.transpose());
-  Eigen::SelfAdjointEigenSolver<Mat6> es(a.M);
-  if (!(es.eigenvalues().minCoeff() > 0))
-    s.fail(n, msg(what, ": the summed augmentation is not positive definite (eigenvalues ",
-                  es.eigenvalues().transpose(), "); add a body with rotary inertia"));
   a.description = desc;
+  a.resolved = a.rigid_of.empty();
+  if (a.resolved) {
+    Eigen::SelfAdjointEigenSolver<Mat6> es(a.M);
+    if (!(es.eigenvalues().minCoeff() > 0))
+      s.fail(n, msg(what, ": the summed augmentation is not positive definite (eigenvalues ",
+                    es.eigenvalues().transpose(), "); add a body with rotary inertia"));
+  }
   return a;
 }
 
@@ -247,6 +244,7 @@ AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::str
       s.fail(f, msg(what, ".from_scene: scene '", a.scene_path, "' does not exist"));
     sources.push_back(a.scene_path);
     a.description = msg("from scene ", a.scene_path, ", body ", a.scene_body, " (not yet resolved)");
+    a.resolved = false;
     return a;
   }
   if (n["rigid_of"] || n["masses"]) {

@@ -105,17 +105,29 @@ struct BoundarySpec {
   std::vector<Vec3> free_translations;
 };
 
+/// One component whose rigid mass goes into an augmentation (`rigid_of`).
+struct RigidSource {
+  std::string spec_path;  ///< component spec (YAML), resolved against the spec's folder
+  std::string mode_set;   ///< optional: add this set's own augmentation
+  std::string about;      ///< optional: the interface of that spec to take the 6x6 about
+  int line = 0;           ///< in the spec, for messages
+};
+
+/// Parsing fills what the spec gives itself (matrix, mass/inertia/offset,
+/// masses) and records the rest; resolve_augmentations (modes/augmentation.hpp)
+/// adds the rigid mass of `rigid_of` components and the `from_scene` inertia.
 struct AugmentationSpec {
   std::string interface;
   Mat6 M = Mat6::Zero();  ///< 6x6 about the interface node, model axes
   std::string description;  ///< what it came from (for the file's /boundary record)
+  std::vector<RigidSource> rigid_of;  ///< added to M when resolved
   /// `from_scene: {scene: FILE, body: NAME}`: the 6x6 is the inertia outboard
-  /// of this interface in that scene (multibody/outboard_inertia.hpp), filled
-  /// in by genmodes before the set is computed (modes/ cannot read scenes).
-  std::string scene_path;   ///< resolved against the spec's folder; empty = M given
+  /// of this interface in that scene (multibody implements it:
+  /// modes/scene_inertia.hpp, multibody/outboard_inertia.hpp).
+  std::string scene_path;   ///< resolved against the spec's folder; empty = none
   std::string scene_body;
   int line = 0;             ///< of the augmentation in the spec, for messages
-  bool needs_scene() const { return !scene_path.empty() && M.isZero(0); }
+  bool resolved = true;     ///< false until rigid_of / from_scene are in M
 };
 
 /// Craig-Bampton boundary DOFs at one interface (field `craig_bampton`).
@@ -174,7 +186,9 @@ struct ComponentSpec {
   const ModeSetSpec& mode_set(const std::string& name) const;  ///< throws InputError listing the sets
 };
 
-/// Parses and checks the spec. Throws InputError "FILE:LINE: ..." for a missing,
+/// Parses and checks the spec; does no FE work and reads no other component
+/// or scene (augmentations from them are resolved afterwards:
+/// resolve_augmentations in modes/augmentation.hpp). Throws InputError "FILE:LINE: ..." for a missing,
 /// unknown or mistyped field, a bad value (non-positive mass, inertia not
 /// positive definite, not exactly one inboard interface, a boundary or an
 /// augmentation on an interface that is not declared, neither modes nor cutoff).

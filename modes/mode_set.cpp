@@ -228,9 +228,10 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   // Augmentation: 6x6 masses at outboard nodes, in the eigenproblem only.
   std::vector<fem::PointMass> aug;
   for (const auto& a : set.augmentation) {
-    if (a.needs_scene())
+    if (!a.resolved)
       throw InputError(msg(spec.path, ":", a.line, ": mode set '", set.name, "': the augmentation at ", a.interface,
-                           " comes from scene ", a.scene_path, " and must be resolved first (genmodes does)"));
+                           " comes from ", a.scene_path.empty() ? "rigid_of components" : "scene " + a.scene_path,
+                           " and must be resolved first (modes::resolve_augmentations; genmodes does)"));
     const InterfaceSpec* is = nullptr;
     for (const auto& i : spec.interfaces)
       if (i.name == a.interface) is = &i;

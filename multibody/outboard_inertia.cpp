@@ -172,4 +172,11 @@ OutboardInertia outboard_inertia(const std::string& scene_path, const std::strin
   return out;
 }
 
+modes::SceneInertia SceneOutboardInertia::outboard(const std::string& scene_path, const std::string& body,
+                                                   const std::string& interface) const {
+  const OutboardInertia oi = outboard_inertia(scene_path, body, interface, modal_dir_);
+  // The scene itself is already a source of the spec that names it.
+  return {oi.M, oi.description, std::vector<std::string>(oi.sources.begin() + 1, oi.sources.end())};
+}
+
 }  // namespace fmbd::multibody

@@ -16,9 +16,12 @@
 // joints count as locked. The DOF order is ux uy uz rx ry rz, the order of
 // fem::point_mass_matrix, about p in the parent body's axes.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "modes/scene_inertia.hpp"
 
 namespace fmbd::multibody {
 
@@ -38,5 +41,18 @@ struct OutboardInertia {
 /// given (genmodes: its output folder), else from the scene's folder.
 OutboardInertia outboard_inertia(const std::string& scene_path, const std::string& body,
                                  const std::string& interface, const std::string& modal_dir = "");
+
+/// The scene layer's side of a component spec's `from_scene` augmentation
+/// (modes/scene_inertia.hpp; modes::resolve_augmentations asks it):
+/// outboard_inertia with the modal files read from `modal_dir`.
+class SceneOutboardInertia : public modes::SceneInertiaSource {
+ public:
+  explicit SceneOutboardInertia(std::string modal_dir = "") : modal_dir_(std::move(modal_dir)) {}
+  modes::SceneInertia outboard(const std::string& scene_path, const std::string& body,
+                               const std::string& interface) const override;
+
+ private:
+  std::string modal_dir_;
+};
 
 }  // namespace fmbd::multibody

@@ -810,22 +810,16 @@ System build_scene_system(const Scene& sc) {
     spec.horizon = sc.t_end;  // the auto rules weigh the prescribed rates over the run
     return build_system(spec);
   } catch (const InputError& e) {
-    // Locate the first "kind 'name'" the engine's message names.
-    const std::string m = e.what();
-    size_t best = std::string::npos;
+    // The source map: the engine names what failed, the scene knows its line.
+    const ErrorSubject& who = e.subject();
+    const std::map<std::string, int>* lines = who.kind == "joint"  ? &sc.joint_line
+                                              : who.kind == "body" ? &sc.body_line
+                                              : who.kind == "load" ? &sc.load_line
+                                                                   : nullptr;
     int line = 0;
-    for (const auto& [kind, lines] : {std::pair<std::string, const std::map<std::string, int>*>{"joint '", &sc.joint_line},
-                                      {"body '", &sc.body_line}, {"load '", &sc.load_line}}) {
-      const size_t p = m.find(kind);
-      if (p == std::string::npos || p >= best) continue;
-      const size_t s = p + kind.size(), q = m.find('\'', s);
-      auto it = lines->find(m.substr(s, q - s));
-      if (it != lines->end()) {
-        best = p;
-        line = it->second;
-      }
-    }
-    throw InputError(line > 0 ? msg(sc.path, ":", line, ": ", m) : msg(sc.path, ": ", m));
+    if (lines)
+      if (const auto it = lines->find(who.name); it != lines->end()) line = it->second;
+    throw InputError(line > 0 ? msg(sc.path, ":", line, ": ", e.what()) : msg(sc.path, ": ", e.what()), who);
   }
 }
 

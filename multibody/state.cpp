@@ -35,7 +35,7 @@ void apply_prescribed(const System& sys, double t, VectorXd& q, VectorXd& u) {
     if (!j.prescribed) continue;
     const JointMotion m = j.prescribed(t);
     if (m.q.size() != j.nq || m.v.size() != j.nv || m.vdot.size() != j.nv)
-      throw InputError(msg("joint '", j.name, "': prescribed motion returned sizes (", m.q.size(), ", ",
+      throw InputError::about("joint", j.name, msg("prescribed motion returned sizes (", m.q.size(), ", ",
                            m.v.size(), ", ", m.vdot.size(), "), expected ", j.nq, " each"));
     q.segment(sys.layout.q_joint[i], j.nq) = m.q;
     u.segment(sys.layout.u_joint[i], j.nv) = m.v;

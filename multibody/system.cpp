@@ -82,7 +82,8 @@ void load_geometric_stiffness(const modes::ModalData& d, const std::string& wher
 
 // Keeps the first nm modes of the body's data.
 BodyModel make_body(const BodySpec& s, const std::string& units) {
-  const std::string where = msg("body '", s.name, "'", s.source.empty() ? "" : " (" + s.source + ")");
+  // build_system names the body (InputError::about); this names the file.
+  const std::string where = s.source.empty() ? std::string("its data") : s.source;
   if (!s.data) throw InputError(msg(where, ": no modal or rigid data given"));
   const modes::ModalData& d = *s.data;
   if (!units.empty() && !d.units.empty() && d.units != units)
@@ -335,7 +336,7 @@ void resolve_terms(System& sys, const SystemSpec& spec, const std::vector<int>& 
     const double w_max = std::max(ws.frames[i].w_WB_B.norm(), 0.0);
     const double rate_ratio = w1[i] > 0 ? std::pow(w_max / w1[i], 2) : 0.0;
     if (fc == TermChoice::On) {
-      if (!has_first) throw InputError(msg("body '", b.name, "': first-order terms asked for, but the data have no /first/M and /first/Y"));
+      if (!has_first) throw InputError::about("body", b.name, msg("first-order terms asked for, but the data have no /first/M and /first/Y"));
       b.first_order = true;
       why[i] += "first order on (asked)";
     } else if (fc == TermChoice::Off) {
@@ -368,7 +369,7 @@ void resolve_terms(System& sys, const SystemSpec& spec, const std::vector<int>& 
       }
     }
     if (gc[i] == TermChoice::On && !b.has_geometric_data())
-      throw InputError(msg("body '", b.name, "': geometric stiffness asked for, but ",
+      throw InputError::about("body", b.name, msg("geometric stiffness asked for, but ",
                            b.source.empty() ? "the data have" : b.source + " has",
                            " no /geometric_stiffness; regenerate it with genmodes (mode set option geometric_stiffness: true)"));
   }
@@ -422,7 +423,7 @@ void resolve_terms(System& sys, const SystemSpec& spec, const std::vector<int>& 
     e.body = b.name;
     if (b.nm > 0) {
       if (sc[i] == TermChoice::On) {
-        if (!has_second[i]) throw InputError(msg("body '", b.name, "': second-order terms asked for, but the data have no /second/P"));
+        if (!has_second[i]) throw InputError::about("body", b.name, msg("second-order terms asked for, but the data have no /second/P"));
         b.second_order = true;
         why[i] += "; second order on (asked)";
       } else if (sc[i] == TermChoice::Off) {
@@ -528,7 +529,7 @@ System build_system(const SystemSpec& spec) {
   for (int i = 0; i < nb; ++i) {
     const auto& n = spec.bodies[i].name;
     if (n.empty()) throw InputError(msg("bodies[", i, "]: expected a name"));
-    if (body_of.count(n)) throw InputError(msg("body '", n, "' is defined twice"));
+    if (body_of.count(n)) throw InputError::about("body", n, "defined twice");
     body_of[n] = i;
   }
   // One inboard joint per body.
@@ -537,16 +538,16 @@ System build_system(const SystemSpec& spec) {
     const JointSpec& j = spec.joints[k];
     auto it = body_of.find(j.child_body);
     if (it == body_of.end())
-      throw InputError(msg("joint '", j.name, "': child body '", j.child_body, "' is not a body of the scene"));
+      throw InputError::about("joint", j.name, msg("child body '", j.child_body, "' is not a body of the scene"));
     if (joint_of[it->second] >= 0)
-      throw InputError(msg("joint '", j.name, "': body '", j.child_body, "' already has inboard joint '",
+      throw InputError::about("joint", j.name, msg("body '", j.child_body, "' already has inboard joint '",
                            spec.joints[joint_of[it->second]].name, "' (a tree has one per body)"));
     joint_of[it->second] = k;
     if (!j.parent_body.empty() && !body_of.count(j.parent_body))
-      throw InputError(msg("joint '", j.name, "': parent body '", j.parent_body, "' is not a body of the scene"));
+      throw InputError::about("joint", j.name, msg("parent body '", j.parent_body, "' is not a body of the scene"));
   }
   for (int i = 0; i < nb; ++i)
-    if (joint_of[i] < 0) throw InputError(msg("body '", spec.bodies[i].name, "': no joint has it as child"));
+    if (joint_of[i] < 0) throw InputError::about("body", spec.bodies[i].name, msg("no joint has it as child"));
   // Tree order: repeatedly take bodies whose parent is placed (W first).
   std::vector<int> order, placed(nb, -1);
   for (bool progress = true; progress && static_cast<int>(order.size()) < nb;) {
@@ -572,7 +573,14 @@ System build_system(const SystemSpec& spec) {
   sys.gravity_W = spec.gravity_W;
   sys.dynamics = spec.dynamics;
   require_finite(spec.gravity_W, "gravity");
-  for (int i : order) sys.bodies.push_back(make_body(spec.bodies[i], spec.units));
+  for (int i : order) {
+    try {
+      sys.bodies.push_back(make_body(spec.bodies[i], spec.units));
+    } catch (const InputError& e) {
+      if (!e.subject().kind.empty()) throw;
+      throw InputError::about("body", spec.bodies[i].name, e.what());
+    }
+  }
   // Joints in tree order.
   Layout& L = sys.layout;
   for (int n = 0; n < nb; ++n) {
@@ -587,7 +595,7 @@ System build_system(const SystemSpec& spec) {
       if (j.parent_interface < 0) {
         std::string known;
         for (const auto& itf : sys.bodies[j.parent].interfaces) known += (known.empty() ? "" : ", ") + itf.name;
-        throw InputError(msg("joint '", s.name, "': body '", s.parent_body, "' has no interface '", s.parent_interface,
+        throw InputError::about("joint", s.name, msg("body '", s.parent_body, "' has no interface '", s.parent_interface,
                              "' (it has: ", known, ")"));
       }
     }
@@ -595,7 +603,7 @@ System build_system(const SystemSpec& spec) {
       std::vector<Vec3> out;
       for (const Vec3& a : ax) {
         require_finite(a, msg("joint '", s.name, "': ", field));
-        if (a.norm() < 1e-12) throw InputError(msg("joint '", s.name, "': ", field, ": expected nonzero axes"));
+        if (a.norm() < 1e-12) throw InputError::about("joint", s.name, msg(field, ": expected nonzero axes"));
         out.push_back(a.normalized());
       }
       return out;
@@ -604,7 +612,7 @@ System build_system(const SystemSpec& spec) {
       j.translation_axes = unit(s.translation_axes, "translation_axes");
       j.rotation_axes = unit(s.rotation_axes, "rotation_axes");
     } else if (!s.translation_axes.empty() || !s.rotation_axes.empty()) {
-      throw InputError(msg("joint '", s.name, "': axes are only for revolute/Euler/translation joints"));
+      throw InputError::about("joint", s.name, msg("axes are only for revolute/Euler/translation joints"));
     }
     const int nt = static_cast<int>(j.translation_axes.size()), nr = static_cast<int>(j.rotation_axes.size());
     j.nq = joint_nq(j.type, nt, nr);
@@ -614,12 +622,12 @@ System build_system(const SystemSpec& spec) {
     require_finite(s.R_BM, msg("joint '", s.name, "': R_BM"));
     for (const Mat3* R : {&s.R_PF, &s.R_BM})
       if ((R->transpose() * *R - Mat3::Identity()).norm() > 1e-9 || R->determinant() < 0)
-        throw InputError(msg("joint '", s.name, "': expected a proper rotation matrix for the joint frame"));
+        throw InputError::about("joint", s.name, msg("expected a proper rotation matrix for the joint frame"));
     j.p_WF = s.p_WF;
     j.R_PF = s.R_PF;
     j.R_BM = s.R_BM;
     if (s.prescribed && j.nq != j.nv)
-      throw InputError(msg("joint '", s.name, "': prescribed motion is for locked/revolute/Euler/translation joints"));
+      throw InputError::about("joint", s.name, msg("prescribed motion is for locked/revolute/Euler/translation joints"));
     j.prescribed = s.prescribed;
     sys.joints.push_back(j);
   }
@@ -641,23 +649,23 @@ System build_system(const SystemSpec& spec) {
     if (j.type == JointType::Spherical) q(0) = 1;
     if (j.type == JointType::Free) q(3) = 1;
     if (s.q0.size() > 0) {
-      if (s.q0.size() != j.nq) throw InputError(msg("joint '", s.name, "': q0: expected ", j.nq, " values, found ", s.q0.size()));
+      if (s.q0.size() != j.nq) throw InputError::about("joint", s.name, msg("q0: expected ", j.nq, " values, found ", s.q0.size()));
       require_finite(s.q0, msg("joint '", s.name, "': q0"));
       q = s.q0;
     }
     if (s.u0.size() > 0) {
-      if (s.u0.size() != j.nv) throw InputError(msg("joint '", s.name, "': u0: expected ", j.nv, " values, found ", s.u0.size()));
+      if (s.u0.size() != j.nv) throw InputError::about("joint", s.name, msg("u0: expected ", j.nv, " values, found ", s.u0.size()));
       require_finite(s.u0, msg("joint '", s.name, "': u0"));
       sys.initial_u.segment(L.u_joint[n], j.nv) = s.u0;
     }
     const int nm = sys.bodies[n].nm;
     if (bs.eta0.size() > 0) {
-      if (bs.eta0.size() != nm) throw InputError(msg("body '", bs.name, "': eta0: expected ", nm, " values, found ", bs.eta0.size()));
+      if (bs.eta0.size() != nm) throw InputError::about("body", bs.name, msg("eta0: expected ", nm, " values, found ", bs.eta0.size()));
       require_finite(bs.eta0, msg("body '", bs.name, "': eta0"));
       sys.initial_q.segment(L.q_eta[n], nm) = bs.eta0;
     }
     if (bs.eta_dot0.size() > 0) {
-      if (bs.eta_dot0.size() != nm) throw InputError(msg("body '", bs.name, "': eta_dot0: expected ", nm, " values, found ", bs.eta_dot0.size()));
+      if (bs.eta_dot0.size() != nm) throw InputError::about("body", bs.name, msg("eta_dot0: expected ", nm, " values, found ", bs.eta_dot0.size()));
       require_finite(bs.eta_dot0, msg("body '", bs.name, "': eta_dot0"));
       sys.initial_u.segment(L.u_eta[n], nm) = bs.eta_dot0;
     }
@@ -675,9 +683,9 @@ System build_system(const SystemSpec& spec) {
     JointLoadModel m;
     m.name = l.name;
     m.joint = sys.joint_index(l.joint);
-    if (m.joint < 0) throw InputError(msg("load '", l.name, "': joint '", l.joint, "' is not a joint of the scene"));
+    if (m.joint < 0) throw InputError::about("load", l.name, msg("joint '", l.joint, "' is not a joint of the scene"));
     if (l.direction.size() != sys.joints[m.joint].nv)
-      throw InputError(msg("load '", l.name, "': direction: expected ", sys.joints[m.joint].nv,
+      throw InputError::about("load", l.name, msg("direction: expected ", sys.joints[m.joint].nv,
                            " values (the joint's DOFs), found ", l.direction.size()));
     require_finite(l.direction, msg("load '", l.name, "': direction"));
     m.direction = l.direction;
@@ -688,10 +696,10 @@ System build_system(const SystemSpec& spec) {
     NodeLoadModel m;
     m.name = l.name;
     m.body = sys.body_index(l.body);
-    if (m.body < 0) throw InputError(msg("load '", l.name, "': body '", l.body, "' is not a body of the scene"));
+    if (m.body < 0) throw InputError::about("load", l.name, msg("body '", l.body, "' is not a body of the scene"));
     m.interface = sys.bodies[m.body].interface_index(l.interface);
     if (m.interface < 0)
-      throw InputError(msg("load '", l.name, "': body '", l.body, "' has no interface '", l.interface, "'"));
+      throw InputError::about("load", l.name, msg("body '", l.body, "' has no interface '", l.interface, "'"));
     require_finite(l.force, msg("load '", l.name, "': force"));
     require_finite(l.torque, msg("load '", l.name, "': torque"));
     m.force = l.force;

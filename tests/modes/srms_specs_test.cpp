@@ -117,10 +117,29 @@ TEST(SrmsSpecs, EveryBeamSpecParsesAndBuilds) {
 }
 
 TEST(SrmsSpecs, UpperArmAugmentationIsLowerArmAndPayloadAboutE) {
-  const ComponentSpec upper = read_component_spec(kDir + "upper_arm_beam.yaml");
+  ComponentSpec upper = read_component_spec(kDir + "upper_arm_beam.yaml");
+  // Parsing did no FE work: the lower arm's rigid mass is only named, and a
+  // mode set that needs it is refused until it is resolved.
+  {
+    const AugmentationSpec& parsed = upper.mode_set("free-augmented").augmentation.at(0);
+    EXPECT_FALSE(parsed.resolved);
+    ASSERT_EQ(parsed.rigid_of.size(), 1u);
+    EXPECT_EQ(parsed.rigid_of[0].mode_set, "fixed-augmented");
+    EXPECT_TRUE(parsed.M.isZero(0));
+    const Built up = build("upper_arm_beam.yaml");
+    try {
+      compute_mode_set(up.spec, up.model, up.KM, up.spec.mode_set("free-augmented"));
+      ADD_FAILURE() << "an unresolved augmentation was used";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("must be resolved first"));
+      EXPECT_THAT(e.what(), HasSubstr("upper_arm_beam.yaml:"));
+    }
+  }
+  resolve_augmentations(upper);
   const ModeSetSpec& set = upper.mode_set("free-augmented");
   ASSERT_EQ(set.augmentation.size(), 1u);
   const AugmentationSpec& a = set.augmentation[0];
+  EXPECT_TRUE(a.resolved);
   EXPECT_EQ(a.interface, "E");
 
   // Closed form about E = (x_E, 0, 0): the lower boom tube from B = (x_E, 0, z)
@@ -194,8 +213,10 @@ TEST(SrmsSpecs, ShellSpecsUseTheBeamSpecsNumbers) {
     for (const auto& ss_set : shell.mode_sets) {
       const ModeSetSpec& bs_set = beam.mode_set(ss_set.name);
       ASSERT_EQ(bs_set.augmentation.size(), ss_set.augmentation.size()) << ss_set.name;
-      for (size_t j = 0; j < bs_set.augmentation.size(); ++j)
+      for (size_t j = 0; j < bs_set.augmentation.size(); ++j) {
+        ASSERT_TRUE(bs_set.augmentation[j].resolved && ss_set.augmentation[j].resolved);  // given in the spec
         EXPECT_EQ(bs_set.augmentation[j].M, ss_set.augmentation[j].M) << ss_set.name;
+      }
     }
   }
 }
@@ -214,7 +235,8 @@ class SrmsBadInput : public ::testing::Test {
   }
   std::string error_of(const std::string& path) {
     try {
-      read_component_spec(path);
+      ComponentSpec s = read_component_spec(path);
+      resolve_augmentations(s);
     } catch (const InputError& e) {
       return e.what();
     }
@@ -258,6 +280,22 @@ TEST_F(SrmsBadInput, RigidOfMissingSpecUnknownSetAndCycle) {
   EXPECT_THAT(e, HasSubstr("cycle"));
   EXPECT_THAT(error_of(write("f.yaml", spec("", ", augmentation: {W: {rigid_of: [c.yaml], mass: 1}}"))),
               HasSubstr("not several"));
+}
+
+// Parse, then resolve (issue 16 item 2): parsing names the scene without
+// reading it; resolving needs the scene layer (multibody implements
+// modes/scene_inertia.hpp), and without it the set and line are named.
+TEST_F(SrmsBadInput, FromSceneIsResolvedOnlyByTheSceneLayer) {
+  write("s.yaml", "not: a scene the spec parser would understand\n");
+  const std::string path = write("g.yaml", spec("", ", augmentation: {W: {from_scene: {scene: s.yaml, body: b}}}"));
+  const ComponentSpec parsed = read_component_spec(path);
+  const AugmentationSpec& a = parsed.mode_set("fixed").augmentation.at(0);
+  EXPECT_FALSE(a.resolved);
+  EXPECT_EQ(fs::path(a.scene_path).filename(), "s.yaml");
+  const std::string e = error_of(path);
+  EXPECT_THAT(e, HasSubstr("g.yaml:"));
+  EXPECT_THAT(e, HasSubstr("mode set 'fixed': augmentation at W comes from scene"));
+  EXPECT_THAT(e, HasSubstr("only the scene layer can read"));
 }
 
 }  // namespace

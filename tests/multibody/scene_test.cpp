@@ -437,6 +437,46 @@ TEST(SceneErrors, IntegratorJacobian) {
   EXPECT_THAT(explicit_method, HasSubstr("arkode-erk is explicit and uses no Jacobian"));
 }
 
+// The source map (issue 16 item 3): what only the engine checks (here made
+// wrong after parsing, as an override or a program could) comes back as an
+// InputError naming the part's kind and name, and the scene puts the line of
+// that joint, load or body in front of it.
+TEST(SceneErrors, EngineErrorsPointAtTheirLines) {
+  const mb::Scene good = mb::parse_scene(kPendulum, "s.yaml", ".");
+  auto engine_error = [](const mb::Scene& sc) -> std::pair<std::string, fmbd::ErrorSubject> {
+    try {
+      mb::build_scene_system(sc);
+    } catch (const fmbd::InputError& e) {
+      return {e.what(), e.subject()};
+    }
+    return {"", {}};
+  };
+  EXPECT_EQ(engine_error(good).first, "");
+
+  mb::Scene q0 = good;
+  q0.spec.joints.at(0).q0 = Eigen::VectorXd::Zero(3);
+  const auto [m1, s1] = engine_error(q0);
+  EXPECT_THAT(m1, HasSubstr("s.yaml:11: joint 'pivot': q0: expected 1 values, found 3"));
+  EXPECT_EQ(s1.kind, "joint");
+  EXPECT_EQ(s1.name, "pivot");
+
+  mb::Scene load = good;
+  load.spec.node_loads.at(0).interface = "elbow";
+  const auto [m2, s2] = engine_error(load);
+  EXPECT_THAT(m2, HasSubstr("s.yaml:14: load 'push': body 'bar' has no interface 'elbow'"));
+  EXPECT_EQ(s2.kind, "load");
+
+  mb::Scene body = good;
+  body.spec.units = "nondimensional";
+  auto data = std::make_shared<fmbd::modes::ModalData>(*body.spec.bodies.at(0).data);
+  data->units = "SI";
+  body.spec.bodies.at(0).data = data;
+  const auto [m3, s3] = engine_error(body);
+  EXPECT_THAT(m3, HasSubstr("s.yaml:4: body 'bar': "));
+  EXPECT_THAT(m3, HasSubstr("units 'SI' differ from the scene's 'nondimensional'"));
+  EXPECT_EQ(s3.name, "bar");
+}
+
 // SceneOverrides (multibody/scene_overrides.hpp): a cut changes the kept mode
 // count, and every per-mode vector follows it: cut to the new count, a repeated
 // value (the scalar damping 0.02) extended, distinct values refused; the count

@@ -12,7 +12,7 @@
 // And the paper's finding for the large maneuver (Sec. V, Fig. 5): with the
 // base turning by thousands of degrees the first-order terms change the upper
 // arm's y deflection at E by more than 10 % RMS. The small case is reported,
-// not gated (see meshes/srms/report/first-order.md for why its relative
+// not gated (see docs/reports/srms/first-order.md for why its relative
 // difference is not small in this model).
 #include <gtest/gtest.h>
 

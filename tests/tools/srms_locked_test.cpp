@@ -19,6 +19,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "modes/augmentation.hpp"
 #include "modes/component_spec.hpp"
 #include "multibody/outboard_inertia.hpp"
 
@@ -88,8 +89,10 @@ nlohmann::json SrmsLocked::report_;
 // R^T M R of the lower arm's mesh plus the payload): two constructions.
 TEST_F(SrmsLocked, AugmentationFromTheSceneEqualsTheOneFromTheFeModels) {
   const std::string scene = kSource + "/meshes/srms/scenes/augmented.yaml", modes = (dir_ / "modes").string();
-  const auto upper = fmbd::modes::read_component_spec(kSource + "/meshes/srms/upper_arm_beam.yaml");
-  const auto lower = fmbd::modes::read_component_spec(kSource + "/meshes/srms/lower_arm_beam.yaml");
+  auto upper = fmbd::modes::read_component_spec(kSource + "/meshes/srms/upper_arm_beam.yaml");
+  auto lower = fmbd::modes::read_component_spec(kSource + "/meshes/srms/lower_arm_beam.yaml");
+  fmbd::modes::resolve_augmentations(upper);  // rigid_of: the lower arm's FE model
+  fmbd::modes::resolve_augmentations(lower);
   const auto at_E = fmbd::multibody::outboard_inertia(scene, "upper_arm", "E", modes);
   const auto at_W = fmbd::multibody::outboard_inertia(scene, "lower_arm", "W", modes);
   const auto& fe_E = upper.mode_set("free-augmented").augmentation.at(0).M;

@@ -6,6 +6,7 @@
 
 #include "core/files.hpp"
 #include "fem/assembly.hpp"
+#include "modes/augmentation.hpp"
 #include "modes/component_model.hpp"
 #include "modes/gmsh_views.hpp"
 #include "modes/mbdyn_export.hpp"
@@ -34,25 +35,16 @@ GenmodesRun run_genmodes(modes::ComponentSpec spec_in, const std::string& spec_p
   std::filesystem::create_directories(out_dir, ec);
   if (ec || !std::filesystem::is_directory(out_dir))
     throw InputError(msg("output folder '", out_dir, "' cannot be created: ", ec.message()));
-  // Augmentations from a scene (issue 6 item 1): the inertia outboard of the
-  // node, the outboard bodies' modal files read from the output folder.
-  for (auto& set : spec.mode_sets) {
-    if (!set_name.empty() && set.name != set_name) continue;
-    for (auto& a : set.augmentation) {
-      if (!a.needs_scene()) continue;
-      multibody::OutboardInertia oi;
-      try {
-        oi = multibody::outboard_inertia(a.scene_path, a.scene_body, a.interface, out_dir);
-      } catch (const InputError& e) {
-        throw InputError(msg(spec_path, ":", a.line, ": mode set '", set.name, "': augmentation at ", a.interface, ": ",
-                             e.what()));
-      }
-      a.M = oi.M;
-      a.description = oi.description;
-      spec.sources.insert(spec.sources.end(), oi.sources.begin() + 1, oi.sources.end());
-      progress(msg("mode set '", set.name, "': augmentation at ", a.interface, " ", oi.description));
-    }
-  }
+  // The resolve step: rigid_of components meshed, from_scene augmentations
+  // (issue 6 item 1) from the scene with the outboard bodies' modal files
+  // read from the output folder.
+  const multibody::SceneOutboardInertia scene_inertia(out_dir);
+  modes::resolve_augmentations(spec, &scene_inertia, set_name);
+  for (const auto& set : spec.mode_sets)
+    if (set_name.empty() || set.name == set_name)
+      for (const auto& a : set.augmentation)
+        if (!a.scene_path.empty() || !a.rigid_of.empty())
+          progress(msg("mode set '", set.name, "': augmentation at ", a.interface, " ", a.description));
   const std::string hash = modes::source_sha256(spec);
   run.source_sha256 = hash;
   progress(msg("spec ", spec_path, ", body '", spec.body, "', units ", spec.units, ", mesh ", spec.mesh_path, ", output ",
