@@ -19,6 +19,10 @@ References (each independent of the element being measured where it can be):
     in Reissner-Mindlin form with both rigid rings as clamps (exact for
     n >= 2), converged 1-D solution, data/tube/thin_shell.out from
     tools/bench/tube_thin_shell.cpp;
+  * every mode: 3-D linear elasticity, the semi-analytical (Fourier-harmonic)
+    axisymmetric solid of tools/bench/tube_harmonic_3d.py, converged to about
+    1e-7 (data/tube/harmonic3d.out; "face": whole end faces tied, "soft": the
+    faces may thicken, as a shell's plane-stress fibre may);
   * every mode: Richardson extrapolation (order 4) of the two finest MITC9
     meshes ("MITC9 limit") and of the two finest CalculiX meshes ("S8R limit").
 """
@@ -52,6 +56,17 @@ def read_thin_shell(path):
             p = [c.strip() for c in line.strip().strip("|").split("|")]
             if len(p) == 7 and p[0].isdigit():
                 table[(int(p[0]), int(p[1]))] = (float(p[2]), float(p[4]))
+    return table
+
+
+def read_harmonic3d(path):
+    """Mode number -> (3-D face-tied f, 3-D soft-ended f, estimated relative error) from harmonic3d.out."""
+    table = {}
+    if os.path.exists(path):
+        for line in open(path):
+            p = line.split()
+            if len(p) == 12 and p[0] == "mode" and p[6] == "face":
+                table[int(p[1]) - 1] = (float(p[7]), float(p[9]), float(p[11]))
     return table
 
 
@@ -115,9 +130,10 @@ def main():
       + (f"S8R limit: of {cx[-2]['around']} and {cx[-1]['around']}." if refc else "no S8R limit."))
     w("")
     thin = read_thin_shell(os.path.join(DATA, "thin_shell.out"))
+    h3 = read_harmonic3d(os.path.join(DATA, "harmonic3d.out"))
     w("| mode | family | MITC9 limit | S8R limit | S8R / MITC9 - 1 | closed form | MITC9 / closed form - 1 "
-      "| S8R / closed form - 1 |")
-    w("|---|---|---|---|---|---|---|---|")
+      "| S8R / closed form - 1 | 3-D elasticity | MITC9 / 3-D - 1 | S8R / 3-D - 1 |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
     fam_of = {i: k for k, v in FAMILIES.items() for i in v}
     for i in range(20):
         ref = None
@@ -132,7 +148,13 @@ def main():
         cfc = f"{refc[i] / ref - 1:+.1e}" if ref and refc else ""
         rc = f"{refc[i]:.6f}" if refc else ""
         rd = f"{refc[i] / ref9[i] - 1:+.1e}" if refc else ""
-        w(f"| {i + 1} | {fam_of[i]} | {ref9[i]:.6f} | {rc} | {rd} | {cf} | {cfe} | {cfc} |")
+        d3 = ""
+        if i in h3:
+            f3 = h3[i][0]
+            d3 = f"{f3:.6f} | {ref9[i] / f3 - 1:+.1e} | " + (f"{refc[i] / f3 - 1:+.1e}" if refc else "")
+        else:
+            d3 = " | | "
+        w(f"| {i + 1} | {fam_of[i]} | {ref9[i]:.6f} | {rc} | {rd} | {cf} | {cfe} | {cfc} | {d3} |")
     w("")
     if thin:
         w("Ovalling modes against shell theory. For n >= 2 lobes a rigid end ring is an exact clamp "
@@ -147,13 +169,33 @@ def main():
           "a few 1e-4, not better. What it shows: the MITC9 limit lies above it on every ovalling mode, by "
           "0.6-4.9e-4 (n = 2: +2.1, +4.7, +4.9, +3.9e-4 for m = 1-4; n = 3: +0.6, +1.5, +2.7e-4); the S8R "
           "limit by +2.6, -0.3, -3.5, -5.4e-4 (n = 2, m = 1-4) and +4.1, +3.9, +3.3e-4 (n = 3). Neither "
-          "agrees within 1e-4 on all of them, so this reference does not settle which limit is right. "
-          "An offset of one sign on every mode (MITC9) is what a difference of shell "
-          "theory would produce; one that changes sign and grows with the number of axial half-waves (S8R, "
-          "n = 2) is not, and fits the end-ring sensitivity of CalculiX noted in issue 13: weak evidence for "
-          "the MITC9 limit, not a proof. The MITC9 runs predate the centre-frame tying of the in-plane "
+          "agrees within 1e-4 on all of them, so this reference alone does not settle which limit is right; "
+          "3-D elasticity (next paragraph) does: Sanders' theory follows it within a constant 5-6.5e-5 and "
+          "neither limit does. The MITC9 runs predate the centre-frame tying of the in-plane "
           "strains (fem/shell_mitc9.cpp), which moves the 12-around first bending frequency by 3e-6 and is "
-          "the earlier tying on constant-metric elements; not rerun.")
+          "the earlier tying on constant-metric elements. Rerun with it at 16, 24 and 32 around "
+          "(data/tube/mitc9_centreframe_*.out, not read here): its ovalling frequencies are higher by amounts "
+          "that fall as h^4 (n = 2, m = 1: 3.5e-4, 7.1e-5, 2.3e-5), and its limit from 24 and 32 around is "
+          "the same within 1e-6 (n = 2) and 6e-6 (n = 3).")
+        w("")
+    if h3:
+        w("3-D elasticity (last three columns): the semi-analytical (Fourier-harmonic) axisymmetric solid of "
+          "tools/bench/tube_harmonic_3d.py, data/tube/harmonic3d.out (Lagrange quadrilaterals of order 2-6 on "
+          "the wall section, whole end faces tied, Richardson of the p = 4 sequence; its estimated error is "
+          f"at most {max(v[2] for v in h3.values()):.0e}). Per family, the range of each limit against it "
+          "(and of Sanders' Reissner-Mindlin shell on the ovalling modes); 'soft' is the 3-D model with end "
+          "faces free to thicken, as a shell's ring allows:")
+        w("")
+        w("| family | MITC9 / 3-D - 1 | S8R / 3-D - 1 | Sanders RM / 3-D - 1 | 3-D soft / face - 1 |")
+        w("|---|---|---|---|---|")
+        span = lambda v: f"{min(v):+.1e} to {max(v):+.1e}" if v else ""
+        for fam, idx in FAMILIES.items():
+            idx = [i for i in idx if i in h3]
+            d9 = [ref9[i] / h3[i][0] - 1 for i in idx]
+            dc = [refc[i] / h3[i][0] - 1 for i in idx] if refc else []
+            dt = [thin[OVALLING_NM[i]][1] / h3[i][0] - 1 for i in idx if OVALLING_NM.get(i) in thin]
+            ds = [h3[i][1] / h3[i][0] - 1 for i in idx]
+            w(f"| {fam} | {span(d9)} | {span(dc)} | {span(dt)} | {span(ds)} |")
         w("")
     w("### Observed order per mode family (largest error of the family against the MITC9 limit)\n")
     w("| element | meshes (around) | bending | torsion | ovalling |")

@@ -14,8 +14,7 @@ for n = 0 the V terms are the torsion class, decoupled from U, W)
 
 and the theta integral is a constant factor common to K and M. The (r, x) wall
 section is meshed with Lagrange quadrilaterals of order p (p = 2: the 9-node
-element), graded towards both ends (and optionally towards both surfaces), and
-each harmonic is solved with scipy's shift-invert Lanczos (eigsh).
+element), graded towards both ends, and each harmonic is solved with scipy's shift-invert Lanczos (eigsh).
 
 End conditions (the rigid rings of the shell models, see tools/bench/README.md):
   x = 0: clamped ring on a clamped axis node: U = V = W = 0 on the end face.
@@ -27,9 +26,10 @@ End conditions (the rigid rings of the shell models, see tools/bench/README.md):
          stretch): V, W as above over the face, U tied only at r = R, free
          elsewhere on the face (the face may thicken by Poisson's effect).
 
-    tube_harmonic_3d.py verify                 # closed-form checks (exit 1 on failure)
+    tube_harmonic_3d.py verify                 # closed-form checks (exit 1 on failure); 'check': the quick ones
     tube_harmonic_3d.py study > data/tube/harmonic3d.out   # converged 20 frequencies
     tube_harmonic_3d.py solve --p 2 --level 1 --n 1        # one mesh, one harmonic
+    tube_harmonic_3d.py energy                 # strain energy shares by component, per mode
 """
 import argparse
 import math
@@ -37,8 +37,13 @@ import sys
 import time
 
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
+
+try:
+    import scipy.sparse as sp
+    import scipy.sparse.linalg as spla
+except ImportError:  # Debian python3-scipy; not a build dependency: the CTest check is skipped (77) without it
+    print("tube_harmonic_3d.py: needs scipy (apt install python3-scipy)", file=sys.stderr)
+    sys.exit(77)
 
 E, NU, RHO = 1.1e11, 0.3, 1600.0
 L, T = 6.4, 0.0023
@@ -175,6 +180,19 @@ def assemble(mesh, n):
     return K, M
 
 
+def energy_shares(mesh, n, u):
+    """Share of each mode's strain energy carried by each strain component (1/2 sigma_i e_i, i = rr, tt, xx,
+    rt, tx, rx; they sum to 1)."""
+    D = elasticity_matrix()
+    u = np.asarray(u).reshape(mesh.ndof, -1)
+    parts = np.zeros((6, u.shape[1]))
+    for B, w, N, gd in element_columns(mesh, n):
+        eps = np.einsum("eqsia,eam->eqsim", B, u[gd])
+        sig = np.einsum("ij,eqsjm->eqsim", D, eps)
+        parts += np.einsum("eqs,eqsim,eqsim->im", w, sig, eps)
+    return parts / parts.sum(axis=0)
+
+
 def rayleigh_quotients(mesh, n, u):
     """Rayleigh quotients u^T K u / u^T M u of the columns of u, in extended precision (numpy longdouble).
 
@@ -182,7 +200,7 @@ def rayleigh_quotients(mesh, n, u):
     leaves an absolute eigenvalue error of about eps * lambda_max (the rigid motions of a free tube come out at
     0.05-0.4 Hz, the first bending mode moves by up to 4e-4 between meshes). The Rayleigh quotient is stationary,
     so with the double-precision eigenvector and strains evaluated in 64-bit-mantissa arithmetic the error falls
-    to second order (the rigid motions come out below 1e-6 Hz; 'verify' checks it)."""
+    to second order (the rigid motions come out below 3e-6 Hz; 'verify' checks them)."""
     ld = np.longdouble
     D = elasticity_matrix(ld)
     u = np.asarray(u, dtype=ld).reshape(mesh.ndof, -1)
@@ -252,13 +270,10 @@ def frequencies(mesh, n, k, ends="face", free_ends=False, fix_w=False, shift=0.0
 
 # ---------------------------------------------------------------- the study's meshes
 
-def tube_mesh(p, level, grade_r=False, h_min=T / 4, h_max=0.2, ratio=1.5, nr0=2):
+def tube_mesh(p, level, h_min=T / 4, h_max=0.2, ratio=1.5, nr0=2):
     """Level 0: nr0 elements through the wall, x graded from h_min at both ends to h_max; each level bisects all."""
     xe = graded_edges(L, h_min, h_max, ratio)
-    if grade_r:
-        re = np.array([0, 0.1, 0.3, 0.5, 0.7, 0.9, 1.0]) * T + R_IN
-    else:
-        re = np.linspace(R_IN, R_OUT, nr0 + 1)
+    re = np.linspace(R_IN, R_OUT, nr0 + 1)
     return Mesh(bisect(re, level), bisect(xe, level), p)
 
 
@@ -269,8 +284,8 @@ MODES = [(1, 0), (1, 0), (1, 1), (1, 1), (2, 0), (2, 0), (2, 1), (2, 1), (2, 2),
 PER_N = {0: 3, 1: 4, 2: 5, 3: 4, 4: 2}  # eigenvalues asked for per harmonic (more than used: shows the gap)
 
 
-def solve_all(p, level, ends="face", grade_r=False, **kw):
-    mesh = tube_mesh(p, level, grade_r, **kw)
+def solve_all(p, level, ends="face", **kw):
+    mesh = tube_mesh(p, level, **kw)
     t0 = time.process_time()
     out = {n: frequencies(mesh, n, k, ends) for n, k in PER_N.items()}
     return mesh, out, time.process_time() - t0
@@ -346,6 +361,8 @@ def ring_plane_strain_exact(n, f_guess):
 
 
 def verify(args):
+    """Closed-form checks; 'check' (the CTest case, a few seconds) runs the coarse ones."""
+    quick = args.what == "check"
     ok = True
 
     def check(name, got, ref, tol):
@@ -358,7 +375,7 @@ def verify(args):
     G = E / (2 * (1 + NU))
     f_t = math.sqrt(G / RHO) / (4 * L)
     # torsion: exact in r (V = r phi(x) is in the quadratic space); x converges at order 2p
-    for p, level, tol in ((2, 0, 1e-6), (2, 1, 1e-7)):
+    for p, level, tol in ((2, 0, 1e-6),) + (() if quick else ((2, 1, 1e-7),)):
         m = tube_mesh(p, level)
         f, v = frequencies(m, 0, 1, vectors=True)
         check(f"torsion n = 0, p = {p}, level {level}, {m.ndof} DOFs", f[0], f_t, tol)
@@ -375,9 +392,9 @@ def verify(args):
     print(f"{'ok  ' if zero_ok else 'FAIL'} n = 1, free ends: lowest {f[0]:.2e} {f[1]:.2e} {f[2]:.4g} Hz "
           "(two rigid motions expected, below 1e-3 Hz: 0.05-0.4 Hz without the extended-precision Rayleigh quotient; then the free-free bending, 82.1 Hz)")
     # plane-strain ring (x-independent, W = 0), harmonics 2 and 3 against the Bessel frequency equation
-    for n, guess in ((2, 91.8), (3, 259.7)):
+    for n, guess in ((2, 91.8),) + (() if quick else ((3, 259.7),)):
         exact = ring_plane_strain_exact(n, guess)
-        for nr in (2, 4):
+        for nr in (2,) if quick else (2, 4):
             m = Mesh(np.linspace(R_IN, R_OUT, nr + 1), np.array([0.0, 0.001]), 2)
             f = frequencies(m, n, 1, free_ends=True, fix_w=True)
             check(f"plane-strain ring n = {n}, {nr} quadratic elements through the wall", f[0], exact,
@@ -395,15 +412,33 @@ def twenty(out):
 def observed_order(f0, f1, f2):
     """Order q of a sequence halving h, from three values; nan when not monotone."""
     d0, d1 = f0 - f1, f1 - f2
-    return math.log2(d0 / d1) if d0 * d1 > 0 and abs(d1) > 0 else float("nan")
+    return math.log2(d0 / d1) if d0 * d1 > 0 and abs(d1) > 1e-12 * abs(f2) else float("nan")
+
+
+def print_energy_shares():
+    """Where each mode's strain energy is, by strain component (p = 4, level 1)."""
+    m = tube_mesh(4, 1)
+    print("Strain energy shares by component (1/2 sigma_i e_i; p = 4, level 1, face-tied ends):\n")
+    print("| n | m | f (Hz) | e_rr | e_tt | e_xx | g_rt | g_tx | g_rx |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for n, k in PER_N.items():
+        f, u = frequencies(m, n, k, vectors=True)
+        sh = energy_shares(m, n, u)
+        for j in range(k):
+            print(f"| {n} | {j + 1} | {f[j]:.4f} | " + " | ".join(f"{v:.4f}" for v in sh[:, j]) + " |")
+    print()
 
 
 def study(args):
     """Every mesh of the study, then the limits: h-Richardson (p = 2 and p = 4) and p-refinement at level 0."""
+    print("made by: /usr/bin/python3 tools/bench/tube_harmonic_3d.py study > tools/bench/data/tube/harmonic3d.out\n")
+    print("Closed-form checks (tube_harmonic_3d.py verify):")
+    if not verify(args):
+        sys.exit("tube_harmonic_3d.py: a closed-form check failed: no study")
+    print()
     runs = {}
     plan = [("face", 2, lv) for lv in (0, 1, 2, 3)] + [("face", p, 0) for p in (3, 4, 5, 6)] + \
-           [("face", 4, lv) for lv in (1, 2)] + [("face", 5, 1)] + [("soft", 4, lv) for lv in (0, 1, 2)] + \
-           [("soft", 5, 1)]
+           [("face", 4, lv) for lv in (1, 2)] + [("face", 5, 1)] + [("soft", 4, lv) for lv in (0, 1, 2)]
     print("tube_harmonic_3d: 3-D elasticity, Fourier harmonics n = 0-4, Lagrange quadrilaterals of order p on the "
           f"(r, x) wall section; L = {L}, R = {R:.6f}, t = {T}, E = {E:g}, nu = {NU}, rho = {RHO:g}")
     print("mesh level 0: 2 elements through the wall, along x graded from t/4 at both ends by 1.5 up to 0.2 m; "
@@ -430,21 +465,25 @@ def study(args):
     lim2, q2 = rich(h2)
     lim4, q4 = rich(h4)
     best = lim4
+    # soft ends: U is tied at one point of the section, a constraint whose effect fades only logarithmically
+    # with refinement (a point constraint in 2-D elasticity); the finest run is given, with its last change
     soft = [f[("soft", 4, lv)] for lv in (0, 1, 2)]
-    lims, qs = rich(soft)
+    lims = soft[2]
     print("\nLimits. h2: Richardson of p = 2 at levels 1, 2, 3 with the observed order q; h4: of p = 4 at levels "
           "0, 1, 2; p6: p = 6 at level 0 (no extrapolation). Reference = h4; its error estimate = the largest "
           "distance to h2, p6 and the finest p = 5 run (all upper bounds converge from above).\n")
     print("| mode | n | m | reference (Hz) | est. error | q (p=2) | q (p=4) | h2 / ref - 1 | p6 / ref - 1 "
-          "| p5 level 1 / ref - 1 | soft ends (Hz) | soft / face - 1 |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| p5 level 1 / ref - 1 | soft ends, p = 4 level 2 (Hz) | soft / face - 1 | soft: last change |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for i, (n, m) in enumerate(MODES):
         others = [lim2[i], pp[2][i], f[("face", 5, 1)][i]]
         err = max(abs(o / best[i] - 1) for o in others)
         print(f"| {i + 1} | {n} | {m + 1} | {best[i]:.7f} | {err:.1e} | {q2[i]:.2f} | {q4[i]:.2f} | "
               f"{lim2[i] / best[i] - 1:+.1e} | {pp[2][i] / best[i] - 1:+.1e} | "
-              f"{f[('face', 5, 1)][i] / best[i] - 1:+.1e} | {lims[i]:.7f} | {lims[i] / best[i] - 1:+.1e} |")
+              f"{f[('face', 5, 1)][i] / best[i] - 1:+.1e} | {lims[i]:.7f} | {lims[i] / best[i] - 1:+.1e} | "
+              f"{soft[2][i] / soft[1][i] - 1:+.1e} |")
     print()
+    print_energy_shares()
     for i, (n, m) in enumerate(MODES):
         others = [lim2[i], pp[2][i], f[("face", 5, 1)][i]]
         err = max(abs(o / best[i] - 1) for o in others)
@@ -453,16 +492,19 @@ def study(args):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=["verify", "solve", "study"])
+    ap.add_argument("what", choices=["verify", "check", "solve", "study", "energy"])
     ap.add_argument("--p", type=int, default=2)
     ap.add_argument("--level", type=int, default=0)
     ap.add_argument("--n", type=int, default=1)
     ap.add_argument("--ends", choices=["face", "soft"], default="face")
     args = ap.parse_args()
-    if args.what == "verify":
+    if args.what in ("verify", "check"):
         sys.exit(0 if verify(args) else 1)
     if args.what == "study":
         study(args)
+        return
+    if args.what == "energy":
+        print_energy_shares()
         return
     if args.what == "solve":
         m = tube_mesh(args.p, args.level)
