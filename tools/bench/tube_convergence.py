@@ -6,7 +6,8 @@ and ccx_tube.py (CalculiX S8R), one mesh per file, each with 20 "mode" lines
 and a SUMMARY line. Writes to stdout a markdown report (limits, observed
 orders per mode family, largest 20-frequency error per run, the cost to reach
 1e-3 / 1e-4 / 2e-5) and tools/bench/tube_convergence.png (error against DOFs
-and against CPU time).
+and against CPU time) and, with the 3-D reference, tools/bench/tube_vs_3d.png
+(each limit against 3-D elasticity, mode by mode).
 
     /usr/bin/python3 tools/bench/tube_convergence.py [DATA_DIR]
 
@@ -285,6 +286,35 @@ def main():
     ax[1].set_title("error vs CPU time (2 shared cores)")
     fig.tight_layout()
     fig.savefig(os.path.join(HERE, "tube_convergence.png"), dpi=110)
+    if h3:
+        plot_against_3d(plt, h3, ref9, refc, thin)
+
+
+def plot_against_3d(plt, h3, ref9, refc, thin):
+    """tube_vs_3d.png: each distinct mode's limit against 3-D elasticity (one point per cos/sin pair)."""
+    modes = [i for i in range(20) if i in h3 and (i == 0 or h3[i][0] != h3[i - 1][0])]
+    labels = [f"{i + 1}" + ("" if i == 10 or i == 19 else f"-{i + 2}") for i in modes]
+    x = range(len(modes))
+    fig, ax = plt.subplots(figsize=(9, 4.2))
+    ax.axhline(0, color="k", lw=0.6)
+    ax.plot(x, [ref9[i] / h3[i][0] - 1 for i in modes], "o", label="MITC9 limit")
+    if refc:
+        ax.plot(x, [refc[i] / h3[i][0] - 1 for i in modes], "^", label="CalculiX S8R limit")
+    ov = [(k, i) for k, i in enumerate(modes) if OVALLING_NM.get(i) in thin]
+    ax.plot([k for k, _ in ov], [thin[OVALLING_NM[i]][1] / h3[i][0] - 1 for _, i in ov], "s", mfc="none",
+            label="Sanders shell, Reissner-Mindlin (converged 1-D)")
+    ax.plot(x, [h3[i][1] / h3[i][0] - 1 for i in modes], "_", ms=12, color="grey",
+            label="3-D with end faces free to thicken")
+    fam = {i: k for k, v in FAMILIES.items() for i in v}
+    ax.set_xticks(list(x))
+    ax.set_xticklabels([f"{lab}\n{fam[i][:4]}" for lab, i in zip(labels, modes)], fontsize=7)
+    ax.set_xlabel("mode numbers (family)")
+    ax.set_ylabel("f / f(3-D elasticity) - 1")
+    ax.set_title("issue-13 tube: converged limits against 3-D elasticity (tube_harmonic_3d.py)")
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(HERE, "tube_vs_3d.png"), dpi=110)
 
 
 if __name__ == "__main__":
