@@ -111,6 +111,19 @@ def order3(n, f):
     return 0.5 * (lo + hi)
 
 
+def richardson3(rs):
+    """Per mode: limit from the three finest runs rs with the observed order (order3), and that order."""
+    n = [r["around"] for r in rs[-3:]]
+    lim, qs = [], []
+    for i in range(20):
+        f = [r["f"][i] for r in rs[-3:]]
+        q = order3(n, f)
+        q = 2.0 if q != q else q  # no monotone triple: the element's nominal order
+        lim.append(f[2] + (f[2] - f[1]) * n[2] ** -q / (n[1] ** -q - n[2] ** -q))
+        qs.append(q)
+    return lim, qs
+
+
 def max_err(f, ref, idx=range(20)):
     return max(abs(f[i] / ref[i] - 1) for i in idx)
 
@@ -187,8 +200,14 @@ def main():
           "(and of Sanders' Reissner-Mindlin shell on the ovalling modes); 'soft' is the 3-D model with end "
           "faces free to thicken, as a shell's ring allows:")
         w("")
-        w("| family | MITC9 / 3-D - 1 | S8R / 3-D - 1 | Sanders RM / 3-D - 1 | 3-D soft / face - 1 |")
-        w("|---|---|---|---|---|")
+        # MITC4 on finer meshes than the cost study's (data/tube/mitc4_*.out, the same format, not in the
+        # tables above): a limit with the observed order from its three finest runs
+        m4x = sorted(m4 + [read(p) for p in glob.glob(os.path.join(DATA, "mitc4_*.out"))], key=lambda r: r["around"])
+        lim4, q4 = richardson3(m4x) if len(m4x) >= 3 else (None, None)
+        w("| family | MITC9 / 3-D - 1 | S8R / 3-D - 1 | Sanders RM / 3-D - 1 | 3-D soft / face - 1 | "
+          + (f"MITC4 ({', '.join(str(r['around']) for r in m4x[-3:])} around, order "
+             f"{min(q4):.2f}-{max(q4):.2f}) / 3-D - 1 |" if lim4 else ""))
+        w("|---|---|---|---|---|" + ("---|" if lim4 else ""))
         span = lambda v: f"{min(v):+.1e} to {max(v):+.1e}" if v else ""
         for fam, idx in FAMILIES.items():
             idx = [i for i in idx if i in h3]
@@ -196,8 +215,14 @@ def main():
             dc = [refc[i] / h3[i][0] - 1 for i in idx] if refc else []
             dt = [thin[OVALLING_NM[i]][1] / h3[i][0] - 1 for i in idx if OVALLING_NM.get(i) in thin]
             ds = [h3[i][1] / h3[i][0] - 1 for i in idx]
-            w(f"| {fam} | {span(d9)} | {span(dc)} | {span(dt)} | {span(ds)} |")
+            d4 = f" {span([lim4[i] / h3[i][0] - 1 for i in idx])} |" if lim4 else ""
+            w(f"| {fam} | {span(d9)} | {span(dc)} | {span(dt)} | {span(ds)} |{d4}")
+            if lim4 and fam == "ovalling":
+                ov4 = ", ".join(f"{i + 1}: {lim4[i] / h3[i][0] - 1:+.1e}" for i in idx)
         w("")
+        if lim4:
+            w("MITC4 limit against 3-D on the ovalling modes, by mode number: " + ov4 + ".")
+            w("")
     w("### Observed order per mode family (largest error of the family against the MITC9 limit)\n")
     w("| element | meshes (around) | bending | torsion | ovalling |")
     w("|---|---|---|---|---|")
