@@ -4,11 +4,12 @@
 Reads tools/bench/data/tube/*.txt: the outputs of tube_study (MITC4, MITC9)
 and ccx_tube.py (CalculiX S8R), one mesh per file, each with 20 "mode" lines
 and a SUMMARY line; harmonic3d.out (the 3-D reference); mitc4_*.out (finer
-MITC4 runs, used only for MITC4's limit against 3-D, not in the cost tables). Writes to stdout a markdown report (limits, observed
-orders per mode family, largest 20-frequency error per run, the cost to reach
-1e-3 / 1e-4 / 2e-5) and tools/bench/tube_convergence.png (error against DOFs
-and against CPU time) and, with the 3-D reference, tools/bench/tube_vs_3d.png
-(each limit against 3-D elasticity, mode by mode).
+MITC4 runs, used only for MITC4's limit against 3-D, not in the cost tables).
+Writes to stdout a markdown report (limits, observed orders per mode family,
+largest 20-frequency error per run, the cost to reach 1e-3 / 1e-4 / 2e-5),
+tools/bench/tube_convergence.png (error against DOFs and against CPU time)
+and, with the 3-D reference, tools/bench/tube_vs_3d.png (each limit against
+3-D elasticity, mode by mode).
 
     /usr/bin/python3 tools/bench/tube_convergence.py [DATA_DIR]
 

@@ -377,7 +377,7 @@ def verify(args):
     # torsion: exact in r (V = r phi(x) is in the quadratic space); x converges at order 2p
     for p, level, tol in ((2, 0, 1e-6),) + (() if quick else ((2, 1, 1e-7),)):
         m = tube_mesh(p, level)
-        f, v = frequencies(m, 0, 1, vectors=True)
+        f = frequencies(m, 0, 1)
         check(f"torsion n = 0, p = {p}, level {level}, {m.ndof} DOFs", f[0], f_t, tol)
     # Lame thick cylinder (plane strain), exercises e_rr, e_tt = U/r
     m = Mesh(np.linspace(R_IN, R_OUT, 3), np.array([0.0, 0.01]), 2)
@@ -387,10 +387,12 @@ def verify(args):
     # rigid motions: n = 1 with free ends has exactly two (lateral translation, rotation about a transverse axis)
     m = tube_mesh(2, 0, h_max=0.4)
     f = frequencies(m, 1, 3, free_ends=True, shift=-1.0)
-    zero_ok = abs(f[0]) < 1e-3 and abs(f[1]) < 1e-3 and f[2] > 50
+    # then the free-free bending: 82.11 Hz from Sanders' shell (tube_thin_shell's check line, 4 digits)
+    zero_ok = abs(f[0]) < 1e-3 and abs(f[1]) < 1e-3 and abs(f[2] / 82.11 - 1) < 1e-3
     ok &= zero_ok
-    print(f"{'ok  ' if zero_ok else 'FAIL'} n = 1, free ends: lowest {f[0]:.2e} {f[1]:.2e} {f[2]:.4g} Hz "
-          "(two rigid motions expected, below 1e-3 Hz: 0.05-0.4 Hz without the extended-precision Rayleigh quotient; then the free-free bending, 82.1 Hz)")
+    print(f"{'ok  ' if zero_ok else 'FAIL'} n = 1, free ends: lowest {f[0]:.2e} {f[1]:.2e} {f[2]:.6g} Hz "
+          "(two rigid motions below 1e-3 Hz expected: 0.05-0.4 Hz without the extended-precision Rayleigh "
+          "quotient; then the free-free bending within 1e-3 of Sanders' 82.11 Hz)")
     # plane-strain ring (x-independent, W = 0), harmonics 2 and 3 against the Bessel frequency equation
     for n, guess in ((2, 91.8),) + (() if quick else ((3, 259.7),)):
         exact = ring_plane_strain_exact(n, guess)
