@@ -314,10 +314,10 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(HERE, "tube_convergence.png"), dpi=110)
     if h3:
-        plot_against_3d(plt, h3, ref9, refc, thin)
+        plot_against_3d(plt, h3, ref9, refc, thin, lim4)
 
 
-def plot_against_3d(plt, h3, ref9, refc, thin):
+def plot_against_3d(plt, h3, ref9, refc, thin, lim4):
     """tube_vs_3d.png: each distinct mode's limit against 3-D elasticity (one point per cos/sin pair)."""
     modes = [i for i in range(20) if i in h3 and (i == 0 or h3[i][0] != h3[i - 1][0])]
     labels = [f"{i + 1}" + ("" if i == 10 or i == 19 else f"-{i + 2}") for i in modes]
@@ -327,6 +327,8 @@ def plot_against_3d(plt, h3, ref9, refc, thin):
     ax.plot(x, [ref9[i] / h3[i][0] - 1 for i in modes], "o", label="MITC9 limit")
     if refc:
         ax.plot(x, [refc[i] / h3[i][0] - 1 for i in modes], "^", label="CalculiX S8R limit")
+    if lim4:
+        ax.plot(x, [lim4[i] / h3[i][0] - 1 for i in modes], "x", label="MITC4 limit (three finest meshes)")
     ov = [(k, i) for k, i in enumerate(modes) if OVALLING_NM.get(i) in thin]
     ax.plot([k for k, _ in ov], [thin[OVALLING_NM[i]][1] / h3[i][0] - 1 for _, i in ov], "s", mfc="none",
             label="Sanders shell, Reissner-Mindlin (converged 1-D)")
