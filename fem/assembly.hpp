@@ -34,6 +34,13 @@ using ElementVisitor = std::function<void(const int* nodes, int num_nodes, const
 /// (fem/slepc/petsc_assembly.hpp). Element errors as for assemble().
 void visit_elements(const Model& model, MassFormulation form, int first, int last, const ElementVisitor& visit);
 
+/// T^T A T for a constraint map T with few entries per row (fem/constraints:
+/// identity rows for free nodes, six for a rigid link's dependent), the
+/// reduction of K and M. Column by column with a dense accumulator: one pass
+/// over A, where Eigen's two sparse products convert and sort the matrices
+/// three times (4 s against 0.3 s for the 85k-DOF tube of tools/bench).
+SparseMatrix congruence(const SparseMatrix& T, const SparseMatrix& A);
+
 /// Mass matrix of the concentrated masses alone (used for augmentation).
 SparseMatrix assemble_point_masses(const Model& model, const std::vector<PointMass>& masses);
 

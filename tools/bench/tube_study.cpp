@@ -22,10 +22,13 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "fem/assembly.hpp"
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
+#include "fem/huge_pages.hpp"
 #include "fem/model.hpp"
 
 namespace {
@@ -98,6 +101,7 @@ Model tube(bool mitc9, int around, int along) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  reexec_with_huge_page_malloc(argv);
   std::string element = "mitc9";
   int around = 16, along = 0, modes = 20;
   for (int k = 1; k < argc; ++k) {
@@ -125,18 +129,37 @@ int main(int argc, char** argv) {
   if (along <= 0) along = static_cast<int>(std::lround(around * kLength / (2 * std::numbers::pi * kRadius)));
   std::printf("tube_study: element %s, %d around x %d along, %d modes\n", element.c_str(), around, along, modes);
   const auto t0 = std::chrono::steady_clock::now();
+  // CPU time per stage (the cores are shared: CPU, not wall, is comparable).
+  double c_prev = cpu_seconds();
+  std::vector<std::pair<const char*, double>> stages;
+  auto stage = [&](const char* name) {
+    const double c = cpu_seconds();
+    stages.emplace_back(name, c - c_prev);
+    c_prev = c;
+  };
   const Model m = tube(element == "mitc9", around, along);
-  const SystemMatrices sys = assemble(m);
+  stage("mesh");
+  SystemMatrices sys = assemble(m);
+  stage("assembly");
   const Reduction red = build_reduction(m, {NodeCondition::fixed(m.node_sets.at("clamp")[0], "clamp")});
-  const SparseMatrix K = red.T.transpose() * sys.K * red.T;
-  const SparseMatrix M = red.T.transpose() * sys.M * red.T;
+  const SparseMatrix K = congruence(red.T, sys.K);
+  const SparseMatrix M = congruence(red.T, sys.M);
+  sys = SystemMatrices{};  // the unreduced matrices are not needed by the eigen stage
+  stage("reduction");
   EigenRequest req;
   req.num_modes = modes;
   req.expected_rigid = 0;
   const EigenSolution sol = solve_eigen(K, M, req);
+  stage("eigen");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Eigen::VectorXd f = sol.frequency_hz();
   for (int k = 0; k < f.size(); ++k) std::printf("mode %2d  %.9g Hz  residual %.1e\n", k + 1, f(k), sol.residual(k));
+  std::printf("STAGES cpu s:");
+  for (const auto& [name, c] : stages) std::printf(" %s %.2f", name, c);
+  std::printf(" | eigen: factorisation %.2f (%d), lanczos %.2f (solves %d, wall %.2f), rest %.2f | nnz K %ld L %ld\n",
+              sol.cpu_seconds_factorization, sol.factorizations, sol.cpu_seconds_lanczos, sol.operator_applications,
+              sol.seconds_solves, stages.back().second - sol.cpu_seconds_factorization - sol.cpu_seconds_lanczos,
+              static_cast<long>(K.nonZeros()), sol.factor_nonzeros);
   std::printf("SUMMARY %s %d %d %d %.2f %.1f %.2f\n", element.c_str(), around, along, red.num_reduced, seconds,
               peak_mib(), cpu_seconds());
   return 0;
