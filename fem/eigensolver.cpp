@@ -52,7 +52,7 @@ class ShiftInvertOp {
     const auto t0 = Clock::now();
     const double c0 = cpu_now();
     // The lower triangle only: all the factorisation reads (half the memory of the full difference).
-    const SparseMatrix A = SparseMatrix(K_ - sigma * M_).triangularView<Eigen::Lower>();
+    const SparseMatrix A = (K_ - sigma * M_).triangularView<Eigen::Lower>();
     const int bad = factor_.factor(A);
     ++stats_.factorizations;
     stats_.seconds_factorization += seconds_since(t0);
