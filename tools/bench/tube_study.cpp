@@ -12,7 +12,11 @@
 // final summary line "SUMMARY element around along dofs seconds peak_MiB
 // cpu_seconds", the whole solve (mesh, assembly, reduction, eigen) timed in
 // one process (wall and CPU: the machine's cores are shared); peak memory is
-// the process's maximum resident set (ru_maxrss).
+// the process's maximum resident set (ru_maxrss). Before it a line "STAGES"
+// gives the CPU time of mesh, assembly, reduction (rigid rings, clamp) and
+// eigen stage, and the eigen stage's factorisation and Lanczos (solve count,
+// their wall time). The program re-executes itself once with glibc's malloc on
+// transparent huge pages (fem/huge_pages.hpp): the speed of a run, not its results.
 #include <sys/resource.h>
 
 #include <chrono>
