@@ -1,7 +1,9 @@
 #pragma once
 // The scatter of dense element matrices into global triplets (6 DOFs per
-// node), shared by the assemblies of K, M (assembly.cpp) and K_G
-// (geometric_stiffness.cpp), and the element-naming prefix of their messages.
+// node), used by the assembly of K_G (geometric_stiffness.cpp) and of point
+// masses (assembly.cpp; K and M go straight into 6 x 6 blocks there, and the
+// tests compare that with this route), and the element-naming prefix of their
+// messages.
 #include <Eigen/SparseCore>
 #include <string>
 #include <vector>
