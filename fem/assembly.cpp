@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "fem/beam_element.hpp"
+#include "fem/line_element.hpp"
 #include "core/errors.hpp"
 #include "fem/element_scatter.hpp"
 #include "fem/shell_element.hpp"
@@ -29,16 +29,14 @@ void visit_elements(const Model& model, MassFormulation form, int first, int las
     const BeamElement& e = model.beams[k];
     FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
     const ElementSet& set = model.sets[e.set];
-    if (set.kind != SetKind::Beam)
-      throw InputError(element_where(model, "beam", e.tag, e.set) + "its set is not a beam set");
     const Vec3& x1 = model.nodes[e.nodes[0]];
     const Vec3& x2 = model.nodes[e.nodes[1]];
     try {
-      const Eigen::MatrixXd Ke = beam_stiffness(x1, x2, set.material, set.beam);
-      const Eigen::MatrixXd Me = beam_mass(x1, x2, set.material, set.beam, form);
+      const Eigen::MatrixXd Ke = line_element_stiffness(x1, x2, set);
+      const Eigen::MatrixXd Me = line_element_mass(x1, x2, set, form);
       visit(e.nodes.data(), 2, &Ke, Me);
     } catch (const InputError& err) {
-      throw InputError(element_where(model, "beam", e.tag, e.set) + err.what());
+      throw InputError(element_where(model, line_element_kind(set), e.tag, e.set) + err.what());
     }
   }
 

@@ -104,7 +104,15 @@ Reduction build_reduction(const Model& model, const std::vector<NodeCondition>& 
                            cond_of[c.node]->name, "')"));
     cond_of[c.node] = &c;
   }
+  std::vector<Eigen::MatrixXd> unresisted(nn);  // 3 x k: axes no element resists
+  for (const auto& u : unresisted_rotations(model)) {
+    auto& U = unresisted[u.node];
+    U.conservativeResize(3, U.cols() + 1);
+    U.col(U.cols() - 1) = u.axis;
+  }
   std::vector<int> first_col(nn, -1);
+  std::vector<Eigen::MatrixXd> Br_cond(nn);  // the conditions' own, for the rigid-mode count
+  Reduction red;
   int ncols = 0;
   for (int n = 0; n < nn; ++n) {
     if (parent[n] >= 0) continue;
@@ -116,12 +124,23 @@ Reduction build_reduction(const Model& model, const std::vector<NodeCondition>& 
       Bt[n] = Eigen::Matrix3d::Identity();
       Br[n] = Eigen::Matrix3d::Identity();
     }
+    Br_cond[n] = Br[n];
+    if (unresisted[n].cols() > 0 && Br[n].cols() > 0) {
+      // Keep the free rotations B c normal to every unresisted axis: c in null(U^T B).
+      const Eigen::MatrixXd UB = unresisted[n].transpose() * Br[n];
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(UB, Eigen::ComputeFullV);
+      int rank = 0;
+      for (int k = 0; k < svd.singularValues().size(); ++k) rank += svd.singularValues()(k) > 1e-9;
+      if (rank > 0) {
+        Br[n] = Br[n] * svd.matrixV().rightCols(Br[n].cols() - rank);
+        for (int k = 0; k < unresisted[n].cols(); ++k) red.eliminated_rotations.push_back({n, unresisted[n].col(k)});
+      }
+    }
     first_col[n] = ncols;
     ncols += static_cast<int>(Bt[n].cols() + Br[n].cols());
   }
 
   // 3. T: rows of node n from its master's columns (identity map for masters).
-  Reduction red;
   red.num_reduced = ncols;
   red.reduced_to_full.assign(ncols, 0);
   std::vector<Eigen::Triplet<double, int>> trip;
@@ -171,7 +190,7 @@ Reduction build_reduction(const Model& model, const std::vector<NodeCondition>& 
   for (const auto& c : conditions) {
     const int n = c.node;
     const Eigen::Matrix3d Pt = Eigen::Matrix3d::Identity() - Bt[n] * Bt[n].transpose();
-    const Eigen::Matrix3d Pr = Eigen::Matrix3d::Identity() - Br[n] * Br[n].transpose();
+    const Eigen::Matrix3d Pr = Eigen::Matrix3d::Identity() - Br_cond[n] * Br_cond[n].transpose();
     Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
     G.block<3, 3>(0, 0) = Pt;
     G.block<3, 3>(0, 3) = -Pt * skew((model.nodes[n] - centre) / L);  // columns (v, w L)

@@ -9,6 +9,7 @@
 
 #include "fem/assembly.hpp"
 #include "fem/model.hpp"
+#include "fem/rod_element.hpp"
 
 namespace fmbd::fem {
 
@@ -28,9 +29,14 @@ struct Reduction {
   int num_reduced = 0;
   int expected_rigid_modes = 0;   ///< rigid-body motions the conditions leave free (0..6)
   std::vector<int> reduced_to_full;  ///< a representative full DOF per reduced DOF (labels)
+  /// Rotations eliminated because no element resists them (nodes only rods
+  /// connect; fem::unresisted_rotations), beyond those the conditions fix.
+  std::vector<UnresistedRotation> eliminated_rotations;
 };
 
-/// Builds T. Throws InputError for an empty rigid link, a link containing its own
+/// Builds T. Rotation axes no element resists (fem::unresisted_rotations) are
+/// eliminated at their nodes as if fixed, so that no factorisation meets a
+/// DOF without stiffness; they are listed in eliminated_rotations. Throws InputError for an empty rigid link, a link containing its own
 /// reference node, a node dependent in two links, a link cycle, or a condition
 /// on a dependent node.
 Reduction build_reduction(const Model& model, const std::vector<NodeCondition>& conditions);

@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "fem/element_scatter.hpp"
+#include "fem/line_element.hpp"
 #include "fem/shell_common.hpp"
 #include "fem/shell_element.hpp"
 
@@ -174,10 +175,10 @@ SparseMatrix assemble_geometric_stiffness(const Model& model, const Eigen::Vecto
     const Vec3& x2 = model.nodes[e.nodes[1]];
     try {
       const Eigen::Matrix<double, 12, 1> d = element_dofs(u, e.nodes.data(), 2);
-      const double N = beam_axial_force(x1, x2, set.material, set.beam, d);
-      scatter(t, beam_geometric_stiffness(x1, x2, set.material, set.beam, N), e.nodes.data(), 2);
+      const double N = line_element_axial_force(x1, x2, set, d);
+      scatter(t, line_element_geometric_stiffness(x1, x2, set, N), e.nodes.data(), 2);
     } catch (const InputError& err) {
-      throw InputError(element_where(model, "beam", e.tag, e.set) + err.what());
+      throw InputError(element_where(model, line_element_kind(set), e.tag, e.set) + err.what());
     }
   }
   std::vector<Vec3> xs;

@@ -24,6 +24,9 @@
 // moments are applied and vanish for the axial prestress that dominates the
 // inertial load cases of slender members), and the transverse shear force.
 //
+// Two-node rod (fem/rod_element.hpp): the same definition with its linear
+// translation field, N / L [I, -I; -I, I] on the translations.
+//
 // Flat shells (3- and 4-node, fem/shell_element.hpp): membrane stress
 // resultants [N_11, N_22, N_12] = t C [e_11, e_22, 2 e_12] (plane stress,
 // thickness t) from the element's own membrane strain of u (the QM6 field with

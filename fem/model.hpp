@@ -62,7 +62,15 @@ struct ShellSection {
   ShellFormulation formulation = ShellFormulation::Mitc4;
 };
 
-enum class SetKind { Beam, Shell };
+/// Rod section (NASTRAN PROD / CONROD): axial and torsional stiffness only
+/// (fem/rod_element.hpp). J may be 0 (no torsion); nsm is mass per length.
+struct RodSection {
+  double A = 0;    ///< area
+  double J = 0;    ///< torsion constant, also the polar inertia per rho (exact for round sections)
+  double nsm = 0;  ///< non-structural mass per length (translational only)
+};
+
+enum class SetKind { Beam, Shell, Rod };
 
 /// A named element set (a Physical group of the mesh) with its material and section.
 struct ElementSet {
@@ -71,6 +79,7 @@ struct ElementSet {
   Material material;
   BeamSection beam;    ///< used when kind == Beam
   ShellSection shell;  ///< used when kind == Shell
+  RodSection rod;      ///< used when kind == Rod
 };
 
 struct BeamElement {
@@ -117,6 +126,8 @@ struct Model {
   std::vector<Vec3> nodes;            ///< undeformed node positions
   std::vector<long> node_tags;        ///< node ids of the source mesh (same order)
   std::vector<ElementSet> sets;
+  /// Two-node line elements: beams, and rods when their set's kind is Rod
+  /// (fem/line_element.hpp dispatches on the kind).
   std::vector<BeamElement> beams;
   std::vector<ShellElement> shells;
   std::vector<PointMass> masses;

@@ -18,14 +18,14 @@ namespace fmbd::fem {
 namespace {
 
 const char* const kSupported =
-    "GRID, CORD2R, CORD2C, CBAR, CBEAM, PBAR, PBEAM, PBARL, PBEAML, CQUAD4, CTRIA3, PSHELL, MAT1, CONM2, RBE2, SPC, "
+    "GRID, CORD2R, CORD2C, CBAR, CBEAM, PBAR, PBEAM, PBARL, PBEAML, CROD, PROD, CONROD, CQUAD4, CTRIA3, PSHELL, MAT1, "
+    "CONM2, RBE2, SPC, "
     "SPC1, ASET, ASET1, SET1";
 
 // Why some common cards are refused (the rest get the general message).
 std::string refusal_reason(const std::string& name) {
-  if (name == "CROD" || name == "PROD" || name == "CONROD" || name == "CTUBE")
-    return "rods carry no bending stiffness and our beam element needs Iy, Iz > 0; model the member as a CBAR "
-           "or CBEAM";
+  if (name == "CTUBE" || name == "PTUBE")
+    return "tubes are not read; give the tube's A and J on a PROD (CROD), or a PBARL/PBEAML TUBE (CBAR/CBEAM)";
   if (name == "PARAM")
     return "parameters are not read (units and mass scaling are the spec's; PARAM,WTMASS would change every mass); "
            "remove it";
@@ -143,7 +143,7 @@ class NastranReader {
     read_constraints();
     read_sets();
     if (model_.beams.empty() && model_.shells.empty())
-      throw InputError(msg(path_, ": no elements (expected CBAR, CBEAM, CQUAD4 or CTRIA3 cards)"));
+      throw InputError(msg(path_, ": no elements (expected CBAR, CBEAM, CROD, CONROD, CQUAD4 or CTRIA3 cards)"));
     return std::move(model_);
   }
 
@@ -168,8 +168,8 @@ class NastranReader {
   }
 
   void sort_cards() {
-    static const std::set<std::string> elements{"CBAR", "CBEAM", "CQUAD4", "CTRIA3", "CONM2", "RBE2"};
-    static const std::set<std::string> props{"PBAR", "PBEAM", "PBARL", "PBEAML", "PSHELL"};
+    static const std::set<std::string> elements{"CBAR", "CBEAM", "CROD", "CONROD", "CQUAD4", "CTRIA3", "CONM2", "RBE2"};
+    static const std::set<std::string> props{"PBAR", "PBEAM", "PBARL", "PBEAML", "PROD", "PSHELL"};
     static const std::set<std::string> others{"SPC", "SPC1", "ASET", "ASET1", "SET1"};
     for (const BulkCard& c : bulk_.cards) {
       if (c.name == "GRID") unique(grids_, c, "GRID");
@@ -451,13 +451,71 @@ class NastranReader {
     return beam_props_[pid] = bp;
   }
 
+  // A, J, NSM from fields i, i+1, i+3 of a PROD (i = 2) or CONROD (i = 4);
+  // field i+2, C, the stress recovery coefficient, is not used (no stresses).
+  static RodSection rod_section(const Fields& f, size_t i) {
+    RodSection s;
+    s.A = f.positive(i, "A");
+    s.J = f.real_or(i + 1, "J", 0);
+    if (s.J < 0) f.fail(i + 1, "J", msg("expected a torsion constant >= 0 or blank, got ", f.text(i + 1)));
+    s.nsm = f.real_or(i + 3, "NSM", 0);
+    if (s.nsm < 0) f.fail(i + 3, "NSM", msg("expected a non-structural mass per length >= 0 or blank, got ",
+                                            f.text(i + 3)));
+    for (size_t k = i + 4; k < f.c.fields.size(); ++k)
+      if (!f.blank(k)) f.fail(k, "extra", "expected no fields after NSM");
+    return s;
+  }
+
+  int add_rod_set(const std::string& name, const Material& m, const RodSection& s) {
+    ElementSet es;
+    es.name = name;
+    es.kind = SetKind::Rod;
+    es.material = m;
+    es.rod = s;
+    model_.sets.push_back(es);
+    return static_cast<int>(model_.sets.size()) - 1;
+  }
+
+  // CROD (EID PID G1 G2) with PROD (PID MID A J C NSM), or CONROD (EID G1 G2
+  // MID A J C NSM): CONRODs of one material and section share a set.
+  void read_rod(const Fields& f, long eid, std::map<long, int>& prod_sets,
+                std::map<std::pair<long, std::array<double, 3>>, int>& conrod_sets) {
+    const bool conrod = f.c.name == "CONROD";
+    const size_t g = conrod ? 1 : 2;
+    const int a = node(f, g, "G1"), b = node(f, g + 1, "G2");
+    if (a == b) f.fail(g + 1, "G2", "G1 and G2 are the same grid");
+    int set = -1;
+    if (conrod) {
+      const Material& m = material(f, 3);
+      const RodSection s = rod_section(f, 4);
+      const auto key = std::make_pair(f.id(3, "MID"), std::array<double, 3>{s.A, s.J, s.nsm});
+      auto it = conrod_sets.find(key);
+      if (it == conrod_sets.end()) it = conrod_sets.emplace(key, add_rod_set(msg("CONROD ", eid), m, s)).first;
+      set = it->second;
+    } else {
+      for (size_t k = 4; k < f.c.fields.size(); ++k)
+        if (!f.blank(k)) f.fail(k, "extra", "expected no fields after G2");
+      const long pid = f.integer_or(1, "PID", eid);
+      auto it = prod_sets.find(pid);
+      if (it == prod_sets.end()) {
+        const Fields p{property(f, 1, pid, {"PROD"})};
+        it = prod_sets.emplace(pid, add_rod_set(msg("PID ", pid), material(p, 1), rod_section(p, 2))).first;
+      }
+      set = it->second;
+    }
+    model_.beams.push_back(BeamElement{set, {a, b}, eid});
+  }
+
   void read_elements() {
     std::map<std::pair<long, std::array<double, 3>>, int> beam_sets;  // (PID, unit v) -> set
     std::map<long, int> orientations;                                // PID -> sets made so far
-    std::map<long, int> shell_sets;
+    std::map<long, int> shell_sets, prod_sets;
+    std::map<std::pair<long, std::array<double, 3>>, int> conrod_sets;  // (MID, A J NSM) -> set
     for (const auto& [eid, c] : elements_) {
       const Fields f{*c};
-      if (c->name == "CBAR" || c->name == "CBEAM") {
+      if (c->name == "CROD" || c->name == "CONROD") {
+        read_rod(f, eid, prod_sets, conrod_sets);
+      } else if (c->name == "CBAR" || c->name == "CBEAM") {
         const bool cbeam = c->name == "CBEAM";
         const long pid = f.integer_or(1, "PID", eid);
         const BeamProperty& bp = beam_property(f, 1, pid, cbeam);

@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-#include "fem/beam_element.hpp"
+#include "fem/line_element.hpp"
 #include "fem/shell_element.hpp"
 
 namespace fmbd::fem {
@@ -30,7 +30,7 @@ double strain_energy(const Model& model, const Eigen::VectorXd& u) {
   for (const auto& e : model.beams) {
     const ElementSet& set = model.sets[e.set];
     const Eigen::VectorXd d = deformation(model, u, e.nodes.data(), 2);
-    two_u += d.dot(beam_stiffness(model.nodes[e.nodes[0]], model.nodes[e.nodes[1]], set.material, set.beam) * d);
+    two_u += d.dot(line_element_stiffness(model.nodes[e.nodes[0]], model.nodes[e.nodes[1]], set) * d);
   }
   const std::vector<std::array<Vec3, 9>> directors = shell_directors(model);
   std::vector<Vec3> xs;

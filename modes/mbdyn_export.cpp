@@ -72,6 +72,32 @@ void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeView
     os << "** RECORD GROUP 15, INVARIANT 4\n";
     matrix(d.h.transpose());
     end_group();
+    // Groups 16-18 (mbdyn_export.hpp): three rows, the columns of MBDyn's 3 x 3NM
+    // and 3 x NM^2 blocks in its order (mode j slow, mode k fast).
+    FMBD_CHECK(static_cast<int>(d.M.size()) == nm && static_cast<int>(d.Y.size()) == nm &&
+               static_cast<int>(d.P.size()) == nm, "modal data without first- and second-order integrals");
+    os << "** RECORD GROUP 16, INVARIANT 8\n";
+    for (int r = 0; r < 3; ++r) {
+      for (int j = 0; j < nm; ++j)
+        for (int c = 0; c < 3; ++c) os << (j + c ? " " : "") << d.M[j](c, r);  // Inv8_j = M_j^T
+      os << "\n";
+    }
+    end_group();
+    os << "** RECORD GROUP 17, INVARIANT 5\n";
+    for (int r = 0; r < 3; ++r) {
+      for (int j = 0; j < nm; ++j)
+        for (int k = 0; k < nm; ++k) os << (j + k ? " " : "") << d.Y[j][k](r);  // Inv5_jk = Y_jk
+      os << "\n";
+    }
+    end_group();
+    os << "** RECORD GROUP 18, INVARIANT 9\n";
+    for (int r = 0; r < 3; ++r) {
+      for (int j = 0; j < nm; ++j)
+        for (int k = 0; k < nm; ++k)
+          for (int c = 0; c < 3; ++c) os << (j + k + c ? " " : "") << -d.P[k][j](r, c);  // Inv9_jk = -P_kj
+      os << "\n";
+    }
+    end_group();
     os.close();
     if (!os) throw InputError(msg("MBDyn FEM file ", path, ": cannot write ", tmp, " (disk full?)"));
   });

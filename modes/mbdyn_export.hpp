@@ -20,12 +20,26 @@
 //   13 modal damping, /modes/modal_damping
 //   14 invariant 3, integral phi_i dm [3 rows, NM]: alpha (19), row a = e_a . alpha_i
 //   15 invariant 4, integral rho x phi_i dm [3, NM]: h (20) about q
+//   16 invariant 8 [3, 3 NM], block j = Inv8_j = -integral [rho]x [phi_j]x dm
+//      = M_j^T (14), by [a]x[b]x = b a^T - (a . b) U
+//   17 invariant 5 [3, NM^2], column j NM + k = Inv5_jk = integral phi_j x phi_k dm
+//      = Y_jk (21)
+//   18 invariant 9 [3, 3 NM^2], block j NM + k = Inv9_jk = integral [phi_j]x [phi_k]x dm
+//      = -P_kj (16)
+// (mode j slow, k fast; each group as three lines, one per row). With these,
+// MBDyn's J(q) = Inv7 + (Inv8_j + Inv8_j^T) q_j - Inv9_jk q_j q_k is our
+// I_q(eta) of Eq. 12 and Inv4 + Inv5_j q_j our h + Y eta: the definitions are
+// those of MBDyn's theory manual ("Invariants", I_5, I_8, I_9) and of the
+// invariants its reader builds from a lumped mass (group 11). Where the modal
+// file's /first, /second include rotary terms (attributes), groups 16-18 carry
+// them as well (MBDyn's own lumped-mass invariants are translational only).
+// Groups 14-18 are the extension written by the mboct-mbdyn package for
+// MBDyn's modal element (its mbdyn_pre_write_fem_data, "invariants" export);
+// MBDyn's released reader (struct/modal.cc, through the 2023 sources) reads
+// groups 1-13 only and refuses any other group as "unhandled".
 // Not written: group 11 (the lumped nodal masses MBDyn would build the
-// invariants from: ours come from the consistent mass matrix and are written
-// as groups 12, 14 and 15 instead) and the first- and second-order invariants
-// (groups 16-18, MBDyn's Inv8, Inv5 and Inv9, our M_i, Y_ik and P_ik): their
-// index order and signs are MBDyn's own and are not checked here against an
-// MBDyn run (MBDyn is not a dependency), so MBDyn takes them as absent.
+// invariants from: ours come from the modal file's integrals, written as 12
+// and 14-18 instead), and MBDyn's Inv10, Inv11 (rotary, no file group).
 #include <string>
 
 #include "modes/modal_file.hpp"

@@ -7,6 +7,7 @@
 #include "fem/beam_element.hpp"
 #include "core/errors.hpp"
 #include "fem/constraints.hpp"
+#include "fem/rod_element.hpp"
 #include "fem/shell_common.hpp"
 #include "fem/shell_element.hpp"
 #include "core/so3.hpp"
@@ -106,6 +107,35 @@ Vec3 centre_offset(const fem::Mat6& M) {
   return Vec3(C(2, 1), C(0, 2), C(1, 0));
 }
 
+// A rod's points (fem/rod_element.hpp): mass rho A + nsm per length on the
+// linear translation field; polar inertia rho J e e^T on the axial rotation
+// e e^T theta, the fields of fem::rod_mass. (The rotary integrands of M_i,
+// Y_ik, P_ik vanish for a rotation along the inertia's only axis; the
+// rotation block of the inertia tensor remains.)
+void rod_mass_points(const fem::Model& model, const fem::BeamElement& e, const Eigen::MatrixXd& Phi, const Vec3& xq,
+                     fem::MassFormulation form, const double (&gx)[4], const double (&gw)[4], MassPoints& pts,
+                     RotaryPoints& rot) {
+  const auto& set = model.sets[e.set];
+  const Vec3& x1 = model.nodes[e.nodes[0]];
+  const Vec3& x2 = model.nodes[e.nodes[1]];
+  const double L = (x2 - x1).norm();
+  const Vec3 ex = fem::rod_axis(x1, x2);
+  const double mass = fem::rod_mass_per_length(set.material, set.rod) * L;
+  const Mat3 J_len = set.material.rho * set.rod.J * ex * ex.transpose();
+  const Eigen::MatrixXd d = element_dofs(Phi, e.nodes.data(), 2);
+  if (form == fem::MassFormulation::Lumped) {
+    for (int n = 0; n < 2; ++n) {
+      pts.add(model.nodes[e.nodes[n]] - xq, 0.5 * mass, Phi.middleRows(6 * e.nodes[n], 3));
+      rot.add(0.5 * L * J_len, fem::rod_rotation_shape(x1, x2, n) * d);
+    }
+    return;
+  }
+  for (int g = 0; g < 4; ++g) {
+    pts.add(x1 + gx[g] * (x2 - x1) - xq, mass * gw[g], fem::rod_translation_shape(gx[g]) * d);
+    rot.add((L * gw[g]) * J_len, fem::rod_rotation_shape(x1, x2, gx[g]) * d);
+  }
+}
+
 void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen::MatrixXd& Phi, const Vec3& xq,
                  MassPoints& pts, RotaryPoints& rot) {
   // 4-point Gauss-Legendre on [0, 1]: exact for the degree-7 integrands
@@ -118,6 +148,10 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
     const Vec3& x1 = model.nodes[e.nodes[0]];
     const Vec3& x2 = model.nodes[e.nodes[1]];
     const double L = (x2 - x1).norm();
+    if (set.kind == fem::SetKind::Rod) {
+      rod_mass_points(model, e, Phi, xq, form, gx, gw, pts, rot);
+      continue;
+    }
     const double mass = set.material.rho * set.beam.A * L;
     // Section inertia per length, element axes -> model axes.
     const Mat3 Re = fem::beam_axes(x1, x2, set.beam.orientation);

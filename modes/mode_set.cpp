@@ -222,6 +222,21 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   }
   const fem::Reduction red_eig = cb_dofs.empty() ? red : fem::build_reduction(model, conds_eig);
   rep.expected_rigid = red_eig.expected_rigid_modes;
+  if (!red.eliminated_rotations.empty()) {
+    // NASTRAN's AUTOSPC: rotations only rods reach, without stiffness or mass.
+    std::string list;
+    for (std::size_t k = 0; k < red.eliminated_rotations.size(); ++k) {
+      if (k == 8) {
+        list += msg(", ... (", red.eliminated_rotations.size() - k, " more)");
+        break;
+      }
+      const auto& u = red.eliminated_rotations[k];
+      list += msg(k ? ", " : "", "node id ", model.node_tags[u.node], " about (", u.axis.transpose(), ")");
+    }
+    rep.notes.push_back(msg("mode set '", set.name, "': ", red.eliminated_rotations.size(),
+                            " rotation DOFs that no element resists (nodes only rods connect) were eliminated: ",
+                            list));
+  }
   rep.num_dofs = model.num_dofs();
   rep.num_reduced = red.num_reduced;
 

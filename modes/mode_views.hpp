@@ -13,10 +13,11 @@
 //     PointData/"mode <i> (<f> Hz) displacement" [NN,3] and
 //       ".. rotation" [NN,3] (small rotation vector), i = 1..NM
 //     CellData/section_radius [NC]: beams sqrt((Iy + Iz) / A), the polar
-//       radius of gyration (a thin tube's radius), 0 for other cells
+//       radius of gyration (a thin tube's radius); rods sqrt(A / pi), the
+//       radius of a round rod of their area; 0 for other cells
 //     CellData/thickness [NC]: shells, 0 for other cells
 //     CellData/kind [NC]: 0 beam, 1 shell, 2 rigid link (reference to a
-//       dependent node), 3 point mass
+//       dependent node), 3 point mass, 4 rod
 //     FieldData/frequency_hz [NM]
 //   /fmbd  attributes format "fmbd-mode-views", version 1, body, mode_set,
 //     units, source_sha256 (the modal file's), displacement_fields and
@@ -39,7 +40,7 @@ namespace fmbd::modes {
 
 /// VTK cell type numbers used by the views.
 enum class ViewCell : unsigned char { Vertex = 1, Line = 3, Triangle = 5, Quad = 9, Quad9 = 28 };
-enum class ViewCellKind : int { Beam = 0, Shell = 1, RigidLink = 2, PointMass = 3 };
+enum class ViewCellKind : int { Beam = 0, Shell = 1, RigidLink = 2, PointMass = 3, Rod = 4 };
 
 struct ViewMesh {
   MatrixXd nodes;               ///< [NN,3] undeformed, model axes

@@ -1,6 +1,7 @@
 #include "modes/mode_views_from_model.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "core/errors.hpp"
 
@@ -35,6 +36,11 @@ ModeViews make_mode_views(const fem::Model& model, const MatrixXd& Phi, const Mo
   m.origin = model.nodes[model.node_index(data.inboard().node)];
   m.offsets.push_back(0);
   for (const auto& b : model.beams) {
+    if (model.sets[b.set].kind == fem::SetKind::Rod) {  // the radius of a round rod of the same area
+      add_cell(m, ViewCell::Line, {b.nodes[0], b.nodes[1]}, ViewCellKind::Rod,
+               std::sqrt(model.sets[b.set].rod.A / std::numbers::pi), 0.0);
+      continue;
+    }
     const fem::BeamSection& s = model.sets[b.set].beam;
     const double radius = s.A > 0 ? std::sqrt((s.Iy + s.Iz) / s.A) : 0.0;
     add_cell(m, ViewCell::Line, {b.nodes[0], b.nodes[1]}, ViewCellKind::Beam, radius, 0.0);

@@ -12,6 +12,12 @@ writers' earlier output:
   - the MBDyn .fem file, re-read by the small parser below: modal mass,
     stiffness and damping, mass, centre of mass, inertia (parallel-axis
     theorem back to q), invariants 3 and 4 (alpha, h), shapes at interfaces;
+    invariants 8, 5 and 9 (groups 16-18) of a lumped-mass beam recomputed
+    here as node sums over the file's own nodes (groups 5-7) and shapes (8)
+    with the lumped masses and section inertias of the spec's numbers, by
+    MBDyn's definitions and the rotary terms of modes/modal_integrals.hpp,
+    and against the modal file's M_i, Y_ik, P_ik by the identities of
+    modes/mbdyn_export.hpp;
   - with ParaView's Python (Debian python3-paraview, which replaces
     python3-vtk9 when installed; skipped when absent):
     File > Open of the .modes.hdf (VTKHDF reader, "HDFReader") and of the
@@ -173,6 +179,10 @@ def read_fem(path):
            "xyz": np.column_stack([num(5), num(6), num(7)]), "shapes": num(8).reshape(nm, nn, 6),
            "M": num(9).reshape(nm, nm), "K": num(10).reshape(nm, nm), "D": num(13).reshape(nm, nm),
            "inv3": num(14).reshape(3, nm), "inv4": num(15).reshape(3, nm)}
+    if 16 in groups:  # three rows; columns: mode j slow, then mode k, then the 3x3's column
+        fem["inv8"] = num(16).reshape(3, nm, 3).transpose(1, 0, 2)          # [j] 3x3
+        fem["inv5"] = num(17).reshape(3, nm, nm).transpose(1, 2, 0)         # [j, k] 3
+        fem["inv9"] = num(18).reshape(3, nm, nm, 3).transpose(1, 2, 0, 3)   # [j, k] 3x3
     rigid = num(12)
     fem["mass"], fem["x_cm"], fem["J_cm"] = rigid[0], rigid[1:4], rigid[4:13].reshape(3, 3)
     assert len(num(3)) == nm and not num(3).any() and not num(4).any()
@@ -201,6 +211,79 @@ def test_mbdyn_fem_file_matches_the_modal_file(out, mode_set):
         assert close(fem["xyz"][n], itf["position"], TOL_TEXT, scale=1.0), name
         assert close(fem["shapes"][:, n, :3], itf["phi"], TOL_TEXT, scale=np.abs(itf["phi"]).max() + 1e-300), name
         assert close(fem["shapes"][:, n, 3:], itf["phi_rot"], TOL_TEXT, scale=np.abs(itf["phi_rot"]).max() + 1e-300)
+
+
+# The tiny beam with a lumped mass: its integrals are node sums a test can redo.
+LUMPED_SPEC = """
+body: beam
+units: SI
+mesh: %s
+mass_matrix: lumped
+materials:
+  unit: {E: 1.0e6, nu: 0.3, density: 1.0}
+sets:
+  beam:
+    material: unit
+    beam: {A: 1.0, Iy: 4.0e-6, Iz: 1.0e-6, J: 5.0e-6, orientation: [0, 1, 0]}
+interfaces:
+  - {name: root, node: root, role: inboard, joint: {type: revolute, axis: [0, 0, 1]}}
+  - {name: tip, node: tip, role: outboard}
+mode_sets:
+  - {name: pinned, boundary: {root: {pinned: [[0, 0, 1]]}}, modes: 6}
+""" % os.path.join(SOURCE, "tests/tools/data/beam.geo")
+
+
+def skew(a):
+    return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+
+
+def test_mbdyn_invariants_8_5_9_are_the_node_sums_of_a_lumped_mass(tmp_path):
+    (tmp_path / "lumped.yaml").write_text(LUMPED_SPEC)
+    subprocess.run([GENMODES, str(tmp_path / "lumped.yaml"), "-o", str(tmp_path), "--export", "mbdyn", "-q"],
+                   check=True, stdout=subprocess.DEVNULL)
+    fem = read_fem(str(tmp_path / "beam.pinned.fem"))
+    nm, x = fem["nm"], fem["xyz"]
+    # Lumped mass of the spec's beam (rho A = 1, density 1): half of each element
+    # at its nodes, and half its section inertia rho L diag(Iy + Iz, Iy, Iz)
+    # (element axes = model axes: the beam lies along x with v along y).
+    order = np.argsort(x[:, 0])
+    m, J = np.zeros(len(x)), np.zeros((len(x), 3, 3))
+    for a, b in zip(order[:-1], order[1:]):
+        L = np.linalg.norm(x[b] - x[a])
+        for n in (a, b):
+            m[n] += 0.5 * L
+            J[n] += 0.5 * L * np.diag([5.0e-6, 4.0e-6, 1.0e-6])
+    assert abs(m.sum() - 1.0) < 1e-14
+    U, V = fem["shapes"][:, :, :3], fem["shapes"][:, :, 3:]  # [mode, node, 3]
+    inv8 = np.zeros((nm, 3, 3))
+    inv5 = np.zeros((nm, nm, 3))
+    inv9 = np.zeros((nm, nm, 3, 3))
+    for n in range(len(x)):
+        f, Jn = x[n], J[n]
+        for j in range(nm):
+            # MBDyn's Inv8_j = -sum m [f]x [U_j]x; rotary: the transpose of M_j's
+            # 1/2([th]J - J[th]) + 1/2 [J th]x (modes/modal_integrals.hpp)
+            th = V[j, n]
+            rot_M = 0.5 * (skew(th) @ Jn - Jn @ skew(th)) + 0.5 * skew(Jn @ th)
+            inv8[j] += -m[n] * skew(f) @ skew(U[j, n]) + rot_M.T
+            for k in range(nm):
+                tk = V[k, n]
+                # Inv5_jk = sum m U_j x U_k; rotary: Y_jk's th_j x (J th_k) - 1/2 J (th_j x th_k)
+                inv5[j, k] += m[n] * np.cross(U[j, n], U[k, n]) + np.cross(th, Jn @ tk) - 0.5 * Jn @ np.cross(th, tk)
+                # Inv9_jk = sum m [U_j]x [U_k]x; rotary: -P_kj's
+                # 1/2([th_k][th_j]J + J[th_j][th_k]) - [th_k]J[th_j]
+                rot_P_kj = 0.5 * (skew(tk) @ skew(th) @ Jn + Jn @ skew(th) @ skew(tk)) - skew(tk) @ Jn @ skew(th)
+                inv9[j, k] += m[n] * skew(U[j, n]) @ skew(U[k, n]) - rot_P_kj
+    for name, ours, want in (("inv8", fem["inv8"], inv8), ("inv5", fem["inv5"], inv5), ("inv9", fem["inv9"], inv9)):
+        assert np.abs(want).max() > 0, name
+        assert close(ours, want, 1e-11), (name, np.abs(ours - want).max(), np.abs(want).max())
+    # The same groups against the modal file's datasets by the identities of modes/mbdyn_export.hpp.
+    with h5py.File(tmp_path / "beam.pinned.h5", "r") as h:
+        M, Y, P = h["/first/M"][()], h["/first/Y"][()], h["/second/P"][()]
+        assert h["/first"].attrs["includes_rotary_terms"] == 1
+    assert close(fem["inv8"], M.transpose(0, 2, 1), TOL_TEXT)
+    assert close(fem["inv5"], Y, TOL_TEXT)
+    assert close(fem["inv9"], -P.transpose(1, 0, 2, 3), TOL_TEXT)
 
 
 @pytest.fixture(scope="module")
