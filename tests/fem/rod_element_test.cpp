@@ -185,7 +185,8 @@ TEST(Rod, ElementGeometricStiffnessIsTheStringsAndTheBeamsAxialTerm) {
   const Mat3 axial = N / L * e * e.transpose();
   EXPECT_LT((K.block<3, 3>(0, 0) - (string + axial)).norm(), 1e-13 * N / L);
   EXPECT_LT((K.block<3, 3>(0, 6) + (string + axial)).norm(), 1e-13 * N / L);
-  EXPECT_EQ(K.block<3, 3>(3, 3).norm() + K.block<3, 3>(0, 3).norm(), 0.0);  // no rotation terms
+  const double rotation_terms = K.block<3, 3>(3, 3).norm() + K.block<3, 3>(0, 3).norm();
+  EXPECT_EQ(rotation_terms, 0.0);
 }
 
 TEST(Rod, TautStringFrequenciesFromTheGeometricStiffness) {

@@ -4,7 +4,8 @@
 // inertia rho (I1 + I2) is the rod's rho J), through the same spec and mode
 // set. The one difference is known in closed form: the beam's section also
 // has inertia rho I about the axes normal to it, the rod's none, so I_q
-// differs by rho L J / 2 diag(0, 1, 1). The frequencies are also checked
+// differs by rho L J / 2 (U - e e^T), e the bar's axis. The bar is oblique,
+// its grids' CD system along it. The frequencies are also checked
 // against the closed form of the discrete fixed-free chains, axial and
 // torsional (tests/fem/rod_element_test.cpp).
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iomanip>
 #include <numbers>
 #include <sstream>
@@ -43,12 +45,21 @@ std::string num(double v) {
 
 enum class Deck { CrodProd, Conrod, ConstrainedCbar };
 
-// Free-field deck of the bar along x, GRID 1 at the root; SPC1 100 keeps the
-// tip-ward grids on the axis (rods: 23; beams: 2356, bending out).
+// The bar's axis, oblique so that element axes and the grids' CD system count,
+// and a normal to it: CORD2R 1 has x along the bar, z along the normal.
+const Eigen::Vector3d kAxis = Eigen::Vector3d(1, 2, 2) / 3.0, kNormal = Eigen::Vector3d(2, -2, 1) / 3.0;
+
+// Free-field deck of the bar, GRID 1 at the root, every GRID's CD the bar's
+// system; SPC1 100 keeps the tip-ward grids on the axis (rods: 23; beams:
+// 2356, bending out).
 void write_deck(const std::string& path, Deck deck) {
   std::ofstream out(path);
-  out << "BEGIN BULK\n";
-  for (int j = 0; j <= kElements; ++j) out << "GRID," << j + 1 << ",," << num(kLength * j / kElements) << ",0.,0.\n";
+  out << "BEGIN BULK\nCORD2R,1,0,0.,0.,0.," << num(kNormal.x()) << "," << num(kNormal.y()) << ","
+      << num(kNormal.z()) << ",\n," << num(kAxis.x()) << "," << num(kAxis.y()) << "," << num(kAxis.z()) << "\n";
+  for (int j = 0; j <= kElements; ++j) {
+    const Eigen::Vector3d x = kAxis * (kLength * j / kElements);
+    out << "GRID," << j + 1 << ",," << num(x.x()) << "," << num(x.y()) << "," << num(x.z()) << ",1\n";
+  }
   out << "MAT1,1," << num(kE) << ",," << num(kNu) << "," << num(kRho) << "\n";
   for (int j = 0; j < kElements; ++j) {
     if (deck == Deck::CrodProd) out << "CROD," << j + 1 << ",7," << j + 1 << "," << j + 2 << "\n";
@@ -84,7 +95,8 @@ double rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 Eigen::VectorXd signs(const ModalData& d) {
   const Interface& w = d.interface("W");
   Eigen::VectorXd s(d.num_modes());
-  for (int i = 0; i < d.num_modes(); ++i) s(i) = w.phi(i, 0) + w.phi_rot(i, 0) > 0 ? 1.0 : -1.0;
+  for (int i = 0; i < d.num_modes(); ++i)
+    s(i) = kAxis.dot(w.phi.row(i).transpose() + w.phi_rot.row(i).transpose()) > 0 ? 1.0 : -1.0;
   return s;
 }
 
@@ -116,15 +128,22 @@ void expect_same(const ModalData& a, const ModalData& b, const Eigen::Matrix3d& 
       diff_P = std::max(diff_P, (a.P[i][k] - S(i, k) * b.P[i][k]).cwiseAbs().maxCoeff());
     }
   }
+  std::cout << "frequencies " << rel(a.frequency_hz, b.frequency_hz) << ", I_q " << rel(a.I_q, b.I_q + I_q_difference)
+            << ", alpha " << rel(a.alpha, s.asDiagonal() * b.alpha) << ", h " << rel(a.h, s.asDiagonal() * b.h)
+            << ", M_i " << diff_M / scale_M << ", Y_ik " << diff_Y << " (largest " << scale_Y << ")" << ", P_ik " << diff_P / scale_P << ", "
+            << a.geometric_stiffness.size() << " K_G cases\n";
   EXPECT_LE(diff_M, kTolerance * scale_M);
-  EXPECT_LE(diff_Y, kTolerance * scale_Y);
+  EXPECT_LE(diff_Y, kTolerance * std::max(scale_Y, scale_M));  // Y vanishes: every mode moves along the bar
   EXPECT_LE(diff_P, kTolerance * scale_P);
+  // K_G cases: some vanish to round-off (an angular acceleration about the bar
+  // stresses it not), so the scale is the largest over all cases.
   ASSERT_EQ(a.geometric_stiffness.size(), b.geometric_stiffness.size());
+  double scale_G = 0;
+  for (const auto& c : a.geometric_stiffness) scale_G = std::max(scale_G, c.K.cwiseAbs().maxCoeff());
   for (size_t c = 0; c < a.geometric_stiffness.size(); ++c) {
     SCOPED_TRACE(a.geometric_stiffness[c].name);
-    const Eigen::MatrixXd& Ka = a.geometric_stiffness[c].K;
     const Eigen::MatrixXd Kb = S.cwiseProduct(b.geometric_stiffness[c].K);
-    EXPECT_LE((Ka - Kb).cwiseAbs().maxCoeff(), kTolerance * std::max(Ka.cwiseAbs().maxCoeff(), 1e-300));
+    EXPECT_LE((a.geometric_stiffness[c].K - Kb).cwiseAbs().maxCoeff(), kTolerance * scale_G);
   }
 }
 
@@ -165,7 +184,8 @@ TEST_F(RodDeck, CrodAndConrodGiveTheModalDataOfTheConstrainedCbarAndTheClosedFor
   }
   {
     SCOPED_TRACE("constrained CBAR against CROD + PROD");
-    const Eigen::Matrix3d extra = kRho * kLength * kJ / 2 * Eigen::Vector3d(0, 1, 1).asDiagonal();
+    const Eigen::Matrix3d extra =
+        kRho * kLength * kJ / 2 * (Eigen::Matrix3d::Identity() - kAxis * kAxis.transpose());
     expect_same(cbar.data, r, extra);
   }
 }
