@@ -34,8 +34,10 @@
 //   ASET / ASET1 (C = 123456) -> node set "ASET" (the spec's interfaces must
 //     then be exactly these grids), SET1 -> node set "SET1 SID".
 // Element sets: one per property and orientation vector, named "PID 7" (or
-// "PID 7 v2", ... for further orientations). CROD/PROD are refused: rods have
-// no bending stiffness and our beam element needs Iy, Iz > 0.
+// "PID 7 v2", ... for further orientations).
+//   CROD + PROD (MID A J C NSM; J blank = 0, C not used) / CONROD (G1 G2 MID A
+//     J C NSM): rods (fem/rod_element.hpp), one set per PROD ("PID 7") and per
+//     CONROD material and section ("CONROD <first EID>").
 //
 // Abaqus / CalculiX (keywords and parameters case-insensitive; names are
 // upper-cased as Abaqus does): *HEADING, *NODE (NSET=), *ELEMENT (TYPE=B31,

@@ -79,7 +79,7 @@ struct ElementSet {
   Material material;
   BeamSection beam;    ///< used when kind == Beam
   ShellSection shell;  ///< used when kind == Shell
-  RodSection rod;      ///< used when kind == Rod
+  RodSection rod{};    ///< used when kind == Rod (initialised: aggregate initialisers may omit it)
 };
 
 struct BeamElement {
