@@ -36,16 +36,17 @@ Material aluminium() {
   return m;
 }
 
+// A model with one rod set (set 0) and no nodes yet.
+Model rod_model(const std::string& source, const RodSection& sec, const Material& mat) {
+  Model m;
+  m.source = source;
+  m.sets.push_back(ElementSet{"rods", SetKind::Rod, mat, {}, {}, sec});
+  return m;
+}
+
 // n rods from the origin along unit `dir`, length L; set 0.
 Model rod_line(int n, double L, const Vec3& dir, const RodSection& sec, const Material& mat) {
-  Model m;
-  m.source = "rod line";
-  ElementSet s;
-  s.name = "rods";
-  s.kind = SetKind::Rod;
-  s.material = mat;
-  s.rod = sec;
-  m.sets.push_back(s);
+  Model m = rod_model("rod line", sec, mat);
   for (int j = 0; j <= n; ++j) m.add_node(dir * (L * j / n));
   for (int j = 0; j < n; ++j) m.beams.push_back(BeamElement{0, {j, j + 1}, j + 1});
   return m;
@@ -145,14 +146,7 @@ TEST(Rod, TwoBarTrussDeflectsAsItsClosedForm) {
   sec.A = 2e-4;
   sec.J = 1e-8;
   const Material mat = aluminium();
-  Model m;
-  m.source = "two-bar truss";
-  ElementSet s;
-  s.name = "bars";
-  s.kind = SetKind::Rod;
-  s.material = mat;
-  s.rod = sec;
-  m.sets.push_back(s);
+  Model m = rod_model("two-bar truss", sec, mat);
   m.add_node(Vec3(-a, 0, 0));
   m.add_node(Vec3(a, 0, 0));
   m.add_node(Vec3(0, -h, 0));
