@@ -107,7 +107,13 @@ TEST(Rod, FixedFreeAxialAndTorsionChainsMatchTheirClosedForms) {
       want.push_back(chain_omega2(n, k, c_torsion, L, form));
     }
     std::sort(want.begin(), want.end());
-    for (int i = 0; i < 2 * n; ++i) EXPECT_NEAR(got(i), want[i], kExactTol * want[i]) << "mode " << i;
+    double worst = 0;
+    for (int i = 0; i < 2 * n; ++i) {
+      EXPECT_NEAR(got(i), want[i], kExactTol * want[i]) << "mode " << i;
+      worst = std::max(worst, std::abs(got(i) / want[i] - 1));
+    }
+    std::cout << (form == MassFormulation::Consistent ? "consistent" : "lumped")
+              << " mass: largest relative omega^2 difference from the discrete closed form " << worst << "\n";
   }
 }
 
