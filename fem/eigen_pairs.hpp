@@ -44,6 +44,13 @@ inline double rigid_free_move(double sigma, double lam1) {
 void classify_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, const EigenRequest& req, RawPairs raw,
                          int guard, bool tiny, EigenSolution& sol);
 
+/// The same after the normalisation and residuals, for a backend that
+/// computes them itself (the distributed one, from its own matrix products):
+/// raw.X mass-normalised, residual_all per pair, `scale` max K_ii / M_ii (1 for
+/// tiny problems), n the reduced size.
+void classify_normalised_eigenpairs(int n, double scale, const EigenRequest& req, RawPairs raw,
+                                    const Eigen::VectorXd& residual_all, int guard, EigenSolution& sol);
+
 /// max K_ii / M_ii over DOFs with M_ii above 1e-12 max M_ii (1 when none).
 double diagonal_ratio_max(const SparseMatrix& K, const SparseMatrix& M);
 

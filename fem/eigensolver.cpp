@@ -281,10 +281,6 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
 void classify_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, const EigenRequest& req, RawPairs raw,
                          int guard, bool tiny, EigenSolution& sol) {
   const int n = static_cast<int>(K.rows());
-  const int rigid = std::max(0, req.expected_rigid);
-  const int extra = kExtraPairs;
-  const double lambda_cut = req.cutoff_hz > 0 ? std::pow(kTwoPi * req.cutoff_hz, 2) : 0.0;
-  const int cap = req.num_modes > 0 ? req.num_modes : n;
 
   // Mass-normalise (the Lanczos vectors are M-orthonormal; make it exact),
   // and the residual ||K x - lambda M x|| / ||K x|| of every pair, which the
@@ -298,6 +294,16 @@ void classify_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, const Eig
     residual_all(k) = (Kx - raw.lambda(k) * Mx).norm() / std::max(Kx.norm(), 1e-300);
     raw.X.col(k) /= std::sqrt(mk);
   }
+  classify_normalised_eigenpairs(n, tiny ? 1.0 : diagonal_ratio_max(K, M), req, std::move(raw), residual_all, guard,
+                                 sol);
+}
+
+void classify_normalised_eigenpairs(int n, double scale, const EigenRequest& req, RawPairs raw,
+                                    const Eigen::VectorXd& residual_all, int guard, EigenSolution& sol) {
+  const int rigid = std::max(0, req.expected_rigid);
+  const int extra = kExtraPairs;
+  const double lambda_cut = req.cutoff_hz > 0 ? std::pow(kTwoPi * req.cutoff_hz, 2) : 0.0;
+  const int cap = req.num_modes > 0 ? req.num_modes : n;
 
   // Rigid against elastic. A rigid mode's computed eigenvalue is not zero but
   // sits at the roundoff floor of the stored matrices, about eps * lambda_max
@@ -307,7 +313,7 @@ void classify_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, const Eig
   // the lowest pair that is not itself near zero against the pairs above it.
   const int found = static_cast<int>(raw.lambda.size());
   const double zero_lam = std::pow(req.rigid_tolerance, 2);
-  const double floor_lam = 100.0 * std::numeric_limits<double>::epsilon() * (tiny ? 1.0 : diagonal_ratio_max(K, M));
+  const double floor_lam = 100.0 * std::numeric_limits<double>::epsilon() * scale;
   const int window = std::min(found, rigid + extra + 1);
   double lam_ref = 0;
   for (int k = 0; k < found && lam_ref == 0; ++k) {

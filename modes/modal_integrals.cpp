@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 
+#include "fem/assembly.hpp"
 #include "fem/beam_element.hpp"
 #include "core/errors.hpp"
 #include "fem/constraints.hpp"
@@ -92,9 +93,9 @@ Eigen::Matrix<double, 3, 12> beam_rotation_shape(const Vec3& x1, const Vec3& x2,
   return R.transpose() * N * T;
 }
 
-Eigen::MatrixXd element_dofs(const Eigen::MatrixXd& Phi, const int* nodes, int n) {
+Eigen::MatrixXd element_dofs(const ModeRows& Phi, const int* nodes, int n) {
   Eigen::MatrixXd d(6 * n, Phi.cols());
-  for (int a = 0; a < n; ++a) d.middleRows(6 * a, 6) = Phi.middleRows(6 * nodes[a], 6);
+  for (int a = 0; a < n; ++a) d.middleRows(6 * a, 6) = Phi.at(nodes[a], 0, 6);
   return d;
 }
 
@@ -106,14 +107,20 @@ Vec3 centre_offset(const fem::Mat6& M) {
   return Vec3(C(2, 1), C(0, 2), C(1, 0));
 }
 
-void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen::MatrixXd& Phi, const Vec3& xq,
-                 MassPoints& pts, RotaryPoints& rot) {
+// The mass and rotary points of the element items [first, last) (beams,
+// shells, concentrated masses: fem::visit_elements' order).
+void mass_points(const fem::Model& model, fem::MassFormulation form, const ModeRows& Phi, const Vec3& xq, int first,
+                 int last, MassPoints& pts, RotaryPoints& rot) {
   // 4-point Gauss-Legendre on [0, 1]: exact for the degree-7 integrands
   // (position x cubic x cubic) of a two-node beam, and for the degree-4
   // rotary ones (quadratic x quadratic rotations).
   static const double gx[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263};
   static const double gw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269};
-  for (const auto& e : model.beams) {
+  const int nb = static_cast<int>(model.beams.size()), ns = static_cast<int>(model.shells.size());
+  auto in_range = [&](int item) { return item >= first && item < last; };
+  for (int b = 0; b < nb; ++b) {
+    if (!in_range(b)) continue;
+    const auto& e = model.beams[b];
     const auto& set = model.sets[e.set];
     const Vec3& x1 = model.nodes[e.nodes[0]];
     const Vec3& x2 = model.nodes[e.nodes[1]];
@@ -126,8 +133,8 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
     const Eigen::MatrixXd d = element_dofs(Phi, e.nodes.data(), 2);
     if (form == fem::MassFormulation::Lumped) {
       for (int n = 0; n < 2; ++n) {
-        pts.add(model.nodes[e.nodes[n]] - xq, 0.5 * mass, Phi.middleRows(6 * e.nodes[n], 3));
-        rot.add(0.5 * L * J_len, Phi.middleRows(6 * e.nodes[n] + 3, 3));
+        pts.add(model.nodes[e.nodes[n]] - xq, 0.5 * mass, Phi.at(e.nodes[n], 0, 3));
+        rot.add(0.5 * L * J_len, Phi.at(e.nodes[n], 3, 3));
       }
       continue;
     }
@@ -138,7 +145,9 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
     }
   }
   std::vector<Vec3> xs;
-  for (const auto& e : model.shells) {
+  for (int sh = 0; sh < ns; ++sh) {
+    if (!in_range(nb + sh)) continue;
+    const auto& e = model.shells[sh];
     const auto& set = model.sets[e.set];
     xs.clear();
     for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
@@ -163,8 +172,8 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
       for (int a = 0; a < e.num_nodes; ++a) {
         const Mat3 J_node = m(a) * set.shell.thickness * set.shell.thickness / 12.0 *
                             (Mat3::Identity() - normals[a] * normals[a].transpose());
-        pts.add(xs[a] - xq, m(a), Phi.middleRows(6 * e.nodes[a], 3));
-        rot.add(J_node, Phi.middleRows(6 * e.nodes[a] + 3, 3));
+        pts.add(xs[a] - xq, m(a), Phi.at(e.nodes[a], 0, 3));
+        rot.add(J_node, Phi.at(e.nodes[a], 3, 3));
       }
       continue;
     }
@@ -177,19 +186,21 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const Eigen
       Field th = Field::Zero(3, Phi.cols());
       for (int a = 0; a < e.num_nodes; ++a) {
         X.block<3, 1>(6 * a, 0) = xs[a];
-        th += N(0, 6 * a) * Phi.middleRows(6 * e.nodes[a] + 3, 3);
+        th += N(0, 6 * a) * Phi.at(e.nodes[a], 3, 3);
       }
       const Vec3 x = N * X;
       pts.add(x - xq, rho_t * q.weights[g], N * d);
       rot.add(q.weights[g] * J_area(g), std::move(th));
     }
   }
-  for (const auto& pm : model.masses) {
+  for (size_t k = 0; k < model.masses.size(); ++k) {
+    if (!in_range(nb + ns + static_cast<int>(k))) continue;
+    const auto& pm = model.masses[k];
     const Vec3 c = centre_offset(pm.M);
     const double m = pm.M(0, 0);
     // Translation of the centre: u + theta x c (a point of the linear field).
-    Field u = Phi.middleRows(6 * pm.node, 3);
-    const Field th = Phi.middleRows(6 * pm.node + 3, 3);
+    Field u = Phi.at(pm.node, 0, 3);
+    const Field th = Phi.at(pm.node, 3, 3);
     for (int i = 0; i < Phi.cols(); ++i) u.col(i) += Vec3(th.col(i)).cross(c);
     pts.add(model.nodes[pm.node] + c - xq, m, u);
     // Inertia about the centre: the rotation block is I_c - m [c]x[c]x.
@@ -246,35 +257,17 @@ void add_rotary_terms(const RotaryPoints& rot, int nm, ModalData& out) {
 
 }  // namespace
 
-void compute_modal_integrals(const fem::Model& model, const fem::SparseMatrix& K, const fem::SparseMatrix& M,
-                             fem::MassFormulation form, const Eigen::MatrixXd& Phi, int q_node, ModalData& out) {
-  FMBD_CHECK(Phi.rows() == model.num_dofs());
+namespace {
+
+// /first and /second (out.M, Y, P) of the items [first, last) by quadrature:
+// stack sqrt(w)-weighted fields so that every sum over points is one matrix
+// product.
+void quadrature_integrals(const fem::Model& model, fem::MassFormulation form, const ModeRows& Phi, const Vec3& xq,
+                          int first, int last, ModalData& out) {
   const int nm = static_cast<int>(Phi.cols());
-  const Vec3 xq = model.nodes[q_node];
-
-  // Zeroth order from M.
-  const Eigen::MatrixXd R = fem::rigid_body_modes(model, xq);
-  const Eigen::MatrixXd MR = M * R;
-  const Eigen::MatrixXd G = R.transpose() * MR;  // 6x6 rigid mass about q
-  out.mass = G(0, 0);
-  const Mat3 S = G.block<3, 3>(0, 3);            // S = -[m r_qc]x
-  const Vec3 s(S(1, 2), -S(0, 2), -S(1, 0));     // first moment m r_qc
-  out.r_qc = s / out.mass;
-  out.I_q = 0.5 * (G.block<3, 3>(3, 3) + G.block<3, 3>(3, 3).transpose());
-  const Eigen::MatrixXd PhiMR = Phi.transpose() * MR;  // NM x 6
-  out.alpha = PhiMR.leftCols(3);
-  out.h = PhiMR.rightCols(3);
-  const Eigen::MatrixXd MPhi = M * Phi;
-  out.modal_mass = Phi.transpose() * MPhi;
-  out.modal_mass = 0.5 * (out.modal_mass + out.modal_mass.transpose()).eval();
-  out.modal_stiffness = Phi.transpose() * (K * Phi);
-  out.modal_stiffness = 0.5 * (out.modal_stiffness + out.modal_stiffness.transpose()).eval();
-
-  // First and second order by quadrature: stack sqrt(w)-weighted fields so
-  // that every sum over points is one matrix product.
   MassPoints pts;
   RotaryPoints rot;
-  mass_points(model, form, Phi, xq, pts, rot);
+  mass_points(model, form, Phi, xq, first, last, pts, rot);
   const int np = static_cast<int>(pts.w.size());
   std::array<Eigen::MatrixXd, 3> W;   // np x NM, component a of every mode
   std::array<Eigen::VectorXd, 3> Rw;  // np, component a of rho
@@ -311,6 +304,132 @@ void compute_modal_integrals(const fem::Model& model, const fem::SparseMatrix& K
     }
   }
   add_rotary_terms(rot, nm, out);
+}
+
+// Rigid modes about xq of an item's nodes (fem::rigid_body_modes' rows).
+Eigen::MatrixXd element_rigid_modes(const fem::Model& model, const int* nodes, int n, const Vec3& xq) {
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(6 * n, 6);
+  for (int a = 0; a < n; ++a) {
+    R.block<3, 3>(6 * a, 0) = Mat3::Identity();
+    R.block<3, 3>(6 * a, 3) = -skew(model.nodes[nodes[a]] - xq);
+    R.block<3, 3>(6 * a + 3, 3) = Mat3::Identity();
+  }
+  return R;
+}
+
+}  // namespace
+
+void compute_modal_integrals(const fem::Model& model, const fem::SparseMatrix& K, const fem::SparseMatrix& M,
+                             fem::MassFormulation form, const Eigen::MatrixXd& Phi, int q_node, ModalData& out) {
+  FMBD_CHECK(Phi.rows() == model.num_dofs());
+  const Vec3 xq = model.nodes[q_node];
+
+  // Zeroth order from M.
+  const Eigen::MatrixXd R = fem::rigid_body_modes(model, xq);
+  const Eigen::MatrixXd MR = M * R;
+  const Eigen::MatrixXd G = R.transpose() * MR;  // 6x6 rigid mass about q
+  out.mass = G(0, 0);
+  const Mat3 S = G.block<3, 3>(0, 3);            // S = -[m r_qc]x
+  const Vec3 s(S(1, 2), -S(0, 2), -S(1, 0));     // first moment m r_qc
+  out.r_qc = s / out.mass;
+  out.I_q = 0.5 * (G.block<3, 3>(3, 3) + G.block<3, 3>(3, 3).transpose());
+  const Eigen::MatrixXd PhiMR = Phi.transpose() * MR;  // NM x 6
+  out.alpha = PhiMR.leftCols(3);
+  out.h = PhiMR.rightCols(3);
+  const Eigen::MatrixXd MPhi = M * Phi;
+  out.modal_mass = Phi.transpose() * MPhi;
+  out.modal_mass = 0.5 * (out.modal_mass + out.modal_mass.transpose()).eval();
+  out.modal_stiffness = Phi.transpose() * (K * Phi);
+  out.modal_stiffness = 0.5 * (out.modal_stiffness + out.modal_stiffness.transpose()).eval();
+
+  // First and second order by quadrature over every item.
+  quadrature_integrals(model, form, ModeRows{Phi}, xq, 0, fem::num_element_items(model), out);
+  out.first_includes_rotary = true;
+  out.second_includes_rotary = true;
+}
+
+ModalIntegralSums element_modal_integral_sums(const fem::Model& model, fem::MassFormulation form, const ModeRows& Phi,
+                                              int q_node, int first, int last) {
+  const int nm = static_cast<int>(Phi.cols());
+  const Vec3 xq = model.nodes[q_node];
+  ModalIntegralSums s;
+  s.G.setZero();
+  s.PhiMR = Eigen::MatrixXd::Zero(nm, 6);
+  s.modal_mass = Eigen::MatrixXd::Zero(nm, nm);
+  s.modal_stiffness = Eigen::MatrixXd::Zero(nm, nm);
+  // Zeroth order: M and K element by element, sum_e X_e^T M_e Y_e.
+  fem::visit_elements(model, form, first, last,
+                      [&](const int* nodes, int n, const Eigen::MatrixXd* Ke, const Eigen::MatrixXd& Me) {
+                        const Eigen::MatrixXd Re = element_rigid_modes(model, nodes, n, xq);
+                        const Eigen::MatrixXd Pe = element_dofs(Phi, nodes, n);
+                        const Eigen::MatrixXd MeRe = Me * Re;
+                        s.G += Re.transpose() * MeRe;
+                        s.PhiMR += Pe.transpose() * MeRe;
+                        s.modal_mass += Pe.transpose() * (Me * Pe);
+                        if (Ke) s.modal_stiffness += Pe.transpose() * (*Ke * Pe);
+                      });
+  quadrature_integrals(model, form, Phi, xq, first, last, s.higher);
+  return s;
+}
+
+std::vector<double> ModalIntegralSums::pack() const {
+  const int nm = static_cast<int>(PhiMR.rows());
+  std::vector<double> v;
+  v.reserve(36 + 6 * nm + 2 * nm * nm + 9 * nm + 12 * nm * nm);
+  auto put = [&](const double* p, int count) { v.insert(v.end(), p, p + count); };
+  put(G.data(), 36);
+  put(PhiMR.data(), 6 * nm);
+  put(modal_mass.data(), nm * nm);
+  put(modal_stiffness.data(), nm * nm);
+  for (int i = 0; i < nm; ++i) put(higher.M[i].data(), 9);
+  for (int i = 0; i < nm; ++i)
+    for (int k = 0; k < nm; ++k) {
+      put(higher.Y[i][k].data(), 3);
+      put(higher.P[i][k].data(), 9);
+    }
+  return v;
+}
+
+ModalIntegralSums ModalIntegralSums::unpack(const std::vector<double>& v, int nm) {
+  FMBD_CHECK(v.size() == static_cast<size_t>(36 + 6 * nm + 2 * nm * nm + 9 * nm + 12 * nm * nm), "packed sums of ",
+             v.size(), " values for ", nm, " modes");
+  ModalIntegralSums s;
+  size_t at = 0;
+  auto get = [&](double* p, int count) {
+    std::copy(v.begin() + at, v.begin() + at + count, p);
+    at += count;
+  };
+  get(s.G.data(), 36);
+  s.PhiMR.resize(nm, 6);
+  get(s.PhiMR.data(), 6 * nm);
+  s.modal_mass.resize(nm, nm);
+  get(s.modal_mass.data(), nm * nm);
+  s.modal_stiffness.resize(nm, nm);
+  get(s.modal_stiffness.data(), nm * nm);
+  s.higher.M.assign(nm, Mat3::Zero());
+  s.higher.Y.assign(nm, std::vector<Vec3>(nm, Vec3::Zero()));
+  s.higher.P.assign(nm, std::vector<Mat3>(nm, Mat3::Zero()));
+  for (int i = 0; i < nm; ++i) get(s.higher.M[i].data(), 9);
+  for (int i = 0; i < nm; ++i)
+    for (int k = 0; k < nm; ++k) {
+      get(s.higher.Y[i][k].data(), 3);
+      get(s.higher.P[i][k].data(), 9);
+    }
+  return s;
+}
+
+void finish_modal_integrals(const ModalIntegralSums& s, ModalData& out) {
+  out.mass = s.G(0, 0);
+  const Mat3 S = s.G.block<3, 3>(0, 3);  // S = -[m r_qc]x
+  out.r_qc = Vec3(S(1, 2), -S(0, 2), -S(1, 0)) / out.mass;
+  out.I_q = 0.5 * (s.G.block<3, 3>(3, 3) + s.G.block<3, 3>(3, 3).transpose());
+  out.alpha = s.PhiMR.leftCols(3);
+  out.h = s.PhiMR.rightCols(3);
+  out.modal_mass = 0.5 * (s.modal_mass + s.modal_mass.transpose());
+  out.modal_stiffness = 0.5 * (s.modal_stiffness + s.modal_stiffness.transpose());
+  out.M = s.higher.M;
+  out.Y = s.higher.Y;
+  out.P = s.higher.P;
   out.first_includes_rotary = true;
   out.second_includes_rotary = true;
 }

@@ -63,6 +63,7 @@
 // (p = rho + u, u linear in eta) to O(eta^3), and H(eta) eta_dot its angular
 // momentum coupling to O(eta^2 eta_dot) (tests/modes/rotary_integrals_test.cpp).
 #include <Eigen/Core>
+#include <vector>
 
 #include "fem/assembly.hpp"
 #include "fem/model.hpp"
@@ -70,12 +71,47 @@
 
 namespace fmbd::modes {
 
+/// Rows of full-DOF modes by node: node n's six DOFs are rows
+/// 6 n..6 n+5 of Phi, or, with `node_row`, rows node_row[n].. (a rank's share
+/// of the modes: only the nodes of its elements).
+struct ModeRows {
+  const Eigen::MatrixXd& Phi;
+  const std::vector<int>* node_row = nullptr;
+  int cols() const { return static_cast<int>(Phi.cols()); }
+  auto at(int node, int offset, int count) const {
+    return Phi.middleRows((node_row ? (*node_row)[node] : 6 * node) + offset, count);
+  }
+};
+
 /// Fills /rigid, /modes (modal_mass, modal_stiffness), /zeroth, /first, /second
 /// of `out` from full-DOF modes Phi (num_dofs x NM). K and M are the body's
 /// own matrices (no augmentation). q_node is the inboard node index.
 /// /first and /second include the rotary terms (first/second_includes_rotary).
 void compute_modal_integrals(const fem::Model& model, const fem::SparseMatrix& K, const fem::SparseMatrix& M,
                              fem::MassFormulation form, const Eigen::MatrixXd& Phi, int q_node, ModalData& out);
+
+/// What compute_modal_integrals computes, as sums over element items that
+/// can be added across the ranks of a distributed run: the zeroth order from
+/// the element matrices (G = R^T M R, Phi^T M R, Phi^T M Phi, Phi^T K Phi,
+/// sum_e over fem::visit_elements' items, in place of the assembled K and M)
+/// and /first, /second by the same quadrature as compute_modal_integrals
+/// (higher.M, Y, P). Sums over a partition of the items, finished by
+/// finish_modal_integrals, equal compute_modal_integrals to round-off.
+struct ModalIntegralSums {
+  Eigen::Matrix<double, 6, 6> G;
+  Eigen::MatrixXd PhiMR, modal_mass, modal_stiffness;
+  ModalData higher;  ///< M, Y, P only
+  std::vector<double> pack() const;  ///< every value, for MPI_Reduce
+  static ModalIntegralSums unpack(const std::vector<double>& v, int nm);
+};
+
+/// The sums over items [first, last) (beams, shells, concentrated masses).
+/// Phi must hold the rows of every node of those items.
+ModalIntegralSums element_modal_integral_sums(const fem::Model& model, fem::MassFormulation form, const ModeRows& Phi,
+                                              int q_node, int first, int last);
+
+/// /rigid, /modes, /zeroth, /first, /second of `out` from the sums over every item.
+void finish_modal_integrals(const ModalIntegralSums& sums, ModalData& out);
 
 /// The interface record (phi, phi_rot, position from q) of node `node`.
 Interface interface_record(const fem::Model& model, const Eigen::MatrixXd& Phi, int node, int q_node,

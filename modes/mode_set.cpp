@@ -163,8 +163,14 @@ int interface_node(const fem::Model& model, const InterfaceSpec& i) {
 }
 
 ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model, const fem::SystemMatrices& KM,
-                               const ModeSetSpec& set_in, const std::function<void(const std::string&)>& progress,
+                               const ModeSetSpec& set, const std::function<void(const std::string&)>& progress,
                                const EigenBackend& backend) {
+  return compute_mode_set(spec, model, [&]() -> const fem::SystemMatrices& { return KM; }, set, progress, backend);
+}
+
+ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model,
+                               const std::function<const fem::SystemMatrices&()>& KM_of, const ModeSetSpec& set_in,
+                               const std::function<void(const std::string&)>& progress, const EigenBackend& backend) {
   std::vector<fem::NodeCondition> spc_conditions;
   const ModeSetSpec set = with_spc(spec, model, set_in, spc_conditions);
   ModeSetResult res;
@@ -243,15 +249,21 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
         d.attributes["augmentation_" + a.interface] = a.description;
       }
   }
-  const fem::SparseMatrix Maug = aug.empty() ? KM.M : fem::SparseMatrix(KM.M + fem::assemble_point_masses(model, aug));
-  const fem::SparseMatrix Kr = red_eig.T.transpose() * KM.K * red_eig.T;
-  const fem::SparseMatrix Mr = red_eig.T.transpose() * Maug * red_eig.T;
+  // The serial matrices, formed only where needed: the distributed backend
+  // assembles its own pencil and sums the integrals element by element.
+  std::optional<fem::SparseMatrix> Maug_store;
+  auto Maug = [&]() -> const fem::SparseMatrix& {
+    if (!Maug_store)
+      Maug_store = aug.empty() ? KM_of().M : fem::SparseMatrix(KM_of().M + fem::assemble_point_masses(model, aug));
+    return *Maug_store;
+  };
+  const int num_eig = red_eig.num_reduced;
 
   fem::EigenRequest req;
   // A count or cutoff must not split a degenerate multiplet (modes/mode_cut.hpp):
   // ask for a few modes more (a slightly higher cutoff) and trim to whole multiplets below.
   constexpr int kMultipletReserve = 4;
-  const int max_elastic = static_cast<int>(Kr.rows()) - red_eig.expected_rigid_modes;
+  const int max_elastic = num_eig - red_eig.expected_rigid_modes;
   req.num_modes =
       set.num_modes > 0 ? std::max(set.num_modes, std::min(set.num_modes + kMultipletReserve, max_elastic)) : 0;
   req.cutoff_hz = set.cutoff_hz > 0 ? set.cutoff_hz * (1 + 2 * kSameFrequencyTol) : 0.0;
@@ -261,13 +273,19 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   auto t0 = std::chrono::steady_clock::now();
   fem::EigenSolution sol;
   try {
-    sol = backend ? backend(red_eig.T, aug, Kr, Mr, req) : fem::solve_eigen(Kr, Mr, req);
+    if (backend) {
+      sol = backend.solve(red_eig.T, aug, req);
+    } else {
+      const fem::SparseMatrix Kr = red_eig.T.transpose() * KM_of().K * red_eig.T;
+      const fem::SparseMatrix Mr = red_eig.T.transpose() * Maug() * red_eig.T;
+      sol = fem::solve_eigen(Kr, Mr, req);
+      fem::refine_rigid_eigenvalues(model, red_eig, Mr, sol);
+    }
   } catch (const InputError& e) {
     throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': ", e.what()));
   } catch (const NumericalError& e) {
     throw NumericalError(msg(spec.path, ": mode set '", set.name, "': ", e.what()));
   }
-  fem::refine_rigid_eigenvalues(model, red_eig, Mr, sol);
   {
     // The binding one of count and cutoff, each extended to whole multiplets.
     const Eigen::VectorXd f = sol.frequency_hz();
@@ -298,7 +316,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
     int rigid = 0;
     if (!cb_dofs.empty()) {
       if (progress) progress(msg("craig-bampton: ", cb_dofs.size(), " constraint modes"));
-      statics = constraint_modes(model, KM.K, red, red_eig, cb_dofs, where);
+      statics = constraint_modes(model, KM_of().K, red, red_eig, cb_dofs, where);
       for (const auto& b : cb_dofs) static_labels.push_back("constraint mode " + b.label);
       rigid = red.expected_rigid_modes;  // spanned by the constraint modes (modes/craig_bampton.hpp)
     } else {
@@ -307,14 +325,15 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
         for (const auto& i : spec.interfaces)
           if (i.name == name) nodes.push_back(interface_node(model, i));
       if (progress) progress(msg("residual flexibility: ", 6 * nodes.size(), " attachment shapes"));
-      statics = residual_flexibility_shapes(model, KM.K, Maug, conds, red, q_node, interface_unit_loads(model, nodes),
+      statics = residual_flexibility_shapes(model, KM_of().K, Maug(), conds, red, q_node, interface_unit_loads(model, nodes),
                                             Phi, sol.omega2, where);
       for (const auto& name : set.residual_flexibility)
         for (int a = 0; a < 6; ++a) static_labels.push_back(msg("residual-flexibility shape ", name, " ", kDofNames[a]));
     }
     Eigen::MatrixXd B(Phi.rows(), n_normal + statics.cols());
     B << Phi, statics;
-    ritz = set.raw_basis ? raw_basis(KM.K, Maug, B, where) : orthogonalise_basis(KM.K, Maug, B, rigid, where);
+    ritz = set.raw_basis ? raw_basis(KM_of().K, Maug(), B, where)
+                         : orthogonalise_basis(KM_of().K, Maug(), B, rigid, where);
     // What the shapes are, for the modal file's description.
     std::string held;  // the set's own conditions, then the Craig-Bampton DOFs held
     for (const auto& r : d.boundary)
@@ -354,7 +373,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
     Phi = ritz->Phi;
     sol.omega2 = ritz->omega2;
     // Residual of each shape in the full model, ||K phi - omega^2 M_aug phi|| / ||K phi||: not 0 for static shapes.
-    const Eigen::MatrixXd KP = KM.K * Phi, MP = Maug * Phi;
+    const Eigen::MatrixXd KP = KM_of().K * Phi, MP = Maug() * Phi;
     rep.residual.resize(Phi.cols());
     for (int j = 0; j < Phi.cols(); ++j)
       rep.residual(j) = (KP.col(j) - sol.omega2(j) * MP.col(j)).norm() / std::max(KP.col(j).norm(), 1e-300);
@@ -371,7 +390,14 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   d.body = spec.body;
   d.mode_set = set.name;
   d.frequency_hz = rep.frequency_hz;
-  compute_modal_integrals(model, KM.K, KM.M, spec.mass, Phi, q_node, d);
+  // The distributed backend: element sums over every rank's own items of the
+  // modes T X (rank 0 adds them); Ritz bases (not T X) use the serial matrices.
+  const bool summed = backend && !ritz;
+  if (summed) {
+    finish_modal_integrals(ModalIntegralSums::unpack(backend.integrals(red_eig.T, sol.modes, q_node), nm), d);
+  } else {
+    compute_modal_integrals(model, KM_of().K, KM_of().M, spec.mass, Phi, q_node, d);
+  }
   for (const auto& i : spec.interfaces)
     d.interfaces.push_back(interface_record(model, Phi, interface_node(model, i), q_node, i.name, i.role));
   d.modal_damping = Eigen::MatrixXd::Zero(nm, nm);
@@ -400,7 +426,10 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
           loaded.push_back({i.name, interface_node(model, i)});
     GeometricStiffnessResult gs;
     try {
-      gs = compute_geometric_stiffness_cases(model, KM, red, Phi, q_node, loaded, sol.omega2(0), progress);
+      // TODO(issue 18): still the serial K and M and CHOLMOD on rank 0 for the
+      // distributed backend (a MUMPS factor of K_r and per-rank K_G projections
+      // are the next step); the README's slepc_bench section says so.
+      gs = compute_geometric_stiffness_cases(model, KM_of(), red, Phi, q_node, loaded, sol.omega2(0), progress);
     } catch (const NumericalError& e) {
       throw NumericalError(msg(spec.path, ": mode set '", set.name, "': ", e.what()));
     }
@@ -412,7 +441,16 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
 
   // Checks: joint coupling (Eqs. 27-28), completeness, conditioning.
   const Eigen::MatrixXd R = fem::rigid_body_modes(model, model.nodes[q_node]);
-  const Eigen::MatrixXd coupled = Phi.transpose() * (Maug * R);  // NM x 6, augmented metric
+  // NM x 6, augmented metric; from the integrals' Phi^T M R and the
+  // augmentation's point masses when they were summed (no serial M).
+  Eigen::MatrixXd coupled;
+  if (summed) {
+    coupled.resize(nm, 6);
+    coupled << d.alpha, d.h;
+    for (const auto& pm : aug) coupled += Phi.middleRows(6 * pm.node, 6).transpose() * (pm.M * R.middleRows(6 * pm.node, 6));
+  } else {
+    coupled = Phi.transpose() * (Maug() * R);
+  }
   const InterfaceSpec& qi = spec.inboard();
   std::vector<std::pair<std::string, Eigen::Matrix<double, 6, 1>>> dofs;
   auto add_dof = [&](const std::string& label, const Vec3& g, bool rot) {
@@ -427,7 +465,8 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
     for (int a = 0; a < 3; ++a) add_dof(msg("rotation about ", "xyz"[a]), Vec3::Unit(a), true);
   if (jt == "revolute") add_dof("rotation about " + axis_text(qi.joint.axes[0]), qi.joint.axes[0], true);
   Eigen::Matrix<double, 6, 6> G0 = Eigen::Matrix<double, 6, 6>::Zero();
-  G0 = R.transpose() * (KM.M * R);
+  G0 = summed ? Eigen::Matrix<double, 6, 6>(rigid_elastic_mass(d).topLeftCorner<6, 6>())
+               : Eigen::Matrix<double, 6, 6>(R.transpose() * (KM_of().M * R));
   for (const auto& [label, v] : dofs) {
     JointCheck c;
     c.dof = label;

@@ -63,18 +63,32 @@ struct ModeSetResult {
 /// Resolves an interface's node (a one-node Physical group or a node id).
 int interface_node(const fem::Model& model, const InterfaceSpec& i);
 
-/// The eigen solve of a set: the reduced pencil Kr = T^T K T, Mr = T^T (M +
-/// extra masses) T and the request, with T and the extra (augmentation) masses
-/// for a backend that assembles the pencil itself (fem/slepc/slepc_eigensolver.hpp).
-/// Empty: fem::solve_eigen (CHOLMOD).
-using EigenBackend = std::function<fem::EigenSolution(const fem::SparseMatrix& T,
-                                                      const std::vector<fem::PointMass>& extra_masses,
-                                                      const fem::SparseMatrix& Kr, const fem::SparseMatrix& Mr,
-                                                      const fem::EigenRequest& req)>;
+/// A backend that assembles the pencil itself (fem/slepc/slepc_eigensolver.hpp):
+/// `solve` gets the set's elimination map T, the extra (augmentation) masses
+/// and the request, and returns the solution (rigid eigenvalues refined);
+/// `integrals`, for the modes T X of the last solve (X: n_r x NM), the modal
+/// integrals' element sums over every item (ModalIntegralSums::pack, summed).
+/// With it, compute_mode_set forms no serial K or M (nor T^T K T, T^T M T)
+/// for plain sets; Craig-Bampton, residual-flexibility and geometric-stiffness
+/// sets still ask the SystemMatrices provider for them. Empty: fem::solve_eigen
+/// (CHOLMOD) on the serial matrices.
+struct EigenBackend {
+  std::function<fem::EigenSolution(const fem::SparseMatrix& T, const std::vector<fem::PointMass>& extra_masses,
+                                   const fem::EigenRequest& req)>
+      solve;
+  std::function<std::vector<double>(const fem::SparseMatrix& T, const Eigen::MatrixXd& X, int q_node)> integrals;
+  explicit operator bool() const { return static_cast<bool>(solve); }
+};
 
 /// Computes the set. K and M are the body's own assembled matrices.
 ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model, const fem::SystemMatrices& KM,
                                const ModeSetSpec& set, const std::function<void(const std::string&)>& progress = {},
                                const EigenBackend& backend = {});
+
+/// The same with the matrices assembled only when asked for (`KM` is called
+/// at most where the set needs them: always without a backend).
+ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model,
+                               const std::function<const fem::SystemMatrices&()>& KM, const ModeSetSpec& set,
+                               const std::function<void(const std::string&)>& progress, const EigenBackend& backend);
 
 }  // namespace fmbd::modes

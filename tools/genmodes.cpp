@@ -19,6 +19,7 @@
 #include "tools/cli_parse.hpp"
 #include "tools/lib/genmodes_run.hpp"
 #include "modes/component_model.hpp"
+#include "modes/modal_integrals.hpp"
 #include "modes/mode_set.hpp"
 #ifdef FMBD_HAVE_SLEPC
 #include "fem/slepc/eigen_jobs.hpp"
@@ -107,14 +108,23 @@ int main(int argc, char** argv) {
               if (!model) model = fmbd::modes::build_component_model(spec);
               return *model;
             },
-            spec.mass);
+            spec.mass, [&](const Eigen::MatrixXd& rows, const std::vector<int>& node_row, int q, int first, int last) {
+              return fmbd::modes::element_modal_integral_sums(*model, mass, {rows, &node_row}, q, first, last).pack();
+            });
         return 0;
       }
-      eigen_backend = [&](const fmbd::fem::SparseMatrix& T, const std::vector<fmbd::fem::PointMass>& extra,
-                          const fmbd::fem::SparseMatrix& Kr, const fmbd::fem::SparseMatrix& Mr,
-                          const fmbd::fem::EigenRequest& req) {
+      eigen_backend.solve = [&](const fmbd::fem::SparseMatrix& T, const std::vector<fmbd::fem::PointMass>& extra,
+                                const fmbd::fem::EigenRequest& req) {
         if (session->size() > 1) fmbd::fem::broadcast_eigen_job(T, extra, req);
-        return fmbd::fem::solve_eigen_slepc(*pipeline_model, mass, T, extra, req, &Kr, &Mr);
+        return fmbd::fem::solve_eigen_slepc(*pipeline_model, mass, T, extra, req);
+      };
+      eigen_backend.integrals = [&](const fmbd::fem::SparseMatrix& T, const Eigen::MatrixXd& X, int q) {
+        return fmbd::fem::broadcast_element_sums_job(
+            *pipeline_model, T, X, q,
+            [&](const Eigen::MatrixXd& rows, const std::vector<int>& node_row, int qn, int first, int last) {
+              return fmbd::modes::element_modal_integral_sums(*pipeline_model, mass, {rows, &node_row}, qn, first, last)
+                  .pack();
+            });
       };
       progress(fmbd::msg("eigen backend: SLEPc Krylov-Schur with MUMPS on ", session->size(), " MPI rank",
                          session->size() > 1 ? "s" : ""));

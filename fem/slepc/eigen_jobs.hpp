@@ -4,7 +4,11 @@
 // integrals, files); the other ranks only join the eigen solves. Before each
 // solve rank 0 broadcasts what the solve needs beyond the model, which every
 // rank builds from the same spec: the elimination map T, the extra masses
-// and the request. At the end it broadcasts that there are no more.
+// and the request. After a solve it may ask for element sums over the modes
+// it kept (the modal integrals: each rank sums its own element items and
+// rank 0 adds the parts, MPI_Reduce). At the end it broadcasts that there are
+// no more.
+#include <Eigen/Core>
 #include <functional>
 #include <vector>
 
@@ -15,11 +19,26 @@ namespace fmbd::fem {
 
 /// Rank 0: announces a solve, then calls solve_eigen_slepc itself. Collective.
 void broadcast_eigen_job(const SparseMatrix& T, const std::vector<PointMass>& extra_masses, const EigenRequest& req);
+/// A rank's share of element sums: the items [first, last) (fem::visit_elements'
+/// order), the rows of the modes over every node of those items (node n's six
+/// DOFs at rows node_row[n]..), `q_node` the set's inboard node. Returns the
+/// values to add across the ranks (the same count on every rank).
+using ElementSums = std::function<std::vector<double>(const Eigen::MatrixXd& rows, const std::vector<int>& node_row,
+                                                      int q_node, int first, int last)>;
+
+/// Rank 0, after a solve: the sums over every rank of `sums` for the modes
+/// T X (X: n_r x NM reduced coordinates, T the last solve's). Each rank gets
+/// only the rows of X its items touch (MPI_Gatherv of their indices,
+/// MPI_Scatterv of the rows). Collective; returns the total on rank 0.
+std::vector<double> broadcast_element_sums_job(const Model& model, const SparseMatrix& T, const Eigen::MatrixXd& X,
+                                               int q_node, const ElementSums& sums);
+
 /// Rank 0: no more solves. Collective.
 void broadcast_no_more_jobs();
 /// Ranks > 0: joins each solve rank 0 announces until it says no more.
 /// `model` is called at the first solve (so a run whose files are all up to
 /// date reads no mesh).
-void serve_eigen_jobs(const std::function<const Model&()>& model, MassFormulation form);
+/// `sums` serves the element-sum jobs.
+void serve_eigen_jobs(const std::function<const Model&()>& model, MassFormulation form, const ElementSums& sums);
 
 }  // namespace fmbd::fem

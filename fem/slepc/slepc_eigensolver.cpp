@@ -12,6 +12,7 @@
 
 #include "core/errors.hpp"
 #include "fem/eigen_pairs.hpp"
+#include "fem/strain_energy.hpp"
 #include "fem/slepc/petsc_assembly.hpp"
 #include "fem/slepc/petsc_check.hpp"
 
@@ -151,7 +152,7 @@ Inertia inertia(const DistributedPencil& p, double lambda, EigenSolution& sol) {
 // The `nev` eigenpairs of K x = lambda M x nearest above sigma (the lowest when
 // sigma lies below the spectrum), ascending; eigenvectors on rank 0 only.
 RawPairs krylov_schur(const DistributedPencil& p, int nev, double sigma, double tol, int maxit, EigenSolution& sol,
-                      const EigenRequest& req) {
+                      const EigenRequest& req, Eigen::VectorXd& residual) {
   PetscInt n = 0;
   FMBD_PETSC(MatGetSize(p.K.get(), &n, nullptr));
   // The CHOLMOD backend's basis size (eigensolver.cpp).
@@ -199,17 +200,34 @@ RawPairs krylov_schur(const DistributedPencil& p, int nev, double sigma, double 
                              ncv, " basis vectors, ", its, " restarts, tolerance ", tol,
                              "). Likely causes: many repeated or clustered frequencies near the highest "
                              "requested mode, or too tight a tolerance; ask for a few more modes"));
-  // Eigenvectors to rank 0, one at a time.
+  // Eigenvectors to rank 0, one at a time, mass-normalised and their
+  // residuals ||K x - lambda M x|| / ||K x|| computed first with the
+  // distributed matrices (classify_eigenpairs' first step, without serial ones).
   const bool root = world_rank() == 0;
   RawPairs all{Eigen::VectorXd(nconv), root ? Eigen::MatrixXd(n, nconv) : Eigen::MatrixXd()};
-  OwnedVec x, x0;
+  residual = Eigen::VectorXd(nconv);
+  OwnedVec x, x0, kx, mx;
   OwnedScatter to_zero;
   FMBD_PETSC(MatCreateVecs(p.K.get(), x.out(), nullptr));
+  FMBD_PETSC(VecDuplicate(x.get(), kx.out()));
+  FMBD_PETSC(VecDuplicate(x.get(), mx.out()));
   FMBD_PETSC(VecScatterCreateToZero(x.get(), to_zero.out(), x0.out()));
   for (PetscInt k = 0; k < nconv; ++k) {
     PetscScalar lam = 0;
     FMBD_PETSC(EPSGetEigenpair(eps.get(), k, &lam, nullptr, x.get(), nullptr));
     all.lambda(k) = PetscRealPart(lam);
+    FMBD_PETSC(MatMult(p.K.get(), x.get(), kx.get()));
+    FMBD_PETSC(MatMult(p.M.get(), x.get(), mx.get()));
+    PetscScalar mk = 0;
+    PetscReal kx_norm = 0, r_norm = 0;
+    FMBD_PETSC(VecDot(x.get(), mx.get(), &mk));
+    FMBD_PETSC(VecNorm(kx.get(), NORM_2, &kx_norm));
+    FMBD_PETSC(VecAXPY(kx.get(), -lam, mx.get()));  // K x - lambda M x
+    FMBD_PETSC(VecNorm(kx.get(), NORM_2, &r_norm));
+    if (!(PetscRealPart(mk) > 0))
+      throw InternalError(msg("eigensolver (SLEPc): pair ", k, " has non-positive modal mass ", PetscRealPart(mk)));
+    residual(k) = r_norm / std::max<double>(kx_norm, 1e-300);
+    FMBD_PETSC(VecScale(x.get(), 1.0 / std::sqrt(PetscRealPart(mk))));
     FMBD_PETSC(VecScatterBegin(to_zero.get(), x.get(), x0.get(), INSERT_VALUES, SCATTER_FORWARD));
     FMBD_PETSC(VecScatterEnd(to_zero.get(), x.get(), x0.get(), INSERT_VALUES, SCATTER_FORWARD));
     if (root) {
@@ -224,11 +242,23 @@ RawPairs krylov_schur(const DistributedPencil& p, int nev, double sigma, double 
   std::iota(idx.begin(), idx.end(), 0);
   std::sort(idx.begin(), idx.end(), [&](int a, int b) { return all.lambda(a) < all.lambda(b); });
   RawPairs out{Eigen::VectorXd(nev), root ? Eigen::MatrixXd(n, nev) : Eigen::MatrixXd()};
+  Eigen::VectorXd res(nev);
   for (int k = 0; k < nev; ++k) {
     out.lambda(k) = all.lambda(idx[k]);
+    res(k) = residual(idx[k]);
     if (root) out.X.col(k) = all.X.col(idx[k]);
   }
+  residual = std::move(res);
   return out;
+}
+
+// The rigid eigenvalues from the strain energy, as fem::refine_rigid_eigenvalues
+// for the CHOLMOD backend; the modes are mass-normalised (x^T M_r x = 1 to
+// round-off), so no reduced mass matrix is needed.
+void refine_rigid(const Model& model, const SparseMatrix& T, EigenSolution& sol) {
+  sol.rigid_omega2_lanczos = sol.rigid_omega2;
+  for (int k = 0; k < sol.rigid_modes.cols(); ++k)
+    sol.rigid_omega2(k) = 2 * strain_energy(model, T * sol.rigid_modes.col(k));
 }
 
 }  // namespace
@@ -245,17 +275,23 @@ void SlepcSession::abort_all() {
 }
 
 EigenSolution solve_eigen_slepc(const Model& model, MassFormulation form, const SparseMatrix& T,
-                                const std::vector<PointMass>& extra_masses, const EigenRequest& req,
-                                const SparseMatrix* Kr, const SparseMatrix* Mr) {
+                                const std::vector<PointMass>& extra_masses, const EigenRequest& req) {
   const bool root = world_rank() == 0;
-  FMBD_CHECK(!root || (Kr && Mr), "rank 0 needs the serial reduced matrices");
   const int n = static_cast<int>(T.cols());
   if (req.num_modes <= 0 && req.cutoff_hz <= 0)
     throw InputError("eigensolver: ask for a number of modes or a cutoff frequency (both are zero)");
   if (req.shift > 0) throw InputError(msg("eigensolver: the shift must be below zero, got ", req.shift));
   if (n == 0) throw InputError("eigensolver: the constrained model has no free DOFs");
-  // Tiny problems: the dense path of the CHOLMOD backend, on rank 0 alone.
-  if (n <= 12) return root ? solve_eigen(*Kr, *Mr, req) : EigenSolution{};
+  // Tiny problems (a few free DOFs): the dense path of the CHOLMOD backend on
+  // rank 0 alone, which assembles the serial matrices for it.
+  if (n <= 12) {
+    if (!root) return EigenSolution{};
+    const SystemMatrices KM = assemble(model, form);
+    const SparseMatrix Maug = extra_masses.empty() ? KM.M : SparseMatrix(KM.M + assemble_point_masses(model, extra_masses));
+    EigenSolution tiny = solve_eigen(T.transpose() * KM.K * T, T.transpose() * Maug * T, req);
+    refine_rigid(model, T, tiny);
+    return tiny;
+  }
 
   EigenSolution sol;
   const int rigid = std::max(0, req.expected_rigid);
@@ -289,19 +325,21 @@ EigenSolution solve_eigen_slepc(const Model& model, MassFormulation form, const 
   const double scale = distributed_diagonal_ratio_max(pencil);
   double sigma = req.shift != 0 ? req.shift : shift_policy::initial(scale);
   if (req.shift == 0 && rigid > 0) {
+    Eigen::VectorXd unused;
     const RawPairs probe =
-        krylov_schur(pencil, std::min(rigid + 1, n - 1), sigma, 1e-6, req.max_iterations, sol, req);
+        krylov_schur(pencil, std::min(rigid + 1, n - 1), sigma, 1e-6, req.max_iterations, sol, req, unused);
     sigma = shift_policy::after_probe(sigma, probe.lambda(probe.lambda.size() - 1));
   }
   RawPairs raw;
+  Eigen::VectorXd residual;  // per pair of raw
   auto run = [&](int want) {
     if (by_count) {
-      raw = krylov_schur(pencil, std::min(want, n - 1), sigma, req.tolerance, req.max_iterations, sol, req);
+      raw = krylov_schur(pencil, std::min(want, n - 1), sigma, req.tolerance, req.max_iterations, sol, req, residual);
       return;
     }
     // Cutoff: the counted pairs and two more, of which exactly the count must lie below.
-    RawPairs found =
-        krylov_schur(pencil, std::min(below_cut + extra, n - 1), sigma, req.tolerance, req.max_iterations, sol, req);
+    RawPairs found = krylov_schur(pencil, std::min(below_cut + extra, n - 1), sigma, req.tolerance,
+                                  req.max_iterations, sol, req, residual);
     const int below = static_cast<int>((found.lambda.array() < lambda_cut).count());
     if (below != below_cut)
       throw NumericalError(msg("eigensolver (SLEPc): Krylov-Schur found ", below, " eigenvalues below the cutoff of ",
@@ -310,6 +348,7 @@ EigenSolution solve_eigen_slepc(const Model& model, MassFormulation form, const 
                                "). Likely causes: an eigenvalue within the tolerance of the cutoff (move the cutoff "
                                "slightly) or an eigenvalue of high multiplicity"));
     raw.lambda = found.lambda.head(below_cut);
+    residual = residual.head(below_cut).eval();
     if (root) raw.X = found.X.leftCols(below_cut);
   };
   run(nev);
@@ -330,7 +369,8 @@ EigenSolution solve_eigen_slepc(const Model& model, MassFormulation form, const 
     req.progress(line);
   }
   if (!root) return EigenSolution{};
-  classify_eigenpairs(*Kr, *Mr, req, std::move(raw), guard, false, sol);
+  classify_normalised_eigenpairs(n, scale, req, std::move(raw), residual, guard, sol);
+  refine_rigid(model, T, sol);
   return sol;
 }
 

@@ -16,10 +16,12 @@
 //   and ICNTL(24) = 1 so that null pivots are counted as zero eigenvalues).
 //   Krylov-Schur then computes that many pairs and two more, and exactly that
 //   many must lie below the cutoff: a missed or duplicated mode is an error.
-// - The eigenvectors are gathered on rank 0 (n_r x pairs doubles there, as
-//   the CHOLMOD backend holds them), which classifies them with the CHOLMOD
-//   backend's code (classify_eigenpairs: normalisation, residuals against the
-//   serial reduced matrices, rigid modes and mechanisms, cap and cutoff).
+// - The eigenvectors are mass-normalised and their residuals computed with
+//   the distributed matrices (MatMult), then gathered on rank 0 (n_r x pairs
+//   doubles there, as the CHOLMOD backend holds them), which classifies them
+//   with the CHOLMOD backend's code (classify_normalised_eigenpairs: rigid
+//   modes and mechanisms, cap and cutoff) and refines the rigid eigenvalues
+//   from the strain energy. No rank holds the serial K or M.
 #include <vector>
 
 #include "fem/assembly.hpp"
@@ -48,13 +50,11 @@ class SlepcSession {
 
 /// Collective over PETSC_COMM_WORLD. Every rank passes the same model, mass
 /// formulation, elimination map T (num_dofs x n_r; constraints.hpp), extra
-/// masses (augmentation) and request fields; rank 0 also passes the serial
-/// reduced matrices Kr = T^T K T and Mr = T^T M_aug T, against which the pairs are
-/// checked and classified, and the other ranks pass null. Rank 0 gets the
-/// solution; the others an empty one. Errors as fem::solve_eigen, thrown
-/// on every rank when they follow from the distributed results.
+/// masses (augmentation) and request fields. Rank 0 gets the solution, rigid
+/// eigenvalues refined (fem::refine_rigid_eigenvalues); the others an empty
+/// one. Errors as fem::solve_eigen, thrown on every rank when they follow
+/// from the distributed results.
 EigenSolution solve_eigen_slepc(const Model& model, MassFormulation form, const SparseMatrix& T,
-                                const std::vector<PointMass>& extra_masses, const EigenRequest& req,
-                                const SparseMatrix* Kr, const SparseMatrix* Mr);
+                                const std::vector<PointMass>& extra_masses, const EigenRequest& req);
 
 }  // namespace fmbd::fem

@@ -48,21 +48,21 @@ mode_sets:
 """
 
 
-def run(size, request, backend, ranks, work):
+def run(size, request, backend, ranks, work, genmodes=GENMODES):
     n_around, n_along = SIZES[size]
     spec = os.path.join(work, f"tube_{size}.yaml")
     with open(spec, "w") as f:
         f.write(SPEC.format(srms=os.path.join(ROOT, "meshes/srms"), n_around=n_around, n_along=n_along))
     out = os.path.join(work, f"out_{size}_{request}_{backend}{ranks}")
     cmd = ["/usr/bin/time", "-f", "%M %e %U %S", "-o", os.path.join(work, "time_0.txt"),
-           GENMODES, spec, "--set", request, "-o", out, "--force", "--json"]
+           genmodes, spec, "--set", request, "-o", out, "--force", "--json"]
     if backend == "slepc":
         # each rank writes its own /usr/bin/time file, named by its rank
         wrapper = os.path.join(work, "rank_time.sh")
         with open(wrapper, "w") as f:
             f.write('#!/bin/sh\nexec /usr/bin/time -f "%M %e %U %S" -o "{}/time_$OMPI_COMM_WORLD_RANK.txt" "$@"\n'.format(work))
         os.chmod(wrapper, 0o755)
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n", str(ranks), wrapper, GENMODES, spec,
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n", str(ranks), wrapper, genmodes, spec,
                "--set", request, "-o", out, "--force", "--json", "--backend", "slepc"]
     load = os.getloadavg()[0]
     t0 = time.time()
@@ -86,7 +86,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", nargs="+", default=["100k"], choices=list(SIZES))
     ap.add_argument("--requests", nargs="+", default=list(REQUESTS), choices=list(REQUESTS))
-    ap.add_argument("--ranks", nargs="+", type=int, default=[1, 2])
+    ap.add_argument("--ranks", nargs="*", type=int, default=[1, 2], help="SLEPc runs (none: CHOLMOD only)")
+    ap.add_argument("--genmodes", default=GENMODES, help="the genmodes to run (default: this tree's release build)")
     ap.add_argument("--no-cholmod", action="store_true")
     ap.add_argument("--json", help="append the results to this JSON-lines file")
     a = ap.parse_args()
@@ -96,7 +97,7 @@ def main():
                 cases = ([] if a.no_cholmod else [("cholmod", 1)]) + [("slepc", r) for r in a.ranks]
                 ref = None
                 for backend, ranks in cases:
-                    r = run(size, request, backend, ranks, work)
+                    r = run(size, request, backend, ranks, work, a.genmodes)
                     if r is None:
                         print(f"| {size} | {request} | {backend} {ranks} | failed |", flush=True)
                         continue

@@ -122,16 +122,29 @@ GenmodesRun run_genmodes(modes::ComponentSpec spec_in, const std::string& spec_p
       if (opt.model_ready) opt.model_ready(*model);
       progress(msg("model: ", model->num_nodes(), " nodes, ", model->beams.size(), " beams, ", model->shells.size(),
                    " shells, ", model->masses.size(), " masses, ", model->rigid_links.size(),
-                   " rigid links; assembling"));
-      KM = fem::assemble(*model, spec.mass);
+                   " rigid links", opt.eigen_backend ? "" : "; assembling"));
+      // The distributed backend assembles its pencil across the ranks and sums
+      // the integrals element by element: rank 0 forms the serial K and M only
+      // for a set that still needs them (Craig-Bampton, residual flexibility,
+      // geometric stiffness; modes/mode_set.hpp).
+      if (!opt.eigen_backend) KM = fem::assemble(*model, spec.mass);
     }
+    auto system_matrices = [&]() -> const fem::SystemMatrices& {
+      if (!KM) {
+        progress(msg("mode set '", set->name, "': assembling the serial K and M on rank 0 (", model->num_dofs(),
+                     " DOFs) for what the distributed backend does not do yet (Craig-Bampton, residual "
+                     "flexibility, geometric stiffness)"));
+        KM = fem::assemble(*model, spec.mass);
+      }
+      return *KM;
+    };
     // Solver failures (e.g. "eigen decomposition failed" for E = 1e-300) name the spec and set.
     auto with_where = [&](const std::string& m) {
       return m.rfind(spec_path, 0) == 0 ? m : msg(spec_path, ":", set->line, ": mode set '", set->name, "': ", m);
     };
     auto res = [&] {
       try {
-        return modes::compute_mode_set(spec, *model, *KM, *set, progress, opt.eigen_backend);
+        return modes::compute_mode_set(spec, *model, system_matrices, *set, progress, opt.eigen_backend);
       } catch (const NumericalError& e) {
         throw NumericalError(with_where(e.what()));
       } catch (const InputError& e) {
