@@ -12,6 +12,12 @@
 // mass, stiffness, damping, Y_ik, P_ik, geometric stiffness). A cutoff set that ran at all
 // found exactly the inertia count (the backend's own check); the files of
 // both backends having the same number of modes checks the count across them.
+// Every set writes the geometric stiffness cases (the
+// default), compared too. With the SLEPc backend no rank forms the serial K or
+// M for the eigen stage: residuals come from the distributed matrices and the
+// modal integrals from each rank's own elements, added on rank 0 (their
+// partial sums against the serial integrals to 1e-12:
+// tests/modes/modal_integral_sums_test.cpp).
 // An error on rank 0 while the other rank waits ends both, nonzero, no file.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
