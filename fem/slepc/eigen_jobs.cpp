@@ -5,11 +5,15 @@
 #include <algorithm>
 
 #include "core/errors.hpp"
+#include "fem/slepc/petsc_check.hpp"
 
 #include "fem/slepc/slepc_eigensolver.hpp"
 
 namespace fmbd::fem {
 namespace {
+
+using detail::world_rank;
+using detail::world_size;
 
 enum Job : int { kNoMoreJobs = 0, kSolve = 1, kElementSums = 2 };
 
@@ -18,16 +22,6 @@ void bcast(T* data, int count, MPI_Datatype type) {
   if (count > 0) MPI_Bcast(data, count, type, 0, PETSC_COMM_WORLD);
 }
 
-int world_rank() {
-  PetscMPIInt r = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  PetscMPIInt s = 1;
-  MPI_Comm_size(PETSC_COMM_WORLD, &s);
-  return s;
-}
 
 // The nodes of element item `item` (beams, shells, concentrated masses).
 template <class F>

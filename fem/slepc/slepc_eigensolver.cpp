@@ -11,13 +11,16 @@
 #include <numeric>
 
 #include "core/errors.hpp"
+#include "fem/slepc/petsc_check.hpp"
 #include "fem/eigen_pairs.hpp"
 #include "fem/strain_energy.hpp"
 #include "fem/slepc/petsc_assembly.hpp"
-#include "fem/slepc/petsc_check.hpp"
 
 namespace fmbd::fem {
 namespace {
+
+using detail::world_rank;
+using detail::world_size;
 
 constexpr double kTwoPi = 6.283185307179586;
 // MUMPS: ICNTL(13) = 1 keeps ScaLAPACK off the root front, so that the
@@ -31,16 +34,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-int world_rank() {
-  PetscMPIInt r = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  PetscMPIInt s = 1;
-  MPI_Comm_size(PETSC_COMM_WORLD, &s);
-  return s;
-}
 
 // Peak resident memory of this process so far, MiB (VmHWM).
 double peak_rss_mib() {
