@@ -193,22 +193,33 @@ RawPairs krylov_schur(const DistributedPencil& p, int nev, double sigma, double 
                              ncv, " basis vectors, ", its, " restarts, tolerance ", tol,
                              "). Likely causes: many repeated or clustered frequencies near the highest "
                              "requested mode, or too tight a tolerance; ask for a few more modes"));
-  // Eigenvectors to rank 0, one at a time, mass-normalised and their
-  // residuals ||K x - lambda M x|| / ||K x|| computed first with the
-  // distributed matrices (classify_eigenpairs' first step, without serial ones).
+  // The lowest nev of the converged pairs, ascending; their eigenvectors to
+  // rank 0, one at a time, straight into their sorted column (so rank 0 holds
+  // n_r x nev doubles, once), mass-normalised and their residuals
+  // ||K x - lambda M x|| / ||K x|| computed first with the distributed
+  // matrices (classify_eigenpairs' first step, without serial ones).
   const bool root = world_rank() == 0;
-  RawPairs all{Eigen::VectorXd(nconv), root ? Eigen::MatrixXd(n, nconv) : Eigen::MatrixXd()};
-  residual = Eigen::VectorXd(nconv);
+  Eigen::VectorXd lambda_all(nconv);
+  for (PetscInt k = 0; k < nconv; ++k) {
+    PetscScalar lam = 0;
+    FMBD_PETSC(EPSGetEigenvalue(eps.get(), k, &lam, nullptr));
+    lambda_all(k) = PetscRealPart(lam);
+  }
+  std::vector<int> idx(nconv);
+  std::iota(idx.begin(), idx.end(), 0);
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return lambda_all(a) < lambda_all(b); });
+  RawPairs out{Eigen::VectorXd(nev), root ? Eigen::MatrixXd(n, nev) : Eigen::MatrixXd()};
+  residual = Eigen::VectorXd(nev);
   OwnedVec x, x0, kx, mx;
   OwnedScatter to_zero;
   FMBD_PETSC(MatCreateVecs(p.K.get(), x.out(), nullptr));
   FMBD_PETSC(VecDuplicate(x.get(), kx.out()));
   FMBD_PETSC(VecDuplicate(x.get(), mx.out()));
   FMBD_PETSC(VecScatterCreateToZero(x.get(), to_zero.out(), x0.out()));
-  for (PetscInt k = 0; k < nconv; ++k) {
+  for (int j = 0; j < nev; ++j) {
     PetscScalar lam = 0;
-    FMBD_PETSC(EPSGetEigenpair(eps.get(), k, &lam, nullptr, x.get(), nullptr));
-    all.lambda(k) = PetscRealPart(lam);
+    FMBD_PETSC(EPSGetEigenpair(eps.get(), idx[j], &lam, nullptr, x.get(), nullptr));
+    out.lambda(j) = PetscRealPart(lam);
     FMBD_PETSC(MatMult(p.K.get(), x.get(), kx.get()));
     FMBD_PETSC(MatMult(p.M.get(), x.get(), mx.get()));
     PetscScalar mk = 0;
@@ -218,30 +229,18 @@ RawPairs krylov_schur(const DistributedPencil& p, int nev, double sigma, double 
     FMBD_PETSC(VecAXPY(kx.get(), -lam, mx.get()));  // K x - lambda M x
     FMBD_PETSC(VecNorm(kx.get(), NORM_2, &r_norm));
     if (!(PetscRealPart(mk) > 0))
-      throw InternalError(msg("eigensolver (SLEPc): pair ", k, " has non-positive modal mass ", PetscRealPart(mk)));
-    residual(k) = r_norm / std::max<double>(kx_norm, 1e-300);
+      throw InternalError(msg("eigensolver (SLEPc): pair ", j, " has non-positive modal mass ", PetscRealPart(mk)));
+    residual(j) = r_norm / std::max<double>(kx_norm, 1e-300);
     FMBD_PETSC(VecScale(x.get(), 1.0 / std::sqrt(PetscRealPart(mk))));
     FMBD_PETSC(VecScatterBegin(to_zero.get(), x.get(), x0.get(), INSERT_VALUES, SCATTER_FORWARD));
     FMBD_PETSC(VecScatterEnd(to_zero.get(), x.get(), x0.get(), INSERT_VALUES, SCATTER_FORWARD));
     if (root) {
       const PetscScalar* a = nullptr;
       FMBD_PETSC(VecGetArrayRead(x0.get(), &a));
-      all.X.col(k) = Eigen::Map<const Eigen::VectorXd>(a, n);
+      out.X.col(j) = Eigen::Map<const Eigen::VectorXd>(a, n);
       FMBD_PETSC(VecRestoreArrayRead(x0.get(), &a));
     }
   }
-  // Ascending, the lowest nev.
-  std::vector<int> idx(nconv);
-  std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return all.lambda(a) < all.lambda(b); });
-  RawPairs out{Eigen::VectorXd(nev), root ? Eigen::MatrixXd(n, nev) : Eigen::MatrixXd()};
-  Eigen::VectorXd res(nev);
-  for (int k = 0; k < nev; ++k) {
-    out.lambda(k) = all.lambda(idx[k]);
-    res(k) = residual(idx[k]);
-    if (root) out.X.col(k) = all.X.col(idx[k]);
-  }
-  residual = std::move(res);
   return out;
 }
 
@@ -340,9 +339,11 @@ EigenSolution solve_eigen_slepc(const Model& model, MassFormulation form, const 
                                " (rigid included; tolerance ", req.tolerance,
                                "). Likely causes: an eigenvalue within the tolerance of the cutoff (move the cutoff "
                                "slightly) or an eigenvalue of high multiplicity"));
-    raw.lambda = found.lambda.head(below_cut);
+    // The pairs below the cutoff; the two beyond stay as unused columns of X
+    // (no copy of the largest matrix of the stage).
+    raw = std::move(found);
+    raw.lambda = raw.lambda.head(below_cut).eval();
     residual = residual.head(below_cut).eval();
-    if (root) raw.X = found.X.leftCols(below_cut);
   };
   run(nev);
   if (req.shift == 0 && rigid == 0 && shift_policy::rigid_free_move(sigma, raw.lambda(0)) != 0) {
