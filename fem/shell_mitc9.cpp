@@ -355,17 +355,40 @@ Eigen::MatrixXd mitc9_stiffness(const std::vector<Vec3>& x, const std::array<Vec
   D(3, 3) = D(4, 4) = kShellShearFactor * mat.G();
 
   Eigen::Matrix<double, kDofs, kDofs> K = Eigen::Matrix<double, kDofs, kDofs>::Zero();
-  for (double t : {-kGauss2, kGauss2}) {
-    const Tied T = tie(x, V, a, t);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const double r = kGauss3x[i], s = kGauss3x[j];
-        const Kinematics k = kinematics(x, V, a, r, s, t);
-        const Mat3 R = frame(k.J.col(0), k.J.col(2));
-        const Eigen::Matrix<double, 5, kDofs> B = cartesian_from_covariant(R, k.J) * assumed_rows(T, k.J, r, s);
-        K.noalias() += (kGauss3w[i] * kGauss3w[j] * k.J.determinant()) * (B.transpose() * D * B);
+  // The two thickness levels together: the Poisson thickness change (header)
+  // needs the membrane strain, their mean.
+  const double level[2] = {-kGauss2, kGauss2};
+  const Tied T[2] = {tie(x, V, a, level[0]), tie(x, V, a, level[1])};
+  const double poisson = mat.nu / (1 - mat.nu);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double r = kGauss3x[i], s = kGauss3x[j];
+      Kinematics k[2];
+      Mat3 R[2];
+      Eigen::Matrix<double, 5, kDofs> B[2];
+      for (int l = 0; l < 2; ++l) {
+        k[l] = kinematics(x, V, a, r, s, level[l]);
+        R[l] = frame(k[l].J.col(0), k[l].J.col(2));
+        B[l] = cartesian_from_covariant(R[l], k[l].J) * assumed_rows(T[l], k[l].J, r, s);
       }
-  }
+      const Row trace = 0.5 * (B[0].row(0) + B[0].row(1) + B[1].row(0) + B[1].row(1));
+      const Eigen::Matrix<double, 2, 9> dh = quad9_shape_derivatives(r, s);
+      Vec3 dV[2] = {Vec3::Zero(), Vec3::Zero()};  // V,r and V,s
+      for (int n = 0; n < kN; ++n)
+        for (int c = 0; c < 2; ++c) dV[c] += dh(c, n) * V[n];
+      for (int l = 0; l < 2; ++l) {
+        // W_ab = e_a . dV/dx_b, the curvature of the director field in the frame.
+        const Mat3 Q = R[l] * k[l].J.inverse().transpose();
+        Eigen::Matrix2d W;
+        for (int p = 0; p < 2; ++p)
+          for (int q = 0; q < 2; ++q) W(p, q) = R[l].row(p).dot(dV[0]) * Q(q, 0) + R[l].row(p).dot(dV[1]) * Q(q, 1);
+        const double dz = -poisson * level[l] * 0.5 * a;  // Delta(z) per unit membrane trace
+        B[l].row(0) += (dz * W(0, 0)) * trace;
+        B[l].row(1) += (dz * W(1, 1)) * trace;
+        B[l].row(2) += (dz * (W(0, 1) + W(1, 0))) * trace;
+        K.noalias() += (kGauss3w[i] * kGauss3w[j] * k[l].J.determinant()) * (B[l].transpose() * D * B[l]);
+      }
+    }
 
   // Drilling on the mid-surface.
   const double gamma_t = kShellDrillingRatio * mat.G() * thickness;
