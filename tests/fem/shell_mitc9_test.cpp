@@ -200,6 +200,66 @@ void expect_constant_resultants(const Patch& p) {
   }
 }
 
+// Issue 13. A uniaxial stress sigma = E eps a a^T along the axis a of a
+// cylindrical shell is an exact 3-D state: u = A X, A = eps (a a^T - nu (I -
+// a a^T)), so the wall also thins, u = -nu eps z along each fibre. The
+// shell's fibres cannot stretch; with the fibre at fixed length the hoop
+// strain would be -nu eps R / (R + z) instead of -nu eps, a spurious
+// through-thickness variation of relative energy nu^2 (t/R)^2 / (12 (1 -
+// nu^2)) = 8.2e-5 here (t/R = 0.1), the same missing coupling between the
+// membrane strains and the hoop curvature that put the tube's ovalling modes
+// 1.6-4.4e-4 above 3-D elasticity. The element carries the Poisson thickness
+// change into the in-plane strains (fem/shell_mitc9.cpp), so its energy of
+// the nodal values of u (rotations zero) is 1/2 E eps^2 times the volume of
+// its body. The element (a 5-degree patch, 0.13 x 0.16) has a mid-surface
+// that is a cylinder over a parabolic arc (the biquadratic interpolation of
+// the circle's nodes) with the fibres normal to the axis, so the state is
+// exact for it too; its volume by a composite Gauss rule (8 x 8 cells of
+// 3 x 3 points; the Jacobian is quadratic in the fibre coordinate, so 2
+// points there are exact). Left: the tied membrane strains on the parabolic
+// arc, independent of t and falling as the patch angle^4 (-1.6e-5 at 30
+// degrees, -7.8e-7 at 10, 3e-10 at 2), and terms of order (t/R)^4 (the
+// membrane trace is the mean of the two thickness levels); together below 1e-7.
+TEST(Mitc9Element, UniaxialStressOfACylindricalShellHasTheExactEnergy) {
+  const std::vector<Vec3> x = element9([&](double r, double s) {
+    const double phi = deg(2.5) * r;
+    return Vec3(tilted_axes() * Vec3(1.5 * std::sin(phi), 0.08 * s + 0.01 * r, 1.5 * std::cos(phi)));
+  });
+  const double t = 0.15, eps = 1e-3;  // radius 1.5
+  const Material mat = steel();
+  const Vec3 axis = tilted_axes().col(1);
+  const Mat3 A = eps * (axis * axis.transpose() - mat.nu * (Mat3::Identity() - axis * axis.transpose()));
+  VectorXd d = VectorXd::Zero(54);
+  for (int k = 0; k < 9; ++k) d.segment<3>(6 * k) = A * x[k];
+  const ShellMatrices sm = shell_matrices(x, mat, t, MassFormulation::Consistent, 1);
+  const double energy = 0.5 * d.dot(sm.K * d);
+
+  const std::array<Vec3, 9> V = shell::quad9_node_normals(x);
+  const double g3[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)}, w3[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+  const int cells = 8;
+  double volume = 0;
+  for (int ci = 0; ci < cells; ++ci)
+    for (int cj = 0; cj < cells; ++cj)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          for (double z : {-shell::kGauss2, shell::kGauss2}) {
+            const double r = -1 + (2 * ci + 1 + g3[i]) / cells, s = -1 + (2 * cj + 1 + g3[j]) / cells;
+            const Eigen::Matrix<double, 9, 1> h = shell::quad9_shape(r, s);
+            const Eigen::Matrix<double, 2, 9> dh = shell::quad9_shape_derivatives(r, s);
+            Mat3 J = Mat3::Zero();
+            for (int k = 0; k < 9; ++k) {
+              const Vec3 p = x[k] + z * 0.5 * t * V[k];
+              J.col(0) += dh(0, k) * p;
+              J.col(1) += dh(1, k) * p;
+              J.col(2) += h(k) * 0.5 * t * V[k];
+            }
+            volume += w3[i] * w3[j] / (cells * cells) * J.determinant();
+          }
+  const double exact = 0.5 * mat.E * eps * eps * volume;
+  std::printf("uniaxial stress of a cylindrical shell (t/R = 0.1): energy / exact - 1 = %.2e\n", energy / exact - 1);
+  EXPECT_NEAR(energy / exact, 1.0, 1e-7);
+}
+
 TEST(Mitc9Element, MembraneAndBendingPatchTestsExactOnParallelograms) {
   const Patch p = grid_patch9(3, 0.0);
   EXPECT_LT(patch_error(p, nodal_field(p, membrane_field)), kTol);
