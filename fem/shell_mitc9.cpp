@@ -63,6 +63,24 @@
 // r, s) is not in the element's space at all: the patch test holds in the weak
 // sense (error -> 0 as the elements tend to parallelograms under refinement).
 //
+// Poisson thickness change. The fibres keep their length, but under plane
+// stress the wall thins: eps_zz = -nu/(1 - nu) (eps_11 + eps_22) (isotropic),
+// a fibre displacement Delta(z) V with Delta = z eps_zz. On a curved shell
+// it strains the layers: Delta d(V)/dx, i.e. eps_ab += Delta W_ab with W_ab =
+// e_a . dV/dx_b (1/(R + z) in the hoop direction of a cylinder: the 3-D
+// term u_r/r). Without it a membrane strain leaves a spurious linear hoop
+// strain through the wall (-nu eps R/(R + z) instead of -nu eps under axial
+// stress), which couples the membrane strains to the hoop curvature at
+// relative order nu/(1 - nu) t/(sqrt(12) R): the tube's ovalling modes
+// (issue 13) came out 1.6-4.4e-4 above 3-D elasticity, and so does this
+// kinematics solved on the 3-D wall section (tools/bench/tube_fibre_kinematics.py).
+// So each thickness
+// level gets eps_ab += Delta W_ab, eps_zz from the membrane strain (the mean
+// of the two levels' assumed strains), W at the level's own metric; it
+// vanishes for rigid motions and on flat elements (W = 0). Flat-faceted
+// shells (MITC4) and Sanders' theory drop both t/R terms, the metric and the
+// thickness change (and are within 5e-5 of 3-D on the tube).
+//
 // Drilling: the rotation about the director has no stiffness in this
 // kinematics. As in the flat elements, the Hughes-Brezzi term
 //   gamma t int (theta . n - omega(u))^2 dA,  omega = (e2 . u,1 - e1 . u,2) / 2

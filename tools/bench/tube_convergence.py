@@ -182,17 +182,16 @@ def main():
           "no end-condition approximation). Shear flexibility lowers these frequencies by 0.4-1.2e-4 (n = 2) "
           "and 3e-4 (n = 3) against Kirchhoff. What it does not model: the degenerated-solid kinematics of "
           "both codes keep terms of relative order t/R = 1.4e-2 that Sanders' theory drops, so it judges to "
-          "a few 1e-4, not better. What it shows: the MITC9 limit lies above it on every ovalling mode, by "
-          "0.6-4.9e-4 (n = 2: +2.1, +4.7, +4.9, +3.9e-4 for m = 1-4; n = 3: +0.6, +1.5, +2.7e-4); the S8R "
-          "limit by +2.6, -0.3, -3.5, -5.4e-4 (n = 2, m = 1-4) and +4.1, +3.9, +3.3e-4 (n = 3). Neither "
-          "agrees within 1e-4 on all of them, so this reference alone does not settle which limit is right; "
-          "3-D elasticity (next paragraph) does: Sanders' theory follows it within a constant 5-6.5e-5 and "
-          "neither limit does. The MITC9 runs predate the centre-frame tying of the in-plane "
-          "strains (fem/shell_mitc9.cpp), which moves the 12-around first bending frequency by 3e-6 and is "
-          "the earlier tying on constant-metric elements. Rerun with it at 16, 24 and 32 around "
-          "(data/tube/mitc9_centreframe_*.out, not read here): its ovalling frequencies are higher by amounts "
-          "that fall as h^4 (n = 2, m = 1: 3.5e-4, 7.1e-5, 2.3e-5), and its limit from 24 and 32 around is "
-          "the same within 1e-6 (n = 2) and 6e-6 (n = 3).")
+          "a few 1e-4, not better. What it shows: the MITC9 limit lies above it on every ovalling mode by "
+          "1.6-4.2e-5 (n = 2: +3.4, +2.7, +2.0, +1.6e-5 for m = 1-4; n = 3: +4.2, +4.2, +3.9e-5); the S8R "
+          "limit by +2.6, -0.3, -3.5, -5.4e-4 (n = 2, m = 1-4) and +4.1, +3.9, +3.3e-4 (n = 3); 3-D "
+          "elasticity (next paragraph) lies above Sanders' theory by a constant 5-6.5e-5. Before the "
+          "Poisson thickness change of curved shells entered MITC9's in-plane strains (issue 13, "
+          "fem/shell_mitc9.cpp) its limit was above Sanders' by 0.6-4.9e-4 and above 3-D by up to 4.4e-4: "
+          "fibres of fixed length in a curved wall under plane stress, a coupling of the membrane strains "
+          "to the hoop curvature that neither flat-faceted shells nor Sanders' theory have (they drop the "
+          "wall's metric too). The MITC9 runs (data/tube/mitc9_*.txt) are of the current element; "
+          "data/tube/mitc9_centreframe_*.out (not read here) are the element before that change.")
         w("")
     if h3:
         w("3-D elasticity (last three columns): the semi-analytical (Fourier-harmonic) axisymmetric solid of "
