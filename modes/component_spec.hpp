@@ -178,8 +178,10 @@ struct ComponentSpec {
   fem::ModelRecipe recipe;
   std::vector<InterfaceSpec> interfaces;
   std::vector<ModeSetSpec> mode_sets;
-  /// Further files the spec depends on (its include, the specs and meshes of
-  /// rigid_of augmentations); hashed by source_sha256 after the spec and mesh.
+  /// Further files the spec depends on: after parsing its include, deck
+  /// INCLUDEs, rigid_of specs and from_scene scenes; resolve_augmentations adds
+  /// what those read (the other components' meshes and includes, the scene's
+  /// modal files). Hashed by source_sha256 after the spec and mesh.
   std::vector<std::string> sources;
 
   const InterfaceSpec& inboard() const;
@@ -195,6 +197,8 @@ struct ComponentSpec {
 ComponentSpec read_component_spec(const std::string& path);
 
 /// SHA-256 (hex) of the spec file, the mesh file it names and its `sources` (OpenSSL).
+/// Take it after resolve_augmentations (genmodes does): a spec with rigid_of or
+/// from_scene hashes fewer files before.
 std::string source_sha256(const ComponentSpec& spec);
 
 }  // namespace fmbd::modes
