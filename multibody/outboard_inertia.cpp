@@ -1,14 +1,12 @@
 #include "multibody/outboard_inertia.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Dense>
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "core/errors.hpp"
+#include "core/files.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/kinematics.hpp"
 #include "multibody/scene.hpp"
@@ -17,8 +15,6 @@ namespace fmbd::multibody {
 namespace {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
-
-std::string text_of(const YAML::Node& n) { return n && n.IsScalar() ? n.Scalar() : std::string(); }
 
 Mat3 cross_matrix(const Vec3& r) {
   Mat3 c;
@@ -36,73 +32,73 @@ Mat6 twist_transform(const Mat3& R_WB, const Vec3& p_WB) {
   return X;
 }
 
-// The scene reduced to the subtree outboard of body.interface: the joints at
-// that node go to the inertial frame (W = the node's frame, their own `frame`
-// kept), flexible bodies keep no modes, loads and outputs dropped.
-YAML::Node subtree_scene(const YAML::Node& root, const std::string& path, const std::string& body,
-                         const std::string& iface, std::vector<std::string>& names) {
-  const YAML::Node bodies = root["bodies"], joints = root["joints"];
-  if (!bodies || !bodies.IsSequence() || !joints || !joints.IsSequence())
-    throw InputError(msg(path, ": expected 'bodies' and 'joints' lists"));
-  bool found = false;
-  for (const auto& b : bodies) found = found || text_of(b["name"]) == body;
-  if (!found) {
+// The scene reduced to the subtree outboard of body.interface, parsed but not
+// resolved: the joints at that node go to the inertial frame (W = the node's
+// frame, their own `frame` kept; a prescribed one is locked, as it transmits
+// everything), flexible bodies keep no modes, loads and outputs dropped.
+Scene subtree_scene(const Scene& full, const std::string& body, const std::string& iface,
+                    std::vector<std::string>& names) {
+  const auto& bodies = full.spec.bodies;
+  if (std::none_of(bodies.begin(), bodies.end(), [&](const BodySpec& b) { return b.name == body; })) {
     std::string list;
-    for (const auto& b : bodies) list += (list.empty() ? "" : ", ") + text_of(b["name"]);
-    throw InputError(msg(path, ": no body named '", body, "' (the scene has: ", list, ")"));
+    for (const auto& b : bodies) list += (list.empty() ? "" : ", ") + b.name;
+    throw InputError(msg(full.path, ": no body named '", body, "' (the scene has: ", list, ")"));
   }
+  Scene sub;
+  sub.path = full.path;
+  sub.units = full.units;
+  sub.spec.units = full.spec.units;
+  sub.body_line = full.body_line;
+  sub.joint_line = full.joint_line;
   // breadth-first over the joints: roots at (body, iface), then their descendants
   std::set<std::string> in_tree;
-  YAML::Node out_joints(YAML::NodeType::Sequence);
-  for (const auto& j : joints)
-    if (text_of(j["parent"]) == body && text_of(j["interface"]) == iface) {
-      YAML::Node r = YAML::Clone(j);
-      r.remove("parent");
-      r.remove("interface");
-      r.remove("prescribed");  // a prescribed root joint transmits everything: keep it locked below
-      if (j["prescribed"]) {
-        YAML::Node locked;
-        locked["name"] = j["name"];
-        locked["type"] = "locked";
-        locked["child"] = j["child"];
-        if (j["frame"]) locked["frame"] = j["frame"];
-        if (j["child_frame"]) locked["child_frame"] = j["child_frame"];
-        r = locked;
+  for (const JointSpec& j : full.spec.joints)
+    if (j.parent_body == body && j.parent_interface == iface) {
+      JointSpec r = j;
+      if (j.prescribed) {
+        r = JointSpec{};
+        r.name = j.name;
+        r.type = JointType::Locked;
+        r.child_body = j.child_body;
+        r.R_PF = j.R_PF;
+        r.R_BM = j.R_BM;
       }
-      out_joints.push_back(r);
-      in_tree.insert(text_of(j["child"]));
-      names.push_back(text_of(j["child"]));
+      r.parent_body.clear();
+      r.parent_interface.clear();
+      sub.spec.joints.push_back(r);
+      in_tree.insert(j.child_body);
+      names.push_back(j.child_body);
     }
   if (in_tree.empty())
-    throw InputError(msg(path, ": no joint has parent '", body, "' and interface '", iface,
+    throw InputError(msg(full.path, ": no joint has parent '", body, "' and interface '", iface,
                          "': nothing is outboard of that node to augment it with"));
   for (bool grew = true; grew;) {
     grew = false;
-    for (const auto& j : joints) {
-      const std::string parent = text_of(j["parent"]), child = text_of(j["child"]);
-      if (in_tree.count(parent) && !in_tree.count(child)) {
-        out_joints.push_back(YAML::Clone(j));
-        in_tree.insert(child);
-        names.push_back(child);
+    for (const JointSpec& j : full.spec.joints)
+      if (in_tree.count(j.parent_body) && !in_tree.count(j.child_body)) {
+        sub.spec.joints.push_back(j);
+        in_tree.insert(j.child_body);
+        names.push_back(j.child_body);
         grew = true;
       }
-    }
   }
-  YAML::Node out_bodies(YAML::NodeType::Sequence);
-  for (const auto& b : bodies)
-    if (in_tree.count(text_of(b["name"]))) {
-      YAML::Node c = YAML::Clone(b);
-      if (text_of(b["type"]) == "flexible") {
-        for (const char* k : {"modes", "cutoff_hz", "damping", "eta0", "eta_dot0", "first_order", "second_order"})
-          c.remove(k);
-        c["modes"] = 0;
-      }
-      out_bodies.push_back(c);
+  for (const BodySpec& b : bodies)
+    if (in_tree.count(b.name)) {
+      BodySpec c = b;
+      c.first_order.reset();
+      c.second_order.reset();
+      sub.spec.bodies.push_back(c);
     }
-  YAML::Node sub;
-  sub["units"] = root["units"];
-  sub["bodies"] = out_bodies;
-  sub["joints"] = out_joints;
+  for (const FlexibleRequest& r : full.flexible)
+    if (in_tree.count(r.body)) {
+      FlexibleRequest c;
+      c.body = r.body;
+      c.modal_file = r.modal_file;
+      c.cut = Located<modes::CutRequest>{modes::CutRequest::modes(0), r.modal_file.line0};
+      sub.flexible.push_back(c);
+    }
+  for (const InterfaceUse& u : full.interface_uses)
+    if (u.owner_kind == "joint" && in_tree.count(u.body)) sub.interface_uses.push_back(u);
   return sub;
 }
 
@@ -110,21 +106,12 @@ YAML::Node subtree_scene(const YAML::Node& root, const std::string& path, const 
 
 OutboardInertia outboard_inertia(const std::string& scene_path, const std::string& body, const std::string& iface,
                                  const std::string& modal_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(scene_path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(msg("scene '", scene_path, "' cannot be read (augmentation of ", body, ".", iface, ")"));
-  } catch (const YAML::Exception& e) {
-    throw InputError(msg(scene_path, ":", e.mark.line + 1, ": not valid YAML: ", e.msg));
-  }
   OutboardInertia out;
-  const YAML::Node sub = subtree_scene(root, scene_path, body, iface, out.bodies);
-  YAML::Emitter em;
-  em << sub;
+  Scene sc = subtree_scene(parse_scene_text(core::read_text_file(scene_path, "scene"), scene_path), body, iface,
+                           out.bodies);
   const std::string dir = std::filesystem::path(scene_path).parent_path().string();
   const std::string name = msg(scene_path, " (the bodies outboard of ", body, ".", iface, ")");
-  const Scene sc = parse_scene(em.c_str(), name, !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir);
+  resolve_scene(sc, !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir);
   const System sys = build_scene_system(sc);
 
   // M_aa, M_au, M_uu at the initial configuration, bodies rigid.

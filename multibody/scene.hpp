@@ -25,9 +25,11 @@
 // Angles in the file are degrees (rates deg/s), converted to radians here.
 // Every error is an InputError "SCENE:LINE: <what>" naming the field.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "modes/mode_cut.hpp"
 #include "multibody/integrate.hpp"
 #include "multibody/profiles.hpp"
 #include "multibody/system.hpp"
@@ -40,7 +42,7 @@ struct SignalSpec {
   Kind kind = Kind::Joint;
   std::string joint;      ///< Joint
   std::string body;       ///< Body, Node, Modal
-  std::string interface;  ///< Node
+  std::string interface;  ///< Node ("" until resolve_scene: every interface of the body)
   std::string euler;      ///< Body, Node: Euler sequence of the angle signal ("123", "321", "313", ...)
   int line = 0;           ///< in the scene file (1-based), for messages
 };
@@ -49,6 +51,33 @@ struct OutputSpec {
   double interval = 0;             ///< sampling interval; 0 = t_end / 1000
   std::string euler = "123";       ///< default Euler sequence
   std::vector<SignalSpec> signals; ///< empty in the file = joints, modal, energy, momentum
+};
+
+/// A value of the scene file with the (0-based) line it was read from.
+template <class T>
+struct Located {
+  T value{};
+  int line0 = -1;
+};
+
+/// A flexible body as the scene file asks for it, before its modal file is
+/// read: the resolve step reads the file, applies the cut and sizes the
+/// per-mode vectors to the modes kept.
+struct FlexibleRequest {
+  std::string body;
+  Located<std::string> modal_file;               ///< as written in the scene
+  std::optional<Located<modes::CutRequest>> cut;  ///< modes: or cutoff_hz:; none = every mode
+  std::optional<Located<double>> damping;        ///< one ratio for every kept mode
+  std::optional<Located<VectorXd>> damping_per_mode, eta0, eta_dot0;  ///< one value per kept mode
+};
+
+/// A body's interface named by a joint, load or output signal; checked when
+/// the bodies' interfaces are known (a flexible body's are in its modal file).
+struct InterfaceUse {
+  std::string owner_kind, owner;  ///< "joint", "load" or "signal", and its name
+  std::string what;               ///< the field, for the message ("joint 'pin': interface")
+  std::string body, interface;
+  int line0 = -1;
 };
 
 struct Scene {
@@ -63,12 +92,28 @@ struct Scene {
   std::map<std::string, int> body_line, joint_line, load_line;
   /// "  body beam: beam.pinned.h5 (12 modes in the file, 4 kept: modes: 4)" etc.
   std::vector<std::string> notes;
+
+  /// Parsed but not yet resolved (parse_scene_text): the flexible bodies'
+  /// BodySpec::data is null until resolve_scene reads their modal files.
+  std::vector<FlexibleRequest> flexible;
+  std::vector<InterfaceUse> interface_uses;
+  bool resolved = false;
 };
 
-/// Reads and checks a scene file; relative modal-file names are read from
-/// `modal_dir` when given (mbrun --modal-dir), else from the scene's folder.
+/// Parse, then resolve. Parsing reads the scene's text only: every field is
+/// checked for type and range, the tree for names and loops; it reads no
+/// modal file. Resolving reads the flexible bodies' modal files, applies
+/// their cuts, sizes the per-mode vectors and checks the interfaces named.
+
+/// Parses a scene's text (`name` is used in messages).
+Scene parse_scene_text(const std::string& yaml_text, const std::string& name);
+/// Resolves a parsed scene; relative modal-file names are read from `modal_dir`.
+void resolve_scene(Scene& scene, const std::string& modal_dir);
+
+/// Reads, parses and resolves a scene file; relative modal-file names are read
+/// from `modal_dir` when given (mbrun --modal-dir), else from the scene's folder.
 Scene read_scene(const std::string& path, const std::string& modal_dir = "");
-/// The same from text: `name` is used in messages, `base_dir` to find modal files.
+/// parse_scene_text then resolve_scene(base_dir).
 Scene parse_scene(const std::string& yaml_text, const std::string& name, const std::string& base_dir);
 
 /// The limits on what a run of the scene may allocate (core/validate.hpp):

@@ -296,6 +296,51 @@ joints:
   EXPECT_EQ(sys.nv(), 6 + 3 + 3 + 2 + 1);
 }
 
+// Parse, then resolve (issue 16 item 2): parsing reads no modal file; the
+// resolve step reads them, and its errors point at the scene's lines.
+TEST(Scene, ParsingReadsNoModalFileResolvingDoes) {
+  const std::string dir = modal_folder();
+  std::string missing = kFlexible;
+  missing.replace(missing.find("beam.h5"), 7, "nothere.h5");
+  mb::Scene parsed = mb::parse_scene_text(missing, "s.yaml");  // no modal file is opened
+  EXPECT_FALSE(parsed.resolved);
+  ASSERT_EQ(parsed.flexible.size(), 1u);
+  EXPECT_EQ(parsed.flexible[0].modal_file.value, "nothere.h5");
+  EXPECT_EQ(parsed.spec.bodies[0].data, nullptr);
+  const int line = parsed.flexible[0].modal_file.line0 + 1;
+  try {
+    mb::resolve_scene(parsed, dir);
+    ADD_FAILURE() << "resolving a scene whose modal file is missing succeeded";
+  } catch (const fmbd::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("s.yaml:" + std::to_string(line) + ": body 'beam': modal_file"));
+    EXPECT_THAT(e.what(), HasSubstr("nothere.h5"));
+  }
+  // The same scene resolved from the folder that holds the file equals parse_scene's.
+  mb::Scene sc = mb::parse_scene_text(kFlexible, "s.yaml");
+  mb::resolve_scene(sc, dir);
+  const mb::Scene once = mb::parse_scene(kFlexible, "s.yaml", dir);
+  EXPECT_EQ(sc.spec.bodies[0].modes_kept, once.spec.bodies[0].modes_kept);
+  EXPECT_EQ(sc.spec.bodies[0].data->frequency_hz, once.spec.bodies[0].data->frequency_hz);
+  EXPECT_EQ(sc.notes, once.notes);
+  // A flexible body's interfaces are known only from its modal file: a wrong
+  // one parses and is refused when resolved, at the joint's line.
+  std::string itf = kFlexible;
+  const size_t at = itf.find("joints:");
+  itf.insert(itf.find('\n', at) + 1,
+             "  - {name: weld, type: locked, parent: beam, interface: nowhere, child: tip}\n");
+  itf.insert(itf.find("joints:"), "  - {name: tip, type: rigid, mass: 1, inertia: [1, 1, 1]}\n");
+  mb::Scene bad_itf = mb::parse_scene_text(itf, "s.yaml");
+  EXPECT_THAT(([&] {
+                try {
+                  mb::resolve_scene(bad_itf, dir);
+                } catch (const fmbd::InputError& e) {
+                  return std::string(e.what());
+                }
+                return std::string();
+              })(),
+              HasSubstr("joint 'weld': interface: body 'beam' has no interface 'nowhere' (it has: "));
+}
+
 // --------------------------------------------------------------- bad input
 
 TEST(SceneErrors, UnknownFieldNamesFieldAndLine) {

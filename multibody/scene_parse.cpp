@@ -1,5 +1,6 @@
-// Scene file parsing: every field checked against the known ones, every
-// error "SCENE:LINE: where: what was expected, what was found".
+// Scene file parsing (the text only; scene_resolve.cpp reads the modal
+// files): every field checked against the known ones, every error
+// "SCENE:LINE: where: what was expected, what was found".
 #include "multibody/scene.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -12,13 +13,10 @@
 #include <set>
 #include <sstream>
 
-#include "core/files.hpp"
 #include "core/so3.hpp"
 #include "core/yaml_fields.hpp"
 #include "core/validate.hpp"
 #include "core/errors.hpp"
-#include "modes/modal_file.hpp"
-#include "modes/mode_cut.hpp"
 #include "multibody/generalized_alpha.hpp"
 
 namespace fmbd::multibody {
@@ -111,7 +109,6 @@ Profile as_function(const TimeProfile& p) {
 // -------------------------------------------------------------------- bodies
 
 struct BodyInfo {
-  std::vector<std::string> interfaces;
   int line = 0;
   bool flexible = false;
 };
@@ -133,7 +130,7 @@ Mat3 inertia_matrix(const Reader& rd, const YAML::Node& n, const std::string& wh
   return I;
 }
 
-BodySpec parse_rigid(const Reader& rd, const YAML::Node& n, const std::string& name, BodyInfo& info) {
+BodySpec parse_rigid(const Reader& rd, const YAML::Node& n, const std::string& name) {
   const std::string w = quoted("body", name);
   rd.only(n, w, {"name", "type", "mass", "centre", "inertia", "inertia_q", "interfaces"});
   const double m = rd.positive(rd.required(n, "mass", w), w + ": mass");
@@ -148,17 +145,15 @@ BodySpec parse_rigid(const Reader& rd, const YAML::Node& n, const std::string& n
     I_q = inertia_matrix(rd, n["inertia_q"], w + ": inertia_q");
   }
   std::vector<std::pair<std::string, Vec3>> itfs;
-  info.interfaces = {"q"};
   if (n["interfaces"]) {
     const YAML::Node im = n["interfaces"];
     if (!im.IsMap()) rd.fail(im, w + ": interfaces: expected a map name: [x, y, z], found " + Reader::found(im));
     for (auto it = im.begin(); it != im.end(); ++it) {
       const std::string in = it->first.Scalar();
       if (in == "q") rd.fail(it->first, w + ": interfaces: 'q' is the inboard node (at the origin); choose another name");
-      if (std::count(info.interfaces.begin(), info.interfaces.end(), in))
+      if (std::any_of(itfs.begin(), itfs.end(), [&](const auto& i) { return i.first == in; }))
         rd.fail(it->first, w + ": interfaces: '" + in + "' given twice");
       itfs.emplace_back(in, rd.vec3(it->second, w + ": interfaces: " + in));
-      info.interfaces.push_back(in);
     }
   }
   BodySpec b;
@@ -168,71 +163,46 @@ BodySpec parse_rigid(const Reader& rd, const YAML::Node& n, const std::string& n
   return b;
 }
 
-BodySpec parse_flexible(const Reader& rd, const YAML::Node& n, const std::string& name, const std::string& base_dir,
-                        const std::string& units, BodyInfo& info, std::vector<std::string>& notes) {
+// A per-mode list (its length is checked against the modes kept when the
+// scene is resolved).
+Located<VectorXd> per_mode(const Reader& rd, const YAML::Node& n, const std::string& what) {
+  if (!n.IsSequence()) rd.fail(n, msg(what, ": expected a list of numbers, found ", Reader::found(n)));
+  return {rd.vector(n, what), n.Mark().line};
+}
+
+BodySpec parse_flexible(const Reader& rd, const YAML::Node& n, const std::string& name, FlexibleRequest& r) {
   const std::string w = quoted("body", name);
   rd.only(n, w, {"name", "type", "modal_file", "modes", "cutoff_hz", "damping", "first_order", "second_order",
                  "geometric_stiffness", "eta0", "eta_dot0"});
+  r.body = name;
   const YAML::Node fn = rd.required(n, "modal_file", w);
-  const std::string file = rd.text(fn, w + ": modal_file");
-  const std::filesystem::path p = std::filesystem::path(file).is_absolute()
-                                      ? std::filesystem::path(file)
-                                      : std::filesystem::path(base_dir) / file;
-  std::shared_ptr<modes::ModalData> data;
-  try {
-    data = std::make_shared<modes::ModalData>(modes::read_modal_file(p.string()));
-  } catch (const InputError& e) {
-    rd.fail(fn, msg(w, ": modal_file: ", e.what()));
-  }
-  if (data->units != units)
-    rd.fail(fn, msg(w, ": modal_file ", p.string(), " has units '", data->units, "' but the scene has units '", units,
-                    "'; regenerate the modes in the scene's units or change the scene's"));
-  const int avail = data->num_modes();
-  int kept = avail;
-  std::string how = "all";
+  r.modal_file = {rd.text(fn, w + ": modal_file"), fn.Mark().line};
   if (n["modes"] && n["cutoff_hz"]) rd.fail(n, w + ": give either 'modes' or 'cutoff_hz', not both");
-  // Either cut keeps whole degenerate multiplets (modes/mode_cut.hpp).
-  modes::ModeCut cut{avail, ""};
   if (n["modes"]) {
     const long k = rd.integer(n["modes"], w + ": modes");
     if (k < 0) rd.fail(n["modes"], msg(w, ": modes: expected a count >= 0, found ", k));
-    if (k > avail)
-      rd.fail(n["modes"], msg(w, ": modes: ", k, " asked for, but ", p.string(), " has only ", avail, " modes"));
-    cut = modes::cut_modes(data->frequency_hz, modes::CutRequest::modes(static_cast<int>(k)));
-    how = msg("modes: ", k);
+    r.cut = Located<modes::CutRequest>{modes::CutRequest::modes(static_cast<int>(std::min<long>(k, 1L << 30))),
+                                       n["modes"].Mark().line};
   } else if (n["cutoff_hz"]) {
-    const double fc = rd.positive(n["cutoff_hz"], w + ": cutoff_hz");
-    cut = modes::cut_modes(data->frequency_hz, modes::CutRequest::cutoff(fc));
-    how = msg("cutoff_hz: ", fc);
-    if (cut.kept == 0 && avail > 0)
-      notes.push_back(msg("warning: ", rd.at(n["cutoff_hz"]), ": body ", name, ": cutoff_hz ", fc,
-                          " Hz is below the first mode of ", p.string(), " (", data->frequency_hz(0),
-                          " Hz): no mode is kept and the body is rigid; use modes: 0 to say so"));
+    r.cut = Located<modes::CutRequest>{modes::CutRequest::cutoff(rd.positive(n["cutoff_hz"], w + ": cutoff_hz")),
+                                       n["cutoff_hz"].Mark().line};
   }
-  kept = cut.kept;
-  notes.push_back(msg("body ", name, ": ", p.string(), " (", avail, " modes, units ", data->units, "), ", kept,
-                      " kept (", how, ")"));
-  if (!cut.note.empty()) notes.push_back(msg("body ", name, ": ", cut.note));
-  BodySpec b;
-  b.name = name;
-  b.data = data;
-  b.source = p.string();
-  b.modes_kept = kept;
   if (n["damping"]) {
     const YAML::Node dn = n["damping"];
-    VectorXd z = dn.IsScalar() ? VectorXd::Constant(kept, rd.number(dn, w + ": damping"))
-                               : rd.vector(dn, w + ": damping (one ratio per kept mode)", kept);
+    const std::string what = w + ": damping (one ratio per kept mode)";
+    if (dn.IsScalar()) r.damping = Located<double>{rd.number(dn, w + ": damping"), dn.Mark().line};
+    else r.damping_per_mode = per_mode(rd, dn, what);
+    const VectorXd z = dn.IsScalar() ? VectorXd::Constant(1, r.damping->value) : r.damping_per_mode->value;
     for (int i = 0; i < z.size(); ++i)
       if (z(i) < 0) rd.fail(dn, msg(w, ": damping: expected ratios >= 0, found ", z(i)));
-    b.damping_ratio = z;
   }
+  if (n["eta0"]) r.eta0 = per_mode(rd, n["eta0"], w + ": eta0 (one per kept mode)");
+  if (n["eta_dot0"]) r.eta_dot0 = per_mode(rd, n["eta_dot0"], w + ": eta_dot0 (one per kept mode)");
+  BodySpec b;  // data, source and the per-mode vectors: resolve_scene
+  b.name = name;
   if (n["first_order"]) b.first_order = rd.term(n["first_order"], w + ": first_order");
   if (n["second_order"]) b.second_order = rd.term(n["second_order"], w + ": second_order");
   if (n["geometric_stiffness"]) b.geometric_stiffness = rd.term(n["geometric_stiffness"], w + ": geometric_stiffness");
-  if (n["eta0"]) b.eta0 = rd.vector(n["eta0"], w + ": eta0 (one per kept mode)", kept);
-  if (n["eta_dot0"]) b.eta_dot0 = rd.vector(n["eta_dot0"], w + ": eta_dot0 (one per kept mode)", kept);
-  info.flexible = true;
-  for (const auto& itf : data->interfaces) info.interfaces.push_back(itf.name);
   return b;
 }
 
@@ -418,7 +388,7 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
 // Checks names and the tree with the lines of the file (build_system checks them
 // too, but cannot say where they are).
 void check_tree(const Reader& rd, const YAML::Node& joints, const std::vector<JointSpec>& js,
-                const std::map<std::string, BodyInfo>& bodies) {
+                const std::map<std::string, BodyInfo>& bodies, std::vector<InterfaceUse>& uses) {
   std::map<std::string, size_t> joint_of;
   for (size_t k = 0; k < js.size(); ++k) {
     const JointSpec& j = js[k];
@@ -439,13 +409,7 @@ void check_tree(const Reader& rd, const YAML::Node& joints, const std::vector<Jo
       auto it = bodies.find(j.parent_body);
       if (it == bodies.end())
         rd.fail(n["parent"], msg(w, ": parent: unknown body '", j.parent_body, "' (bodies: ", known(), ", or world)"));
-      const auto& itfs = it->second.interfaces;
-      if (!std::count(itfs.begin(), itfs.end(), j.parent_interface)) {
-        std::string list;
-        for (const auto& s : itfs) list += (list.empty() ? "" : ", ") + s;
-        rd.fail(n["interface"], msg(w, ": interface: body '", j.parent_body, "' has no interface '", j.parent_interface,
-                                    "' (it has: ", list, ")"));
-      }
+      uses.push_back({"joint", j.name, w + ": interface", j.parent_body, j.parent_interface, n["interface"].Mark().line});
     }
     for (size_t m = 0; m < k; ++m)
       if (js[m].name == j.name) rd.fail(n["name"], msg(w, ": a joint of this name is defined above"));
@@ -474,8 +438,9 @@ void check_tree(const Reader& rd, const YAML::Node& joints, const std::vector<Jo
 
 // --------------------------------------------------------------------- loads
 
-void parse_load(const Reader& rd, const YAML::Node& n, int index, SystemSpec& spec, const std::vector<JointSpec>& joints,
-                const std::map<std::string, BodyInfo>& bodies) {
+void parse_load(const Reader& rd, const YAML::Node& n, int index, Scene& sc, const std::map<std::string, BodyInfo>& bodies) {
+  SystemSpec& spec = sc.spec;
+  const std::vector<JointSpec>& joints = spec.joints;
   const std::string w0 = msg("loads[", index, "]");
   if (!n.IsMap()) rd.fail(n, w0 + ": expected a map of fields, found " + Reader::found(n));
   const std::string name = rd.text(rd.required(n, "name", w0), w0 + ": name");
@@ -511,8 +476,7 @@ void parse_load(const Reader& rd, const YAML::Node& n, int index, SystemSpec& sp
     auto it = bodies.find(l.body);
     if (it == bodies.end()) rd.fail(n["body"], msg(w, ": body: unknown body '", l.body, "'"));
     l.interface = rd.text(rd.required(n, "interface", w), w + ": interface");
-    if (!std::count(it->second.interfaces.begin(), it->second.interfaces.end(), l.interface))
-      rd.fail(n["interface"], msg(w, ": interface: body '", l.body, "' has no interface '", l.interface, "'"));
+    sc.interface_uses.push_back({"load", name, w + ": interface", l.body, l.interface, n["interface"].Mark().line});
     if (!n["force"] && !n["torque"]) rd.fail(n, w + ": expected 'force' and/or 'torque'");
     if (n["force"]) l.force = rd.vec3(n["force"], w + ": force");
     if (n["torque"]) l.torque = rd.vec3(n["torque"], w + ": torque");
@@ -565,9 +529,8 @@ void parse_output(const Reader& rd, const YAML::Node& n, Scene& sc, const std::m
           if (bodies.at(b.name).flexible) push(SignalSpec::Kind::Modal, b.name);
       } else if (v == "bodies") {
         for (const auto& b : sc.spec.bodies) push(SignalSpec::Kind::Body, b.name);
-      } else if (v == "nodes") {
-        for (const auto& b : sc.spec.bodies)
-          for (const auto& i : bodies.at(b.name).interfaces) push(SignalSpec::Kind::Node, b.name, i);
+      } else if (v == "nodes") {  // every interface: resolve_scene expands an empty one
+        for (const auto& b : sc.spec.bodies) push(SignalSpec::Kind::Node, b.name);
       } else if (v == "energy") {
         push(SignalSpec::Kind::Energy);
       } else if (v == "momentum") {
@@ -596,9 +559,7 @@ void parse_output(const Reader& rd, const YAML::Node& n, Scene& sc, const std::m
       const std::string b = body_known(e["body"], w + ": body");
       if (e["interface"]) {
         const std::string i = rd.text(e["interface"], w + ": interface");
-        const auto& itfs = bodies.at(b).interfaces;
-        if (!std::count(itfs.begin(), itfs.end(), i))
-          rd.fail(e["interface"], msg(w, ": interface: body '", b, "' has no interface '", i, "'"));
+        sc.interface_uses.push_back({"signal", w, w + ": interface", b, i, e["interface"].Mark().line});
         push(SignalSpec::Kind::Node, b, i, "", euler);
       } else {
         push(SignalSpec::Kind::Body, b, "", "", euler);
@@ -613,7 +574,7 @@ void parse_output(const Reader& rd, const YAML::Node& n, Scene& sc, const std::m
 
 // ------------------------------------------------------------------- the scene
 
-Scene parse_scene(const std::string& text, const std::string& name, const std::string& base_dir) {
+Scene parse_scene_text(const std::string& text, const std::string& name) {
   Reader rd{name};
   YAML::Node root;
   core::refuse_duplicate_keys(text, [&](int line0) { return msg(name, ":", line0 + 1); });
@@ -667,9 +628,15 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
     const std::string type = rd.text(rd.required(n, "type", quoted("body", bname)), quoted("body", bname) + ": type");
     BodyInfo info;
     info.line = n.Mark().line + 1;
-    if (type == "rigid") sc.spec.bodies.push_back(parse_rigid(rd, n, bname, info));
-    else if (type == "flexible") sc.spec.bodies.push_back(parse_flexible(rd, n, bname, base_dir, sc.units, info, sc.notes));
-    else rd.fail(n["type"], msg("body '", bname, "': type: expected rigid or flexible, found '", type, "'"));
+    info.flexible = type == "flexible";
+    if (type == "rigid") {
+      sc.spec.bodies.push_back(parse_rigid(rd, n, bname));
+    } else if (type == "flexible") {
+      sc.flexible.emplace_back();
+      sc.spec.bodies.push_back(parse_flexible(rd, n, bname, sc.flexible.back()));
+    } else {
+      rd.fail(n["type"], msg("body '", bname, "': type: expected rigid or flexible, found '", type, "'"));
+    }
     bodies[bname] = info;
     sc.body_line[bname] = info.line;
   }
@@ -682,7 +649,7 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
     sc.spec.joints.push_back(parse_joint(rd, jn[k], static_cast<int>(k), type));
     sc.joint_line[sc.spec.joints.back().name] = jn[k].Mark().line + 1;
   }
-  check_tree(rd, jn, sc.spec.joints, bodies);
+  check_tree(rd, jn, sc.spec.joints, bodies, sc.interface_uses);
 
   // loads
   if (root["loads"]) {
@@ -690,7 +657,7 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
     if (!ln.IsSequence()) rd.fail(ln, "loads: expected a list of loads");
     std::set<std::string> names;
     for (size_t k = 0; k < ln.size(); ++k) {
-      parse_load(rd, ln[k], static_cast<int>(k), sc.spec, sc.spec.joints, bodies);
+      parse_load(rd, ln[k], static_cast<int>(k), sc, bodies);
       const std::string ln_name = ln[k]["name"].Scalar();
       if (!names.insert(ln_name).second) rd.fail(ln[k]["name"], msg("load '", ln_name, "': defined twice"));
       sc.load_line[ln_name] = ln[k].Mark().line + 1;
@@ -789,38 +756,6 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
     }
   }
   return sc;
-}
-
-Scene read_scene(const std::string& path, const std::string& modal_dir) {
-  const std::string text = core::read_text_file(path, "scene");
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(text, path, !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir);
-}
-
-void check_scene_limits(const Scene& sc) {
-  core::require_positive(sc.t_end, "t_end");
-  const double dt = sc.output.interval > 0 ? sc.output.interval : sc.t_end / 1000;
-  core::check_limit(std::ceil(sc.t_end / dt), core::kMaxSamples,
-                    msg("output: interval ", dt, " over t_end ", sc.t_end));
-}
-
-System build_scene_system(const Scene& sc) {
-  try {
-    SystemSpec spec = sc.spec;
-    spec.horizon = sc.t_end;  // the auto rules weigh the prescribed rates over the run
-    return build_system(spec);
-  } catch (const InputError& e) {
-    // The source map: the engine names what failed, the scene knows its line.
-    const ErrorSubject& who = e.subject();
-    const std::map<std::string, int>* lines = who.kind == "joint"  ? &sc.joint_line
-                                              : who.kind == "body" ? &sc.body_line
-                                              : who.kind == "load" ? &sc.load_line
-                                                                   : nullptr;
-    int line = 0;
-    if (lines)
-      if (const auto it = lines->find(who.name); it != lines->end()) line = it->second;
-    throw InputError(line > 0 ? msg(sc.path, ":", line, ": ", e.what()) : msg(sc.path, ": ", e.what()), who);
-  }
 }
 
 }  // namespace fmbd::multibody
