@@ -123,7 +123,7 @@ struct AugmentationSpec {
   std::vector<RigidSource> rigid_of;  ///< added to M when resolved
   /// `from_scene: {scene: FILE, body: NAME}`: the 6x6 is the inertia outboard
   /// of this interface in that scene (multibody implements it:
-  /// modes/scene_inertia.hpp, multibody/outboard_inertia.hpp).
+  /// modes/scene_inertia.hpp, scene/outboard_inertia.hpp).
   std::string scene_path;   ///< resolved against the spec's folder; empty = none
   std::string scene_body;
   int line = 0;             ///< of the augmentation in the spec, for messages

@@ -3,7 +3,7 @@
 // (issue 16 item 2): the 6x6 inertia outboard of an interface node in a scene
 // (`from_scene` augmentations). modes has no scene reader, so the resolve step
 // (modes/augmentation.hpp) asks this interface, and multibody implements it
-// (multibody/outboard_inertia.hpp). Header-only and free of fem/, so that
+// (scene/outboard_inertia.hpp). Header-only and free of fem/, so that
 // multibody can see it.
 #include <string>
 #include <vector>

@@ -24,13 +24,13 @@ endif()
 message(STATUS "fmbd Python module: built for ${Python_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
 
 # The module is a shared object: the static libraries it links must be position independent.
-set_target_properties(fmbd_core fmbd_fem fmbd_modal fmbd_modes fmbd_multibody fmbd_genmodes_run
+set_target_properties(fmbd_core fmbd_fem fmbd_modal fmbd_modes fmbd_multibody fmbd_scene fmbd_genmodes_run
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(fmbd_python ${PY_SOURCES})
 set_target_properties(fmbd_python PROPERTIES OUTPUT_NAME fmbd LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(fmbd_python PRIVATE fmbd_genmodes_run fmbd_multibody fmbd_modes)
+target_link_libraries(fmbd_python PRIVATE fmbd_genmodes_run fmbd_scene fmbd_modes)
 fmbd_include_view(fmbd_python PRIVATE python)
 set(FMBD_PYTHON_MODULE_DIR ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "folder of the built fmbd module")
 set(FMBD_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the Python the module is built for")

@@ -1,6 +1,6 @@
 // fmbd.Scene: a scene from a file or a dict, with mbrun's overrides
-// (multibody/scene_overrides.hpp); run() -> fmbd.Run, linearize() ->
-// fmbd.Linearization (multibody/run.hpp, multibody/linearize.hpp).
+// (scene/scene_overrides.hpp); run() -> fmbd.Run, linearize() ->
+// fmbd.Linearization (scene/run.hpp, multibody/linearize.hpp).
 #include "python/scene.hpp"
 
 #include <pybind11/stl.h>
@@ -11,8 +11,8 @@
 
 #include "core/errors.hpp"
 #include "core/files.hpp"
-#include "multibody/run.hpp"
-#include "multibody/scene_overrides.hpp"
+#include "scene/run.hpp"
+#include "scene/scene_overrides.hpp"
 #include "core/validate.hpp"
 
 namespace fmbd::python {
@@ -36,7 +36,7 @@ struct PyRun {
   mb::RunReport report;
 };
 
-// The overrides as keyword arguments (multibody/scene_overrides.hpp names them
+// The overrides as keyword arguments (scene/scene_overrides.hpp names them
 // as Python spells them: t_end, rtol, ...).
 mb::TermChoice term_of(const std::optional<std::string>& t, const char* what) {
   if (*t == "on") return mb::TermChoice::On;

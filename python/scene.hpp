@@ -3,8 +3,8 @@
 // applied (python/scene.cpp), shared with fmbd.Simulator (python/simulator.cpp).
 #include <memory>
 
-#include "multibody/output.hpp"
-#include "multibody/scene.hpp"
+#include "scene/output.hpp"
+#include "scene/scene.hpp"
 #include "python/bindings.hpp"
 
 namespace fmbd::python {

@@ -1,13 +1,13 @@
 // fmbd.Simulator (Scene.simulator()): a scene advanced step by step for
-// control loops, the loads set from Python between steps (multibody/stepper.hpp).
+// control loops, the loads set from Python between steps (scene/stepper.hpp).
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include "core/errors.hpp"
 #include "multibody/energy.hpp"
-#include "multibody/output.hpp"
-#include "multibody/run.hpp"
-#include "multibody/stepper.hpp"
+#include "scene/output.hpp"
+#include "scene/run.hpp"
+#include "scene/stepper.hpp"
 #include "python/scene.hpp"
 
 namespace fmbd::python {

@@ -28,9 +28,9 @@
 
 #include "core/errors.hpp"
 #include "modes/mode_cut.hpp"
-#include "multibody/run.hpp"
-#include "multibody/scene.hpp"
-#include "multibody/scene_overrides.hpp"
+#include "scene/run.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_overrides.hpp"
 #include "tools/cli_parse.hpp"
 #include "tools/report_files.hpp"
 

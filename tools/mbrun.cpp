@@ -6,7 +6,7 @@
 //
 // A run writes OUT.h5 (default: the scene's name with .h5, in the current
 // folder) and with --csv also OUT.csv, with --views OUT.views.xdmf and
-// OUT.views.h5 for ParaView (multibody/run_views.hpp); prints the resolved options at start,
+// OUT.views.h5 for ParaView (scene/run_views.hpp); prints the resolved options at start,
 // progress on long runs (stderr), and a summary (or JSON with --json). A run
 // that stops early writes what it has (complete = 0) and exits with 2.
 // Errors: one line on stderr, exit 1.
@@ -19,10 +19,10 @@
 #include "core/files.hpp"
 #include "core/validate.hpp"
 #include "core/errors.hpp"
-#include "multibody/run.hpp"
-#include "multibody/run_views.hpp"
-#include "multibody/scene_overrides.hpp"
-#include "multibody/scene.hpp"
+#include "scene/run.hpp"
+#include "scene/run_views.hpp"
+#include "scene/scene_overrides.hpp"
+#include "scene/scene.hpp"
 
 namespace mb = fmbd::multibody;
 

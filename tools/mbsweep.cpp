@@ -70,9 +70,9 @@
 #include "core/validate.hpp"
 #include "core/yaml_fields.hpp"
 #include "core/errors.hpp"
-#include "multibody/run.hpp"
-#include "multibody/scene.hpp"
-#include "multibody/scene_overrides.hpp"
+#include "scene/run.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_overrides.hpp"
 
 namespace mb = fmbd::multibody;
 namespace fs = std::filesystem;
@@ -358,7 +358,7 @@ Sweep read_sweep(const std::string& path, const std::string& modal_dir) {
 // ------------------------------------------------------------ the scene of a variant
 
 // The scene with the variant's changes applied by the scene layer
-// (multibody/scene_overrides.hpp: every check of the scene's own fields applies).
+// (scene/scene_overrides.hpp: every check of the scene's own fields applies).
 mb::Scene variant_scene(const Sweep& sw, const std::string& scene_path, const BodyChanges& bodies,
                         const std::optional<int>& modes, const std::string& fo, const std::string& so,
                         const std::string& label, const std::string& modal_dir) {

@@ -48,9 +48,9 @@
 #include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "modes/mode_cut.hpp"
-#include "multibody/run.hpp"
-#include "multibody/scene.hpp"
-#include "multibody/scene_overrides.hpp"
+#include "scene/run.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_overrides.hpp"
 
 namespace mb = fmbd::multibody;
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 # arm's y axis). Its modes are pinned about y at E, consistent with that joint,
 # and augmented at W with what is outboard of W in the Example 2 scene: the
 # payload, rigidly attached (the composite rigid inertia across the locked
-# wrist, multibody/outboard_inertia.hpp).
+# wrist, scene/outboard_inertia.hpp).
 include: srms_common.yaml
 body: lower_arm
 units: *units

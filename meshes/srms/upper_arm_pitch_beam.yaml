@@ -4,7 +4,7 @@
 # that joint, and augmented at E with the effective inertia of everything
 # outboard of E in the Example 2 scene at its initial configuration (elbow at
 # 135 deg): the articulated-body inertia of the lower arm and payload across the
-# elbow pitch joint (multibody/outboard_inertia.hpp). genmodes reads the lower
+# elbow pitch joint (scene/outboard_inertia.hpp). genmodes reads the lower
 # arm's modal file for it, so generate lower_arm_pitch_beam.yaml first.
 include: srms_common.yaml
 body: upper_arm

@@ -19,7 +19,7 @@
 #include "multibody/dynamics.hpp"
 #include "multibody/hinge_kinematics.hpp"
 #include "multibody/kinematics.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 #include "multibody/state.hpp"
 #include "multibody/system.hpp"
 #include "multibody/workspace.hpp"

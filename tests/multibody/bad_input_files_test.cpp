@@ -17,8 +17,8 @@
 #include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "multibody/integrate.hpp"
-#include "multibody/run.hpp"
-#include "multibody/scene.hpp"
+#include "scene/run.hpp"
+#include "scene/scene.hpp"
 
 namespace mb = fmbd::multibody;
 namespace fs = std::filesystem;

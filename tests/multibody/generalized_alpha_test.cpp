@@ -25,7 +25,7 @@
 #include "multibody/dynamics.hpp"
 #include "multibody/energy.hpp"
 #include "multibody/integrate.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 #include "multibody/system.hpp"
 #include "pinned_beam_example.hpp"
 #include "stiff_cases.hpp"

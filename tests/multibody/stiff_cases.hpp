@@ -9,7 +9,7 @@
 #include "beam_modes.hpp"
 #include "beam_stiffening.hpp"
 #include "multibody/profiles.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 #include "multibody/system.hpp"
 
 namespace stiffcases {

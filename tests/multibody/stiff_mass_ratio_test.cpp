@@ -17,7 +17,7 @@
 
 #include "multibody/dynamics.hpp"
 #include "multibody/linearize.hpp"
-#include "multibody/run.hpp"
+#include "scene/run.hpp"
 #include "stiff_cases.hpp"
 
 namespace mb = fmbd::multibody;

@@ -27,7 +27,7 @@
 #include "multibody/integrate.hpp"
 #include "multibody/kinematics.hpp"
 #include "multibody/linearize.hpp"
-#include "multibody/run.hpp"
+#include "scene/run.hpp"
 #include "stiff_cases.hpp"
 
 namespace mb = fmbd::multibody;

@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "multibody/run.hpp"
+#include "scene/run.hpp"
 #include "stiff_cases.hpp"
 
 namespace mb = fmbd::multibody;

@@ -21,7 +21,7 @@
 
 #include "core/errors.hpp"
 #include "modes/modal_file.hpp"
-#include "multibody/output.hpp"
+#include "scene/output.hpp"
 
 #ifndef GENMODES_EXE
 #define GENMODES_EXE FMBD_BINARY_DIR "/tools/genmodes"

@@ -21,7 +21,7 @@
 
 #include "modes/augmentation.hpp"
 #include "modes/component_spec.hpp"
-#include "multibody/outboard_inertia.hpp"
+#include "scene/outboard_inertia.hpp"
 
 namespace fs = std::filesystem;
 
@@ -83,7 +83,7 @@ nlohmann::json SrmsLocked::report_;
 
 }  // namespace
 
-// Augmentation from the scene (multibody/outboard_inertia.hpp: the lower arm's
+// Augmentation from the scene (scene/outboard_inertia.hpp: the lower arm's
 // modal-file rigid data plus the scene's rigid payload, across the locked elbow
 // and wrist) against augmentation from the FE models (the specs' rigid_of:
 // R^T M R of the lower arm's mesh plus the payload): two constructions.

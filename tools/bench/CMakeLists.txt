@@ -1,13 +1,13 @@
-# Benchmarks (Google Benchmark), never run as tests. As in tools/, only those
-# that include the engine link it.
+# Benchmarks (Google Benchmark), never run as tests. As in tools/, the ones
+# listed here link the engine as well.
+set(FMBD_ENGINE_BENCHES mb_bench)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE fmbd_modes benchmark::benchmark)
   fmbd_include_view(${name} PRIVATE tools)
-  file(READ ${src} body)
-  if(TARGET fmbd_multibody AND body MATCHES "#include \"multibody/")
+  if(TARGET fmbd_multibody AND name IN_LIST FMBD_ENGINE_BENCHES)
     target_link_libraries(${name} PRIVATE fmbd_multibody)
   endif()
 endforeach()

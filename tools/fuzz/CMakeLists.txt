@@ -20,7 +20,7 @@ foreach(src ${FUZZ_SOURCES})
     set_tests_properties(fuzz_replay.${harness} PROPERTIES TIMEOUT 120
                          ENVIRONMENT "FMBD_FUZZ_DATA=${PROJECT_SOURCE_DIR}/tests/fuzz")
   endif()
-  target_link_libraries(${name} PRIVATE fmbd_multibody fmbd_modes)
+  target_link_libraries(${name} PRIVATE fmbd_scene fmbd_modes)
   fmbd_include_view(${name} PRIVATE tools)
   target_compile_definitions(${name} PRIVATE FMBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

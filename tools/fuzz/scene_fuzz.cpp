@@ -1,7 +1,7 @@
-// libFuzzer harness: the scene parser (multibody/scene.hpp) on arbitrary
+// libFuzzer harness: the scene parser (scene/scene.hpp) on arbitrary
 // text; modal files resolve in tests/fuzz/data (a small beam set), so
 // flexible bodies reach the modal reader and the mode cut.
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 #include "tools/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

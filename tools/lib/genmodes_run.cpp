@@ -12,7 +12,7 @@
 #include "modes/mbdyn_export.hpp"
 #include "modes/mode_views.hpp"
 #include "modes/mode_views_from_model.hpp"
-#include "multibody/outboard_inertia.hpp"
+#include "scene/outboard_inertia.hpp"
 
 namespace fmbd::tools {
 

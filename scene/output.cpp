@@ -1,5 +1,5 @@
 // Signal expansion and sampling; HDF5 (through core/hdf5_io) and CSV writers.
-#include "multibody/output.hpp"
+#include "scene/output.hpp"
 
 #include "core/files.hpp"
 

@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "modes/mode_views.hpp"
-#include "multibody/output.hpp"
-#include "multibody/scene.hpp"
+#include "scene/output.hpp"
+#include "scene/scene.hpp"
 #include "multibody/system.hpp"
 
 namespace fmbd::multibody {

@@ -1,5 +1,5 @@
-// The step-wise driver (multibody/stepper.hpp) and the run overrides
-// (multibody/scene_overrides.hpp) on a rigid compound pendulum with a pivot
+// The step-wise driver (scene/stepper.hpp) and the run overrides
+// (scene/scene_overrides.hpp) on a rigid compound pendulum with a pivot
 // torque: stepping with a fixed-step method takes the full run's steps
 // (kRounding), a held input acts as the same constant profile would (exactly),
 // and bad inputs and overrides are refused with messages naming them.
@@ -9,9 +9,9 @@
 #include <functional>
 
 #include "core/errors.hpp"
-#include "multibody/run.hpp"
-#include "multibody/scene_overrides.hpp"
-#include "multibody/stepper.hpp"
+#include "scene/run.hpp"
+#include "scene/scene_overrides.hpp"
+#include "scene/stepper.hpp"
 
 namespace mb = fmbd::multibody;
 using ::testing::HasSubstr;

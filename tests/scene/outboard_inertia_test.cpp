@@ -12,7 +12,7 @@
 
 #include "core/errors.hpp"
 #include "fem/model.hpp"
-#include "multibody/outboard_inertia.hpp"
+#include "scene/outboard_inertia.hpp"
 
 namespace fs = std::filesystem;
 using fmbd::multibody::outboard_inertia;

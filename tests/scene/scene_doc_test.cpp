@@ -1,5 +1,5 @@
 // The scene format's documentation (docs/scene.md) against the parser
-// (multibody/scene.cpp), two independent statements of one format: every
+// (scene/scene_parse.cpp), two independent statements of one format: every
 // example in the document parses, and every field the parser accepts, at the
 // top level, in bodies, joints of each type, loads, profiles, the integrator
 // and the output, is documented (the parser's own "expected one of" list,
@@ -12,10 +12,10 @@
 #include <regex>
 #include <sstream>
 
-#include "beam_modes.hpp"
+#include "tests/multibody/beam_modes.hpp"
 #include "core/errors.hpp"
 #include "modes/modal_file.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 
 namespace mb = fmbd::multibody;
 

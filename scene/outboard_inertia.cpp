@@ -1,4 +1,4 @@
-#include "multibody/outboard_inertia.hpp"
+#include "scene/outboard_inertia.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -9,7 +9,7 @@
 #include "core/files.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/kinematics.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 
 namespace fmbd::multibody {
 namespace {

@@ -1,7 +1,7 @@
 // Scene file parsing (the text only; scene_resolve.cpp reads the modal
 // files): every field checked against the known ones, every error
 // "SCENE:LINE: where: what was expected, what was found".
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -14,7 +14,7 @@
 #include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "multibody/linearize.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 #include "multibody/state.hpp"
 
 namespace fmbd::multibody {

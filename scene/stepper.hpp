@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "multibody/integrate.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 
 namespace fmbd::multibody {
 

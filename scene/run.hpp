@@ -22,8 +22,8 @@
 
 #include "multibody/integrate.hpp"
 #include "multibody/linearize.hpp"
-#include "multibody/output.hpp"
-#include "multibody/scene.hpp"
+#include "scene/output.hpp"
+#include "scene/scene.hpp"
 #include "multibody/validity_monitor.hpp"
 
 namespace fmbd::multibody {

@@ -1,7 +1,7 @@
 #pragma once
 // The scene file (YAML) -> a SystemSpec plus the run options (issue 5 item 1).
 // The format is documented, every field with its units and default, in
-// docs/scene.md (tests/multibody/scene_doc_test.cpp parses its examples); in short:
+// docs/scene.md (tests/scene/scene_doc_test.cpp parses its examples); in short:
 //
 //   units: SI                       # every modal file must say the same
 //   gravity: [0, -9.81, 0]          # in W (length/s^2), default 0

@@ -1,5 +1,5 @@
 // A scene advanced step by step with its loads as inputs (stepper.hpp).
-#include "multibody/stepper.hpp"
+#include "scene/stepper.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "multibody/scene_overrides.hpp"
+#include "scene/scene_overrides.hpp"
 
 #include <filesystem>
 

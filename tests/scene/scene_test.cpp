@@ -1,4 +1,4 @@
-// Scene parsing (multibody/scene.hpp) and time profiles (multibody/profiles.hpp).
+// Scene parsing (scene/scene.hpp) and time profiles (multibody/profiles.hpp).
 // References: the profiles' closed forms written out here, finite differences
 // and quadrature of the values (identities), the parallel-axis theorem, and
 // Euler-angle round trips. Bad input: each error checked with HasSubstr.
@@ -10,13 +10,13 @@
 #include <fstream>
 #include <functional>
 
-#include "beam_modes.hpp"
+#include "tests/multibody/beam_modes.hpp"
 #include "core/so3.hpp"
 #include "core/errors.hpp"
 #include "modes/modal_file.hpp"
 #include "multibody/profiles.hpp"
-#include "multibody/scene.hpp"
-#include "multibody/scene_overrides.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_overrides.hpp"
 
 namespace mb = fmbd::multibody;
 using ::testing::HasSubstr;
@@ -522,7 +522,7 @@ TEST(SceneErrors, EngineErrorsPointAtTheirLines) {
   EXPECT_EQ(s3.name, "bar");
 }
 
-// SceneOverrides (multibody/scene_overrides.hpp): a cut changes the kept mode
+// SceneOverrides (scene/scene_overrides.hpp): a cut changes the kept mode
 // count, and every per-mode vector follows it: cut to the new count, a repeated
 // value (the scalar damping 0.02) extended, distinct values refused; the count
 // is checked against the file, as the scene's own `modes` is.

@@ -1,4 +1,4 @@
-// Scene-level modal cut (multibody/scene.cpp, `modes:` and `cutoff_hz:`):
+// Scene-level modal cut (scene/scene_parse.cpp, `modes:` and `cutoff_hz:`):
 // a modal file of a beam with equal bending stiffness in y and z, whose
 // closed-form modes (beam_modes.hpp) come in exact pairs; the second member of
 // the first pair is moved by 1e-10 relative, as an FE pair of a symmetric
@@ -11,9 +11,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "beam_modes.hpp"
+#include "tests/multibody/beam_modes.hpp"
 #include "modes/modal_file.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 
 namespace mb = fmbd::multibody;
 using ::testing::HasSubstr;

@@ -1,4 +1,4 @@
-// The run layer and the mbrun program (multibody/run.hpp, output.hpp, tools/mbrun.cpp).
+// The run layer and the mbrun program (scene/run.hpp, output.hpp, tools/mbrun.cpp).
 // References: the compound pendulum's small-amplitude period 2 pi sqrt(I/(m g d))
 // (closed form); the modal file's own pinned-free frequencies for a pinned
 // beam with pinned-free modes (rigid and modal equations decouple, H = 0);
@@ -15,11 +15,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "beam_modes.hpp"
+#include "tests/multibody/beam_modes.hpp"
 #include "core/errors.hpp"
 #include "modes/modal_file.hpp"
-#include "multibody/run.hpp"
-#include "multibody/scene.hpp"
+#include "scene/run.hpp"
+#include "scene/scene.hpp"
 
 namespace mb = fmbd::multibody;
 namespace fs = std::filesystem;

@@ -18,9 +18,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "beam_modes.hpp"
-#include "multibody/run.hpp"
-#include "multibody/scene.hpp"
+#include "tests/multibody/beam_modes.hpp"
+#include "scene/run.hpp"
+#include "scene/scene.hpp"
 
 namespace mb = fmbd::multibody;
 namespace fs = std::filesystem;

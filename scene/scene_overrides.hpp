@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "modes/mode_cut.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 
 namespace fmbd::multibody {
 

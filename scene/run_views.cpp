@@ -1,4 +1,4 @@
-#include "multibody/run_views.hpp"
+#include "scene/run_views.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

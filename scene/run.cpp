@@ -1,6 +1,6 @@
 // The run layer: integration with sampling, drift of the conserved quantities,
 // summaries (text and JSON), and the linearisation report.
-#include "multibody/run.hpp"
+#include "scene/run.hpp"
 
 #include <chrono>
 #include <ctime>

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 #include "multibody/workspace.hpp"
 
 namespace fmbd::multibody {

@@ -10,7 +10,7 @@
 #include "core/validate.hpp"
 #include "core/yaml_fields.hpp"
 #include "modes/modal_file.hpp"
-#include "multibody/scene.hpp"
+#include "scene/scene.hpp"
 
 namespace fmbd::multibody {
 namespace {
