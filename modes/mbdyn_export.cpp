@@ -1,5 +1,6 @@
 #include "modes/mbdyn_export.hpp"
 
+#include <Eigen/Geometry>
 #include <fstream>
 #include <iomanip>
 
@@ -8,14 +9,56 @@
 
 namespace fmbd::modes {
 
-std::string mbdyn_fem_path(const std::string& modal_file) {
-  std::string p = mode_views_path(modal_file);
-  return p.substr(0, p.size() - std::string(".modes.hdf").size()) + ".fem";
+namespace {
+
+/// max |a - b| / max |b| (0 for b = 0).
+double relative_difference(const MatrixXd& a, const MatrixXd& b) {
+  const double s = b.cwiseAbs().maxCoeff();
+  return s > 0 ? (a - b).cwiseAbs().maxCoeff() / s : 0.0;
 }
 
-void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeViews& v) {
+/// How far MBDyn's node sums over group 11 (alpha = sum m phi, h = sum m rho x phi
+/// + J theta, the modal mass sum m phi_j . phi_k + theta_j . J theta_k) are from the
+/// modal file's alpha, h and modal mass: zero up to round-off for a lumped-mass set.
+Eigen::Vector3d lumped_invariants_difference(const ModalData& d, const ModeViews& v, const NodalLumpedMass& l) {
   const int nn = v.mesh.num_nodes(), nm = d.num_modes();
+  MatrixXd alpha = MatrixXd::Zero(nm, 3), h = MatrixXd::Zero(nm, 3), mass = MatrixXd::Zero(nm, nm);
+  for (int n = 0; n < nn; ++n) {
+    const double m = l.translational(n, 0);
+    const Vec3 rho = (v.mesh.nodes.row(n) - v.mesh.origin.transpose()).transpose();
+    const Vec3 J = l.rotary.row(n).transpose();
+    for (int j = 0; j < nm; ++j) {
+      const Vec3 u = v.shapes[j].row(n).head<3>().transpose(), th = v.shapes[j].row(n).tail<3>().transpose();
+      alpha.row(j) += m * u.transpose();
+      h.row(j) += (m * rho.cross(u) + J.cwiseProduct(th)).transpose();
+      for (int k = 0; k < nm; ++k) {
+        const Vec3 uk = v.shapes[k].row(n).head<3>().transpose(), tk = v.shapes[k].row(n).tail<3>().transpose();
+        mass(j, k) += m * u.dot(uk) + th.dot(J.cwiseProduct(tk));
+      }
+    }
+  }
+  return {relative_difference(alpha, d.alpha), relative_difference(h, d.h), relative_difference(mass, d.modal_mass)};
+}
+
+}  // namespace
+
+std::string mbdyn_fem_path(const std::string& modal_file, MbdynFlavour flavour) {
+  std::string p = mode_views_path(modal_file);
+  return p.substr(0, p.size() - std::string(".modes.hdf").size()) +
+         (flavour == MbdynFlavour::Release ? ".fem" : ".invariants.fem");
+}
+
+void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeViews& v, MbdynFlavour flavour,
+                     const NodalLumpedMass* lumped) {
+  const int nn = v.mesh.num_nodes(), nm = d.num_modes();
+  const bool release = flavour == MbdynFlavour::Release;
   FMBD_CHECK(v.num_modes() == nm);
+  FMBD_CHECK(!release || (lumped && lumped->translational.rows() == nn && lumped->rotary.rows() == nn),
+             "the Release flavour needs the nodal lumped mass of every node");
+  auto finish = [&](std::ofstream& os, const std::string& tmp) {
+    os.close();
+    if (!os) throw InputError(msg("MBDyn FEM file ", path, ": cannot write ", tmp, " (disk full?)"));
+  };
   core::write_atomically(path, "MBDyn FEM file", [&](const std::string& tmp) {
     std::ofstream os(tmp);
     if (!os) throw InputError(msg("MBDyn FEM file ", path, ": cannot create ", tmp));
@@ -29,6 +72,17 @@ void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeView
     };
     os << "** MBDyn modal element FEM file of body '" << d.body << "', mode set '" << d.mode_set << "' (units "
        << d.units << "), written by " << d.generator << "; origin: the inboard node q\n";
+    if (release) {
+      const Eigen::Vector3d diff = lumped_invariants_difference(d, v, *lumped);
+      os << std::setprecision(3) << "** for MBDyn 1.7.3 (record groups 1-13); group 11 is the lumped mass of the same mesh, "
+         << "without its products of inertia\n** (largest " << lumped->dropped_products
+         << " of the largest rotary term) and translation-rotation coupling (" << lumped->dropped_coupling
+         << "); MBDyn's invariants 3 and 4 and modal mass\n** from it differ from the modal file's alpha, h and "
+         << "modal mass by " << diff(0) << ", " << diff(1) << ", " << diff(2) << " (relative)\n"
+         << std::setprecision(17);
+    }
+    else
+      os << "** for MBDyn's development sources (record groups 14-18: the modal file's invariants; no group 11)\n";
     os << "** RECORD GROUP 1, HEADER\n**   REVISION, NODES, NORMAL, ATTACHMENT, CONSTRAINT, REJECTED MODES\n"
        << "REV0 " << nn << " " << nm << " 0 0 0\n";
     end_group();
@@ -58,6 +112,15 @@ void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeView
     os << "** RECORD GROUP 10, MODAL STIFFNESS MATRIX\n";
     matrix(d.modal_stiffness);
     end_group();
+    if (release) {
+      os << "** RECORD GROUP 11, DIAGONAL OF LUMPED MASS MATRIX\n";
+      for (int n = 0; n < nn; ++n) {
+        for (int a = 0; a < 3; ++a) os << (a ? " " : "") << lumped->translational(n, a);
+        for (int a = 0; a < 3; ++a) os << " " << lumped->rotary(n, a);
+        os << "\n";
+      }
+      end_group();
+    }
     const Mat3 I_c = d.I_q - d.mass * (d.r_qc.squaredNorm() * Mat3::Identity() - d.r_qc * d.r_qc.transpose());
     os << "** RECORD GROUP 12, RIGID BODY INERTIA MATRIX\n" << d.mass << "\n";
     matrix(d.r_qc.transpose());
@@ -66,6 +129,10 @@ void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeView
     os << "** RECORD GROUP 13, MODAL DAMPING MATRIX\n";
     matrix(d.modal_damping);
     end_group();
+    if (release) {
+      os << "** END OF FILE\n";
+      return finish(os, tmp);
+    }
     os << "** RECORD GROUP 14, INVARIANT 3\n";
     matrix(d.alpha.transpose());
     end_group();
@@ -98,8 +165,8 @@ void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeView
       os << "\n";
     }
     end_group();
-    os.close();
-    if (!os) throw InputError(msg("MBDyn FEM file ", path, ": cannot write ", tmp, " (disk full?)"));
+    os << "** END OF FILE\n";
+    finish(os, tmp);
   });
 }
 

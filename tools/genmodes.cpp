@@ -2,7 +2,7 @@
 // mode set out (../shared/spec/modal-file.md), with a summary of the checks.
 //
 //   genmodes SPEC.yaml [--set NAME] [-o DIR] [--json] [--force] [--quiet]
-//            [--views] [--export mbdyn] [--backend cholmod|slepc]
+//            [--views] [--export mbdyn|mbdyn-invariants] [--backend cholmod|slepc]
 //   mpirun -n N genmodes SPEC.yaml --backend slepc ...   (the distributed eigen backend, README)
 //
 // The pipeline is tools/lib/genmodes_run.hpp (shared with the Python module).
@@ -10,7 +10,9 @@
 // with the mesh, and only mbrun --views needs them) also writes
 // <body>.<set>.modes.hdf (VTKHDF, ParaView) and <body>.<set>.modes.msh (gmsh),
 // modes/mode_views.hpp; --export mbdyn writes <body>.<set>.fem for MBDyn's
-// modal element, modes/mbdyn_export.hpp.
+// modal element (MBDyn 1.7.3's record groups), --export mbdyn-invariants
+// <body>.<set>.invariants.fem (groups 14-18 of MBDyn's development sources),
+// modes/mbdyn_export.hpp.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -78,8 +80,10 @@ int main(int argc, char** argv) {
   app.add_flag("-f,--force", force, "recompute sets whose file is up to date");
   app.add_flag("-q,--quiet", quiet, "no progress lines");
   app.add_flag("-w,--views", views, "also write the mode shapes for ParaView (.modes.hdf) and gmsh (.modes.msh)");
-  app.add_option("-e,--export", export_format, "also write the set for another program: mbdyn (.fem)")
-      ->check(CLI::IsMember({"mbdyn"}));
+  app.add_option("-e,--export", export_format,
+                 "also write the set for another program: mbdyn (.fem, MBDyn 1.7.3) or mbdyn-invariants "
+                 "(.invariants.fem, MBDyn's development sources)")
+      ->check(CLI::IsMember({"mbdyn", "mbdyn-invariants"}));
   app.add_option("-b,--backend", backend_flag,
                  "eigen solver: cholmod (one machine) or slepc (PETSc/SLEPc under mpirun); default: the spec's "
                  "eigen_backend, else cholmod")

@@ -32,6 +32,7 @@ MBRUN_EXE and FMBD_SOURCE_DIR set.
 """
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -161,37 +162,136 @@ def test_one_mode_renders_off_screen_to_a_picture_that_is_not_blank(out, tmp_pat
     assert render_views.non_background_fraction(blank) < 0.001  # the check itself can fail
 
 
-def read_fem(path):
-    """MBDyn FEM file (input manual, "FEM File Format"): record groups by their '** RECORD GROUP n' lines."""
-    groups, current = {}, None
-    for line in open(path):
-        if line.startswith("** RECORD GROUP"):
-            current = int(line.split()[3].rstrip(","))
-            groups[current] = []
-        elif line.startswith("**") or current is None:
+# MBDyn's modal FEM file as MBDyn's own reader takes it (struct/modal.cc; the
+# input manual's "FEM File Format"): lines are skipped up to a "** RECORD GROUP n"
+# line or "** END OF FILE"; group 1 comes first and skips exactly one comment
+# line; every other group is a stream of whitespace-separated numbers whose
+# count the header fixes, except that each mode of group 8 is led by one line
+# that is empty or starts with "**". MBDyn 1.7.3 (the latest release) knows
+# groups 1-13 and refuses any other; its development sources also read 14-18
+# (and 19, stress stiffening) and add group 11's node sums to 14-18.
+MBDYN_RELEASE_GROUPS = set(range(1, 14))
+MBDYN_DEVELOP_GROUPS = set(range(1, 19))  # 19 (stress stiffening) is not written by us
+MBDYN_REQUIRED = {1, 2, 5, 6, 7, 8, 9, 10}
+NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+
+
+class FemStream:
+    """The reader's two operations on the text: getline and operator>>."""
+
+    def __init__(self, path):
+        self.path, self.text, self.pos = path, open(path).read(), 0
+
+    def at_end(self):
+        return self.pos >= len(self.text)
+
+    def line_number(self):
+        return self.text.count("\n", 0, self.pos) + 1
+
+    def getline(self):
+        end = self.text.find("\n", self.pos)
+        end = len(self.text) if end < 0 else end
+        line, self.pos = self.text[self.pos:end], end + 1
+        return line
+
+    def token(self):
+        m = re.compile(r"\s*(\S+)").match(self.text, self.pos)
+        assert m, f"{self.path}: unexpected end of file"
+        self.pos = m.end()
+        return m.group(1)
+
+    def numbers(self, count, group):
+        out = []
+        for _ in range(count):
+            t = self.token()
+            assert NUMBER.fullmatch(t), f"{self.path}:{self.line_number()}: group {group}: expected a number, found {t!r}"
+            out.append(float(t))
+        return np.array(out)
+
+
+def read_fem(path, known):
+    """The record groups of an MBDyn FEM file, read by MBDyn's grammar with the groups `known`, more strictly
+    than MBDyn: a group must hold exactly the values its header counts (MBDyn would skip extra lines), and a
+    node's three translational masses in group 11 must be equal (MBDyn warns and uses the first)."""
+    f, groups = FemStream(path), {}
+    while not f.at_end():
+        line = f.getline()
+        if line.startswith("** END OF FILE"):
+            break
+        if not line.startswith("** RECORD GROUP "):
+            assert not line.strip() or line.startswith("**"), f"{path}:{f.line_number() - 1}: data outside a group"
             continue
+        m = re.match(r"\d+", line[len("** RECORD GROUP "):])
+        assert m, f"{path}: unable to parse RECORD GROUP number in {line!r}"
+        rg = int(m.group())
+        assert rg in known, f"{path}: RECORD GROUP {rg} unhandled"
+        assert rg == 1 or 1 in groups, f"{path}: RECORD GROUP 1 not parsed yet; cannot parse RECORD GROUP {rg}"
+        assert rg not in groups, f"{path}: RECORD GROUP {rg} already parsed"
+        if rg == 1:
+            f.getline()  # the one comment line
+            rev = f.token()
+            nn, nnormal, nattached, nconstraint, nrejected = (int(f.token()) for _ in range(5))
+            assert nrejected == 0  # rejected modes would lead group 8: we write none
+            nm = nnormal + nattached + nconstraint - nrejected
+            groups[1] = (rev, nn, nm)
+        elif rg == 8:
+            shapes = []
+            for j in range(nm):
+                head = f.getline()
+                assert not head or head.startswith("**"), f"{path}: '**' expected before mode #{j + 1} of {nm}"
+                shapes.append(f.numbers(6 * nn, 8).reshape(nn, 6))
+                assert not f.getline().strip(), f"{path}: group 8, mode #{j + 1}: more than {6 * nn} values"
+            groups[8] = np.array(shapes)
+            continue
+        elif rg == 2:
+            groups[2] = [f.token() for _ in range(nn)]
         else:
-            groups[current].append(line.split())
-    rev, nn, nnormal, nattached, nconstraint, nrejected = groups[1][0]
-    nn, nm = int(nn), int(nnormal) + int(nattached) + int(nconstraint) - int(nrejected)
-    num = lambda g: np.array([float(x) for row in groups[g] for x in row])
-    fem = {"rev": rev, "nn": nn, "nm": nm, "labels": [int(x) for row in groups[2] for x in row],
-           "xyz": np.column_stack([num(5), num(6), num(7)]), "shapes": num(8).reshape(nm, nn, 6),
-           "M": num(9).reshape(nm, nm), "K": num(10).reshape(nm, nm), "D": num(13).reshape(nm, nm),
-           "inv3": num(14).reshape(3, nm), "inv4": num(15).reshape(3, nm)}
-    if 16 in groups:  # three rows; columns: mode j slow, then mode k, then the 3x3's column
-        fem["inv8"] = num(16).reshape(3, nm, 3).transpose(1, 0, 2)          # [j] 3x3
-        fem["inv5"] = num(17).reshape(3, nm, nm).transpose(1, 2, 0)         # [j, k] 3
-        fem["inv9"] = num(18).reshape(3, nm, nm, 3).transpose(1, 2, 0, 3)   # [j, k] 3x3
-    rigid = num(12)
-    fem["mass"], fem["x_cm"], fem["J_cm"] = rigid[0], rigid[1:4], rigid[4:13].reshape(3, 3)
-    assert len(num(3)) == nm and not num(3).any() and not num(4).any()
+            size = {3: nm, 4: nm, 5: nn, 6: nn, 7: nn, 9: nm * nm, 10: nm * nm, 11: 6 * nn, 12: 13, 13: nm * nm,
+                    14: 3 * nm, 15: 3 * nm, 16: 9 * nm, 17: 3 * nm * nm, 18: 9 * nm * nm}[rg]
+            groups[rg] = f.numbers(size, rg)
+        assert not f.getline().strip(), f"{path}:{f.line_number() - 1}: group {rg}: more values than the header counts"
+    missing = MBDYN_REQUIRED - set(groups)
+    assert not missing, f"{path}: incomplete input file, record groups {sorted(missing)} missing"
+    rev, nn, nm = groups[1]
+    fem = {"rev": rev, "nn": nn, "nm": nm, "groups": set(groups), "labels": [int(x) for x in groups[2]],
+           "xyz": np.column_stack([groups[5], groups[6], groups[7]]), "shapes": groups[8],
+           "M": groups[9].reshape(nm, nm), "K": groups[10].reshape(nm, nm)}
+    for g in (3, 4):
+        assert g not in groups or not groups[g].any()
+    if 13 in groups:
+        fem["D"] = groups[13].reshape(nm, nm)
+    if 11 in groups:
+        lumped = groups[11].reshape(nn, 6)
+        assert (lumped[:, 1] == lumped[:, 0]).all() and (lumped[:, 2] == lumped[:, 0]).all()
+        fem["node_mass"], fem["node_J"] = lumped[:, 0], lumped[:, 3:]
+    if 12 in groups:
+        rigid = groups[12]
+        fem["mass"], fem["x_cm"], fem["J_cm"] = rigid[0], rigid[1:4], rigid[4:13].reshape(3, 3)
+    if 14 in groups:  # three rows; columns: mode j slow, then mode k, then the 3x3's column
+        fem["inv3"], fem["inv4"] = groups[14].reshape(3, nm), groups[15].reshape(3, nm)
+        fem["inv8"] = groups[16].reshape(3, nm, 3).transpose(1, 0, 2)          # [j] 3x3
+        fem["inv5"] = groups[17].reshape(3, nm, nm).transpose(1, 2, 0)         # [j, k] 3
+        fem["inv9"] = groups[18].reshape(3, nm, nm, 3).transpose(1, 2, 0, 3)   # [j, k] 3x3
     return fem
+
+
+def mbdyn_lumped_invariants(fem):
+    """What MBDyn builds from group 11 (struct/modal.cc, the loop over FEM nodes): mass, first moment and
+    inertia about the FEM origin, Inv3 = sum m phi, Inv4 = sum m x phi + J theta (J the node's diagonal),
+    and the modal mass sum m phi_j . phi_k + theta_j . J theta_k that it compares with group 9."""
+    m, x, J = fem["node_mass"], fem["xyz"], fem["node_J"]
+    U, V = fem["shapes"][:, :, :3], fem["shapes"][:, :, 3:]
+    inertia = sum(np.diag(J[n]) + m[n] * (x[n] @ x[n] * np.eye(3) - np.outer(x[n], x[n])) for n in range(len(m)))
+    return {"mass": m.sum(), "first_moment": m @ x, "I_q": inertia,
+            "inv3": np.einsum("n,jna->aj", m, U),
+            "inv4": np.einsum("n,jna->aj", m, np.cross(x[None], U)) + np.einsum("na,jna->aj", J, V),
+            "modal_mass": np.einsum("n,jna,kna->jk", m, U, U) + np.einsum("na,jna,kna->jk", J, V, V)}
 
 
 @pytest.mark.parametrize("mode_set", ["pinned", "pinned-augmented"])
 def test_mbdyn_fem_file_matches_the_modal_file(out, mode_set):
-    fem = read_fem(str(out / f"beam.{mode_set}.fem"))
+    fem = read_fem(str(out / f"beam.{mode_set}.fem"), MBDYN_RELEASE_GROUPS)
+    assert fem["groups"] == set(range(1, 14))  # 11 (the lumped mass) included: MBDyn builds its invariants from it
     m = modal(str(out / f"beam.{mode_set}.h5"))
     nm = len(m["/modes/frequency_hz"])
     assert fem["nm"] == nm and fem["nn"] == 11 and len(fem["labels"]) == 11
@@ -204,13 +304,37 @@ def test_mbdyn_fem_file_matches_the_modal_file(out, mode_set):
     r = m["/rigid/r_qc"]
     I_q = fem["J_cm"] + fem["mass"] * (r @ r * np.eye(3) - np.outer(r, r))  # parallel axes back to q
     assert close(I_q, m["/rigid/I_q"], 1e-12)
-    assert close(fem["inv3"].T, m["/zeroth/alpha"], TOL_TEXT, scale=np.abs(m["/zeroth/alpha"]).max())
-    assert close(fem["inv4"].T, m["/zeroth/h"], TOL_TEXT, scale=np.abs(m["/zeroth/h"]).max())
+    # Group 11 is the consistent-mass body's lumped mass: the same total mass (the zeroth-order integral
+    # /rigid/mass) and, on this straight uniform beam, the same first moment m r_qc; the body alone, the
+    # augmentation's 0.5 at the tip not included.
+    lumped = mbdyn_lumped_invariants(fem)
+    assert close(lumped["mass"], m["/rigid/mass"], TOL_TEXT)
+    assert close(lumped["first_moment"], m["/rigid/mass"] * r, 1e-12, scale=m["/rigid/mass"])
+    # MBDyn's coupling invariants from the lumped mass are not the consistent-mass file's: the header says
+    # by how much, as the node sums here find it (1.4e-2, 2.4e-2, 4.8e-2 on these 10 elements).
+    said = re.search(r"modal mass by (\S+), (\S+), (\S+) \(relative\)", open(out / f"beam.{mode_set}.fem").read())
+    rel = lambda a, b: np.abs(a - b).max() / np.abs(b).max()
+    found = (rel(lumped["inv3"].T, m["/zeroth/alpha"]), rel(lumped["inv4"].T, m["/zeroth/h"]),
+             rel(lumped["modal_mass"], m["/modes/modal_mass"]))
+    assert close([float(x) for x in said.groups()], found, 2e-3) and min(found) > 1e-3
     for name, itf in m["interfaces"].items():
         n = fem["labels"].index(itf["node"])
         assert close(fem["xyz"][n], itf["position"], TOL_TEXT, scale=1.0), name
         assert close(fem["shapes"][:, n, :3], itf["phi"], TOL_TEXT, scale=np.abs(itf["phi"]).max() + 1e-300), name
         assert close(fem["shapes"][:, n, 3:], itf["phi_rot"], TOL_TEXT, scale=np.abs(itf["phi_rot"]).max() + 1e-300)
+
+
+def test_mbdyn_release_reader_refuses_the_invariants_flavour(out, tmp_path):
+    # The grammar above is strict enough to fail: the development flavour's groups 14-18 are unknown to 1.7.3.
+    subprocess.run([GENMODES, os.path.join(SOURCE, "tests/tools/data/beam.yaml"), "-o", str(tmp_path), "--set",
+                    "pinned", "--export", "mbdyn-invariants", "-q"], check=True, stdout=subprocess.DEVNULL)
+    path = str(tmp_path / "beam.pinned.invariants.fem")
+    with pytest.raises(AssertionError, match="RECORD GROUP 14 unhandled"):
+        read_fem(path, MBDYN_RELEASE_GROUPS)
+    fem = read_fem(path, MBDYN_DEVELOP_GROUPS)
+    # the development reader adds group 11's node sums to 14-18: the flavour must not hold both
+    assert 11 not in fem["groups"] and {12, 13, 14, 15, 16, 17, 18} <= fem["groups"]
+    assert not os.path.exists(tmp_path / "beam.pinned.fem")
 
 
 # The tiny beam with a lumped mass: its integrals are node sums a test can redo.
@@ -237,15 +361,10 @@ def skew(a):
     return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
 
 
-def test_mbdyn_invariants_8_5_9_are_the_node_sums_of_a_lumped_mass(tmp_path):
-    (tmp_path / "lumped.yaml").write_text(LUMPED_SPEC)
-    subprocess.run([GENMODES, str(tmp_path / "lumped.yaml"), "-o", str(tmp_path), "--export", "mbdyn", "-q"],
-                   check=True, stdout=subprocess.DEVNULL)
-    fem = read_fem(str(tmp_path / "beam.pinned.fem"))
-    nm, x = fem["nm"], fem["xyz"]
-    # Lumped mass of the spec's beam (rho A = 1, density 1): half of each element
-    # at its nodes, and half its section inertia rho L diag(Iy + Iz, Iy, Iz)
-    # (element axes = model axes: the beam lies along x with v along y).
+def lumped_beam(x):
+    """The lumped mass of LUMPED_SPEC's beam from the spec's numbers (rho A = 1, density 1): half of each
+    element at its nodes, and half its section inertia rho L diag(Iy + Iz, Iy, Iz) (element axes = model
+    axes: the beam lies along x with v along y)."""
     order = np.argsort(x[:, 0])
     m, J = np.zeros(len(x)), np.zeros((len(x), 3, 3))
     for a, b in zip(order[:-1], order[1:]):
@@ -254,6 +373,34 @@ def test_mbdyn_invariants_8_5_9_are_the_node_sums_of_a_lumped_mass(tmp_path):
             m[n] += 0.5 * L
             J[n] += 0.5 * L * np.diag([5.0e-6, 4.0e-6, 1.0e-6])
     assert abs(m.sum() - 1.0) < 1e-14
+    return m, J
+
+
+def test_mbdyn_invariants_from_group_11_are_the_modal_files_on_a_lumped_mass(tmp_path):
+    (tmp_path / "lumped.yaml").write_text(LUMPED_SPEC)
+    subprocess.run([GENMODES, str(tmp_path / "lumped.yaml"), "-o", str(tmp_path), "--export", "mbdyn", "-q"],
+                   check=True, stdout=subprocess.DEVNULL)
+    fem = read_fem(str(tmp_path / "beam.pinned.fem"), MBDYN_RELEASE_GROUPS)
+    m_spec, J_spec = lumped_beam(fem["xyz"])
+    assert close(fem["node_mass"], m_spec, 1e-12) and close(fem["node_J"], np.diagonal(J_spec, axis1=1, axis2=2), 1e-12)
+    got = mbdyn_lumped_invariants(fem)
+    want = modal(str(tmp_path / "beam.pinned.h5"))
+    assert close(got["mass"], want["/rigid/mass"], 1e-13)
+    assert close(got["first_moment"], want["/rigid/mass"] * want["/rigid/r_qc"], 1e-12, scale=1.0)
+    assert close(got["I_q"], want["/rigid/I_q"], 1e-12)
+    assert close(got["inv3"].T, want["/zeroth/alpha"], 1e-12)
+    assert close(got["inv4"].T, want["/zeroth/h"], 1e-12)
+    assert close(got["modal_mass"], want["/modes/modal_mass"], 1e-12)  # group 9's constraint (input manual)
+    assert close(fem["M"], want["/modes/modal_mass"], TOL_TEXT)
+
+
+def test_mbdyn_invariants_8_5_9_are_the_node_sums_of_a_lumped_mass(tmp_path):
+    (tmp_path / "lumped.yaml").write_text(LUMPED_SPEC)
+    subprocess.run([GENMODES, str(tmp_path / "lumped.yaml"), "-o", str(tmp_path), "--export", "mbdyn-invariants",
+                    "-q"], check=True, stdout=subprocess.DEVNULL)
+    fem = read_fem(str(tmp_path / "beam.pinned.invariants.fem"), MBDYN_DEVELOP_GROUPS)
+    nm, x = fem["nm"], fem["xyz"]
+    m, J = lumped_beam(x)
     U, V = fem["shapes"][:, :, :3], fem["shapes"][:, :, 3:]  # [mode, node, 3]
     inv8 = np.zeros((nm, 3, 3))
     inv5 = np.zeros((nm, nm, 3))
@@ -284,6 +431,9 @@ def test_mbdyn_invariants_8_5_9_are_the_node_sums_of_a_lumped_mass(tmp_path):
     assert close(fem["inv8"], M.transpose(0, 2, 1), TOL_TEXT)
     assert close(fem["inv5"], Y, TOL_TEXT)
     assert close(fem["inv9"], -P.transpose(1, 0, 2, 3), TOL_TEXT)
+    want = modal(str(tmp_path / "beam.pinned.h5"))
+    assert close(fem["inv3"].T, want["/zeroth/alpha"], TOL_TEXT, scale=np.abs(want["/zeroth/alpha"]).max())
+    assert close(fem["inv4"].T, want["/zeroth/h"], TOL_TEXT, scale=np.abs(want["/zeroth/h"]).max())
 
 
 @pytest.fixture(scope="module")

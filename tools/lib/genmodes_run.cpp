@@ -12,6 +12,7 @@
 #include "modes/mbdyn_export.hpp"
 #include "modes/mode_views.hpp"
 #include "modes/mode_views_from_model.hpp"
+#include "modes/nodal_lumped_mass.hpp"
 #include "multibody/outboard_inertia.hpp"
 
 namespace fmbd::tools {
@@ -62,7 +63,9 @@ GenmodesRun run_genmodes(modes::ComponentSpec spec_in, const std::string& spec_p
   auto extras_of = [&](const std::string& file) {
     std::vector<std::string> extra;
     if (opt.views) extra = {modes::mode_views_path(file), modes::mode_views_msh_path(file)};
-    if (opt.export_format == "mbdyn") extra.push_back(modes::mbdyn_fem_path(file));
+    if (opt.export_format == "mbdyn") extra.push_back(modes::mbdyn_fem_path(file, modes::MbdynFlavour::Release));
+    if (opt.export_format == "mbdyn-invariants")
+      extra.push_back(modes::mbdyn_fem_path(file, modes::MbdynFlavour::Invariants));
     return extra;
   };
   // Every output checked before any work: never one of the inputs (the spec,
@@ -160,7 +163,14 @@ GenmodesRun run_genmodes(modes::ComponentSpec spec_in, const std::string& spec_p
         modes::write_mode_views(modes::mode_views_path(out.file), v);
         modes::write_mode_views_msh(modes::mode_views_msh_path(out.file), v);
       }
-      if (opt.export_format == "mbdyn") modes::write_mbdyn_fem(modes::mbdyn_fem_path(out.file), res.data, v);
+      if (opt.export_format == "mbdyn") {
+        const modes::NodalLumpedMass lumped = modes::nodal_lumped_mass(*model);
+        modes::write_mbdyn_fem(modes::mbdyn_fem_path(out.file, modes::MbdynFlavour::Release), res.data, v,
+                               modes::MbdynFlavour::Release, &lumped);
+      }
+      if (opt.export_format == "mbdyn-invariants")
+        modes::write_mbdyn_fem(modes::mbdyn_fem_path(out.file, modes::MbdynFlavour::Invariants), res.data, v,
+                               modes::MbdynFlavour::Invariants, nullptr);
       out.extra_files = extras_of(out.file);
       for (const std::string& extra : out.extra_files) progress(msg("mode set '", set->name, "': wrote ", extra));
     }

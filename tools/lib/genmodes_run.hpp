@@ -26,7 +26,7 @@ struct GenmodesOptions {
   std::string out_dir = ".";  ///< folder of the modal files
   bool force = false;         ///< recompute sets whose file is up to date
   bool views = false;         ///< also the mode views (.modes.hdf, .modes.msh; modes/mode_views.hpp)
-  std::string export_format;  ///< also this export: "" or "mbdyn" (.fem, modes/mbdyn_export.hpp)
+  std::string export_format;  ///< also this export: "", "mbdyn" (.fem) or "mbdyn-invariants" (.invariants.fem), modes/mbdyn_export.hpp
   modes::EigenBackend eigen_backend;  ///< empty: CHOLMOD (the SLEPc backend under MPI: genmodes --backend)
   /// Called once the FE model is built (the SLEPc backend assembles its share of it).
   std::function<void(const fem::Model&)> model_ready;
