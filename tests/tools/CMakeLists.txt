@@ -152,8 +152,9 @@ add_test(NAME genmodes.deck_card_refused
 set_tests_properties(genmodes.nastran_deck genmodes.deck_card_refused PROPERTIES TIMEOUT 60)
 
 # The view and export files of genmodes --views / --export mbdyn and mbrun --views,
-# read by the readers users have: VTK's and gmsh's Python, one mode rendered off
-# screen under Xvfb (issue 17 items 2, 3, 5): tests/views/test_views.py.
+# read by the readers users have: VTK's, ParaView's and gmsh's Python, a mode and a
+# run's frame rendered off screen under Xvfb, the MBDyn file by MBDyn's grammar
+# (issue 17 items 2, 3, 5): tests/views/test_views.py.
 find_program(FMBD_XVFB_RUN xvfb-run)
 find_program(FMBD_PYTHON3 python3 HINTS /usr/bin)
 if(TARGET mbrun AND FMBD_XVFB_RUN AND FMBD_PYTHON3)

@@ -18,10 +18,13 @@ writers' earlier output:
     MBDyn's definitions and the rotary terms of modes/modal_integrals.hpp,
     and against the modal file's M_i, Y_ik, P_ik by the identities of
     modes/mbdyn_export.hpp;
-  - with ParaView's Python (Debian python3-paraview, which replaces
-    python3-vtk9 when installed; skipped when absent):
-    File > Open of the .modes.hdf (VTKHDF reader, "HDFReader") and of the
-    run's .views.xdmf (XDMF 3 reader), the latter's time steps and a node;
+  - with ParaView 5.11's Python (Debian python3-paraview, which replaces
+    python3-vtk9: tools/setup-deps; skipped when absent), off screen under
+    Xvfb: File > Open of the .modes.hdf (VTKHDF reader, "HDFReader") and the
+    run's .views.xdmf with both XDMF readers (Xdmf3ReaderS and the legacy
+    XDMFReader): time steps, points and every point field of a frame
+    against the HDF5 datasets, the tip against the engine's signal, and a
+    PNG of the frame that is not blank (and a blank one that the check sees);
   - the run's XDMF time series (read as an XDMF reader does: the XML and the
     HDF5 datasets it names; Debian 12's python3-vtk9 has no XDMF reader):
     at t = 0 the undeformed mesh turned by the pin's q0, later the beam's tip
@@ -563,44 +566,77 @@ def test_shell_views_hold_the_faces_and_the_rigid_link_motion(plate):
         gmsh.finalize()
 
 
-def paraview_open(path, time=None):
-    """What ParaView's readers make of a file (tests/views/paraview_open.py in its own process), or skip
-    when ParaView's Python (Debian python3-paraview) is not installed."""
+def paraview_open(path, *options):
+    """What ParaView's readers make of a file (tests/views/paraview_open.py in its own process, options as
+    there), or skip when ParaView's Python (Debian python3-paraview) is not installed."""
     import importlib.util
     import json
     if importlib.util.find_spec("paraview") is None:
         pytest.skip("ParaView's Python (python3-paraview) is not installed")
-    cmd = [sys.executable, os.path.join(os.path.dirname(__file__), "paraview_open.py"), str(path)]
-    p = subprocess.run(cmd + ([] if time is None else [repr(time)]), capture_output=True, text=True, timeout=120)
+    cmd = [sys.executable, os.path.join(os.path.dirname(__file__), "paraview_open.py"), str(path), *map(str, options)]
+    for _ in range(3):
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        # ParaView's X window now and then fails to connect to the shared Xvfb ("bad X server connection",
+        # about one run in ten on this busy machine): that is the display, not the reader, so try again
+        if "bad X server connection" not in p.stderr:
+            break
     for line in p.stdout.splitlines():
         if line.startswith("PARAVIEW_JSON "):
             return json.loads(line[len("PARAVIEW_JSON "):])
-    raise AssertionError(f"ParaView could not open {path}: {p.stdout[-2000:]} {p.stderr[-2000:]}")
+    raise AssertionError(f"ParaView could not open {path} (exit {p.returncode}): {p.stdout[:2000]} {p.stderr[:3000]}")
 
 
-def test_paraview_opens_the_mode_views_by_their_extension(out):
-    got = paraview_open(out / "beam.pinned.modes.hdf")
-    disp, rot, _ = render_views.mode_fields(str(out / "beam.pinned.modes.hdf"))
+def test_paraview_opens_the_mode_views_by_their_extension(out, tmp_path):
+    path = out / "beam.pinned.modes.hdf"
+    png = tmp_path / "mode.png"
+    got = paraview_open(path, "--png", png)
+    disp, rot, _ = render_views.mode_fields(str(path))
     assert got["reader"] == "HDFReader" and got["points"] == 11 and got["cells"] == 10
     assert set(disp + rot) <= set(got["point_arrays"])
     assert {"section_radius", "thickness", "kind"} <= set(got["cell_arrays"])
+    (block,) = got["blocks"]
+    with h5py.File(path, "r") as f:  # what ParaView shows is what the file holds
+        assert close(block["points"], f["VTKHDF/Points"][()], TOL, scale=1.0)
+        for name in disp + rot:
+            want = f[f"VTKHDF/PointData/{name}"][()]
+            assert close(block["point_data"][name], want, TOL, scale=np.abs(want).max()), name
+        tags = list(f["fmbd/node_tags"][()])
+    m = modal(str(out / "beam.pinned.h5"))  # and, at the interfaces, what the modal file says
+    for itf in m["interfaces"].values():
+        n = tags.index(itf["node"])
+        for i in range(len(disp)):
+            assert close(block["point_data"][disp[i]][n], itf["phi"][i], TOL, scale=np.abs(itf["phi"]).max())
+    assert render_views.non_background_fraction(str(png)) > 0.01
+    blank = tmp_path / "blank.png"
+    paraview_open(path, "--png", blank, "--blank")
+    assert render_views.non_background_fraction(str(blank)) < 0.001  # the check itself can fail
 
 
-def test_paraview_plays_the_run_views(run):
+@pytest.mark.parametrize("reader", ["Xdmf3ReaderS", "XDMFReader"])  # ParaView's XDMF 3 reader and its legacy XDMF 2 one
+def test_paraview_plays_the_run_views(run, reader, tmp_path):
     with h5py.File(run / "run.h5", "r") as f:
         time = f["time"][()]
         tip = f["signals/beam.tip.position"][()]
     k = len(time) // 2
-    got = paraview_open(run / "run.views.xdmf", time[k])
+    png = tmp_path / "frame.png"
+    got = paraview_open(run / "run.views.xdmf", "--reader", reader, "--time", repr(time[k]), "--png", png)
     assert close(got["times"], time, TOL, scale=1.0)
     assert got["points"] == 11 + 9 and got["cells"] == 10 + 7  # beam; bob: q and 'end', triads and one link
     assert {"elastic_displacement", "elastic_displacement_W"} <= set(got["point_arrays"])
+    beam, bob = got["blocks"]
+    with h5py.File(run / "run.views.h5", "r") as f:  # the step at time[k], as the HDF5 file holds it
+        assert close(beam["points"], f[f"steps/{k}/beam/points"][()], TOL, scale=1.0)
+        assert close(bob["points"], f[f"steps/{k}/bob/points"][()], TOL, scale=1.0)
+        for name in ("elastic_displacement", "elastic_displacement_W"):
+            want = f[f"steps/{k}/beam/{name}"][()]
+            assert np.abs(want).max() > 0 and close(beam["point_data"][name], want, TOL, scale=np.abs(want).max())
     with h5py.File(run / "beam.pinned-augmented.modes.hdf", "r") as f:
         tags = list(f["fmbd/node_tags"][()])
     with h5py.File(run / "beam.pinned-augmented.h5", "r") as f:
         tip_node = int(f["/interfaces/tip/node"][()])
-    beam = np.array(got["block_points"][0])
-    assert close(beam[tags.index(tip_node)], tip[k], TOL_RUN, scale=1.0)
+    # and where the engine's own signal puts the tip
+    assert close(beam["points"][tags.index(tip_node)], tip[k], TOL_RUN, scale=1.0)
+    assert render_views.non_background_fraction(str(png)) > 0.005
 
 
 def test_views_asked_for_later_recompute_the_set_and_are_then_up_to_date(tmp_path):
