@@ -195,6 +195,8 @@ class FemStream:
         end = self.text.find("\n", self.pos)
         end = len(self.text) if end < 0 else end
         line, self.pos = self.text[self.pos:end], end + 1
+        # MBDyn reads lines into a BUFSIZ buffer, and a longer one ends its reading of the file
+        assert len(line) < 8192, f"{self.path}:{self.line_number() - 1}: a line MBDyn reads whole is too long"
         return line
 
     def token(self):
