@@ -9,14 +9,19 @@ writers' earlier output:
     displacement and rotation at the interface nodes against /interfaces;
   - MSH 4.1 (gmsh's Python API): one view per mode, the same values;
   - a mode rendered off screen (VTK, under Xvfb) is not blank;
-  - the MBDyn .fem file, re-read by the small parser below: modal mass,
-    stiffness and damping, mass, centre of mass, inertia (parallel-axis
-    theorem back to q), invariants 3 and 4 (alpha, h), shapes at interfaces;
-    invariants 8, 5 and 9 (groups 16-18) of a lumped-mass beam recomputed
-    here as node sums over the file's own nodes (groups 5-7) and shapes (8)
-    with the lumped masses and section inertias of the spec's numbers, by
-    MBDyn's definitions and the rotary terms of modes/modal_integrals.hpp,
-    and against the modal file's M_i, Y_ik, P_ik by the identities of
+  - the MBDyn files, re-read by MBDyn's own grammar (read_fem below, more
+    strictly than MBDyn): the default .fem by MBDyn 1.7.3's (groups 1-13,
+    any other refused), the .invariants.fem by its development sources'
+    (14-18 too, never with 11). Modal mass, stiffness and damping, mass,
+    centre of mass, inertia (parallel-axis theorem back to q), shapes at
+    interfaces; group 11's masses summing to /rigid/mass; on a lumped-mass
+    beam, group 11 against the spec's numbers and MBDyn's node sums over it
+    (mass, first moment, I_q, Inv3, Inv4, modal mass) against the modal
+    file; invariants 3, 4 (groups 14, 15) against alpha, h, and 8, 5, 9
+    (groups 16-18) recomputed as node sums over the file's own nodes and
+    shapes with the spec's lumped masses and section inertias, by MBDyn's
+    definitions and the rotary terms of modes/modal_integrals.hpp, and
+    against the modal file's M_i, Y_ik, P_ik by the identities of
     modes/mbdyn_export.hpp;
   - with ParaView 5.11's Python (Debian python3-paraview, which replaces
     python3-vtk9: tools/setup-deps; skipped when absent), off screen under
@@ -26,7 +31,7 @@ writers' earlier output:
     against the HDF5 datasets, the tip against the engine's signal, and a
     PNG of the frame that is not blank (and a blank one that the check sees);
   - the run's XDMF time series (read as an XDMF reader does: the XML and the
-    HDF5 datasets it names; Debian 12's python3-vtk9 has no XDMF reader):
+    HDF5 datasets it names, independently of ParaView's readers):
     at t = 0 the undeformed mesh turned by the pin's q0, later the beam's tip
     node where the engine's signal beam.tip.position puts it, and the rigid
     bob's frame at the deformed tip, its triad along beam.tip.quaternion.
