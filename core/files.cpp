@@ -61,6 +61,17 @@ void require_output_file(const std::string& path, const std::string& what, bool 
     throw InputError(msg(what, " ", path, ": folder ", folder.string(), " is not writable"));
 }
 
+void require_output_folder(const std::string& folder, const std::string& what) {
+  if (folder.empty()) throw InputError(msg(what, ": expected a folder, found an empty name"));
+  std::error_code ec;
+  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
+    throw InputError(msg(what, " ", folder, ": is a file; expected a folder (the outputs are written into it)"));
+  fs::create_directories(folder, ec);
+  if (!fs::is_directory(folder, ec))
+    throw InputError(msg(what, " ", folder, ": the folder cannot be created (", ec.message(), ")"));
+  if (::access(folder.c_str(), W_OK) != 0) throw InputError(msg(what, " ", folder, ": the folder is not writable"));
+}
+
 std::string temporary_name(const std::string& path) { return msg(path, ".tmp-", ::getpid()); }
 
 AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)), temporary_(temporary_name(path_)) {}

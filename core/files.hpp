@@ -26,6 +26,11 @@ void refuse_output_onto_inputs(const std::string& output, const std::vector<std:
 /// writable. Throws InputError naming `what` and the path.
 void require_output_file(const std::string& path, const std::string& what, bool create_folder = false);
 
+/// Checks, before any work, that `folder` (every tool's -o) can hold outputs:
+/// created when missing, "<what> <folder>: is a file; expected a folder" when
+/// it is a file, writable. Throws InputError naming `what` and the folder.
+void require_output_folder(const std::string& folder, const std::string& what);
+
 /// "<path>.tmp-<pid>" for this process.
 std::string temporary_name(const std::string& path);
 

@@ -217,7 +217,7 @@ cutoff_hz. Errors: fmbd.InputError (a ValueError) naming file, line and field.)"
       .def(
           "run",
           [](const PyScene& s, std::optional<std::string> output, bool progress) {
-            if (output) core::require_output_file(*output, "output");  // before the run, as mbrun -o
+            if (output) core::require_output_file(*output, "output");  // before the run, as mbrun's
             auto r = std::make_shared<PyRun>();
             r->scene = s.scene;
             const mb::System sys = mb::build_scene_system(r->scene);
@@ -228,7 +228,7 @@ cutoff_hz. Errors: fmbd.InputError (a ValueError) naming file, line and field.)"
                     msg("fmbd: t = ", t, " / ", te, " (", static_cast<int>(100 * t / te), "%)\n"));
               };
             r->report = mb::run_scene(sys, r->scene, cb);
-            if (output) {  // the file mbrun -o writes
+            if (output) {  // the file mbrun writes
               auto attrs = mb::resolved_options(r->scene, *output);
               attrs["terms"] = r->report.terms;
               mb::write_history_hdf5(*output, r->report.history, r->scene.units, r->report.result.complete,
@@ -239,8 +239,9 @@ cutoff_hz. Errors: fmbd.InputError (a ValueError) naming file, line and field.)"
           py::arg("output") = py::none(), py::arg("progress") = false,
           R"(Runs the scene to t_end (mbrun). Returns fmbd.Run; a run that stops early has
 complete False and its message (no exception), as mbrun writes its partial output.
-output: also write the HDF5 time-history file mbrun -o writes. progress: print
-the time reached about once a second on stderr.)")
+output: also write the HDF5 time-history file mbrun writes (here a file name;
+mbrun -o names its folder). progress: print the time reached about once a second
+on stderr.)")
       .def(
           "linearize",
           [](const PyScene& s, std::optional<std::vector<std::string>> inputs) {

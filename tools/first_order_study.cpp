@@ -201,35 +201,38 @@ nlohmann::json to_json(const Run& r) {
 
 int main(int argc, char** argv) {
   CLI::App app{"first_order_study: the upper arm's deflection with and without first-order modal terms"};
-  std::string scenes = "meshes/srms/example2", modal_dir, out_dir, cases_text = "large,small";
+  std::string scenes = "meshes/srms/example2", modal_dir, out_dir;
+  std::vector<std::string> cases{"large", "small"};
   Options opt;
   opt.cut_hz = 100;
   bool plot = false;
-  app.add_option("--scenes", scenes, "folder with one scene per case (<case>.yaml)");
-  app.add_option("-m,--modal-dir", modal_dir, "folder of the modal files (genmodes output)")->required();
-  app.add_option("-o,--output", out_dir, "report folder")->required();
-  app.add_option("--cases", cases_text, "cases, comma-separated (scene names without .yaml)");
+  app.add_option("--scenes", scenes, "folder with one scene per case (<case>.yaml)")->check(CLI::ExistingDirectory);
+  app.add_option("-m,--modal-dir", modal_dir, "folder of the modal files (genmodes output)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  app.add_option("-o,--output", out_dir, "output folder: first_order.md, first_order.json, histories.csv, first_order.png")
+      ->type_name("DIR")
+      ->required();
+  app.add_option("--cases", cases, "cases, comma-separated (scene names without .yaml; default large,small)")
+      ->delimiter(',');
   app.add_option("--cut", opt.cut_hz, "keep each flexible body's modes up to this frequency [Hz]; 0 = the scenes'")
       ->check(fmbd::tools::at_least(0, "a frequency >= 0 Hz"));
-  app.add_option("-t,--t-end", opt.t_end, "simulated time [s] (default: the scenes')");
+  app.add_option("-t,--t-end", opt.t_end, "simulated time [s] (default: the scenes')")
+      ->check(fmbd::tools::positive("a time > 0 s"));
   app.add_option("--interval", opt.interval, "output sampling interval [s] (default: the scenes')")
       ->check(fmbd::tools::at_least(0, "a time >= 0 s"));
-  app.add_option("--rtol", opt.rtol, "relative tolerance (default: the scenes')");
-  app.add_option("--atol", opt.atol, "absolute tolerance (default: the scenes')");
+  app.add_option("--rtol", opt.rtol, "relative tolerance (default: the scenes')")
+      ->check(fmbd::tools::number_in(0, 0.5, "a tolerance in (0, 0.5]", /*above=*/true));
+  app.add_option("--atol", opt.atol, "absolute tolerance (default: the scenes')")
+      ->check(fmbd::tools::positive("a tolerance > 0"));
   app.add_flag("--plot,!--no-plot", plot, "write first_order.png (python3, matplotlib); default --no-plot");
   std::string stiffening = "on";
   app.add_option("--stiffening", stiffening, "geometric stiffening in every run: on (default), off or auto")
       ->check(CLI::IsMember({"on", "off", "auto"}));
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "first_order_study")) return *status;
   try {
-    std::vector<std::string> cases;
-    {
-      std::stringstream ss(cases_text);
-      std::string item;
-      while (std::getline(ss, item, ','))
-        if (!item.empty()) cases.push_back(item);
-      if (cases.empty()) throw fmbd::InputError("--cases: expected at least one case");
-    }
+    std::erase(cases, std::string());
+    if (cases.empty()) throw fmbd::InputError("--cases: expected at least one case");
     for (const auto& c : cases)
       if (!fs::exists(scenes + "/" + c + ".yaml"))
         throw fmbd::InputError(msg("--cases: no scene '", scenes, "/", c, ".yaml'"));

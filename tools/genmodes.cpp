@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
   std::string export_format, backend_flag;
   app.add_option("spec", spec_path, "component spec (YAML)")->required();
   app.add_option("-s,--set", set_name, "compute only this mode set");
-  app.add_option("-o,--output", out_dir, "folder for the modal files (default: .)");
+  app.add_option("-o,--output", out_dir, "output folder (default: .): <body>.<set>.h5 per mode set")
+      ->type_name("DIR");
   app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
   app.add_flag("-f,--force", force, "recompute sets whose file is up to date");
   app.add_flag("-q,--quiet", quiet, "no progress lines");

@@ -1,12 +1,13 @@
 // mbrun: run an articulated flexible multibody scene (YAML), or linearise it.
 //
-//   mbrun SCENE.yaml [-o OUT.h5] [--linearize] [--json] [--csv] [--t-end T]
+//   mbrun SCENE.yaml [-o DIR] [--linearize] [--json] [--csv] [--t-end T]
 //         [--integrator NAME] [--jacobian modal|difference-quotient] [--rtol X] [--atol X]
 //         [--max-steps N] [--modal-dir DIR] [--views] [--quiet]
 //
-// A run writes OUT.h5 (default: the scene's name with .h5, in the current
-// folder) and with --csv also OUT.csv, with --views OUT.views.xdmf and
-// OUT.views.h5 for ParaView (multibody/run_views.hpp); prints the resolved options at start,
+// A run writes into the folder DIR (default: the current folder; created when
+// missing) NAME.h5, NAME the scene file's name without .yaml, with --csv also
+// NAME.csv, with --views NAME.views.xdmf and NAME.views.h5 for ParaView
+// (multibody/run_views.hpp); prints the resolved options at start,
 // progress on long runs (stderr), and a summary (or JSON with --json). A run
 // that stops early writes what it has (complete = 0) and exits with 2.
 // Errors: one line on stderr, exit 1.
@@ -16,6 +17,7 @@
 #include <iostream>
 
 #include "tools/cli_parse.hpp"
+#include "tools/report_files.hpp"
 #include "core/files.hpp"
 #include "core/validate.hpp"
 #include "core/errors.hpp"
@@ -28,25 +30,33 @@ namespace mb = fmbd::multibody;
 
 int main(int argc, char** argv) {
   CLI::App app{"mbrun: articulated flexible multibody dynamics of a scene"};
-  std::string scene_path, out_path, integrator, jacobian, modal_dir;
+  std::string scene_path, out_dir = ".", integrator, jacobian, modal_dir;
   bool linearize = false, json = false, csv = false, quiet = false, views = false;
   std::optional<double> t_end, rtol, atol;
   std::optional<double> max_steps;  // read as a number so that an overflow is refused, not wrapped
   app.add_option("scene", scene_path, "scene file (YAML)")->required();
-  app.add_option("-o,--output", out_path, "time-history file (HDF5); default <scene name>.h5");
+  app.add_option("-o,--output", out_dir,
+                 "output folder (default: .): NAME.h5, NAME.csv, NAME.views.xdmf, NAME the scene file's stem")
+      ->type_name("DIR");
   app.add_flag("-l,--linearize", linearize, "linearise at the initial state instead of running");
   app.add_flag("-j,--json", json, "print the summary as JSON on stdout");
-  app.add_flag("-c,--csv", csv, "also write the time histories as CSV (<output>.csv)");
-  app.add_option("-t,--t-end", t_end, "end time (overrides the scene's t_end)")->check(CLI::PositiveNumber);
-  app.add_option("-i,--integrator", integrator, "cvode-bdf, arkode-erk, fixed-erk, fixed-dirk or generalized-alpha");
-  app.add_option("--jacobian", jacobian, "Newton Jacobian of the implicit methods: modal or difference-quotient");
-  app.add_option("--rtol", rtol, "relative tolerance, in (0, 0.5]")->check(CLI::Range(1e-300, 0.5));
-  app.add_option("--atol", atol, "absolute tolerance")->check(CLI::PositiveNumber);
+  app.add_flag("-c,--csv", csv, "also write the time histories as CSV (NAME.csv)");
+  app.add_option("-t,--t-end", t_end, "end time (overrides the scene's t_end)")
+      ->check(fmbd::tools::positive("a time > 0 s"));
+  app.add_option("-i,--integrator", integrator, "integrator (overrides the scene's)")
+      ->check(CLI::IsMember({"cvode-bdf", "arkode-erk", "fixed-erk", "fixed-dirk", "generalized-alpha"}));
+  app.add_option("--jacobian", jacobian, "Newton Jacobian of the implicit methods")
+      ->check(CLI::IsMember({"modal", "difference-quotient"}));
+  app.add_option("--rtol", rtol, "relative tolerance, in (0, 0.5]")
+      ->check(fmbd::tools::number_in(0, 0.5, "a tolerance in (0, 0.5]", /*above=*/true));
+  app.add_option("--atol", atol, "absolute tolerance")->check(fmbd::tools::positive("a tolerance > 0"));
   app.add_option("--max-steps", max_steps, "most integrator steps")
-      ->check(CLI::Range(1.0, fmbd::core::kMaxSteps.value()));
-  app.add_option("-m,--modal-dir", modal_dir, "folder of the scene's modal files (default: the scene's folder)");
+      ->check(fmbd::tools::number_in(1, fmbd::core::kMaxSteps.value(),
+                                     fmbd::msg("a count from 1 to ", fmbd::core::kMaxSteps.value())));
+  app.add_option("-m,--modal-dir", modal_dir, "folder of the scene's modal files (default: the scene's folder)")
+      ->check(CLI::ExistingDirectory);
   app.add_flag("-w,--views", views,
-               "also write the bodies' motion for ParaView (<output>.views.xdmf, .views.h5); flexible bodies need "
+               "also write the bodies' motion for ParaView (NAME.views.xdmf, .views.h5); flexible bodies need "
                "the mode views of genmodes --views beside their modal files");
   app.add_flag("-q,--quiet", quiet, "no options or progress lines");
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "mbrun")) return *status;
@@ -62,14 +72,15 @@ int main(int argc, char** argv) {
     if (max_steps) o.max_steps = static_cast<long>(*max_steps);
     o.modal_dir = modal_dir;
     mb::apply_overrides(scene, o);
-    if (out_path.empty()) out_path = std::filesystem::path(scene_path).stem().string() + ".h5";
-    const std::string csv_path = std::filesystem::path(out_path).replace_extension(".csv").string();
+    const std::filesystem::path stem =
+        (std::filesystem::path(out_dir) / std::filesystem::path(scene_path).stem()).lexically_normal();
+    const std::string out_path = stem.string() + ".h5", csv_path = stem.string() + ".csv";
     const std::string views_path = mb::run_views_path(out_path);
     const std::string views_h5 = std::filesystem::path(views_path).replace_extension(".h5").string();
     if (views && linearize) throw fmbd::InputError("--views: a linearisation has no motion to draw; drop --linearize");
     if (views) mb::request_view_signals(scene);
-    // Outputs checked before any work: not a folder, never an input (the scene
-    // or a modal file it reads), stale temporaries of killed runs removed.
+    // Outputs checked before any work: -o a folder, no output an input (the
+    // scene or a modal file it reads), stale temporaries of killed runs removed.
     if (!linearize) {
       std::vector<std::string> inputs{scene_path};
       for (const auto& b : scene.spec.bodies)
@@ -77,12 +88,8 @@ int main(int argc, char** argv) {
       std::vector<std::string> outputs{out_path};
       if (csv) outputs.push_back(csv_path);
       if (views) outputs.insert(outputs.end(), {views_path, views_h5});
-      for (const std::string& p : outputs) {
-        fmbd::core::require_output_file(p, p == out_path ? "-o" : "CSV output");
-        fmbd::core::refuse_output_onto_inputs(p, inputs, p == out_path ? "-o" : "CSV output");
-        for (const auto& stale : fmbd::core::remove_stale_temporaries(p))
-          if (!quiet) std::cerr << "mbrun: removed " << stale << ", left by a run that no longer runs" << std::endl;
-      }
+      for (auto& p : outputs) p = std::filesystem::path(p).filename().string();
+      fmbd::tools::prepare_report(out_dir, outputs, inputs, "-o", "mbrun");
     }
 
     // Resolved options: on stdout for the text summary, on stderr when stdout carries JSON.

@@ -1,6 +1,6 @@
 // mbsweep: work-precision sweep of one scene (issue 7 item 1).
 //
-//   mbsweep SWEEP.yaml [-o PREFIX] [--truth SCENE.yaml] [--repeats N]
+//   mbsweep SWEEP.yaml [-o DIR] [--truth SCENE.yaml] [--repeats N]
 //           [--modal-dir DIR] [--no-plot] [--plot-script PY] [--python PY] [--quiet]
 //
 // Runs the scene of SWEEP.yaml for every model variant x integrator setting,
@@ -18,11 +18,12 @@
 // The reference integrator is reference.integrator, else the tightest sweep
 // setting made 100 times tighter: an adaptive method's rtol and atol / 100
 // (cvode-bdf), or a fixed step / 4 with the same method.
-// Writes PREFIX.csv (one row per run), PREFIX.md (the resolved options, every
-// run, and per variant and method the tightest setting) and PREFIX.png
-// (error against run time, log-log, by tools/plot_work_precision.py, skipped
-// with --no-plot or when python3/matplotlib is missing). Default PREFIX: the
-// sweep file's stem in the current folder.
+// Writes into the folder DIR (default: the current folder; created when
+// missing), NAME the sweep file's name without .yaml: NAME.csv (one row per
+// run), NAME.md (the resolved options, every run, and per variant and method
+// the tightest setting) and NAME.png (error against run time, log-log, by
+// tools/plot_work_precision.py, skipped with --no-plot or when
+// python3/matplotlib is missing).
 //
 // SWEEP.yaml (meshes/scenes/sweeps/pinned_beam.yaml is a complete one):
 //   scene: ../pinned_beam_example1.yaml   # relative to the sweep file
@@ -66,6 +67,7 @@
 #include <sstream>
 
 #include "tools/cli_parse.hpp"
+#include "tools/report_files.hpp"
 #include "core/files.hpp"
 #include "core/validate.hpp"
 #include "core/yaml_fields.hpp"
@@ -606,36 +608,33 @@ std::string markdown_text(const Sweep& sw, const std::vector<Row>& rows, const s
 
 int main(int argc, char** argv) {
   CLI::App app{"mbsweep: error against run time of a scene over integrators, tolerances and model variants"};
-  std::string sweep_path, prefix, truth, modal_dir, plot_script, python;
+  std::string sweep_path, out_dir = ".", truth, modal_dir, plot_script, python;
   std::optional<int> repeats;
   bool plot = true, quiet = false;
   app.add_option("sweep", sweep_path, "sweep file (YAML)")->required();
-  app.add_option("-o,--output", prefix, "output prefix: PREFIX.csv, PREFIX.md, PREFIX.png (default: the sweep's name)");
+  app.add_option("-o,--output", out_dir,
+                 "output folder (default: .): NAME.csv, NAME.md, NAME.png, NAME the sweep file's stem")
+      ->type_name("DIR");
   app.add_option("-r,--truth", truth, "reference scene (a truth model), run with the reference integrator");
-  app.add_option("-n,--repeats", repeats, "repeats of each run (the median run time is kept)");
-  app.add_option("-m,--modal-dir", modal_dir, "folder of the modal files (default: each scene's folder)");
-  app.add_option("-p,--plot-script", plot_script, "the plotting script (default: plot_work_precision.py beside this tool's source)");
+  app.add_option("-n,--repeats", repeats, "repeats of each run (the median run time is kept)")
+      ->check(fmbd::tools::at_least(1, "a count >= 1"));
+  app.add_option("-m,--modal-dir", modal_dir, "folder of the modal files (default: each scene's folder)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("-p,--plot-script", plot_script, "the plotting script (default: plot_work_precision.py beside this tool's source)")
+      ->check(CLI::ExistingFile);
   app.add_option("--python", python, "python3 with matplotlib (default: /usr/bin/python3 when present, else python3)");
-  app.add_flag("--plot,!--no-plot", plot, "write PREFIX.png (default) or not");
+  app.add_flag("--plot,!--no-plot", plot, "write NAME.png (default) or not");
   app.add_flag("-q,--quiet", quiet, "no options or progress lines");
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "mbsweep")) return *status;
 
   try {
     Sweep sw = read_sweep(sweep_path, modal_dir);
-    if (repeats) {
-      if (*repeats < 1) throw InputError(msg("--repeats: expected a count >= 1, found ", *repeats));
-      sw.repeats = *repeats;
-    }
-    if (prefix.empty()) prefix = fs::path(sweep_path).stem().string();
-    // The outputs checked before any run: files (not folders) in a writable
-    // folder, none of them an input.
-    for (const char* ext : {".csv", ".md", ".png"}) {
-      const std::string out = prefix + ext;
-      fmbd::core::require_output_file(out, "-o");
-      fmbd::core::refuse_output_onto_inputs(out, {sweep_path, sw.scene_path, truth}, "-o");
-      for (const auto& stale : fmbd::core::remove_stale_temporaries(out))
-        std::cerr << "mbsweep: removed " << stale << ", left by a run that no longer runs" << std::endl;
-    }
+    if (repeats) sw.repeats = *repeats;
+    const std::string name = fs::path(sweep_path).stem().string();
+    const std::string prefix = (fs::path(out_dir) / name).lexically_normal().string();
+    // The outputs checked before any run: -o a writable folder, no output an input.
+    fmbd::tools::prepare_report(out_dir, {name + ".csv", name + ".md", name + ".png"},
+                                {sweep_path, sw.scene_path, truth}, "-o", "mbsweep");
     // the system python first: it has python3-matplotlib where a PATH python may not
     if (python.empty()) python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     if (plot_script.empty()) plot_script = (fs::path(__FILE__).parent_path() / "plot_work_precision.py").string();
@@ -766,10 +765,15 @@ int main(int argc, char** argv) {
     fmbd::core::write_text_file(md, markdown_text(sw, rows, ref_text, options));
     std::cout << "mbsweep: " << rows.size() << " runs; written: " << csv << ", " << md;
     if (plot) {
-      const std::string cmd = msg("'", python, "' '", plot_script, "' '", csv, "' '", png, "' --title '",
-                                  fs::path(sweep_path).stem().string(), "'");
+      // drawn into a temporary (ending .png for matplotlib), renamed when complete
+      const std::string tmp = fmbd::core::temporary_name(png) + ".png";
+      const std::string cmd = msg("'", python, "' '", plot_script, "' '", csv, "' '", tmp, "' --title '", name, "'");
       const int rc = std::system(cmd.c_str());
-      if (rc == 0) std::cout << ", " << png;
+      std::error_code ec;
+      if (rc == 0) fs::rename(tmp, png, ec);
+      const bool drawn = rc == 0 && !ec;
+      fs::remove(tmp, ec);
+      if (drawn) std::cout << ", " << png;
       else std::cerr << "\nmbsweep: warning: the plot was not made (" << cmd << " exited with " << rc << ")";
     }
     std::cout << std::endl;

@@ -262,7 +262,6 @@ def readme_pictures(root, build):
     bin_ = os.path.join(root, build, "tools")
     modes = os.path.join(root, "out/views/modes")
     run = os.path.join(root, "out/views/run")
-    os.makedirs(run, exist_ok=True)
     for spec in ("lower_arm", "upper_arm"):
         subprocess.run([os.path.join(bin_, "genmodes"), os.path.join(root, f"meshes/srms/{spec}_beam.yaml"), "-o", modes,
                         "--views", "-q"], check=True, stdout=subprocess.DEVNULL)
@@ -279,9 +278,8 @@ def readme_pictures(root, build):
     docs = os.path.join(root, "docs")
     render_png(panels, os.path.join(docs, "srms_mode_augmented_vs_plain.png"), size=(1000, 500), view_up=(0, 1, 0),
                direction=(0, 0, -1), columns=2)
-    out = os.path.join(run, "augmented.h5")
     subprocess.run([os.path.join(bin_, "mbrun"), os.path.join(root, "meshes/srms/scenes/augmented.yaml"), "-m", modes,
-                    "-o", out, "--views", "-q"], check=True, stdout=subprocess.DEVNULL)
+                    "-o", run, "--views", "-q"], check=True, stdout=subprocess.DEVNULL)  # run/augmented.h5, .views.xdmf
     steps = xdmf_steps(os.path.join(run, "augmented.views.xdmf"))
     t, bodies = steps[-1]
     colors = {"upper_arm": (0.1, 0.3, 0.8), "lower_arm": (0.8, 0.2, 0.1), "payload": (0.2, 0.6, 0.2)}

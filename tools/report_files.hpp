@@ -3,7 +3,7 @@
 // name: text goes to core::temporary_name(path) ("<path>.tmp-<pid>", which later
 // runs clean up if this one is killed) and is renamed; plots are made by Debian's
 // python3 (python3-matplotlib from tools/setup-deps) into a temporary name
-// and renamed. Shared by srms_compare and first_order_study.
+// and renamed. Shared by the tools that write into an -o folder.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,18 +25,16 @@ inline std::vector<std::string> files_in(const std::string& folder) {
   return out;
 }
 
-/// Before any work: `folder` (option `what`, created when missing) is a
-/// writable folder, none of the report files `names` in it is one of `inputs`,
-/// and temporaries of dead runs beside them are removed and named (by `tool`).
+/// Before any work (every tool's -o, README "Command-line conventions"):
+/// `folder` (option `what`, created when missing) is a writable folder, none of
+/// the output files `names` in it is one of `inputs`, and temporaries of dead
+/// runs beside them are removed and named (by `tool`).
 inline void prepare_report(const std::string& folder, const std::vector<std::string>& names,
                            const std::vector<std::string>& inputs, const std::string& what, const std::string& tool) {
-  std::error_code ec;
-  if (folder.empty()) throw InputError(msg(what, ": expected a folder, found an empty name"));
-  if (std::filesystem::exists(folder, ec) && !std::filesystem::is_directory(folder, ec))
-    throw InputError(msg(what, " ", folder, ": is a file; expected a folder for the report"));
+  core::require_output_folder(folder, what);
   for (const std::string& name : names) {
-    const std::string path = (std::filesystem::path(folder) / name).string();
-    core::require_output_file(path, what, /*create_folder=*/true);
+    const std::string path = (std::filesystem::path(folder) / name).lexically_normal().string();
+    core::require_output_file(path, what);
     core::refuse_output_onto_inputs(path, inputs, what);
     for (const auto& stale : core::remove_stale_temporaries(path))
       std::cerr << tool << ": removed " << stale << ", left by a run that no longer runs" << std::endl;

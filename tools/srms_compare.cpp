@@ -14,7 +14,7 @@
 // instead, all of its shapes kept.
 //
 //   srms_compare --scenes meshes/srms/scenes --modal-dir out/srms/beam -o out/srms/beam/report
-//                [--cuts 100,300,1000] [--t-end 0.5] [--label beam] [--plot]
+//                [--cut 100,300,1000] [--t-end 0.5] [--label beam] [--plot]
 //                [--jacobian modal|difference-quotient]
 //                [--models nonaugmented,augmented,craig_bampton,residual_flexibility]
 //
@@ -179,52 +179,38 @@ std::string fmt(double v, int prec = 3) {
 
 int main(int argc, char** argv) {
   CLI::App app{"srms_compare: SRMS locked-joint comparison, three-body models against the one-body truth"};
-  std::string scenes = "meshes/srms/scenes", modal_dir, out_dir, label = "beam", cuts_text = "100,300,1000";
+  std::string scenes = "meshes/srms/scenes", modal_dir, out_dir, label = "beam";
+  std::vector<double> cuts{100, 300, 1000};
+  std::vector<std::string> models_run = kModels;
   double t_end = 0.5;
   Tolerances tol;
   bool plot = false;
-  app.add_option("--scenes", scenes, "folder with truth.yaml, nonaugmented.yaml, augmented.yaml, craig_bampton.yaml, residual_flexibility.yaml");
-  app.add_option("-m,--modal-dir", modal_dir, "folder of the modal files (genmodes output)")->required();
-  app.add_option("-o,--output", out_dir, "report folder")->required();
-  std::string models_text = "nonaugmented,augmented,craig_bampton,residual_flexibility";
-  app.add_option("--models", models_text, "three-body families to run, comma-separated (default: all four)");
-  app.add_option("--cut,--cuts", cuts_text, "modal cuts in Hz, comma-separated (the last is the finest)");
-  app.add_option("-t,--t-end", t_end, "simulated time [s]");
+  app.add_option("--scenes", scenes, "folder with truth.yaml, nonaugmented.yaml, augmented.yaml, craig_bampton.yaml, residual_flexibility.yaml")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("-m,--modal-dir", modal_dir, "folder of the modal files (genmodes output)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  app.add_option("-o,--output", out_dir,
+                 "output folder: comparison.md, comparison.json, histories.csv, comparison.png, work-precision.png")
+      ->type_name("DIR")
+      ->required();
+  app.add_option("--models", models_run, "three-body families to run, comma-separated (default: all four)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(kModels));
+  app.add_option("--cut", cuts, "modal cuts in Hz, comma-separated (the last is the finest; default 100,300,1000)")
+      ->delimiter(',')
+      ->check(fmbd::tools::positive("a cut > 0 Hz"));
+  app.add_option("-t,--t-end", t_end, "simulated time [s]")->check(fmbd::tools::positive("a time > 0 s"));
   app.add_option("--label", label, "model family in the report (beam, shell)");
-  app.add_option("--rtol", tol.rtol, "relative tolerance (default: the scenes')");
-  app.add_option("--atol", tol.atol, "absolute tolerance (default: the scenes')");
-  app.add_option("--jacobian", tol.jacobian, "Newton Jacobian: modal or difference-quotient (default: the scenes')");
-  app.add_flag("--plot,!--no-plot", plot, "write comparison.png (python3, matplotlib); default --no-plot");
+  app.add_option("--rtol", tol.rtol, "relative tolerance (default: the scenes')")
+      ->check(fmbd::tools::number_in(0, 0.5, "a tolerance in (0, 0.5]", /*above=*/true));
+  app.add_option("--atol", tol.atol, "absolute tolerance (default: the scenes')")
+      ->check(fmbd::tools::positive("a tolerance > 0"));
+  app.add_option("--jacobian", tol.jacobian, "Newton Jacobian (default: the scenes')")
+      ->check(CLI::IsMember({"modal", "difference-quotient"}));
+  app.add_flag("--plot,!--no-plot", plot, "write comparison.png and work-precision.png (python3, matplotlib); default --no-plot");
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "srms_compare")) return *status;
   try {
-    std::vector<double> cuts;
-    {
-      std::stringstream ss(cuts_text);
-      std::string item;
-      while (std::getline(ss, item, ',')) {
-        double c = 0;
-        try {
-          c = std::stod(item);
-        } catch (...) {
-          throw fmbd::InputError(msg("--cuts: expected numbers in Hz, found '", item, "'"));
-        }
-        if (!(c > 0)) throw fmbd::InputError(msg("--cuts: expected positive cuts, found ", c));
-        cuts.push_back(c);
-      }
-      if (cuts.empty()) throw fmbd::InputError("--cuts: expected at least one cut");
-    }
-    std::vector<std::string> models_run;
-    {
-      std::stringstream ss(models_text);
-      std::string item;
-      while (std::getline(ss, item, ',')) {
-        if (std::find(kModels.begin(), kModels.end(), item) == kModels.end())
-          throw fmbd::InputError(msg("--models: expected names from nonaugmented, augmented, craig_bampton, ",
-                                     "residual_flexibility, found '", item, "'"));
-        models_run.push_back(item);
-      }
-      if (models_run.empty()) throw fmbd::InputError("--models: expected at least one family");
-    }
     std::vector<std::string> inputs = fmbd::tools::files_in(modal_dir);
     inputs.push_back(scenes + "/truth.yaml");
     for (const std::string& model : models_run) inputs.push_back(scenes + "/" + model + ".yaml");

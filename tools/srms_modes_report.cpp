@@ -1,7 +1,9 @@
 // srms_modes_report: the SRMS-like arm's modes report (issue 3 item 4, issue 4
 // item 4) in markdown on stdout.
 //
-//   srms_modes_report [-d meshes/srms] [--genmodes-json JSON ...] [--beam-only] [-o FILE]
+//   srms_modes_report [--specs meshes/srms] [--genmodes-json JSON ...] [--beam-only] [-o DIR]
+//
+// Prints the markdown on stdout and with -o writes it to DIR/modes-report.md.
 //
 // 1. Each boom clamped at its inboard node (upper arm at S, lower arm at E),
 //    beam and shell models side by side, all modes below 1000 Hz. Shell modes
@@ -9,7 +11,7 @@
 //    the clamp: bending, torsion, axial) and shell modes (zero momentum: the
 //    cross-section deforms, n >= 2 circumferential waves, "ovalling"), and the
 //    beam-like ones are paired with the beam model's modes family by family.
-// 2. Per mode set, from `genmodes --json` outputs (-j, one file per spec):
+// 2. Per mode set, from `genmodes --json` outputs (--genmodes-json, one file per spec):
 //    modes below 1000 Hz, rigid modes found / expected, DOFs, the inboard-joint
 //    checks (paper Eqs. 27-28, body alone / with augmentation), eigen time.
 #include <CLI/CLI.hpp>
@@ -29,6 +31,7 @@
 #include "modes/component_model.hpp"
 #include "modes/component_spec.hpp"
 #include "modes/mode_set.hpp"
+#include "tools/cli_parse.hpp"
 #include "tools/report_files.hpp"
 
 namespace {
@@ -207,19 +210,21 @@ int main(int argc, char** argv) {
   CLI::App app{"srms_modes_report: beam vs shell frequencies of the SRMS-like booms, and the mode sets' checks"};
   std::string dir = "meshes/srms";
   std::vector<std::string> json_files;
-  std::string out_path;
+  std::string out_dir;
   bool beam_only = false;
-  app.add_option("-d,--dir", dir, "folder of the SRMS specs (default: meshes/srms)");
-  app.add_option("--genmodes-json", json_files, "genmodes --json outputs to tabulate (one per spec)");
-  app.add_option("-o,--output", out_path, "also write the markdown to this file");
+  app.add_option("--specs", dir, "folder of the SRMS specs (default: meshes/srms)")->check(CLI::ExistingDirectory);
+  app.add_option("--genmodes-json", json_files, "genmodes --json outputs to tabulate (one per spec)")
+      ->check(CLI::ExistingFile);
+  app.add_option("-o,--output", out_dir, "output folder: also write the markdown to modes-report.md in it")
+      ->type_name("DIR");
   app.add_flag("--beam-only", beam_only, "skip the shell models");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "srms_modes_report")) return *status;
   try {
-    if (!out_path.empty()) {  // before the work: a writable place that is not an input
+    const std::string out_path = out_dir.empty() ? "" : (std::filesystem::path(out_dir) / "modes-report.md").string();
+    if (!out_dir.empty()) {  // before the work: a writable folder, the report not an input
       std::vector<std::string> inputs = fmbd::tools::files_in(dir);
       inputs.insert(inputs.end(), json_files.begin(), json_files.end());
-      fmbd::core::require_output_file(out_path, "-o");
-      fmbd::core::refuse_output_onto_inputs(out_path, inputs, "-o");
+      fmbd::tools::prepare_report(out_dir, {"modes-report.md"}, inputs, "-o", "srms_modes_report");
     }
     std::cerr << "srms_modes_report: specs in " << dir << (beam_only ? ", beam models only" : "") << ", "
               << json_files.size() << " genmodes outputs\n";

@@ -15,6 +15,7 @@ torque, tip deflection) into --output.
 """
 import argparse
 import math
+import os
 import pathlib
 
 import numpy as np
@@ -74,7 +75,7 @@ def slew(modal_file, target_deg=30.0, t_end=12.0, dt=0.005, modes=4):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--output", default=".", help="folder for the modal file and the plot")
+    ap.add_argument("-o", "--output", default=".", help="output folder (created when missing): modes/, the plot")
     args = ap.parse_args()
     out = pathlib.Path(args.output)
     (modes,) = fmbd.genmodes(str(SOURCE / "meshes/beams/planar_beam.yaml"), set="cantilever",
@@ -102,7 +103,9 @@ def main():
     fig.suptitle("PD slew closed from Python at 200 Hz\n(paper Example 1 beam clamped to a hub, 4 cantilever modes)", fontsize=11)
     fig.tight_layout()
     png = out / "pinned_beam_slew.png"
-    fig.savefig(png, dpi=110)
+    tmp = png.with_name(f"{png.stem}.tmp-{os.getpid()}.png")  # renamed when complete, as the tools do
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, png)
     print(f"wrote {png}")
 
 

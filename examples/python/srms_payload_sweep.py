@@ -10,6 +10,7 @@ of the free arm are dropped. Writes srms_payload_sweep.png into --output.
     PYTHONPATH=build/release/python python3 examples/python/srms_payload_sweep.py --output out
 """
 import argparse
+import os
 import pathlib
 
 import numpy as np
@@ -38,7 +39,7 @@ def first_frequencies(scene, modal_dir, payload_mass, count=3, cut_hz=100.0):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--output", default=".", help="folder for the modal files and the plot")
+    ap.add_argument("-o", "--output", default=".", help="output folder (created when missing): srms-modes/, the plot")
     ap.add_argument("--points", type=int, default=13)
     args = ap.parse_args()
     out = pathlib.Path(args.output)
@@ -66,7 +67,9 @@ def main():
     ax.legend()
     fig.tight_layout()
     png = out / "srms_payload_sweep.png"
-    fig.savefig(png, dpi=110)
+    tmp = png.with_name(f"{png.stem}.tmp-{os.getpid()}.png")  # renamed when complete, as the tools do
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, png)
     print(f"wrote {png}")
 
 

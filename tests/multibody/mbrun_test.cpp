@@ -244,7 +244,7 @@ TEST(MbrunProgram, RunsATinySceneAndWritesItsOutputs) {
   const std::string dir = temp_folder("program");
   write_text(dir + "/tiny.yaml", pendulum_scene(1, 1, 10, 0.2, 0.01));
   const std::string out = dir + "/run.out", err = dir + "/run.err";
-  ASSERT_EQ(run(kMbrun + " " + dir + "/tiny.yaml -o " + dir + "/tiny.h5 --csv --json --t-end 0.1 --integrator arkode-erk --rtol 1e-9 --atol 1e-11", out, err), 0)
+  ASSERT_EQ(run(kMbrun + " " + dir + "/tiny.yaml -o " + dir + " --csv --json --t-end 0.1 --integrator arkode-erk --rtol 1e-9 --atol 1e-11", out, err), 0)
       << read_text(err);
   const nlohmann::json j = nlohmann::json::parse(read_text(out));
   EXPECT_TRUE(j["complete"].get<bool>());
@@ -257,6 +257,8 @@ TEST(MbrunProgram, RunsATinySceneAndWritesItsOutputs) {
   EXPECT_EQ(info.attributes.at("integrator"), "arkode-erk");
   EXPECT_EQ(info.samples, 11);
   EXPECT_TRUE(fs::exists(dir + "/tiny.csv"));
+  EXPECT_EQ(j["output"], dir + "/tiny.h5");  // -o is the folder, the files take the scene's name
+  EXPECT_EQ(j["csv"], dir + "/tiny.csv");
 }
 
 TEST(MbrunProgram, StoppedEarlyWritesIncompleteAndExitsNonzero) {
@@ -264,7 +266,7 @@ TEST(MbrunProgram, StoppedEarlyWritesIncompleteAndExitsNonzero) {
   const std::string dir = temp_folder("stopped");
   write_text(dir + "/tiny.yaml", pendulum_scene(1, 1, 10, 2.0, 0.01));
   const std::string out = dir + "/run.out", err = dir + "/run.err";
-  EXPECT_EQ(run(kMbrun + " " + dir + "/tiny.yaml -q -o " + dir + "/tiny.h5 --max-steps 10", out, err), 2);
+  EXPECT_EQ(run(kMbrun + " " + dir + "/tiny.yaml -q -o " + dir + " --max-steps 10", out, err), 2);
   EXPECT_THAT(read_text(err), HasSubstr("t = "));
   EXPECT_FALSE(mb::read_history_info(dir + "/tiny.h5").complete);
 }
@@ -308,9 +310,9 @@ TEST(MbrunProgram, ExamplePinnedBeamSceneWithGenmodes) {
   EXPECT_TRUE(j["influence"].contains("tau"));
   EXPECT_TRUE(j["influence"].contains("tip_push"));
   // and a short run of the same scene
-  ASSERT_EQ(run(kMbrun + " " + dir + "/pinned_beam.yaml -q -o " + dir + "/beam.h5 --t-end 0.05", out, err), 0)
+  ASSERT_EQ(run(kMbrun + " " + dir + "/pinned_beam.yaml -q -o " + dir + "/run --t-end 0.05", out, err), 0)
       << read_text(err);
-  const auto info = mb::read_history_info(dir + "/beam.h5");
+  const auto info = mb::read_history_info(dir + "/run/pinned_beam.h5");
   EXPECT_TRUE(info.complete);
   EXPECT_TRUE(info.shapes.count("beam.eta"));
   EXPECT_EQ(info.shapes.at("beam.eta")[1], static_cast<unsigned long long>(kept));

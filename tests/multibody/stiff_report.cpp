@@ -3,7 +3,7 @@
 // tests/multibody/stiff_*_test.cpp check the same cases; this tool records
 // the figures, over wider sweeps). Not a CTest case: it takes about a minute.
 //
-//   stiff_report [-o out/stiff-report.md] [--long-periods N]
+//   stiff_report [-o DIR] [--long-periods N]      writes DIR/stiff-report.md (default DIR: out)
 //
 // The models are those of tests/multibody/stiff_cases.hpp (closed-form beam modes).
 #include <CLI/CLI.hpp>
@@ -299,15 +299,16 @@ void monitor(std::ostream& os) {
 
 int main(int argc, char** argv) {
   CLI::App app{"stiff_report: the stiff and extreme cases of issue 7 item 2, as a markdown report"};
-  std::string out = "out/stiff-report.md";
+  std::string out_dir = "out";
   double periods = 1e4;
-  app.add_option("-o,--output", out, "report file (markdown)");
-  app.add_option("-p,--long-periods", periods, "periods of the lowest mode in the long run")->check(CLI::PositiveNumber);
+  app.add_option("-o,--output", out_dir, "output folder (default: out): stiff-report.md")
+      ->type_name("DIR");
+  app.add_option("-p,--long-periods", periods, "periods of the lowest mode in the long run")
+      ->check(fmbd::tools::number_in(1, 1e7, "a number of periods from 1 to 1e7"));  // 1e300 would never end
   if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "stiff_report")) return *status;
   try {
-    // CLI11's PositiveNumber lets NaN through (and 1e300 periods never end).
-    fmbd::core::require_in_range(periods, 1, 1e7, "--long-periods", "a number of periods from 1 to 1e7");
-    fmbd::core::require_output_file(out, "-o", true);
+    const std::string out = (std::filesystem::path(out_dir) / "stiff-report.md").string();
+    fmbd::tools::prepare_report(out_dir, {"stiff-report.md"}, {}, "-o", "stiff_report");
     std::cout << "stiff_report: output " << out << ", long-run periods " << periods << std::endl;
     const auto t0 = std::chrono::steady_clock::now();
     std::ostringstream os;
@@ -322,8 +323,6 @@ int main(int argc, char** argv) {
       std::cout << "stiff_report: " << name << " done (" << fmt("%.1f", seconds_since(t)) << " s)" << std::endl;
     }
     os << "Total run time " << fmt("%.1f", seconds_since(t0)) << " s.\n";
-    const std::filesystem::path p(out);
-    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
     fmbd::tools::write_file(out, os.str());
     std::cout << "stiff_report: written " << out << std::endl;
   } catch (const std::exception& e) {

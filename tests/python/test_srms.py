@@ -34,8 +34,8 @@ def test_python_run_matches_mbrun_at_the_100_hz_cut(srms, scratch, source):
             b["cutoff_hz"] = CUT_HZ
     cut_scene = scratch / "augmented-100.yaml"
     cut_scene.write_text(yaml.safe_dump(scene))
-    out = scratch / "mbrun-100.h5"
-    subprocess.run([os.environ["FMBD_MBRUN"], str(cut_scene), "-m", str(srms), "-o", str(out), "-q"],
+    out = scratch / "mbrun" / "augmented-100.h5"  # -o a folder, the file named after the scene
+    subprocess.run([os.environ["FMBD_MBRUN"], str(cut_scene), "-m", str(srms), "-o", str(out.parent), "-q"],
                    check=True, capture_output=True, text=True)
 
     py_out = scratch / "python-100.h5"

@@ -94,20 +94,38 @@ endif()
 if(TARGET first_order_study)
   add_test(NAME first_order_study.missing_case
            COMMAND ${CMAKE_COMMAND}
-                   "-DCMD=$<TARGET_FILE:first_order_study>|--scenes|${PROJECT_SOURCE_DIR}/meshes/srms/example2|-m|${out}/none|-o|${out}/fos_missing|--cases|huge"
+                   "-DCMD=$<TARGET_FILE:first_order_study>|--scenes|${PROJECT_SOURCE_DIR}/meshes/srms/example2|-m|${data}|-o|${out}/fos_missing|--cases|huge"
                    -DEXPECT=nonzero -DCLEAN=${out}/fos_missing -DNO_FILES=${out}/fos_missing
                    "-DREGEX=--cases: no scene '.*example2/huge\\.yaml'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   add_test(NAME first_order_study.negative_cut
            COMMAND ${CMAKE_COMMAND}
-                   "-DCMD=$<TARGET_FILE:first_order_study>|-m|${out}/none|-o|${out}/fos_cut|--cut|-5"
+                   "-DCMD=$<TARGET_FILE:first_order_study>|-m|${data}|-o|${out}/fos_cut|--cut|-5"
                    -DEXPECT=nonzero -DCLEAN=${out}/fos_cut -DNO_FILES=${out}/fos_cut
                    "-DREGEX=--cut: expected a frequency >= 0 Hz, found -5" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   set_tests_properties(first_order_study.missing_case first_order_study.negative_cut PROPERTIES TIMEOUT 60)
 endif()
+# srms_compare's lists are checked element by element by CLI11 before any run (usage error, exit 2).
+if(TARGET srms_compare)
+  add_test(NAME srms_compare.cut_not_positive
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:srms_compare>|-m|${data}|-o|${out}/sc_cut|--cut|100,-5"
+                   -DEXPECT=nonzero -DCLEAN=${out}/sc_cut -DNO_FILES=${out}/sc_cut
+                   "-DREGEX=--cut: expected a cut > 0 Hz, found -5" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  add_test(NAME srms_compare.unknown_model
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:srms_compare>|-m|${data}|-o|${out}/sc_model|--models|augmented,rigid"
+                   -DEXPECT=nonzero -DCLEAN=${out}/sc_model -DNO_FILES=${out}/sc_model
+                   "-DREGEX=--models: .*rigid.*craig_bampton" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  add_test(NAME srms_compare.modal_dir_missing
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:srms_compare>|-m|${out}/none|-o|${out}/sc_none"
+                   -DEXPECT=nonzero "-DREGEX=--modal-dir: Directory does not exist: .*none"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  set_tests_properties(srms_compare.cut_not_positive srms_compare.unknown_model srms_compare.modal_dir_missing
+                       PROPERTIES TIMEOUT 60)
+endif()
 
 # srms_compare and first_order_study check their report folder before any run
-# (issue 14): -o a file is refused; a report file that is one of the inputs (a
-# histories.csv in the modal folder, given also as -o) is refused, not replaced.
+# (issue 14): -o a file is refused (-o is always a folder); a report file that is
+# one of the inputs (a histories.csv in the modal folder, given also as -o, or
+# a modes-report.md among the specs) is refused, not replaced.
 set(clash ${data}/report_clash)
 set(srms_scenes ${PROJECT_SOURCE_DIR}/meshes/srms/scenes)
 set(example2 ${PROJECT_SOURCE_DIR}/meshes/srms/example2)
@@ -121,7 +139,7 @@ foreach(tool srms_compare first_order_study)
     set(scenes ${example2})
   endif()
   add_test(NAME ${tool}.output_is_a_file
-           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${tool}>|--scenes|${scenes}|-m|${out}/none|-o|${data}/beam.yaml"
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${tool}>|--scenes|${scenes}|-m|${data}|-o|${data}/beam.yaml"
                    -DEXPECT=nonzero "-DREGEX=-o .*beam\\.yaml: is a file; expected a folder"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   add_test(NAME ${tool}.output_onto_input
@@ -135,10 +153,14 @@ if(report_tests)
 endif()
 if(TARGET srms_modes_report)
   add_test(NAME srms_modes_report.output_onto_input
-           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:srms_modes_report>|-d|${clash}|-o|${clash}/histories.csv"
-                   -DEXPECT=nonzero "-DREGEX=-o .*report_clash/histories\\.csv: is the input"
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:srms_modes_report>|--specs|${clash}|-o|${clash}"
+                   -DEXPECT=nonzero "-DREGEX=-o .*report_clash/modes-report\\.md: is the input"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(srms_modes_report.output_onto_input PROPERTIES TIMEOUT 60)
+  add_test(NAME srms_modes_report.output_is_a_file
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:srms_modes_report>|--specs|${clash}|-o|${data}/beam.yaml"
+                   -DEXPECT=nonzero "-DREGEX=-o .*beam\\.yaml: is a file; expected a folder"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  set_tests_properties(srms_modes_report.output_onto_input srms_modes_report.output_is_a_file PROPERTIES TIMEOUT 60)
 endif()
 
 # Issue 17 item 1: a NASTRAN deck as the mesh (fem/fe_deck.hpp), and a deck card refused by name and line.

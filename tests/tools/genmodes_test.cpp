@@ -157,6 +157,10 @@ TEST_F(GenmodesTest, OutputFolderThatCannotBeWrittenLeavesNoFile) {
   EXPECT_NE(r.status, 0);
   EXPECT_THAT(r.err, HasSubstr("plain.txt"));
   EXPECT_THAT(r.err, HasSubstr("genmodes: error:"));
+  // A file as -o (always a folder): refused, the file left as it was.
+  r = run("'" + spec_ + "' -o '" + (dir_ / "plain.txt").string() + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr("plain.txt: is a file; expected a folder"));
   // The final name taken by a folder: the rename fails; no temporary is left.
   const fs::path out = dir_ / "out";
   fs::create_directories(out / "beam.pinned.h5" / "occupied");

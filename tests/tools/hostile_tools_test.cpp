@@ -1,6 +1,6 @@
 // Issue 14, the tools as a careless or hostile user runs them: an output
-// named after an input is refused and the input left as it was; a folder as
-// -o is refused before the work; a full disk (a 64 KiB tmpfs) gives a clear
+// named after an input is refused and the input left as it was; a file as
+// -o (always a folder) is refused before the work; a full disk (a 64 KiB tmpfs) gives a clear
 // error and a nonzero exit, never a crash or a partial final file; a run
 // killed with SIGKILL while it writes never leaves a half-written final file,
 // and the next run removes the temporaries it left; an older CSV never stays
@@ -91,25 +91,29 @@ class HostileTools : public ::testing::Test {
 };
 
 TEST_F(HostileTools, MbrunRefusesToWriteOverItsSceneAndLeavesItAlone) {
-  const std::string before = read_all(dir_ / "pendulum.yaml");
-  const Result r = run(MBRUN_EXE, "pendulum.yaml -o pendulum.yaml -q");
+  // A scene whose output name (DIR/<scene stem>.h5) is the scene itself.
+  fs::copy_file(dir_ / "pendulum.yaml", dir_ / "run.h5");
+  const std::string before = read_all(dir_ / "run.h5");
+  const Result r = run(MBRUN_EXE, "run.h5 -q");
   EXPECT_EQ(r.status, 1);
-  EXPECT_THAT(r.err, HasSubstr("-o pendulum.yaml: is the input pendulum.yaml"));
-  EXPECT_EQ(read_all(dir_ / "pendulum.yaml"), before);
-  // Through another spelling of the same file, too.
+  EXPECT_THAT(r.err, HasSubstr("-o run.h5: is the input run.h5"));
+  EXPECT_EQ(read_all(dir_ / "run.h5"), before);
+  // Through another spelling of the same folder, too.
   fs::create_directories(dir_ / "sub");
-  EXPECT_EQ(run(MBRUN_EXE, "pendulum.yaml -o sub/../pendulum.yaml -q").status, 1);
-  EXPECT_EQ(read_all(dir_ / "pendulum.yaml"), before);
+  EXPECT_EQ(run(MBRUN_EXE, "run.h5 -o sub/.. -q").status, 1);
+  EXPECT_EQ(read_all(dir_ / "run.h5"), before);
 }
 
 TEST_F(HostileTools, MbrunRefusesToWriteOverAModalFileItReads) {
   ASSERT_EQ(run(GENMODES_EXE, "beam.yaml --set pinned -q").status, 0);
-  std::ofstream(dir_ / "flex.yaml") << "units: SI\nbodies:\n  - {name: beam, type: flexible, modal_file: beam.pinned.h5}\n"
-                                       "joints:\n  - {name: pin, type: revolute, child: beam, axis: [0, 0, 1]}\nt_end: 0.01\n";
+  // The scene named after the modal file: its output beam.pinned.h5 would replace it.
+  std::ofstream(dir_ / "beam.pinned.yaml")
+      << "units: SI\nbodies:\n  - {name: beam, type: flexible, modal_file: beam.pinned.h5}\n"
+         "joints:\n  - {name: pin, type: revolute, child: beam, axis: [0, 0, 1]}\nt_end: 0.01\n";
   const std::string before = read_all(dir_ / "beam.pinned.h5");
-  const Result r = run(MBRUN_EXE, "flex.yaml -o beam.pinned.h5 -q");
+  const Result r = run(MBRUN_EXE, "beam.pinned.yaml -o . -q");
   EXPECT_EQ(r.status, 1);
-  EXPECT_THAT(r.err, HasSubstr("is the input"));
+  EXPECT_THAT(r.err, HasSubstr("-o beam.pinned.h5: is the input"));
   EXPECT_EQ(read_all(dir_ / "beam.pinned.h5"), before);
 }
 
@@ -137,12 +141,17 @@ TEST_F(HostileTools, GenmodesRefusesATinyElementSizeBeforeMeshing) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / "beam.pinned.h5"));
 }
 
-TEST_F(HostileTools, MbrunFolderAsOutputRefusedBeforeTheRun) {
-  fs::create_directories(dir_ / "results");
-  const Result r = run(MBRUN_EXE, "pendulum.yaml -o results");
+TEST_F(HostileTools, MbrunFileAsOutputRefusedBeforeTheRun) {
+  std::ofstream(dir_ / "results.h5") << "a file, not a folder";
+  const Result r = run(MBRUN_EXE, "pendulum.yaml -o results.h5");
   EXPECT_EQ(r.status, 1);
-  EXPECT_THAT(r.err, HasSubstr("-o results: is a folder; give a file name"));
+  EXPECT_THAT(r.err, HasSubstr("-o results.h5: is a file; expected a folder"));
   EXPECT_THAT(r.err, ::testing::Not(HasSubstr("complete to t")));
+  EXPECT_EQ(read_all(dir_ / "results.h5"), "a file, not a folder");
+  // A missing folder is created, and the run is written into it under the scene's name.
+  ASSERT_EQ(run(MBRUN_EXE, "pendulum.yaml -o results/a -t 0.1 --csv -q").status, 0);
+  EXPECT_TRUE(multibody::read_history_info((dir_ / "results/a/pendulum.h5").string()).complete);
+  EXPECT_TRUE(fs::exists(dir_ / "results/a/pendulum.csv"));
 }
 
 TEST_F(HostileTools, FullDiskGivesAnErrorNeverACrashOrAPartialFile) {
@@ -158,10 +167,10 @@ TEST_F(HostileTools, FullDiskGivesAnErrorNeverACrashOrAPartialFile) {
     EXPECT_NO_THROW(modes::read_modal_file(e.path().string())) << e.path();
   for (const auto& e : fs::directory_iterator(dir_ / "disk")) fs::remove(e.path());
   // mbrun: 500 samples of 30 columns do not fit in 64 KiB.
-  const Result m = run(MBRUN_EXE, "pendulum.yaml -o disk/run.h5 -q");
+  const Result m = run(MBRUN_EXE, "pendulum.yaml -o disk -q");
   EXPECT_EQ(m.status, 1) << m.err;
-  EXPECT_THAT(m.err, HasSubstr("output disk/run.h5: cannot be written"));
-  EXPECT_FALSE(fs::exists(dir_ / "disk" / "run.h5"));
+  EXPECT_THAT(m.err, HasSubstr("output disk/pendulum.h5: cannot be written"));
+  EXPECT_FALSE(fs::exists(dir_ / "disk" / "pendulum.h5"));
   EXPECT_THAT(temporaries(dir_ / "disk"), ::testing::IsEmpty());
 }
 
@@ -181,7 +190,7 @@ TEST_F(HostileTools, KillMidWriteLeavesNoHalfFileAndTheNextRunCleansUp) {
   for (int k = 0; k < 3; ++k) {
     const pid_t pid = ::fork();
     if (pid == 0) {
-      ::execl(MBRUN_EXE, MBRUN_EXE, (dir_ / "long.yaml").c_str(), "-o", out.c_str(), "-q", nullptr);
+      ::execl(MBRUN_EXE, MBRUN_EXE, (dir_ / "long.yaml").c_str(), "-o", dir_.c_str(), "-q", nullptr);
       ::_exit(127);
     }
     // Kill it once its temporary appears: while it writes.
@@ -204,28 +213,29 @@ TEST_F(HostileTools, KillMidWriteLeavesNoHalfFileAndTheNextRunCleansUp) {
   EXPECT_GT(left, 0) << "no kill landed while the file was written";
   EXPECT_GT(killed, 0);
   // What the killed runs left is named after their (dead) pids; the next run removes it.
-  const Result r = run(MBRUN_EXE, "long.yaml -o long.h5 -t 0.5");
+  const Result r = run(MBRUN_EXE, "long.yaml -t 0.5");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(temporaries(dir_), ::testing::IsEmpty());
   EXPECT_TRUE(multibody::read_history_info(out).complete);
 }
 
 TEST_F(HostileTools, AnOlderCsvNeverStaysBesideANewH5) {
-  std::ofstream(dir_ / "run.csv") << "# complete = true\ntime\n0\n";
-  std::ofstream(dir_ / (std::string("run.h5.tmp-") + std::to_string(0x7ffffff0))) << "left by a dead run";
-  const Result r = run(MBRUN_EXE, "pendulum.yaml -o run.h5 -t 0.1");
+  std::ofstream(dir_ / "pendulum.csv") << "# complete = true\ntime\n0\n";
+  std::ofstream(dir_ / (std::string("pendulum.h5.tmp-") + std::to_string(0x7ffffff0))) << "left by a dead run";
+  const Result r = run(MBRUN_EXE, "pendulum.yaml -t 0.1");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_FALSE(fs::exists(dir_ / "run.csv"));
-  EXPECT_THAT(r.err, HasSubstr("removed run.csv, the CSV of an earlier run"));
+  EXPECT_FALSE(fs::exists(dir_ / "pendulum.csv"));
+  EXPECT_THAT(r.err, HasSubstr("removed pendulum.csv, the CSV of an earlier run"));
   EXPECT_THAT(r.err, HasSubstr("left by a run that no longer runs"));
   EXPECT_THAT(temporaries(dir_), ::testing::IsEmpty());
   // With --csv the new pair is written together.
-  ASSERT_EQ(run(MBRUN_EXE, "pendulum.yaml -o run.h5 -t 0.1 --csv -q").status, 0);
-  EXPECT_THAT(read_all(dir_ / "run.csv"), HasSubstr("# complete = true"));
+  ASSERT_EQ(run(MBRUN_EXE, "pendulum.yaml -o . -t 0.1 --csv -q").status, 0);
+  EXPECT_THAT(read_all(dir_ / "pendulum.csv"), HasSubstr("# complete = true"));
 }
 
 TEST_F(HostileTools, FlagsThatWouldRunForeverOrOverflowAreRefused) {
-  for (const char* args : {"-t inf", "-t 1e308", "--max-steps 1e30", "--rtol 10", "--atol nan"}) {
+  for (const char* args : {"-t inf", "-t 1e308", "--max-steps 1e30", "--rtol 10", "--atol nan", "--rtol nan", "-t nan",
+                           "-i fixed-bdf", "--jacobian exact", "-m absent"}) {
     const Result r = run(MBRUN_EXE, std::string("pendulum.yaml -q ") + args);
     EXPECT_NE(r.status, 0) << args;
     EXPECT_THAT(r.err, HasSubstr("mbrun: error: ")) << args;

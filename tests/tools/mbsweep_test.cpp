@@ -99,9 +99,9 @@ int column(const std::vector<std::string>& header, const std::string& name) {
 
 TEST(Mbsweep, TinySweepRowsAndErrorsFallWithTolerance) {
   const fs::path sweep = write("tiny.yaml", sweep_text());
-  const fs::path prefix = work_dir() / "tiny";
+  const fs::path prefix = work_dir() / "out" / "tiny";  // -o a folder, the files named after the sweep
   fs::remove(prefix.string() + ".csv");
-  const Result r = run(sweep.string() + " -o " + prefix.string() + " --no-plot");
+  const Result r = run(sweep.string() + " -o " + (work_dir() / "out").string() + " --no-plot");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("reference: finest variant 'scene'"));
   const auto rows = read_csv(prefix.string() + ".csv");
@@ -162,7 +162,16 @@ TEST(Mbsweep, TwoVariantsOfOneNameAreRefused) {
   const Result r = run(sweep.string() + " -o " + (work_dir() / "twice").string() + " --no-plot");
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("twice.yaml:11: variants[1]: name: variant 'a' is named twice"));
-  EXPECT_FALSE(fs::exists(work_dir() / "twice.csv"));
+  EXPECT_FALSE(fs::exists(work_dir() / "twice" / "twice.csv"));
+}
+
+TEST(Mbsweep, FileAsOutputIsRefusedBeforeAnyRun) {
+  const fs::path sweep = write("to_file.yaml", sweep_text());
+  const fs::path file = write("not_a_folder.txt", "a file\n");
+  const Result r = run(sweep.string() + " -o " + file.string() + " --no-plot");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("-o " + file.string() + ": is a file; expected a folder"));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("[1/")));  // no run started
 }
 
 TEST(Mbsweep, BadFlagPrintsUsage) {

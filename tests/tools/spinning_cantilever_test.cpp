@@ -47,7 +47,7 @@ TEST(SpinningCantilever, AutoKeepsTheStiffeningAndTheRunStaysBounded) {
   ASSERT_EQ(st, 0);
   const std::string scene = kSource + "/meshes/scenes/spinning_cantilever.yaml";
   const std::string text =
-      run(kTools + "mbrun " + scene + " --modal-dir " + dir.string() + " -o " + (dir / "run.h5").string(), st);
+      run(kTools + "mbrun " + scene + " --modal-dir " + dir.string() + " -o " + dir.string(), st);
   ASSERT_EQ(st, 0) << text;
   EXPECT_THAT(text, HasSubstr("geometric stiffening on (auto"));
   EXPECT_THAT(text, HasSubstr("softening from the outboard bodies (tip_body) is present"));
@@ -75,7 +75,7 @@ TEST(SpinningCantilever, AutoKeepsTheStiffeningAndTheRunStaysBounded) {
   const fs::path off_scene = dir / "spinning_cantilever_off.yaml";
   std::ofstream(off_scene) << off;
   const std::string flagged =
-      run(kTools + "mbrun " + off_scene.string() + " --modal-dir " + dir.string() + " -o " + (dir / "off.h5").string(), st);
+      run(kTools + "mbrun " + off_scene.string() + " --modal-dir " + dir.string() + " -o " + dir.string(), st);
   EXPECT_THAT(flagged, HasSubstr("RESULTS NOT VALID"));
   EXPECT_THAT(flagged, HasSubstr("body 'beam': the effective modal stiffness turns negative, mode 1"));
   EXPECT_THAT(flagged, HasSubstr("set geometric_stiffness: on"));

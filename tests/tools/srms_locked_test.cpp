@@ -50,7 +50,7 @@ class SrmsLocked : public ::testing::Test {
     if (report_.is_null()) {
       const std::string modes = (dir_ / "modes").string();
       EXPECT_EQ(run(std::string(SRMS_COMPARE_EXE) + " --scenes " + kSource + "/meshes/srms/scenes -m " + modes + " -o " +
-                    (dir_ / "report").string() + " --cuts 100,1000 --t-end 0.5 --label beam > /dev/null"),
+                    (dir_ / "report").string() + " --cut 100,1000 --t-end 0.5 --label beam > /dev/null"),
                 0);
       std::ifstream f(dir_ / "report" / "comparison.json");
       report_ = nlohmann::json::parse(f);

@@ -288,8 +288,8 @@ def test_mbdyn_invariants_8_5_9_are_the_node_sums_of_a_lumped_mass(tmp_path):
 
 @pytest.fixture(scope="module")
 def run(out):
-    (out / "scene.yaml").write_text(SCENE)
-    subprocess.run([MBRUN, str(out / "scene.yaml"), "-o", str(out / "run.h5"), "--views", "-q"], check=True,
+    (out / "run.yaml").write_text(SCENE)  # mbrun -o DIR writes DIR/run.h5, DIR/run.views.xdmf
+    subprocess.run([MBRUN, str(out / "run.yaml"), "-o", str(out), "--views", "-q"], check=True,
                    stdout=subprocess.DEVNULL, cwd=str(out))
     return out
 
@@ -341,8 +341,8 @@ def test_run_views_refuse_a_body_without_mode_views(run, tmp_path):
     # the modal file alone, copied without its views
     import shutil
     shutil.copy(run / "beam.pinned-augmented.h5", tmp_path)
-    (tmp_path / "scene.yaml").write_text(SCENE)
-    p = subprocess.run([MBRUN, str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "run.h5"), "--views", "-q"],
+    (tmp_path / "run.yaml").write_text(SCENE)
+    p = subprocess.run([MBRUN, str(tmp_path / "run.yaml"), "-o", str(tmp_path), "--views", "-q"],
                        capture_output=True, text=True, cwd=str(tmp_path))
     assert p.returncode == 1
     assert "beam.pinned-augmented.modes.hdf" in p.stderr and "genmodes --views" in p.stderr
@@ -354,8 +354,8 @@ def test_run_views_refuse_mode_views_of_another_set(run, tmp_path):
     import shutil
     shutil.copy(run / "beam.pinned-augmented.h5", tmp_path)
     shutil.copy(run / "beam.pinned.modes.hdf", tmp_path / "beam.pinned-augmented.modes.hdf")
-    (tmp_path / "scene.yaml").write_text(SCENE)
-    p = subprocess.run([MBRUN, str(tmp_path / "scene.yaml"), "-o", str(tmp_path / "run.h5"), "--views", "-q"],
+    (tmp_path / "run.yaml").write_text(SCENE)
+    p = subprocess.run([MBRUN, str(tmp_path / "run.yaml"), "-o", str(tmp_path), "--views", "-q"],
                        capture_output=True, text=True, cwd=str(tmp_path))
     assert p.returncode == 1 and "mode 1 at" in p.stderr and "the modal file has" in p.stderr, p.stderr
     assert not (tmp_path / "run.views.xdmf").exists()

@@ -31,10 +31,7 @@ GenmodesRun run_genmodes(modes::ComponentSpec spec_in, const std::string& spec_p
   GenmodesRun run;
   modes::ComponentSpec& spec = run.spec;
   spec = std::move(spec_in);
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec || !std::filesystem::is_directory(out_dir))
-    throw InputError(msg("output folder '", out_dir, "' cannot be created: ", ec.message()));
+  core::require_output_folder(out_dir, "output folder");
   // The resolve step: rigid_of components meshed, from_scene augmentations
   // (issue 6 item 1) from the scene with the outboard bodies' modal files
   // read from the output folder.

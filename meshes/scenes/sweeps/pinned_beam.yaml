@@ -3,7 +3,7 @@
 # truth model (40 pinned-free modes, tight tolerance: 20 are not enough to
 # resolve the 20-cantilever-mode error, ~5e-6) and run time.
 #   genmodes ../../beams/planar_beam.yaml -o DIR
-#   mbsweep pinned_beam.yaml --modal-dir DIR -o pinned_beam
+#   mbsweep pinned_beam.yaml --modal-dir DIR -o ../../../docs/reports/scenes   # pinned_beam.{csv,md,png}
 # Signal: the tip's y position in W, a physical quantity that means the same
 # for every mode set and whose modal series converges. The pin angle and rate
 # (root tangent at the driven point) converge slowly for both sets (their

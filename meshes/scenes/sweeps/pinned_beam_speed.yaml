@@ -2,7 +2,7 @@
 # 10 m pinned beam with 5 pinned-free modes (../pinned_beam_10m.yaml); the
 # reference is a tight run of the same model, so the error is the integrator's.
 #   genmodes ../../beams/pinned_beam_10m.yaml -o DIR
-#   mbsweep pinned_beam_speed.yaml --modal-dir DIR -o pinned_beam_speed
+#   mbsweep pinned_beam_speed.yaml --modal-dir DIR -o ../../../docs/reports/scenes   # pinned_beam_speed.{csv,md,png}
 description: 10 m pinned beam, 5 modes, run time against integration error
 scene: ../pinned_beam_10m.yaml
 t_end: 1.886

@@ -3,7 +3,7 @@
 # kept per component (cuts at 100, 300 and 1000 Hz), over integrators and
 # tolerances; error against the one-body truth on the payload's rotation.
 #   genmodes ../{lower_arm,upper_arm,arm}_beam.yaml -o DIR
-#   mbsweep locked_joints.yaml --modal-dir DIR -o locked_joints
+#   mbsweep locked_joints.yaml --modal-dir DIR -o ../../../docs/reports/srms   # locked_joints.{csv,md,png}
 description: SRMS locked joints, augmented against non-augmented modes
 scene: ../scenes/augmented.yaml
 t_end: 0.5

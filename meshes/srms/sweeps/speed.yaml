@@ -2,7 +2,7 @@
 # SRMS augmented three-body model at the 100 Hz cut (0.5 s), the reference a
 # tight run of the same model, so the error is the integrator's.
 #   genmodes ../{lower_arm,upper_arm}_beam.yaml -o DIR
-#   mbsweep speed.yaml --modal-dir DIR -o srms_speed
+#   mbsweep speed.yaml --modal-dir DIR -o ../../../docs/reports/srms   # speed.{csv,md,png}
 description: SRMS augmented model at 100 Hz, run time against integration error
 scene: ../scenes/augmented.yaml
 t_end: 0.5
