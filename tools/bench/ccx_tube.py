@@ -72,10 +72,10 @@ def deck(around, along):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--around", "-n", type=int, required=True)
-    ap.add_argument("--along", "-m", type=int, default=0)
-    ap.add_argument("--threads", "-t", type=int, default=1)
-    ap.add_argument("--workdir", "-w", default="")
+    ap.add_argument("--around", type=int, required=True)
+    ap.add_argument("--along", type=int, default=0)
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--workdir", default="")
     a = ap.parse_args()
     if a.around < 4 or a.threads < 1:
         sys.exit("ccx_tube.py: expected --around >= 4 and --threads >= 1")

@@ -19,10 +19,10 @@
 // transparent huge pages (fem/huge_pages.hpp): the speed of a run, not its results.
 #include <sys/resource.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <numbers>
 #include <string>
@@ -34,6 +34,7 @@
 #include "fem/eigensolver.hpp"
 #include "fem/huge_pages.hpp"
 #include "fem/model.hpp"
+#include "tools/cli_parse.hpp"
 
 namespace {
 
@@ -108,28 +109,14 @@ int main(int argc, char** argv) {
   reexec_with_huge_page_malloc(argv);
   std::string element = "mitc9";
   int around = 16, along = 0, modes = 20;
-  for (int k = 1; k < argc; ++k) {
-    auto next = [&]() -> const char* {
-      if (k + 1 >= argc) {
-        std::fprintf(stderr, "tube_study: %s needs a value\n", argv[k]);
-        std::exit(2);
-      }
-      return argv[++k];
-    };
-    if (!std::strcmp(argv[k], "--element") || !std::strcmp(argv[k], "-e")) element = next();
-    else if (!std::strcmp(argv[k], "--around") || !std::strcmp(argv[k], "-n")) around = std::atoi(next());
-    else if (!std::strcmp(argv[k], "--along") || !std::strcmp(argv[k], "-m")) along = std::atoi(next());
-    else if (!std::strcmp(argv[k], "--modes")) modes = std::atoi(next());
-    else {
-      std::fprintf(stderr,
-                   "usage: tube_study [--element|-e mitc4|mitc9] [--around|-n N] [--along|-m M] [--modes K]\n");
-      return 2;
-    }
-  }
-  if ((element != "mitc4" && element != "mitc9") || around < 4 || modes < 1) {
-    std::fprintf(stderr, "tube_study: expected --element mitc4|mitc9, --around >= 4, --modes >= 1\n");
-    return 2;
-  }
+  CLI::App app{"tube_study: modes of the issue-13 tube, MITC4 or MITC9 shells"};
+  app.add_option("-e,--element", element, "shell element")->check(CLI::IsMember({"mitc4", "mitc9"}));
+  app.add_option("--around", around, "elements around the circumference")
+      ->check(fmbd::tools::number_in(4, 4096, "a count from 4 to 4096"));
+  app.add_option("--along", along, "elements along the tube (default: square elements)")
+      ->check(fmbd::tools::at_least(0, "a count >= 0"));
+  app.add_option("--modes", modes, "modes to compute")->check(fmbd::tools::number_in(1, 1000, "a count from 1 to 1000"));
+  if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "tube_study")) return *status;
   if (along <= 0) along = static_cast<int>(std::lround(around * kLength / (2 * std::numbers::pi * kRadius)));
   std::printf("tube_study: element %s, %d around x %d along, %d modes\n", element.c_str(), around, along, modes);
   const auto t0 = std::chrono::steady_clock::now();

@@ -21,14 +21,16 @@
 // inertia, clamped rotations at the rings.
 //
 //   tube_thin_shell [--elements 200]
+#include <CLI/CLI.hpp>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include "tools/cli_parse.hpp"
 
 namespace {
 
@@ -184,8 +186,10 @@ double navier(int n, int m) {
 
 int main(int argc, char** argv) {
   int elements = 200;
-  for (int i = 1; i + 1 < argc; i += 2)
-    if (!std::strcmp(argv[i], "--elements")) elements = std::stoi(argv[i + 1]);
+  CLI::App app{"tube_thin_shell: Sanders-Koiter reference for the issue-13 tube's ovalling modes"};
+  app.add_option("--elements", elements, "cubic Hermite elements along the tube")
+      ->check(fmbd::tools::number_in(2, 1000, "a count from 2 to 1000 (the eigen problem is dense)"));
+  if (const auto status = fmbd::tools::parse_or_usage(app, argc, argv, "tube_thin_shell")) return *status;
 
   // Rigid motions of harmonic 1 (translation, rotation) cost no energy: two
   // zero frequencies with free ends, in either theory.
