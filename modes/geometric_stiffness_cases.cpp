@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "fem/assembly.hpp"
 #include "fem/cholmod_factor.hpp"
 #include "fem/geometric_stiffness.hpp"
 #include "modes/modal_layout.hpp"
@@ -184,8 +185,8 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
   }
 
   // One factor of K_r (+ sigma M_r where rigid motions are free).
-  const fem::SparseMatrix Kr = red.T.transpose() * KM.K * red.T;
-  const fem::SparseMatrix Mr = red.T.transpose() * KM.M * red.T;
+  const fem::SparseMatrix Kr = fem::congruence(red.T, KM.K);
+  const fem::SparseMatrix Mr = fem::congruence(red.T, KM.M);
   const double sigma = k > 0 ? kGeometricStiffnessShift * omega2_first : 0.0;
   FMBD_CHECK(k == 0 || sigma > 0, "omega_1^2 = ", omega2_first);
   const fem::SparseMatrix A = k > 0 ? fem::SparseMatrix(Kr + sigma * Mr) : Kr;

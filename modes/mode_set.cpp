@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/errors.hpp"
+#include "fem/assembly.hpp"
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
 #include "fem/strain_energy.hpp"
@@ -292,8 +293,9 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
     if (backend) {
       sol = backend.solve(red_eig.T, aug, req);
     } else {
-      const fem::SparseMatrix Kr = red_eig.T.transpose() * KM_of().K * red_eig.T;
-      const fem::SparseMatrix Mr = red_eig.T.transpose() * Maug() * red_eig.T;
+      // T^T A T in one pass (fem::congruence), not two Eigen sparse products.
+      const fem::SparseMatrix Kr = fem::congruence(red_eig.T, KM_of().K);
+      const fem::SparseMatrix Mr = fem::congruence(red_eig.T, Maug());
       sol = fem::solve_eigen(Kr, Mr, req);
       fem::refine_rigid_eigenvalues(model, red_eig, Mr, sol);
     }

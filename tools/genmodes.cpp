@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
+#include "fem/huge_pages.hpp"
 #include "tools/cli_parse.hpp"
 #include "tools/lib/genmodes_run.hpp"
 #include "modes/component_model.hpp"
@@ -67,6 +68,7 @@ void print_summary(std::ostream& os, const fmbd::modes::ModeSetReport& r, const 
 }  // namespace
 
 int main(int argc, char** argv) {
+  fmbd::fem::reexec_with_huge_page_malloc(argv);  // large buffers fault 2 MiB at a time (fem/huge_pages.hpp)
   CLI::App app{"genmodes: component modes and modal integrals from a mesh and a component spec"};
   std::string spec_path, set_name, out_dir = ".";
   bool json = false, force = false, quiet = false, views = false;
