@@ -42,7 +42,10 @@
 //    elements (Bucalem & Bathe's tying on the points' own base vectors leaves
 //    a residual there; identical to it where the surface metric is constant)
 //    and hold in the weak sense on curved-edged ones (see the .cpp);
-//    the same Hughes-Brezzi drilling term on the mid-surface. The geometry is
+//    the same Hughes-Brezzi drilling term on the mid-surface. Curved elements
+//    add the wall's plane-stress thickness change z eps_zz, eps_zz = -nu/(1 - nu)
+//    tr(eps_m), to the in-plane strains (fixed-length fibres alone are up to
+//    4.4e-4 stiff on a tube's ovalling modes; issue 13). The geometry is
 //    the biquadratic interpolation of the nodes: no facets, so a mesh whose
 //    midside nodes lie on the true surface converges to the curved shell.
 //    The 8-node serendipity quadrilateral is not provided (its MITC8 form
