@@ -18,6 +18,7 @@
 #include "tests/multibody/rotating_beam_reference.hpp"
 
 namespace fs = std::filesystem;
+using testing::AnyOf;
 using testing::HasSubstr;
 
 namespace {
@@ -77,6 +78,9 @@ TEST(SpinningCantilever, AutoKeepsTheStiffeningAndTheRunStaysBounded) {
   const std::string flagged =
       run(kTools + "mbrun " + off_scene.string() + " --modal-dir " + dir.string() + " -o " + (dir / "off.h5").string(), st);
   EXPECT_THAT(flagged, HasSubstr("RESULTS NOT VALID"));
-  EXPECT_THAT(flagged, HasSubstr("body 'beam': the effective modal stiffness turns negative, mode 1"));
+  // Modes 1 and 2 are the round beam's first pair (one frequency): which of them dominates the lead-lag
+  // direction depends on the rotation rounding gives the pair, so either is right.
+  EXPECT_THAT(flagged, AnyOf(HasSubstr("body 'beam': the effective modal stiffness turns negative, mode 1 (0.5595"),
+                             HasSubstr("body 'beam': the effective modal stiffness turns negative, mode 2 (0.5595")));
   EXPECT_THAT(flagged, HasSubstr("set geometric_stiffness: on"));
 }
