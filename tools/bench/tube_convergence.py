@@ -74,10 +74,14 @@ def read_harmonic3d(path):
 
 
 def read(path):
-    r = {"f": []}
+    r = {"f": [], "load": [], "blas": "reference"}  # runs before tube_runs.sh: reference BLAS, quiet machine
     for line in open(path):
         p = line.split()
-        if p and p[0] == "mode":
+        if line.startswith("# blas:"):
+            r["blas"] = "OpenBLAS" if "openblas" in line else "reference"
+        elif line.startswith("# load") and "load average:" in line:  # tube_runs.sh: uptime before and after
+            r["load"].append(float(line.split("load average:")[1].split(",")[0]))
+        elif p and p[0] == "mode":
             r["f"].append(float(p[2]))
         elif p and p[0] == "SUMMARY":
             r["element"], r["around"], r["along"], r["dofs"] = p[1], int(p[2]), int(p[3]), int(p[4])
@@ -248,24 +252,26 @@ def main():
         w(f"| {name} | {', '.join(str(r['around']) for r in rs)} | " + " | ".join(cells) + " |")
     w("")
     w("### Largest relative error of the 20 frequencies, per run\n")
-    w("| element | threads | around x along | DOFs / equations | wall s | CPU s | peak MiB | vs MITC9 limit | vs S8R limit |")
-    w("|---|---|---|---|---|---|---|---|---|")
+    w("| element | threads | around x along | DOFs / equations | wall s | CPU s | peak MiB | vs MITC9 limit | "
+      "vs S8R limit | BLAS | load before / after (1 min) |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in m4 + m9 + cx + cx2:
         e9 = max_err(r["f"], ref9)
         ec = f"{max_err(r['f'], refc):.1e}" if refc else ""
+        ld = " / ".join(f"{v:.2f}" for v in r["load"])
         w(f"| {r['element']} | {r['threads']} | {r['around']} x {r['along']} | {r['dofs']} | {r['wall']:.1f} | "
-          f"{r['cpu']:.1f} | {r['peak']:.0f} | {e9:.1e} | {ec} |")
+          f"{r['cpu']:.1f} | {r['peak']:.0f} | {e9:.1e} | {ec} | {r['blas']} | {ld} |")
     w("")
     w("### Cost to reach a largest 20-frequency error (each code against its own limit; log-log interpolation "
       "between runs, '>' = not reached by the finest run)\n")
-    w("| element | target | DOFs | CPU s | peak MiB |")
-    w("|---|---|---|---|---|")
+    w("| element | target | DOFs | CPU s | wall s | peak MiB |")
+    w("|---|---|---|---|---|---|")
     for name, rs, ref in (("MITC4", m4, ref9), ("MITC9", m9, ref9), ("S8R 1 thread", cx, refc),
-                          ("S8R 2 threads", cx2_measured + [r for r in cx2 if r not in cx2_measured], refc)):
+                          ("S8R 2 threads", cx2_measured, refc)):
         if not rs or ref is None:
             continue
         pts = [(max_err(r["f"], ref), r) for r in rs]
-        if name.startswith("MITC9") or name.startswith("S8R"):
+        if name in ("MITC9", "S8R 1 thread"):
             pts = pts[:-1]  # the finest run defines the limit: its error against it is not a measurement
         for target in (1e-3, 1e-4, 2e-5):
             hit = None
@@ -273,16 +279,18 @@ def main():
                 if ea >= target >= eb:
                     t = math.log(ea / target) / math.log(ea / eb)
                     li = lambda x, y: math.exp(math.log(x) + t * (math.log(y) - math.log(x)))
-                    hit = (li(ra["dofs"], rb["dofs"]), li(ra["cpu"], rb["cpu"]), li(ra["peak"], rb["peak"]))
+                    hit = (li(ra["dofs"], rb["dofs"]), li(ra["cpu"], rb["cpu"]), li(ra["peak"], rb["peak"]),
+                           li(ra["wall"], rb["wall"]))
             if pts and pts[0][0] <= target:
                 r = pts[0][1]
-                hit = (r["dofs"], r["cpu"], r["peak"])
-                w(f"| {name} | {target:g} | <= {hit[0]:.0f} | <= {hit[1]:.1f} | <= {hit[2]:.0f} |")
+                hit = (r["dofs"], r["cpu"], r["peak"], r["wall"])
+                w(f"| {name} | {target:g} | <= {hit[0]:.0f} | <= {hit[1]:.1f} | <= {hit[3]:.1f} | <= {hit[2]:.0f} |")
             elif hit:
-                w(f"| {name} | {target:g} | {hit[0]:.0f} | {hit[1]:.1f} | {hit[2]:.0f} |")
+                w(f"| {name} | {target:g} | {hit[0]:.0f} | {hit[1]:.1f} | {hit[3]:.1f} | {hit[2]:.0f} |")
             else:
                 last = pts[-1][1] if pts else rs[-1]
-                w(f"| {name} | {target:g} | > {last['dofs']} | > {last['cpu']:.1f} | > {last['peak']:.0f} |")
+                w(f"| {name} | {target:g} | > {last['dofs']} | > {last['cpu']:.1f} | > {last['wall']:.1f} | "
+                  f"> {last['peak']:.0f} |")
     print("\n".join(out))
 
     try:
@@ -309,7 +317,7 @@ def main():
         a.grid(True, which="both", lw=0.3)
     ax[0].legend(fontsize=8)
     ax[0].set_title("issue-13 tube: error vs size (own limits)")
-    ax[1].set_title("error vs CPU time (2 shared cores)")
+    ax[1].set_title("error vs CPU time (2 cores shared, under load)")
     fig.tight_layout()
     fig.savefig(os.path.join(HERE, "tube_convergence.png"), dpi=110)
     if h3:
