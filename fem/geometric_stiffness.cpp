@@ -3,6 +3,7 @@
 #include "fem/geometric_stiffness.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 
 #include "core/errors.hpp"
 #include "fem/element_scatter.hpp"
@@ -164,41 +165,78 @@ Eigen::MatrixXd shell_geometric_stiffness(const std::vector<Vec3>& x, const Mate
   return 0.5 * (K + K.transpose());
 }
 
-SparseMatrix assemble_geometric_stiffness(const Model& model, const Eigen::VectorXd& u) {
-  FMBD_CHECK(u.size() == model.num_dofs(), "displacement has ", u.size(), " entries, the model ", model.num_dofs());
-  Triplets t;
-  t.reserve(model.beams.size() * 144 + model.shells.size() * 144);
-  for (const auto& e : model.beams) {
+void visit_geometric_stiffness(const Model& model, int first, int last, const ElementDofs& dofs,
+                               const GeometricStiffnessVisitor& visit) {
+  const int nb = static_cast<int>(model.beams.size()), ns = static_cast<int>(model.shells.size());
+  for (int item = std::max(first, 0); item < std::min(last, nb); ++item) {
+    const auto& e = model.beams[item];
     FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
     const ElementSet& set = model.sets[e.set];
     const Vec3& x1 = model.nodes[e.nodes[0]];
     const Vec3& x2 = model.nodes[e.nodes[1]];
     try {
-      const Eigen::Matrix<double, 12, 1> d = element_dofs(u, e.nodes.data(), 2);
+      const Eigen::Matrix<double, 12, 1> d = dofs(e.nodes.data(), 2);
       const double N = line_element_axial_force(x1, x2, set, d);
-      scatter(t, line_element_geometric_stiffness(x1, x2, set, N), e.nodes.data(), 2);
+      visit(e.nodes.data(), 2, Eigen::MatrixXd(line_element_geometric_stiffness(x1, x2, set, N)));
     } catch (const InputError& err) {
       throw InputError(element_where(model, line_element_kind(set), e.tag, e.set) + err.what());
     }
   }
   std::vector<Vec3> xs;
-  for (const auto& e : model.shells) {
+  for (int item = std::max(first, nb); item < std::min(last, nb + ns); ++item) {
+    const auto& e = model.shells[item - nb];
     FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
     const ElementSet& set = model.sets[e.set];
     xs.clear();
     for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
     try {
-      const Eigen::VectorXd d = element_dofs(u, e.nodes.data(), e.num_nodes);
-      scatter(t, shell_geometric_stiffness(xs, set.material, set.shell.thickness, d, e.tag), e.nodes.data(),
-              e.num_nodes);
+      visit(e.nodes.data(), e.num_nodes,
+            shell_geometric_stiffness(xs, set.material, set.shell.thickness, dofs(e.nodes.data(), e.num_nodes), e.tag));
     } catch (const InputError& err) {
       throw InputError(element_where(model, "shell", e.tag, e.set) + err.what());
     }
   }
+}
+
+SparseMatrix assemble_geometric_stiffness(const Model& model, const Eigen::VectorXd& u) {
+  FMBD_CHECK(u.size() == model.num_dofs(), "displacement has ", u.size(), " entries, the model ", model.num_dofs());
+  Triplets t;
+  t.reserve(model.beams.size() * 144 + model.shells.size() * 144);
+  visit_geometric_stiffness(
+      model, 0, num_element_items(model), [&](const int* nodes, int n) { return element_dofs(u, nodes, n); },
+      [&](const int* nodes, int n, const Eigen::MatrixXd& KG) { scatter(t, KG, nodes, n); });
   SparseMatrix K(model.num_dofs(), model.num_dofs());
   K.setFromTriplets(t.begin(), t.end());
   K.makeCompressed();
   return K;
+}
+
+std::vector<double> geometric_stiffness_projection_sums(const Model& model, const Eigen::MatrixXd& rows,
+                                                        const std::vector<int>& node_row, int nm, int first,
+                                                        int last) {
+  const int nc = static_cast<int>(rows.cols()) - nm;
+  FMBD_CHECK(nc >= 0, rows.cols(), " columns for ", nm, " modes");
+  std::vector<Eigen::MatrixXd> sums(nc, Eigen::MatrixXd::Zero(nm, nm));
+  Eigen::MatrixXd Xe;  // the element's rows: modes, then the load-case solutions
+  auto gather = [&](const int* nodes, int n) {
+    Xe.resize(kDofsPerNode * n, rows.cols());
+    for (int a = 0; a < n; ++a) Xe.middleRows(kDofsPerNode * a, kDofsPerNode) = rows.middleRows(node_row[nodes[a]], kDofsPerNode);
+  };
+  for (int c = 0; c < nc; ++c)
+    visit_geometric_stiffness(
+        model, first, last,
+        [&](const int* nodes, int n) -> Eigen::VectorXd {
+          gather(nodes, n);
+          return Xe.col(nm + c);
+        },
+        [&](const int*, int, const Eigen::MatrixXd& KG) {
+          const auto Phi_e = Xe.leftCols(nm);
+          sums[c].noalias() += Phi_e.transpose() * (KG * Phi_e);
+        });
+  std::vector<double> out;
+  out.reserve(static_cast<size_t>(nc) * nm * nm);
+  for (const auto& S : sums) out.insert(out.end(), S.data(), S.data() + S.size());
+  return out;
 }
 
 }  // namespace fmbd::fem

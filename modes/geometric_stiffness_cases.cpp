@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "fem/cholmod_factor.hpp"
 #include "fem/geometric_stiffness.hpp"
+#include "fem/linear_field.hpp"
 #include "modes/modal_layout.hpp"
 #include "core/so3.hpp"
 
@@ -81,19 +82,6 @@ std::vector<LoadCase> load_cases(const fem::Model& model, const std::vector<Load
   return cases;
 }
 
-// Nodal DOF vector of the body force b0 + G rho: translations at the nodes,
-// rotations the rigid rotation of the field (axial vector of skew(G)).
-Eigen::VectorXd body_force_dofs(const fem::Model& model, const Vec3& x_q, const Vec3& b0, const Mat3& G) {
-  const Mat3 W = 0.5 * (G - G.transpose());
-  const Vec3 rotation(W(2, 1), W(0, 2), W(1, 0));
-  Eigen::VectorXd d(model.num_dofs());
-  for (int n = 0; n < model.num_nodes(); ++n) {
-    d.segment<3>(fem::kDofsPerNode * n) = b0 + G * (model.nodes[n] - x_q);
-    d.segment<3>(fem::kDofsPerNode * n + 3) = rotation;
-  }
-  return d;
-}
-
 std::string relief_text(int k) {
   if (k == 0) return "none (the set's boundary conditions fix every rigid motion)";
   return msg("inertia relief of ", k, " rigid motion", k > 1 ? "s" : "",
@@ -129,7 +117,70 @@ AdmittedRigid admitted_rigid_modes(const fem::Model& model, const fem::Reduction
   const Eigen::MatrixXd C = es.eigenvectors().leftCols(k);
   out.full = R * C;
   out.reduced = X * C;
+  out.C = C;
   return out;
+}
+
+LoadCaseOperators serial_load_case_operators(const fem::Model& model, const fem::SystemMatrices& KM,
+                                             const fem::Reduction& red, const Eigen::MatrixXd& Phi) {
+  LoadCaseOperators ops;
+  ops.mass_times_fields = [&model, &KM](const Vec3& x_q, const std::vector<fem::LinearField>& fields) {
+    Eigen::MatrixXd out(model.num_dofs(), fields.size());
+    for (size_t f = 0; f < fields.size(); ++f) out.col(f) = KM.M * fem::linear_field_dofs(model, x_q, fields[f]);
+    return out;
+  };
+  ops.factor = [&model, &KM, &red](double sigma) {
+    struct Cholmod : fem::StaticSolver {
+      fem::SparseMatrix Kr, Mr;
+      fem::CholmodFactor factor;
+      Eigen::MatrixXd solve(const Eigen::MatrixXd& B) override { return factor.solve(B); }
+      Eigen::MatrixXd K_times(const Eigen::MatrixXd& U) override { return Kr * U; }
+      Eigen::MatrixXd M_times(const Eigen::MatrixXd& X) override { return Mr * X; }
+      double K_norm1() override {
+        double norm = 0;
+        for (int j = 0; j < Kr.outerSize(); ++j) {
+          double col = 0;
+          for (fem::SparseMatrix::InnerIterator it(Kr, j); it; ++it) col += std::abs(it.value());
+          norm = std::max(norm, col);
+        }
+        return norm;
+      }
+    };
+    auto s = std::make_unique<Cholmod>();
+    s->Kr = red.T.transpose() * KM.K * red.T;
+    s->Mr = red.T.transpose() * KM.M * red.T;
+    const int bad = s->factor.factor(sigma > 0 ? fem::SparseMatrix(s->Kr + sigma * s->Mr) : s->Kr);
+    fem::StaticFactor out;
+    if (bad >= 0)
+      out.failure = "at " + fem::dof_label(model, red.reduced_to_full[bad]);
+    else
+      out.solver = std::move(s);
+    return out;
+  };
+  ops.project = [&model, &red, &Phi](const Eigen::MatrixXd& U) {
+    std::vector<Eigen::MatrixXd> out;
+    // Only the DOFs K_G touches (the translations, for flat shells) enter;
+    // the rows of Phi they select are the same for most cases.
+    std::vector<int> Phi_active_rows;
+    Eigen::MatrixXd Phi_active;
+    bool have_active = false;
+    for (int c = 0; c < U.cols(); ++c) {
+      const Eigen::VectorXd u = red.T * U.col(c);
+      const fem::SparseMatrix KG = fem::assemble_geometric_stiffness(model, u);
+      std::vector<int> active;
+      for (int j = 0; j < KG.outerSize(); ++j)
+        if (KG.outerIndexPtr()[j + 1] > KG.outerIndexPtr()[j]) active.push_back(j);
+      if (!have_active || active != Phi_active_rows) {
+        Phi_active_rows = active;
+        Phi_active = Phi(active, Eigen::all);
+        have_active = true;
+      }
+      const Eigen::MatrixXd Y = Eigen::MatrixXd(KG * Phi)(active, Eigen::all);
+      out.push_back(Phi_active.transpose() * Y);
+    }
+    return out;
+  };
+  return ops;
 }
 
 GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& model, const fem::SystemMatrices& KM,
@@ -137,10 +188,18 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
                                                            int q_node, const std::vector<LoadedInterface>& interfaces,
                                                            double omega2_first,
                                                            const std::function<void(const std::string&)>& progress) {
-  GeometricStiffnessResult res;
-  const int nm = static_cast<int>(Phi.cols());
-  if (nm == 0) return res;
   FMBD_CHECK(Phi.rows() == model.num_dofs());
+  return compute_geometric_stiffness_cases(model, serial_load_case_operators(model, KM, red, Phi), red,
+                                           static_cast<int>(Phi.cols()), q_node, interfaces, omega2_first, progress);
+}
+
+GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& model, const LoadCaseOperators& ops,
+                                                           const fem::Reduction& red, int nm, int q_node,
+                                                           const std::vector<LoadedInterface>& interfaces,
+                                                           double omega2_first,
+                                                           const std::function<void(const std::string&)>& progress) {
+  GeometricStiffnessResult res;
+  if (nm == 0) return res;
   const std::string where = "geometric stiffness";
   const Vec3& x_q = model.nodes[q_node];
   std::vector<LoadCase> cases = load_cases(model, interfaces);
@@ -153,16 +212,27 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
                  k == 1 ? "" : "s", " relieved"));
 
   // Loads on the full DOFs, relieved.
+  // The body forces' M d_b and, where rigid motions are free, M R of the six
+  // rigid modes about q (linear fields too, fem/linear_field.hpp), in one pass.
+  std::vector<fem::LinearField> fields;
+  for (const LoadCase& lc : cases)
+    if (lc.dof < 0) fields.push_back({lc.b0, lc.G});
+  const int nb = static_cast<int>(fields.size());
+  const AdmittedRigid rigid = admitted_rigid_modes(model, red, q_node, where);
+  if (k > 0)
+    for (int a = 0; a < 6; ++a)
+      fields.push_back(a < 3 ? fem::LinearField{Vec3::Unit(a), Mat3::Zero()}
+                             : fem::LinearField{Vec3::Zero(), skew(Vec3::Unit(a - 3))});
+  const Eigen::MatrixXd MD = ops.mass_times_fields(x_q, fields);
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(model.num_dofs(), nc);
-  for (int c = 0; c < nc; ++c) {
+  for (int c = 0, b = 0; c < nc; ++c) {
     if (cases[c].dof >= 0)
       F(cases[c].dof, c) = 1.0;
     else
-      F.col(c) = KM.M * body_force_dofs(model, x_q, cases[c].b0, cases[c].G);
+      F.col(c) = MD.col(b++);
   }
-  const AdmittedRigid rigid = admitted_rigid_modes(model, red, q_node, where);
   if (k > 0) {
-    const Eigen::MatrixXd MR = KM.M * rigid.full;
+    const Eigen::MatrixXd MR = MD.middleCols(nb, 6) * rigid.C;
     const Eigen::MatrixXd RtMR = rigid.full.transpose() * MR;
     Eigen::MatrixXd Fr = F - MR * RtMR.ldlt().solve(rigid.full.transpose() * F);
     Eigen::MatrixXd W = rigid.full;
@@ -184,18 +254,14 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
   }
 
   // One factor of K_r (+ sigma M_r where rigid motions are free).
-  const fem::SparseMatrix Kr = red.T.transpose() * KM.K * red.T;
-  const fem::SparseMatrix Mr = red.T.transpose() * KM.M * red.T;
   const double sigma = k > 0 ? kGeometricStiffnessShift * omega2_first : 0.0;
   FMBD_CHECK(k == 0 || sigma > 0, "omega_1^2 = ", omega2_first);
-  const fem::SparseMatrix A = k > 0 ? fem::SparseMatrix(Kr + sigma * Mr) : Kr;
-  fem::CholmodFactor factor;
-  const int bad = factor.factor(A);
-  if (bad >= 0)
+  fem::StaticFactor factored = ops.factor(sigma);
+  if (!factored.solver)
     throw NumericalError(msg(where, ": the ", k > 0 ? "shifted " : "",
-                             "constrained stiffness is singular or indefinite; the factorisation failed at ",
-                             fem::dof_label(model, red.reduced_to_full[bad]),
-                             ". Likely cause: a mechanism beyond the rigid motions the set leaves free"));
+                             "constrained stiffness is singular or indefinite; the factorisation failed ",
+                             factored.failure, ". Likely cause: a mechanism beyond the rigid motions the set leaves free"));
+  fem::StaticSolver& factor = *factored.solver;
 
   Eigen::MatrixXd B = red.T.transpose() * F;
   if (k > 0) {
@@ -206,13 +272,8 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
   }
   Eigen::VectorXd b_norm(nc);
   for (int c = 0; c < nc; ++c) b_norm(c) = B.col(c).norm();
-  double K_norm = 0;  // ||K_r||_1 (= ||K_r||_inf), the scale of the backward error
-  for (int j = 0; j < Kr.outerSize(); ++j) {
-    double col = 0;
-    for (fem::SparseMatrix::InnerIterator it(Kr, j); it; ++it) col += std::abs(it.value());
-    K_norm = std::max(K_norm, col);
-  }
-  const Eigen::MatrixXd MrRr = k > 0 ? Eigen::MatrixXd(Mr * rigid.reduced) : Eigen::MatrixXd();
+  const double K_norm = factor.K_norm1();  // ||K_r||_1 (= ||K_r||_inf), the scale of the backward error
+  const Eigen::MatrixXd MrRr = k > 0 ? factor.M_times(rigid.reduced) : Eigen::MatrixXd();
   const Eigen::MatrixXd RrMRr = k > 0 ? Eigen::MatrixXd(rigid.reduced.transpose() * MrRr) : Eigen::MatrixXd();
   auto remove_rigid = [&](Eigen::MatrixXd& U) {
     if (k > 0) U -= rigid.reduced * RrMRr.ldlt().solve(MrRr.transpose() * U);
@@ -224,7 +285,7 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
     double relative = 0, backward = 0;
   };
   auto residuals = [&](const Eigen::MatrixXd& U, Eigen::MatrixXd& Rm) {
-    Rm = B - Kr * U;
+    Rm = B - factor.K_times(U);
     Residuals r;
     for (int c = 0; c < nc; ++c) {
       if (b_norm(c) == 0) continue;
@@ -250,6 +311,7 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
     r = next;
     ++steps;
   }
+  factored.solver.reset();  // the distributed factor's ranks move on to the projections
   const double residual = r.backward;
   res.max_residual = residual;
   res.refinement_steps = steps;
@@ -264,30 +326,19 @@ GeometricStiffnessResult compute_geometric_stiffness_cases(const fem::Model& mod
                                    : "an ill-conditioned stiffness (near-mechanism)"));
 
   // Project the geometric stiffness of each solution on the modes.
-  std::vector<int> Phi_active_rows;
-  Eigen::MatrixXd Phi_active;
-  bool have_active = false;
-  for (int c = 0; c < nc; ++c) {
-    if (progress && model.num_dofs() >= kProgressDofs)
-      progress(msg("geometric stiffness: case ", c + 1, "/", nc, " ", cases[c].c.name));
+  std::vector<int> loaded_cases;
+  for (int c = 0; c < nc; ++c)
+    if (b_norm(c) != 0) loaded_cases.push_back(c);
+  if (progress && model.num_dofs() >= kProgressDofs)
+    progress(msg("geometric stiffness: projecting K_G of ", loaded_cases.size(), " loaded cases on ", nm, " modes"));
+  const std::vector<Eigen::MatrixXd> projected = ops.project(U(Eigen::all, loaded_cases));
+  FMBD_CHECK(projected.size() == loaded_cases.size());
+  for (int c = 0, j = 0; c < nc; ++c) {
     GeometricStiffnessCase out = cases[c].c;
     if (b_norm(c) == 0) {
       out.K = Eigen::MatrixXd::Zero(nm, nm);  // e.g. a force at a pinned node
     } else {
-      const Eigen::VectorXd u = red.T * U.col(c);
-      const fem::SparseMatrix KG = fem::assemble_geometric_stiffness(model, u);
-      // Only the DOFs K_G touches (the translations, for flat shells) enter;
-      // the rows of Phi they select are the same for most cases.
-      std::vector<int> active;
-      for (int j = 0; j < KG.outerSize(); ++j)
-        if (KG.outerIndexPtr()[j + 1] > KG.outerIndexPtr()[j]) active.push_back(j);
-      if (!have_active || active != Phi_active_rows) {
-        Phi_active_rows = active;
-        Phi_active = Phi(active, Eigen::all);
-        have_active = true;
-      }
-      const Eigen::MatrixXd Y = Eigen::MatrixXd(KG * Phi)(active, Eigen::all);
-      const Eigen::MatrixXd Kc = Phi_active.transpose() * Y;
+      const Eigen::MatrixXd& Kc = projected[j++];
       out.K = 0.5 * (Kc + Kc.transpose());
     }
     res.cases.push_back(std::move(out));

@@ -50,6 +50,8 @@
 
 #include "fem/assembly.hpp"
 #include "fem/constraints.hpp"
+#include "fem/linear_field.hpp"
+#include "fem/static_solver.hpp"
 #include "fem/model.hpp"
 #include "modes/modal_file.hpp"
 
@@ -78,6 +80,7 @@ inline constexpr double kRigidTolerance = 1e-12;
 struct AdmittedRigid {
   Eigen::MatrixXd full;     ///< num_dofs x k
   Eigen::MatrixXd reduced;  ///< num_reduced x k
+  Eigen::MatrixXd C;        ///< 6 x k: full = R C with R = fem::rigid_body_modes about q
 };
 AdmittedRigid admitted_rigid_modes(const fem::Model& model, const fem::Reduction& red, int q_node,
                                    const std::string& where);
@@ -95,6 +98,32 @@ struct GeometricStiffnessResult {
   double max_residual = 0;                    ///< worst backward error of the static solves
   int refinement_steps = 0;                   ///< iterative refinement steps taken
 };
+
+/// What the cases need of the body's matrices, so that the same steps run on
+/// the assembled K and M (serial_load_case_operators: CHOLMOD) or across the
+/// ranks of the distributed backend (genmodes --backend slepc: each rank's
+/// element masses and K_G, a MUMPS factor of the PETSc K_r; fem/slepc).
+struct LoadCaseOperators {
+  /// M d_f for each linear field f about x_q (fem/linear_field.hpp), the
+  /// body's own M: num_dofs x fields.
+  std::function<Eigen::MatrixXd(const Vec3& x_q, const std::vector<fem::LinearField>& fields)> mass_times_fields;
+  /// K_r + sigma M_r factorised (the set's reduction).
+  std::function<fem::StaticFactor(double sigma)> factor;
+  /// Phi^T K_G(T u_c) Phi (NM x NM, not symmetrised) for each column u_c of
+  /// U (reduced coordinates).
+  std::function<std::vector<Eigen::MatrixXd>(const Eigen::MatrixXd& U)> project;
+};
+
+/// The operators on the assembled K and M, for full-DOF modes Phi; they
+/// refer to their arguments, which must outlive them.
+LoadCaseOperators serial_load_case_operators(const fem::Model& model, const fem::SystemMatrices& KM,
+                                             const fem::Reduction& red, const Eigen::MatrixXd& Phi);
+
+/// The same cases with given operators, for NM modes.
+GeometricStiffnessResult compute_geometric_stiffness_cases(
+    const fem::Model& model, const LoadCaseOperators& ops, const fem::Reduction& red, int nm, int q_node,
+    const std::vector<LoadedInterface>& interfaces, double omega2_first,
+    const std::function<void(const std::string&)>& progress = {});
 
 /// Computes every case for one set. `KM`: the body's own K and M (no
 /// augmentation); `red`: the set's reduction; `Phi`: full-DOF modes

@@ -442,10 +442,11 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
           loaded.push_back({i.name, interface_node(model, i)});
     GeometricStiffnessResult gs;
     try {
-      // TODO(issue 18): still the serial K and M and CHOLMOD on rank 0 for the
-      // distributed backend (a MUMPS factor of K_r and per-rank K_G projections
-      // are the next step); the README's slepc_bench section says so.
-      gs = compute_geometric_stiffness_cases(model, KM_of(), red, Phi, q_node, loaded, sol.omega2(0), progress);
+      // The distributed backend's operators for modes T X (no Ritz shapes).
+      gs = backend.load_cases && !ritz
+               ? compute_geometric_stiffness_cases(model, backend.load_cases(red.T, sol.modes), red, nm, q_node,
+                                                   loaded, sol.omega2(0), progress)
+               : compute_geometric_stiffness_cases(model, KM_of(), red, Phi, q_node, loaded, sol.omega2(0), progress);
     } catch (const NumericalError& e) {
       throw NumericalError(msg(spec.path, ": mode set '", set.name, "': ", e.what()));
     }

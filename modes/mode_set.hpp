@@ -10,6 +10,7 @@
 #include "fem/eigensolver.hpp"
 #include "fem/model.hpp"
 #include "modes/component_spec.hpp"
+#include "modes/geometric_stiffness_cases.hpp"
 #include "modes/modal_file.hpp"
 
 namespace fmbd::modes {
@@ -77,6 +78,9 @@ struct EigenBackend {
                                    const fem::EigenRequest& req)>
       solve;
   std::function<std::vector<double>(const fem::SparseMatrix& T, const Eigen::MatrixXd& X, int q_node)> integrals;
+  /// The geometric-stiffness load cases' operators for the modes T X of a set
+  /// without Ritz shapes (empty: the serial ones on the assembled K and M).
+  std::function<LoadCaseOperators(const fem::SparseMatrix& T, const Eigen::MatrixXd& X)> load_cases;
   explicit operator bool() const { return static_cast<bool>(solve); }
 };
 

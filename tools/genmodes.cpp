@@ -126,6 +126,19 @@ int main(int argc, char** argv) {
                   .pack();
             });
       };
+      // Geometric stiffness: each rank's element masses and K_G, a MUMPS factor of K_r.
+      eigen_backend.load_cases = [&](const fmbd::fem::SparseMatrix& T, const Eigen::MatrixXd& X) {
+        const fmbd::fem::Model& m = *pipeline_model;
+        fmbd::modes::LoadCaseOperators ops;
+        ops.mass_times_fields = [&m, mass](const fmbd::fem::Vec3& x_q, const std::vector<fmbd::fem::LinearField>& fields) {
+          return fmbd::fem::broadcast_mass_fields_job(m, mass, x_q, fields);
+        };
+        ops.factor = [&m, mass, &T](double sigma) { return fmbd::fem::broadcast_static_factor_job(m, mass, T, sigma); };
+        ops.project = [&m, &T, &X](const Eigen::MatrixXd& U) {
+          return fmbd::fem::broadcast_geometric_projection_job(m, T, X, U);
+        };
+        return ops;
+      };
       progress(fmbd::msg("eigen backend: SLEPc Krylov-Schur with MUMPS on ", session->size(), " MPI rank",
                          session->size() > 1 ? "s" : ""));
 #else

@@ -7,7 +7,9 @@
 #include "core/errors.hpp"
 #include "fem/slepc/petsc_check.hpp"
 
+#include "fem/geometric_stiffness.hpp"
 #include "fem/slepc/slepc_eigensolver.hpp"
+#include "fem/slepc/static_solve.hpp"
 
 namespace fmbd::fem {
 namespace {
@@ -15,7 +17,9 @@ namespace {
 using detail::world_rank;
 using detail::world_size;
 
-enum Job : int { kNoMoreJobs = 0, kSolve = 1, kElementSums = 2 };
+enum Job : int { kNoMoreJobs = 0, kSolve = 1, kElementSums = 2, kMassFields = 3, kStaticFactor = 4 };
+// What an element-sum job sums (header[3]).
+enum SumKind : int { kIntegrals = 0, kGeometricProjection = 1 };
 
 template <class T>
 void bcast(T* data, int count, MPI_Datatype type) {
@@ -37,6 +41,49 @@ void item_nodes(const Model& model, int item, F&& f) {
   }
 }
 
+// This rank's share of the element items (the partition of every job).
+std::pair<int, int> my_items(const Model& model) {
+  const long items = num_element_items(model);
+  const int rank = world_rank(), size = world_size();
+  return {static_cast<int>(items * rank / size), static_cast<int>(items * (rank + 1) / size)};
+}
+
+// T to every rank (rank 0's; the others' is replaced).
+void bcast_sparse(SparseMatrix& T) {
+  int dims[3] = {static_cast<int>(T.rows()), static_cast<int>(T.cols()), static_cast<int>(T.nonZeros())};
+  bcast(dims, 3, MPI_INT);
+  if (world_rank() == 0) {
+    FMBD_CHECK(T.isCompressed());
+    bcast(T.outerIndexPtr(), dims[1] + 1, MPI_INT);
+    bcast(T.innerIndexPtr(), dims[2], MPI_INT);
+    bcast(T.valuePtr(), dims[2], MPI_DOUBLE);
+    return;
+  }
+  std::vector<int> outer(dims[1] + 1), inner(dims[2]);
+  std::vector<double> values(dims[2]);
+  bcast(outer.data(), dims[1] + 1, MPI_INT);
+  bcast(inner.data(), dims[2], MPI_INT);
+  bcast(values.data(), dims[2], MPI_DOUBLE);
+  T = Eigen::Map<const SparseMatrix>(dims[0], dims[1], dims[2], outer.data(), inner.data(), values.data());
+}
+
+// Every rank's part of a mass-fields job: M_e d_f over its items, added on rank 0.
+Eigen::MatrixXd mass_fields(const Model& model, MassFormulation form, Vec3 x_q, std::vector<LinearField> fields) {
+  int nf = static_cast<int>(fields.size());
+  bcast(&nf, 1, MPI_INT);
+  fields.resize(nf);
+  bcast(x_q.data(), 3, MPI_DOUBLE);
+  for (LinearField& f : fields) {
+    bcast(f.b0.data(), 3, MPI_DOUBLE);
+    bcast(f.G.data(), 9, MPI_DOUBLE);
+  }
+  const auto [first, last] = my_items(model);
+  const Eigen::MatrixXd part = element_mass_times_fields(model, form, x_q, fields, first, last);
+  Eigen::MatrixXd total = world_rank() == 0 ? Eigen::MatrixXd(part.rows(), part.cols()) : Eigen::MatrixXd();
+  MPI_Reduce(part.data(), total.data(), static_cast<int>(part.size()), MPI_DOUBLE, MPI_SUM, 0, PETSC_COMM_WORLD);
+  return total;
+}
+
 // Every rank's part of an element-sum job: the reduced DOFs its items touch
 // to rank 0, their rows of X back, the full-DOF rows T X of its nodes, its
 // sums, added on rank 0. X is rank 0's (n_r x nm); the others pass null.
@@ -55,6 +102,7 @@ std::vector<double> element_sums(const Model& model, const SparseMatrix& T, cons
       }
     });
   const RowMajorT Tr = T;
+  FMBD_CHECK(T.rows() == model.num_dofs(), "element sums: no elimination map on rank ", rank);
   std::vector<int> needed;
   for (int a : nodes)
     for (int i = 0; i < kDofsPerNode; ++i)
@@ -109,9 +157,45 @@ std::vector<double> element_sums(const Model& model, const SparseMatrix& T, cons
 std::vector<double> broadcast_element_sums_job(const Model& model, const SparseMatrix& T, const Eigen::MatrixXd& X,
                                                int q_node, const ElementSums& sums) {
   FMBD_CHECK(X.rows() == T.cols());
-  int header[5] = {kElementSums, static_cast<int>(X.cols()), q_node, 0, 0};
+  int header[5] = {kElementSums, static_cast<int>(X.cols()), q_node, kIntegrals, 0};
   bcast(header, 5, MPI_INT);
   return element_sums(model, T, &X, header[1], q_node, sums);
+}
+
+Eigen::MatrixXd broadcast_mass_fields_job(const Model& model, MassFormulation form, const Vec3& x_q,
+                                          const std::vector<LinearField>& fields) {
+  int header[5] = {kMassFields, 0, 0, 0, 0};
+  bcast(header, 5, MPI_INT);
+  return mass_fields(model, form, x_q, fields);
+}
+
+StaticFactor broadcast_static_factor_job(const Model& model, MassFormulation form, const SparseMatrix& T,
+                                         double sigma) {
+  int header[5] = {kStaticFactor, 0, 0, 0, 0};
+  bcast(header, 5, MPI_INT);
+  SparseMatrix Tc = T;
+  Tc.makeCompressed();
+  bcast_sparse(Tc);
+  bcast(&sigma, 1, MPI_DOUBLE);
+  return factor_static_distributed(model, form, T, sigma);
+}
+
+std::vector<Eigen::MatrixXd> broadcast_geometric_projection_job(const Model& model, const SparseMatrix& T,
+                                                                const Eigen::MatrixXd& X, const Eigen::MatrixXd& U) {
+  FMBD_CHECK(X.rows() == T.cols() && U.rows() == T.cols());
+  const int nm = static_cast<int>(X.cols()), nc = static_cast<int>(U.cols());
+  Eigen::MatrixXd XU(X.rows(), nm + nc);
+  XU << X, U;
+  int header[5] = {kElementSums, nm + nc, 0, kGeometricProjection, nm};
+  bcast(header, 5, MPI_INT);
+  const std::vector<double> v = element_sums(
+      model, T, &XU, nm + nc, 0,
+      [&](const Eigen::MatrixXd& rows, const std::vector<int>& node_row, int, int first, int last) {
+        return geometric_stiffness_projection_sums(model, rows, node_row, nm, first, last);
+      });
+  std::vector<Eigen::MatrixXd> out;
+  for (int c = 0; c < nc; ++c) out.push_back(Eigen::Map<const Eigen::MatrixXd>(v.data() + static_cast<size_t>(c) * nm * nm, nm, nm));
+  return out;
 }
 
 void broadcast_eigen_job(const SparseMatrix& T, const std::vector<PointMass>& extra_masses, const EigenRequest& req) {
@@ -145,7 +229,26 @@ void serve_eigen_jobs(const std::function<const Model&()>& model, MassFormulatio
     bcast(header, 5, MPI_INT);
     if (header[0] == kNoMoreJobs) return;
     if (header[0] == kElementSums) {
-      element_sums(model(), T, nullptr, header[1], header[2], sums);
+      if (header[3] == kIntegrals) {
+        element_sums(model(), T, nullptr, header[1], header[2], sums);
+      } else {
+        const int nm = header[4];
+        element_sums(model(), T, nullptr, header[1], header[2],
+                     [&](const Eigen::MatrixXd& rows, const std::vector<int>& node_row, int, int first, int last) {
+                       return geometric_stiffness_projection_sums(model(), rows, node_row, nm, first, last);
+                     });
+      }
+      continue;
+    }
+    if (header[0] == kMassFields) {
+      mass_fields(model(), form, Vec3::Zero(), {});
+      continue;
+    }
+    if (header[0] == kStaticFactor) {
+      bcast_sparse(T);  // the load cases' reduction, also for the projection that follows
+      double sigma = 0;
+      bcast(&sigma, 1, MPI_DOUBLE);
+      serve_static_solve(model(), form, T, sigma);
       continue;
     }
     const int rows = header[1], cols = header[2], nnz = header[3];

@@ -7,13 +7,16 @@
 // and the request. After a solve it may ask for element sums over the modes
 // it kept (the modal integrals: each rank sums its own element items and
 // rank 0 adds the parts, MPI_Reduce). At the end it broadcasts that there are
-// no more.
+// no more. For the geometric-stiffness load cases it asks for mass products
+// of linear fields, a distributed static factor and the K_G projections.
 #include <Eigen/Core>
 #include <functional>
 #include <vector>
 
 #include "fem/assembly.hpp"
 #include "fem/eigensolver.hpp"
+#include "fem/linear_field.hpp"
+#include "fem/static_solver.hpp"
 
 namespace fmbd::fem {
 
@@ -32,6 +35,24 @@ using ElementSums = std::function<std::vector<double>(const Eigen::MatrixXd& row
 /// MPI_Scatterv of the rows). Collective; returns the total on rank 0.
 std::vector<double> broadcast_element_sums_job(const Model& model, const SparseMatrix& T, const Eigen::MatrixXd& X,
                                                int q_node, const ElementSums& sums);
+
+/// Rank 0, for the geometric-stiffness load cases (modes/geometric_stiffness_cases.hpp):
+/// M d_f of each linear field about x_q (fem/linear_field.hpp), each rank
+/// summing its own element items, added on rank 0 (num_dofs x fields).
+Eigen::MatrixXd broadcast_mass_fields_job(const Model& model, MassFormulation form, const Vec3& x_q,
+                                          const std::vector<LinearField>& fields);
+/// Rank 0: K_r + sigma M_r of the reduction T assembled and factorised across
+/// the ranks (fem/slepc/static_solve.hpp); the other ranks serve its solver's
+/// calls until rank 0 destroys it. T becomes the other ranks' map for the
+/// element sums that follow.
+StaticFactor broadcast_static_factor_job(const Model& model, MassFormulation form, const SparseMatrix& T,
+                                         double sigma);
+/// Rank 0, after a static factor job with the same T: Phi^T K_G(T u_c) Phi
+/// (NM x NM, not symmetrised) for the modes Phi = T X and each column u_c of
+/// U (reduced), each rank projecting the K_G of its own elements
+/// (fem::geometric_stiffness_projection_sums), added on rank 0.
+std::vector<Eigen::MatrixXd> broadcast_geometric_projection_job(const Model& model, const SparseMatrix& T,
+                                                                const Eigen::MatrixXd& X, const Eigen::MatrixXd& U);
 
 /// Rank 0: no more solves. Collective.
 void broadcast_no_more_jobs();

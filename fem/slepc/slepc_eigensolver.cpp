@@ -15,6 +15,8 @@
 #include "fem/eigen_pairs.hpp"
 #include "fem/strain_energy.hpp"
 #include "fem/slepc/petsc_assembly.hpp"
+#include "fem/slepc/petsc_owned.hpp"
+#include "fem/slepc/shifted_factor.hpp"
 
 namespace fmbd::fem {
 namespace {
@@ -23,11 +25,6 @@ using detail::world_rank;
 using detail::world_size;
 
 constexpr double kTwoPi = 6.283185307179586;
-// MUMPS: ICNTL(13) = 1 keeps ScaLAPACK off the root front, so that the
-// negative pivots (INFOG(12), MatGetInertia) are counted on every front.
-constexpr int kMumpsNoScalapackRoot = 13;
-// ICNTL(24) = 1: null pivots detected and counted (the zero part of the inertia).
-constexpr int kMumpsNullPivots = 24;
 constexpr int kMumpsFactorEntries = 29;  // INFOG(29): entries of the factors (negative: millions)
 
 using Clock = std::chrono::steady_clock;
@@ -46,26 +43,9 @@ double peak_rss_mib() {
   return u.ru_maxrss / 1024.0;
 }
 
-// A solver object destroyed with its owner.
-template <class Obj, PetscErrorCode (*Destroy)(Obj*)>
-class Owned {
- public:
-  Owned() = default;
-  ~Owned() {
-    if (obj_) Destroy(&obj_);
-  }
-  Owned(const Owned&) = delete;
-  Owned& operator=(const Owned&) = delete;
-  Obj* out() { return &obj_; }
-  Obj get() const { return obj_; }
-
- private:
-  Obj obj_ = nullptr;
-};
-using OwnedEps = Owned<EPS, EPSDestroy>;
-using OwnedKsp = Owned<KSP, KSPDestroy>;
-using OwnedVec = Owned<Vec, VecDestroy>;
-using OwnedScatter = Owned<VecScatter, VecScatterDestroy>;
+using OwnedEps = detail::Owned<EPS, EPSDestroy>;
+using detail::OwnedScatter;
+using detail::OwnedVec;
 
 // Sets a KSP to one MUMPS LDL^T factorisation (Cholesky of a symmetric
 // matrix, indefinite allowed) and returns its preconditioner.
@@ -108,35 +88,13 @@ double distributed_diagonal_ratio_max(const DistributedPencil& p) {
   return all > 0 ? all : 1.0;
 }
 
-struct Inertia {
-  PetscInt negative = 0, zero = 0;
-};
+using Inertia = ShiftedFactor::Inertia;
 
 // Inertia of K - lambda M by one MUMPS LDL^T factorisation.
 Inertia inertia(const DistributedPencil& p, double lambda, EigenSolution& sol) {
   const auto t0 = Clock::now();
   const double c0 = cpu_now();
-  PetscMatrix A;
-  {
-    Mat a;
-    FMBD_PETSC(MatDuplicate(p.K.get(), MAT_COPY_VALUES, &a));
-    A = PetscMatrix(a);
-  }
-  FMBD_PETSC(MatAXPY(A.get(), -lambda, p.M.get(), DIFFERENT_NONZERO_PATTERN));
-  FMBD_PETSC(MatSetOption(A.get(), MAT_SYMMETRIC, PETSC_TRUE));
-  OwnedKsp ksp;
-  FMBD_PETSC(KSPCreate(PETSC_COMM_WORLD, ksp.out()));
-  FMBD_PETSC(KSPSetOperators(ksp.get(), A.get(), A.get()));
-  PC pc = mumps_ldlt(ksp.get());
-  FMBD_PETSC(PCFactorSetUpMatSolverType(pc));
-  Mat F;
-  FMBD_PETSC(PCFactorGetMatrix(pc, &F));
-  FMBD_PETSC(MatMumpsSetIcntl(F, kMumpsNoScalapackRoot, 1));
-  FMBD_PETSC(MatMumpsSetIcntl(F, kMumpsNullPivots, 1));
-  FMBD_PETSC(KSPSetUp(ksp.get()));
-  Inertia in;
-  PetscInt positive = 0;
-  FMBD_PETSC(MatGetInertia(F, &in.negative, &in.zero, &positive));
+  const Inertia in = ShiftedFactor(p, lambda).inertia();
   sol.seconds_sturm += seconds_since(t0);
   sol.cpu_seconds_sturm += cpu_now() - c0;
   return in;

@@ -7,7 +7,13 @@
 // over the assembled K and M (a second algorithm for the zeroth order: the
 // assembled matrices against element-by-element products) to kSumTol
 // relative to each dataset's largest entry, on modes T x of random reduced
-// coordinates x.
+// coordinates x. The same for the geometric-stiffness load cases' per-rank
+// parts (the distributed backend, modes/geometric_stiffness_cases.hpp): the
+// mass products of linear fields (fem::element_mass_times_fields) against the
+// assembled M times their DOF vectors, the K_G projections
+// (fem::geometric_stiffness_projection_sums) against Phi^T K_G(u) Phi of the
+// assembled fem::assemble_geometric_stiffness, and the rigid modes written as
+// linear fields against fem::rigid_body_modes.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -16,6 +22,9 @@
 
 #include "fem/assembly.hpp"
 #include "fem/constraints.hpp"
+#include "fem/geometric_stiffness.hpp"
+#include "fem/linear_field.hpp"
+#include "core/so3.hpp"
 #include "modes/component_model.hpp"
 #include "modes/component_spec.hpp"
 #include "modes/modal_integrals.hpp"
@@ -114,6 +123,57 @@ void check(const std::string& spec_file, fem::MassFormulation form) {
 TEST(ModalIntegralSums, RankPartsAddUpToTheSerialIntegrals) {
   for (const char* spec : {"beam_link.yaml", "shell_link.yaml"})
     for (const auto form : {fem::MassFormulation::Consistent, fem::MassFormulation::Lumped}) check(spec, form);
+}
+
+void check_load_case_parts(const std::string& spec_file, fem::MassFormulation form) {
+  SCOPED_TRACE(spec_file + (form == fem::MassFormulation::Lumped ? " lumped" : " consistent"));
+  const ComponentSpec spec = read_component_spec(std::string(FMBD_SOURCE_DIR) + "/tests/tools/data/slepc/" + spec_file);
+  const fem::Model model = build_component_model(spec);
+  const fem::SystemMatrices KM = fem::assemble(model, form);
+  const fem::Reduction red = fem::build_reduction(model, {});
+  const Vec3 x_q = model.nodes[interface_node(model, spec.inboard())];
+  std::srand(1818);
+  const int nc = 3;
+  const Eigen::MatrixXd Phi = red.T * Eigen::MatrixXd::Random(red.num_reduced, kModes);
+  const Eigen::MatrixXd U = red.T * Eigen::MatrixXd::Random(red.num_reduced, nc);
+  std::vector<fem::LinearField> fields = {{Vec3::Random(), Mat3::Random()}, {Vec3::Zero(), core::skew(Vec3::UnitY())}};
+
+  // The rigid modes about q as linear fields, as the load cases' relief uses them.
+  const Eigen::MatrixXd R = fem::rigid_body_modes(model, x_q);
+  for (int a = 0; a < 6; ++a) {
+    const fem::LinearField f = a < 3 ? fem::LinearField{Vec3::Unit(a), Mat3::Zero()}
+                                     : fem::LinearField{Vec3::Zero(), core::skew(Vec3::Unit(a - 3))};
+    EXPECT_LE((fem::linear_field_dofs(model, x_q, f) - R.col(a)).cwiseAbs().maxCoeff(), 1e-15 * largest(R.col(a)))
+        << "rigid mode " << a;
+  }
+
+  const int items = fem::num_element_items(model);
+  Eigen::MatrixXd mass_sum = Eigen::MatrixXd::Zero(model.num_dofs(), fields.size());
+  std::vector<double> kg_sum(static_cast<size_t>(nc) * kModes * kModes, 0.0);
+  for (int r = 0; r < kRanks; ++r) {
+    const int first = items * r / kRanks, last = items * (r + 1) / kRanks;
+    mass_sum += fem::element_mass_times_fields(model, form, x_q, fields, first, last);
+    Eigen::MatrixXd PU(Phi.rows(), kModes + nc);
+    PU << Phi, U;
+    const LocalRows rows = local_rows(model, form, PU, first, last);
+    const std::vector<double> part =
+        fem::geometric_stiffness_projection_sums(model, rows.Phi, rows.node_row, kModes, first, last);
+    ASSERT_EQ(part.size(), kg_sum.size());
+    for (size_t k = 0; k < kg_sum.size(); ++k) kg_sum[k] += part[k];
+  }
+  for (size_t f = 0; f < fields.size(); ++f)
+    expect_close(mass_sum.col(f), KM.M * fem::linear_field_dofs(model, x_q, fields[f]), "M d_f, field " + std::to_string(f));
+  for (int c = 0; c < nc; ++c) {
+    const Eigen::MatrixXd serial = Phi.transpose() * (fem::assemble_geometric_stiffness(model, U.col(c)) * Phi);
+    const Eigen::Map<const Eigen::MatrixXd> parts(kg_sum.data() + static_cast<size_t>(c) * kModes * kModes, kModes, kModes);
+    expect_close(parts, serial, "Phi^T K_G Phi, case " + std::to_string(c));
+  }
+}
+
+TEST(LoadCaseSums, RankPartsAddUpToTheAssembledProducts) {
+  for (const char* spec : {"beam_link.yaml", "shell_link.yaml"})
+    for (const auto form : {fem::MassFormulation::Consistent, fem::MassFormulation::Lumped})
+      check_load_case_parts(spec, form);
 }
 
 }  // namespace

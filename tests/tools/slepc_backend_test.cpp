@@ -13,8 +13,10 @@
 // found exactly the inertia count (the backend's own check); the files of
 // both backends having the same number of modes checks the count across them.
 // Every set writes the geometric stiffness cases (the
-// default), compared too. With the SLEPc backend no rank forms the serial K or
-// M for the eigen stage: residuals come from the distributed matrices and the
+// default), compared too: with the SLEPc backend they come from each rank's
+// element masses and K_G and a MUMPS factor of K_r (free sets: shifted, six
+// rigid motions relieved; pinned: one; fixed: none). No rank forms the serial K or
+// M for these sets: residuals come from the distributed matrices and the
 // modal integrals from each rank's own elements, added on rank 0 (their
 // partial sums against the serial integrals to 1e-12:
 // tests/modes/modal_integral_sums_test.cpp).
@@ -50,6 +52,9 @@ namespace fs = std::filesystem;
 constexpr double kFrequencyTol = 1e-9;  // relative, per mode (issue 18)
 constexpr double kIntegralTol = 1e-8;   // relative to the dataset's largest entry (issue 18)
 constexpr double kClusterTol = 1e-6;    // relative gap below which frequencies form one cluster
+// A geometric-stiffness case below this fraction of the file's largest case
+// is zero in exact arithmetic (see expect_same_file).
+constexpr double kVanishingCase = 1e-6;
 
 struct RunResult {
   int status = -1;
@@ -128,9 +133,9 @@ void expect_same_linear(const Eigen::MatrixXd& Fs, const Eigen::MatrixXd& Fc, co
   }
 }
 void expect_same_bilinear(const Eigen::MatrixXd& As, const Eigen::MatrixXd& Ac,
-                          const std::vector<std::pair<int, int>>& cl, const std::string& what) {
+                          const std::vector<std::pair<int, int>>& cl, const std::string& what, double floor = 0) {
   ASSERT_EQ(As.rows(), Ac.rows()) << what;
-  const double scale = largest(Ac);
+  const double scale = std::max(largest(Ac), floor);
   for (const auto& [a, b] : cl)
     for (const auto& [c, d] : cl) {
       const Eigen::VectorXd ss = As.block(a, c, b - a, d - c).jacobiSvd().singularValues();
@@ -166,10 +171,19 @@ void expect_same_file(const fs::path& cholmod, const fs::path& slepc) {
   expect_same_bilinear(s.modal_damping, c.modal_damping, cl, "modal_damping");
   for (int comp = 0; comp < 3; ++comp) expect_same_bilinear(component(s.Y, comp), component(c.Y, comp), cl, "Y_ik");
   for (int comp = 0; comp < 9; ++comp) expect_same_bilinear(component(s.P, comp), component(c.P, comp), cl, "P_ik");
+  // The geometric stiffness cases, computed by each backend from its own
+  // static solves (MUMPS against CHOLMOD) and K_G projections (per rank
+  // against assembled). A case that vanishes in exact arithmetic (a transverse
+  // force or a bending moment on a straight beam: no axial force, K_G = 0)
+  // holds round-off of either solve (1e-17 to 1e-15 against 27 for the beam
+  // link's largest case); such cases are compared on the floor
+  // kVanishingCase x the file's largest case instead of their own round-off.
   ASSERT_EQ(s.geometric_stiffness.size(), c.geometric_stiffness.size());
+  double all_cases = 0;
+  for (const auto& g : c.geometric_stiffness) all_cases = std::max(all_cases, g.K.cwiseAbs().maxCoeff());
   for (size_t k = 0; k < c.geometric_stiffness.size(); ++k)
     expect_same_bilinear(s.geometric_stiffness[k].K, c.geometric_stiffness[k].K, cl,
-                         "geometric stiffness " + c.geometric_stiffness[k].name);
+                         "geometric stiffness " + c.geometric_stiffness[k].name, kVanishingCase * all_cases);
 }
 
 struct Case {

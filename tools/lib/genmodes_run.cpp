@@ -118,14 +118,14 @@ GenmodesRun run_genmodes(modes::ComponentSpec spec_in, const std::string& spec_p
       // The distributed backend assembles its pencil across the ranks and sums
       // the integrals element by element: rank 0 forms the serial K and M only
       // for a set that still needs them (Craig-Bampton, residual flexibility,
-      // geometric stiffness; modes/mode_set.hpp).
+      // and those sets' geometric stiffness; modes/mode_set.hpp).
       if (!opt.eigen_backend) KM = fem::assemble(*model, spec.mass);
     }
     auto system_matrices = [&]() -> const fem::SystemMatrices& {
       if (!KM) {
         progress(msg("mode set '", set->name, "': assembling the serial K and M on rank 0 (", model->num_dofs(),
-                     " DOFs) for what the distributed backend does not do yet (Craig-Bampton, residual "
-                     "flexibility, geometric stiffness)"));
+                     " DOFs) for what the distributed backend does not do yet (the Craig-Bampton and residual-"
+                     "flexibility bases and their geometric stiffness, solved serially with CHOLMOD)"));
         KM = fem::assemble(*model, spec.mass);
       }
       return *KM;

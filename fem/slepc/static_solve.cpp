@@ -1,0 +1,128 @@
+#include "fem/slepc/static_solve.hpp"
+
+#include <optional>
+
+#include "core/errors.hpp"
+#include "fem/slepc/petsc_assembly.hpp"
+#include "fem/slepc/petsc_check.hpp"
+#include "fem/slepc/petsc_owned.hpp"
+#include "fem/slepc/shifted_factor.hpp"
+
+namespace fmbd::fem {
+namespace {
+
+enum Op : int { kEnd = 0, kSolve = 1, kStiffness = 2, kMass = 3, kNorm = 4 };
+
+// What every rank holds: the pencil, the factor, work vectors and the
+// scatter between rank 0's whole vector and the distributed one.
+class Collective {
+ public:
+  Collective(const Model& model, MassFormulation form, const SparseMatrix& T, double sigma)
+      : pencil_(assemble_reduced_petsc(model, form, T, {})), factor_(pencil_, -sigma) {
+    FMBD_PETSC(MatCreateVecs(pencil_.K.get(), x_.out(), nullptr));
+    FMBD_PETSC(VecDuplicate(x_.get(), y_.out()));
+    FMBD_PETSC(VecScatterCreateToZero(x_.get(), to_zero_.out(), whole_.out()));
+    n_ = static_cast<int>(T.cols());
+  }
+  ShiftedFactor::Inertia inertia() const { return factor_.inertia(); }
+
+  // op applied to the `cols` columns of B (rank 0's; null elsewhere).
+  Eigen::MatrixXd apply(Op op, const Eigen::MatrixXd* B, int cols) {
+    const bool root = detail::world_rank() == 0;
+    Eigen::MatrixXd out = root ? Eigen::MatrixXd(n_, cols) : Eigen::MatrixXd();
+    for (int c = 0; c < cols; ++c) {
+      if (root) {
+        PetscScalar* a = nullptr;
+        FMBD_PETSC(VecGetArray(whole_.get(), &a));
+        Eigen::Map<Eigen::VectorXd>(a, n_) = B->col(c);
+        FMBD_PETSC(VecRestoreArray(whole_.get(), &a));
+      }
+      FMBD_PETSC(VecScatterBegin(to_zero_.get(), whole_.get(), x_.get(), INSERT_VALUES, SCATTER_REVERSE));
+      FMBD_PETSC(VecScatterEnd(to_zero_.get(), whole_.get(), x_.get(), INSERT_VALUES, SCATTER_REVERSE));
+      if (op == kSolve) FMBD_PETSC(KSPSolve(factor_.ksp(), x_.get(), y_.get()));
+      if (op == kStiffness) FMBD_PETSC(MatMult(pencil_.K.get(), x_.get(), y_.get()));
+      if (op == kMass) FMBD_PETSC(MatMult(pencil_.M.get(), x_.get(), y_.get()));
+      FMBD_PETSC(VecScatterBegin(to_zero_.get(), y_.get(), whole_.get(), INSERT_VALUES, SCATTER_FORWARD));
+      FMBD_PETSC(VecScatterEnd(to_zero_.get(), y_.get(), whole_.get(), INSERT_VALUES, SCATTER_FORWARD));
+      if (root) {
+        const PetscScalar* a = nullptr;
+        FMBD_PETSC(VecGetArrayRead(whole_.get(), &a));
+        out.col(c) = Eigen::Map<const Eigen::VectorXd>(a, n_);
+        FMBD_PETSC(VecRestoreArrayRead(whole_.get(), &a));
+      }
+    }
+    return out;
+  }
+  double K_norm1() const {
+    PetscReal v = 0;
+    FMBD_PETSC(MatNorm(pencil_.K.get(), NORM_1, &v));
+    return v;
+  }
+
+ private:
+  DistributedPencil pencil_;
+  ShiftedFactor factor_;
+  detail::OwnedVec x_, y_, whole_;
+  detail::OwnedScatter to_zero_;
+  int n_ = 0;
+};
+
+void bcast_op(int* op) { MPI_Bcast(op, 2, MPI_INT, 0, PETSC_COMM_WORLD); }
+
+bool accepted(const ShiftedFactor::Inertia& in) { return in.negative == 0 && in.zero == 0; }
+
+// Rank 0's solver: each call tells the other ranks which operation follows.
+class Rank0Solver : public StaticSolver {
+ public:
+  explicit Rank0Solver(std::unique_ptr<Collective> c) : c_(std::move(c)) {}
+  ~Rank0Solver() override {
+    int op[2] = {kEnd, 0};
+    bcast_op(op);
+  }
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) override { return run(kSolve, B); }
+  Eigen::MatrixXd K_times(const Eigen::MatrixXd& U) override { return run(kStiffness, U); }
+  Eigen::MatrixXd M_times(const Eigen::MatrixXd& X) override { return run(kMass, X); }
+  double K_norm1() override {
+    int op[2] = {kNorm, 0};
+    bcast_op(op);
+    return c_->K_norm1();
+  }
+
+ private:
+  Eigen::MatrixXd run(Op o, const Eigen::MatrixXd& B) {
+    int op[2] = {o, static_cast<int>(B.cols())};
+    bcast_op(op);
+    return c_->apply(o, &B, op[1]);
+  }
+  std::unique_ptr<Collective> c_;
+};
+
+}  // namespace
+
+StaticFactor factor_static_distributed(const Model& model, MassFormulation form, const SparseMatrix& T, double sigma) {
+  auto c = std::make_unique<Collective>(model, form, T, sigma);
+  const ShiftedFactor::Inertia in = c->inertia();
+  StaticFactor out;
+  if (!accepted(in))
+    out.failure = msg("(MUMPS LDL^T on ", detail::world_size(), " rank", detail::world_size() > 1 ? "s" : "",
+                      ": ", in.negative, " negative and ", in.zero, " zero pivots)");
+  else
+    out.solver = std::make_unique<Rank0Solver>(std::move(c));
+  return out;
+}
+
+void serve_static_solve(const Model& model, MassFormulation form, const SparseMatrix& T, double sigma) {
+  Collective c(model, form, T, sigma);
+  if (!accepted(c.inertia())) return;  // rank 0 reports it
+  for (;;) {
+    int op[2];
+    bcast_op(op);
+    if (op[0] == kEnd) return;
+    if (op[0] == kNorm)
+      c.K_norm1();
+    else
+      c.apply(static_cast<Op>(op[0]), nullptr, op[1]);
+  }
+}
+
+}  // namespace fmbd::fem
