@@ -2,7 +2,9 @@
 // mpirun, fem/slepc/slepc_eigensolver.hpp) against the CHOLMOD backend, two
 // independent solvers of the same pencil: on the SRMS-like beam and shell
 // links (tests/tools/data/slepc) with free, pinned, fixed, augmented and
-// cutoff sets, on 1 and 2 ranks, every modal file agrees on the frequencies to
+// cutoff sets, on 1 and 2 ranks (and Craig-Bampton and residual-flexibility
+// sets of the beam link on 2, whose static shapes rank 0 still computes
+// serially), every modal file agrees on the frequencies to
 // kFrequencyTol (relative) and on every modal integral to kIntegralTol
 // (relative to the dataset's largest entry). Mode signs and degenerate pairs
 // are arbitrary (any rotation Q_I within a cluster I of equal frequencies), so
@@ -225,9 +227,12 @@ TEST_P(SlepcBackend, AgreesWithCholmodOnEveryModalFile) {
 
 INSTANTIATE_TEST_SUITE_P(Links, SlepcBackend,
                          ::testing::Values(Case{"beam_link.yaml", 1}, Case{"beam_link.yaml", 2},
-                                           Case{"shell_link.yaml", 1}, Case{"shell_link.yaml", 2}),
+                                           Case{"shell_link.yaml", 1}, Case{"shell_link.yaml", 2},
+                                           Case{"beam_link_ritz.yaml", 2}),
                          [](const auto& info) {
-                           return std::string(info.param.spec[0] == 'b' ? "Beam" : "Shell") + "Link" +
+                           const std::string spec = info.param.spec;
+                           return std::string(spec[0] == 'b' ? "Beam" : "Shell") +
+                                  (spec.find("ritz") != std::string::npos ? "Ritz" : "") + "Link" +
                                   std::to_string(info.param.ranks) + "Ranks";
                          });
 
