@@ -188,8 +188,12 @@ int main(int argc, char** argv) {
 #ifdef FMBD_HAVE_SLEPC
     // The other ranks wait in a collective call: end them all, never hang.
     if (session && session->size() > 1) {
-      std::cerr << "genmodes: error on MPI rank " << session->rank() << " of " << session->size() << ": " << e.what()
-                << std::endl;
+      // One write: mpirun prints its MPI_ABORT banner while it forwards the
+      // rank's stderr, and split into pieces the line could be cut by it.
+      const std::string line =
+          fmbd::msg("genmodes: error on MPI rank ", session->rank(), " of ", session->size(), ": ", e.what(), "\n");
+      std::cerr.write(line.data(), static_cast<std::streamsize>(line.size()));
+      std::cerr.flush();
       fmbd::fem::SlepcSession::abort_all();
     }
 #endif
