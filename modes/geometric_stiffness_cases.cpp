@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "fem/assembly.hpp"
 #include "fem/cholmod_factor.hpp"
 #include "fem/geometric_stiffness.hpp"
 #include "fem/linear_field.hpp"
@@ -147,8 +148,8 @@ LoadCaseOperators serial_load_case_operators(const fem::Model& model, const fem:
       }
     };
     auto s = std::make_unique<Cholmod>();
-    s->Kr = red.T.transpose() * KM.K * red.T;
-    s->Mr = red.T.transpose() * KM.M * red.T;
+    s->Kr = fem::congruence(red.T, KM.K);
+    s->Mr = fem::congruence(red.T, KM.M);
     const int bad = s->factor.factor(sigma > 0 ? fem::SparseMatrix(s->Kr + sigma * s->Mr) : s->Kr);
     fem::StaticFactor out;
     if (bad >= 0)
