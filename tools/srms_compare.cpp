@@ -28,9 +28,11 @@
 // component that stays near zero in a planar motion does not divide by zero).
 //
 // Writes into the output folder: comparison.json, comparison.md, histories.csv
-// (every model at the finest cut, for the plot) and, with --plot,
-// comparison.png (tools/plot_srms_comparison.py) and, for several cuts,
-// work-precision.png, error against run time (tools/plot_srms_work_precision.py).
+// (every model at the finest cut, for the plot), for several cuts also
+// histories-coarsest.csv (the coarsest cut, where the models differ most) and,
+// with --plot, comparison.png and comparison-coarsest.png
+// (tools/plot_srms_comparison.py) and, for several cuts, work-precision.png,
+// error against run time (tools/plot_srms_work_precision.py).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -215,7 +217,7 @@ int main(int argc, char** argv) {
     inputs.push_back(scenes + "/truth.yaml");
     for (const std::string& model : models_run) inputs.push_back(scenes + "/" + model + ".yaml");
     fmbd::tools::prepare_report(out_dir, {"comparison.json", "comparison.md", "histories.csv", "comparison.png",
-                                          "work-precision.png"},
+                                          "histories-coarsest.csv", "comparison-coarsest.png", "work-precision.png"},
                                 inputs, "-o", "srms_compare");
     auto say = [](const std::string& s) { std::cerr << "srms_compare: " << s << std::endl; };
 
@@ -236,7 +238,7 @@ int main(int argc, char** argv) {
                   {"jacobian_rhs_evaluations", truth.jacobian_rhs_evaluations}, {"modes", truth.modes}};
     J["error_definition"] = "max_t |x - x_truth|_inf / max_t |x_truth|_inf over the window";
     J["runs"] = nlohmann::json::array();
-    std::map<std::string, Signals> finest;
+    std::map<std::string, Signals> finest, coarsest;
     for (const std::string& model : models_run) {
       const bool per_cut = model == "craig_bampton" || model == "residual_flexibility";
       for (double cut : cuts) {
@@ -256,6 +258,7 @@ int main(int argc, char** argv) {
                 r["error"]["payload rotation"].get<double>()));
         J["runs"].push_back(r);
         if (cut == cuts.back()) finest[model] = s;
+        if (cut == cuts.front()) coarsest[model] = s;
       }
     }
 
@@ -285,14 +288,14 @@ int main(int argc, char** argv) {
       std::cout << md.str();
     }
 
-    // histories.csv: time, then per model (truth, then kModels) the 15 signal columns
-    {
+    // histories.csv (the finest cut) and histories-coarsest.csv: time, then per
+    // model (truth, then kModels) the 15 signal columns
+    auto write_histories = [&](const std::string& name, double cut, const std::map<std::string, Signals>& at_cut) {
       std::ostringstream f;
-      f << "# SRMS locked-joint comparison, " << label << ", cut " << cuts.back() << " Hz; angles rad, lengths ft\n";
+      f << "# SRMS locked-joint comparison, " << label << ", cut " << cut << " Hz; angles rad, lengths ft\n";
       f << "time";
-      std::vector<std::pair<std::string, const Signals*>> models{
-          {"truth", &truth}};
-      for (const auto& m : models_run) models.emplace_back(m, &finest.at(m));
+      std::vector<std::pair<std::string, const Signals*>> models{{"truth", &truth}};
+      for (const auto& m : models_run) models.emplace_back(m, &at_cut.at(m));
       for (const auto& [m, s] : models)
         for (const auto& name : kSignals)
           for (const char* c : {"x", "y", "z"}) f << "," << m << ":" << name << ":" << c;
@@ -304,8 +307,10 @@ int main(int argc, char** argv) {
             for (int c = 0; c < 3; ++c) f << "," << s->x.at(name)[i](c);
         f << "\n";
       }
-      write_file(out_dir + "/histories.csv", f.str());
-    }
+      write_file(out_dir + "/" + name, f.str());
+    };
+    write_histories("histories.csv", cuts.back(), finest);
+    if (cuts.size() > 1) write_histories("histories-coarsest.csv", cuts.front(), coarsest);
     if (plot) {
       const std::string py = fmbd::tools::plot_script(argv[0], "plot_srms_comparison.py");
       const std::string python = fmbd::tools::plot_python();
@@ -313,6 +318,12 @@ int main(int argc, char** argv) {
                               "/comparison.tmp.png' '" + label + "'";
       plot_to(cmd, out_dir + "/comparison.tmp.png", out_dir + "/comparison.png");
       say(msg("wrote ", out_dir, "/comparison.png"));
+      if (cuts.size() > 1) {  // the coarsest cut, where the three-body models differ most
+        const std::string cmd1 = python + " '" + py + "' '" + out_dir + "/histories-coarsest.csv' '" + out_dir +
+                                 "/comparison-coarsest.tmp.png' '" + label + "'";
+        plot_to(cmd1, out_dir + "/comparison-coarsest.tmp.png", out_dir + "/comparison-coarsest.png");
+        say(msg("wrote ", out_dir, "/comparison-coarsest.png"));
+      }
       if (cuts.size() > 1) {  // error against run time across the cuts
         const std::string wp = (fs::path(py).parent_path() / "plot_srms_work_precision.py").string();
         const std::string cmd2 = python + " '" + wp + "' '" + out_dir + "/comparison.json' '" + out_dir +
