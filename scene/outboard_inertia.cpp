@@ -34,8 +34,9 @@ Mat6 twist_transform(const Mat3& R_WB, const Vec3& p_WB) {
 
 // The scene reduced to the subtree outboard of body.interface, parsed but not
 // resolved: the joints at that node go to the inertial frame (W = the node's
-// frame, their own `frame` kept; a prescribed one is locked, as it transmits
-// everything), flexible bodies keep no modes, loads and outputs dropped.
+// frame, their own `frame` kept; a prescribed one transmits everything, so
+// it counts as locked at its configuration at t = 0), flexible bodies keep no
+// modes, loads and outputs dropped.
 Scene subtree_scene(const Scene& full, const std::string& body, const std::string& iface,
                     std::vector<std::string>& names) {
   const auto& bodies = full.spec.bodies;
@@ -54,15 +55,7 @@ Scene subtree_scene(const Scene& full, const std::string& body, const std::strin
   std::set<std::string> in_tree;
   for (const JointSpec& j : full.spec.joints)
     if (j.parent_body == body && j.parent_interface == iface) {
-      JointSpec r = j;
-      if (j.prescribed) {
-        r = JointSpec{};
-        r.name = j.name;
-        r.type = JointType::Locked;
-        r.child_body = j.child_body;
-        r.R_PF = j.R_PF;
-        r.R_BM = j.R_BM;
-      }
+      JointSpec r = j;  // a prescribed one stays: it counts as locked where it stands at t = 0
       r.parent_body.clear();
       r.parent_interface.clear();
       sub.spec.joints.push_back(r);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -181,8 +182,9 @@ BodySpec parse_flexible(const Reader& rd, const YAML::Node& n, const std::string
   if (n["modes"]) {
     const long k = rd.integer(n["modes"], w + ": modes");
     if (k < 0) rd.fail(n["modes"], msg(w, ": modes: expected a count >= 0, found ", k));
-    r.cut = Located<modes::CutRequest>{modes::CutRequest::modes(static_cast<int>(std::min<long>(k, 1L << 30))),
-                                       n["modes"].Mark().line};
+    if (k > std::numeric_limits<int>::max())
+      rd.fail(n["modes"], msg(w, ": modes: expected a count below 2^31, found ", k));
+    r.cut = Located<modes::CutRequest>{modes::CutRequest::modes(static_cast<int>(k)), n["modes"].Mark().line};
   } else if (n["cutoff_hz"]) {
     r.cut = Located<modes::CutRequest>{modes::CutRequest::cutoff(rd.positive(n["cutoff_hz"], w + ": cutoff_hz")),
                                        n["cutoff_hz"].Mark().line};

@@ -77,6 +77,25 @@ TEST(OutboardInertia, RotatedJointFrameRotatesTheInertiaIntoTheParentAxes) {
   EXPECT_LT((oi.M - expected).norm(), 1e-10 * expected.norm()) << oi.M << "\n\n" << expected;
 }
 
+TEST(OutboardInertia, PrescribedJointIsLockedWhereItStands) {
+  // A prescribed revolute joint about z at q0 = 60 deg, plus a ramp that is 0
+  // at t = 0 and adds 30 deg over 1 s: it transmits everything and stands at
+  // q0 + p(0) = 60 deg, so the subtree is the locked one turned by 60 deg
+  // about z (the closed form of the rotated-frame case above).
+  const auto path = write_scene(
+      "prescribed.yaml",
+      scene("{name: j, type: revolute, parent: base, interface: p, child: bob, axis: [0, 0, 1], q0: [60], "
+            "prescribed: {coordinate: {type: ramp, amplitude: 30, start: 0, duration: 1}}}"));
+  const auto oi = outboard_inertia(path, "base", "p");
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Mat6 T = Mat6::Zero();
+  T.topLeftCorner<3, 3>() = R.transpose();
+  T.bottomRightCorner<3, 3>() = R.transpose();
+  const Mat6 expected = T.transpose() * bob_and_tip_about_p() * T;
+  EXPECT_LT((oi.M - expected).norm(), 1e-10 * expected.norm()) << oi.M << "\n\n" << expected;
+  EXPECT_EQ(oi.free_dofs, 0);
+}
+
 TEST(OutboardInertia, RevoluteJointTransmitsNothingAboutItsAxis) {
   const auto path = write_scene("pin.yaml", scene("{name: j, type: revolute, axis: [0, 0, 1], parent: base, interface: p, child: bob}"));
   const auto oi = outboard_inertia(path, "base", "p");

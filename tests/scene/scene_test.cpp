@@ -329,16 +329,11 @@ TEST(Scene, ParsingReadsNoModalFileResolvingDoes) {
   itf.insert(itf.find('\n', at) + 1,
              "  - {name: weld, type: locked, parent: beam, interface: nowhere, child: tip}\n");
   itf.insert(itf.find("joints:"), "  - {name: tip, type: rigid, mass: 1, inertia: [1, 1, 1]}\n");
-  mb::Scene bad_itf = mb::parse_scene_text(itf, "s.yaml");
-  EXPECT_THAT(([&] {
-                try {
-                  mb::resolve_scene(bad_itf, dir);
-                } catch (const fmbd::InputError& e) {
-                  return std::string(e.what());
-                }
-                return std::string();
-              })(),
-              HasSubstr("joint 'weld': interface: body 'beam' has no interface 'nowhere' (it has: "));
+  EXPECT_FALSE(mb::parse_scene_text(itf, "s.yaml").resolved);  // parses: beam's interfaces are not known yet
+  EXPECT_THAT(scene_error(itf, dir), HasSubstr("joint 'weld': interface: body 'beam' has no interface 'nowhere' (it has: "));
+  std::string huge = kFlexible;
+  huge.replace(huge.find("modes: 2"), 8, "modes: 4294967296");
+  EXPECT_THAT(scene_error(huge, dir), HasSubstr("modes: expected a count below 2^31, found 4294967296"));
 }
 
 // --------------------------------------------------------------- bad input

@@ -326,6 +326,7 @@ def test_mbdyn_fem_file_matches_the_modal_file(out, mode_set):
     rel = lambda a, b: np.abs(a - b).max() / np.abs(b).max()
     found = (rel(lumped["inv3"].T, m["/zeroth/alpha"]), rel(lumped["inv4"].T, m["/zeroth/h"]),
              rel(lumped["modal_mass"], m["/modes/modal_mass"]))
+    # The header prints 4 significant digits (rounding below 5e-4 of each figure): 2e-3 is that with a margin.
     assert close([float(x) for x in said.groups()], found, 2e-3) and min(found) > 1e-3
     for name, itf in m["interfaces"].items():
         n = fem["labels"].index(itf["node"])
