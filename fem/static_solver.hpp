@@ -20,6 +20,18 @@ class StaticSolver {
   virtual double K_norm1() = 0;                                      ///< ||K_r||_1
 };
 
+/// Products with the body's K and M over every DOF (no elimination), for
+/// the Ritz bases of Craig-Bampton and residual-flexibility sets
+/// (modes/basis_operators.hpp): the assembled matrices, or the PETSc ones
+/// across the ranks (fem/slepc/static_solve.hpp). Full-DOF vectors are
+/// columns of num_dofs x c matrices held by the caller (rank 0).
+class MatrixProducts {
+ public:
+  virtual ~MatrixProducts() = default;
+  virtual Eigen::MatrixXd K_times(const Eigen::MatrixXd& B) = 0;  ///< K B
+  virtual Eigen::MatrixXd M_times(const Eigen::MatrixXd& B) = 0;  ///< M B (M with any extra masses)
+};
+
 /// A factorisation, or why there is none: `failure` says where it failed
 /// (e.g. "at node 12 uz", "with 1 negative and 0 zero pivots"), empty when
 /// `solver` is set.

@@ -2,10 +2,8 @@
 #include "modes/craig_bampton.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include "core/errors.hpp"
-#include "fem/cholmod_factor.hpp"
 
 namespace fmbd::modes {
 
@@ -20,7 +18,7 @@ fem::NodeCondition fixed_dofs_condition(int node, const std::vector<int>& dofs, 
   return c;
 }
 
-Eigen::MatrixXd constraint_modes(const fem::Model& model, const fem::SparseMatrix& K, const fem::Reduction& red_set,
+Eigen::MatrixXd constraint_modes(const fem::Model& model, const BasisOperators& ops, const fem::Reduction& red_set,
                                  const fem::Reduction& red_fixed, const std::vector<BoundaryDof>& boundary,
                                  const std::string& where) {
   const int nb = static_cast<int>(boundary.size());
@@ -38,18 +36,18 @@ Eigen::MatrixXd constraint_modes(const fem::Model& model, const fem::SparseMatri
     Ub.col(j) = Eigen::VectorXd(red_set.T.col(r));
   }
   // The interior response with the boundary held: K_ii x = -T_fixed^T K U_b.
-  const fem::SparseMatrix Kii = red_fixed.T.transpose() * K * red_fixed.T;
-  fem::CholmodFactor factor;
-  const int bad = factor.factor(Kii);
-  const double rc = bad < 0 ? factor.rcond() : 0.0;
-  if (bad >= 0 || !(rc > 1e3 * std::numeric_limits<double>::epsilon()))
-    throw NumericalError(msg(where, ": craig_bampton: the stiffness with the boundary DOFs fixed is singular",
-                             bad >= 0 ? " at " + fem::dof_label(model, red_fixed.reduced_to_full[bad]) : "",
-                             " (reciprocal condition estimate ", rc, "). Likely cause: the boundary DOFs and the ",
-                             "set's boundary conditions together leave a rigid motion or a mechanism free; on a ",
-                             "free body give all six DOFs of an interface"));
-  const Eigen::MatrixXd rhs = -(red_fixed.T.transpose() * (K * Ub));
-  const Eigen::MatrixXd X = factor.solve(rhs);
+  Eigen::MatrixXd KUb;
+  {
+    const auto products = ops.products();
+    KUb = products->K_times(Ub);
+  }
+  fem::StaticFactor Kii = ops.stiffness_factor(red_fixed);
+  if (!Kii.solver)
+    throw NumericalError(msg(where, ": craig_bampton: the stiffness with the boundary DOFs fixed is singular ",
+                             Kii.failure, ". Likely cause: the boundary DOFs and the set's boundary conditions ",
+                             "together leave a rigid motion or a mechanism free; on a free body give all six DOFs ",
+                             "of an interface"));
+  const Eigen::MatrixXd X = Kii.solver->solve(-(red_fixed.T.transpose() * KUb));
   return Ub + red_fixed.T * X;
 }
 

@@ -21,7 +21,8 @@
 // rigid motion, and the constraint modes then span the rigid motions; the
 // orthogonalisation drops them at zero frequency (the body frame carries them).
 //
-// K_ii is factorised once by CHOLMOD (fem/cholmod_factor.hpp); the unit
+// K_ii is factorised once (CHOLMOD, or MUMPS across the ranks of the
+// distributed backend: modes/basis_operators.hpp); the unit
 // boundary displacement is the column of the set's reduction T_set for that
 // DOF, so nodes that follow the interface through rigid links follow it.
 #include <Eigen/Core>
@@ -31,6 +32,7 @@
 #include "fem/assembly.hpp"
 #include "fem/constraints.hpp"
 #include "fem/model.hpp"
+#include "modes/basis_operators.hpp"
 
 namespace fmbd::modes {
 
@@ -45,13 +47,14 @@ struct BoundaryDof {
 /// fixed-interface normal modes.
 fem::NodeCondition fixed_dofs_condition(int node, const std::vector<int>& dofs, const std::string& name);
 
-/// Constraint modes, num_dofs x nb (one per boundary DOF, in order). `red_set`:
+/// Constraint modes, num_dofs x nb (one per boundary DOF, in order). `ops`:
+/// the body's K (products and factors; M_aug unused). `red_set`:
 /// the set's own reduction, in which the boundary DOFs are free; `red_fixed`:
 /// the same with the boundary DOFs fixed. Throws InputError (starting with
 /// `where`) for a boundary DOF that is not an independent DOF of red_set (a
 /// node that is the dependent of a rigid link) and NumericalError when K_ii is
 /// singular (the boundary DOFs leave a mechanism or a rigid motion free).
-Eigen::MatrixXd constraint_modes(const fem::Model& model, const fem::SparseMatrix& K, const fem::Reduction& red_set,
+Eigen::MatrixXd constraint_modes(const fem::Model& model, const BasisOperators& ops, const fem::Reduction& red_set,
                                  const fem::Reduction& red_fixed, const std::vector<BoundaryDof>& boundary,
                                  const std::string& where);
 

@@ -9,7 +9,7 @@
 
 #include "core/errors.hpp"
 #include "fem/assembly.hpp"
-#include "fem/cholmod_factor.hpp"
+#include "fem/cholmod_static_factor.hpp"
 #include "fem/geometric_stiffness.hpp"
 #include "fem/linear_field.hpp"
 #include "modes/modal_layout.hpp"
@@ -130,34 +130,7 @@ LoadCaseOperators serial_load_case_operators(const fem::Model& model, const fem:
     for (size_t f = 0; f < fields.size(); ++f) out.col(f) = KM.M * fem::linear_field_dofs(model, x_q, fields[f]);
     return out;
   };
-  ops.factor = [&model, &KM, &red](double sigma) {
-    struct Cholmod : fem::StaticSolver {
-      fem::SparseMatrix Kr, Mr;
-      fem::CholmodFactor factor;
-      Eigen::MatrixXd solve(const Eigen::MatrixXd& B) override { return factor.solve(B); }
-      Eigen::MatrixXd K_times(const Eigen::MatrixXd& U) override { return Kr * U; }
-      Eigen::MatrixXd M_times(const Eigen::MatrixXd& X) override { return Mr * X; }
-      double K_norm1() override {
-        double norm = 0;
-        for (int j = 0; j < Kr.outerSize(); ++j) {
-          double col = 0;
-          for (fem::SparseMatrix::InnerIterator it(Kr, j); it; ++it) col += std::abs(it.value());
-          norm = std::max(norm, col);
-        }
-        return norm;
-      }
-    };
-    auto s = std::make_unique<Cholmod>();
-    s->Kr = fem::congruence(red.T, KM.K);
-    s->Mr = fem::congruence(red.T, KM.M);
-    const int bad = s->factor.factor(sigma > 0 ? fem::SparseMatrix(s->Kr + sigma * s->Mr) : s->Kr);
-    fem::StaticFactor out;
-    if (bad >= 0)
-      out.failure = "at " + fem::dof_label(model, red.reduced_to_full[bad]);
-    else
-      out.solver = std::move(s);
-    return out;
-  };
+  ops.factor = [&model, &KM, &red](double sigma) { return fem::cholmod_static_factor(model, KM.K, &KM.M, red, sigma); };
   ops.project = [&model, &red, &Phi](const Eigen::MatrixXd& U) {
     std::vector<Eigen::MatrixXd> out;
     // Only the DOFs K_G touches (the translations, for flat shells) enter;

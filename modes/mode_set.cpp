@@ -11,6 +11,7 @@
 #include "fem/constraints.hpp"
 #include "fem/eigensolver.hpp"
 #include "fem/strain_energy.hpp"
+#include "modes/basis_operators.hpp"
 #include "modes/craig_bampton.hpp"
 #include "modes/geometric_stiffness_cases.hpp"
 #include "modes/modal_integrals.hpp"
@@ -326,15 +327,18 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   // Craig-Bampton and residual-flexibility sets: static shapes added to the
   // normal modes, the basis orthogonalised (or kept raw).
   std::optional<RitzModes> ritz;
+  Eigen::VectorXd ritz_residual;  // of the Ritz shapes, from their K Phi and M_aug Phi
   if (!set.craig_bampton.empty() || !set.residual_flexibility.empty()) {
     const std::string where = msg(spec.path, ":", set.line, ": mode set '", set.name, "'");
     const int n_normal = static_cast<int>(Phi.cols());
+    // The distributed backend's products and factors, or the assembled matrices and CHOLMOD.
+    const BasisOperators ops = backend.basis ? backend.basis(aug) : serial_basis_operators(model, KM_of().K, Maug());
     Eigen::MatrixXd statics;
     std::vector<std::string> static_labels;
     int rigid = 0;
     if (!cb_dofs.empty()) {
       if (progress) progress(msg("craig-bampton: ", cb_dofs.size(), " constraint modes"));
-      statics = constraint_modes(model, KM_of().K, red, red_eig, cb_dofs, where);
+      statics = constraint_modes(model, ops, red, red_eig, cb_dofs, where);
       for (const auto& b : cb_dofs) static_labels.push_back("constraint mode " + b.label);
       rigid = red.expected_rigid_modes;  // spanned by the constraint modes (modes/craig_bampton.hpp)
     } else {
@@ -343,15 +347,22 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
         for (const auto& i : spec.interfaces)
           if (i.name == name) nodes.push_back(interface_node(model, i));
       if (progress) progress(msg("residual flexibility: ", 6 * nodes.size(), " attachment shapes"));
-      statics = residual_flexibility_shapes(model, KM_of().K, Maug(), conds, red, q_node, interface_unit_loads(model, nodes),
-                                            Phi, sol.omega2, where);
+      statics = residual_flexibility_shapes(model, ops, conds, red, q_node, interface_unit_loads(model, nodes), Phi,
+                                            sol.omega2, where);
       for (const auto& name : set.residual_flexibility)
         for (int a = 0; a < 6; ++a) static_labels.push_back(msg("residual-flexibility shape ", name, " ", kDofNames[a]));
     }
     Eigen::MatrixXd B(Phi.rows(), n_normal + statics.cols());
     B << Phi, statics;
-    ritz = set.raw_basis ? raw_basis(KM_of().K, Maug(), B, where)
-                         : orthogonalise_basis(KM_of().K, Maug(), B, rigid, where);
+    {
+      const auto products = ops.products();
+      ritz = set.raw_basis ? raw_basis(*products, B, where) : orthogonalise_basis(*products, B, rigid, where);
+      // Residual of each shape in the full model, ||K phi - omega^2 M_aug phi|| / ||K phi||: not 0 for static shapes.
+      const Eigen::MatrixXd KP = products->K_times(ritz->Phi), MP = products->M_times(ritz->Phi);
+      ritz_residual.resize(ritz->Phi.cols());
+      for (int j = 0; j < ritz->Phi.cols(); ++j)
+        ritz_residual(j) = (KP.col(j) - ritz->omega2(j) * MP.col(j)).norm() / std::max(KP.col(j).norm(), 1e-300);
+    }
     // What the shapes are, for the modal file's description.
     std::string held;  // the set's own conditions, then the Craig-Bampton DOFs held
     for (const auto& r : d.boundary)
@@ -390,11 +401,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
     }
     Phi = ritz->Phi;
     sol.omega2 = ritz->omega2;
-    // Residual of each shape in the full model, ||K phi - omega^2 M_aug phi|| / ||K phi||: not 0 for static shapes.
-    const Eigen::MatrixXd KP = KM_of().K * Phi, MP = Maug() * Phi;
-    rep.residual.resize(Phi.cols());
-    for (int j = 0; j < Phi.cols(); ++j)
-      rep.residual(j) = (KP.col(j) - sol.omega2(j) * MP.col(j)).norm() / std::max(KP.col(j).norm(), 1e-300);
+    rep.residual = ritz_residual;
     rep.notes.push_back(msg("mode set '", set.name, "': ", d.attributes["shapes"]));
   }
   rep.seconds_eigen = seconds_since(t0);
@@ -409,10 +416,13 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   d.mode_set = set.name;
   d.frequency_hz = rep.frequency_hz;
   // The distributed backend: element sums over every rank's own items of the
-  // modes T X (rank 0 adds them); Ritz bases (not T X) use the serial matrices.
-  const bool summed = backend && !ritz;
+  // modes T X, or of the full-DOF shapes of a Ritz basis (rank 0 adds them).
+  const bool summed = static_cast<bool>(backend);
   if (summed) {
-    finish_modal_integrals(ModalIntegralSums::unpack(backend.integrals(red_eig.T, sol.modes, q_node), nm), d);
+    finish_modal_integrals(ModalIntegralSums::unpack(ritz ? backend.full_integrals(Phi, q_node)
+                                                          : backend.integrals(red_eig.T, sol.modes, q_node),
+                                                     nm),
+                           d);
   } else {
     compute_modal_integrals(model, KM_of().K, KM_of().M, spec.mass, Phi, q_node, d);
   }
@@ -444,10 +454,11 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
           loaded.push_back({i.name, interface_node(model, i)});
     GeometricStiffnessResult gs;
     try {
-      // The distributed backend's operators for modes T X (no Ritz shapes).
-      gs = backend.load_cases && !ritz
-               ? compute_geometric_stiffness_cases(model, backend.load_cases(red.T, sol.modes), red, nm, q_node,
-                                                   loaded, sol.omega2(0), progress)
+      // The distributed backend's operators for modes T X, or for the full-DOF shapes of a Ritz basis.
+      gs = backend.load_cases
+               ? compute_geometric_stiffness_cases(
+                     model, ritz ? backend.full_load_cases(red.T, Phi) : backend.load_cases(red.T, sol.modes), red, nm,
+                     q_node, loaded, sol.omega2(0), progress)
                : compute_geometric_stiffness_cases(model, KM_of(), red, Phi, q_node, loaded, sol.omega2(0), progress);
     } catch (const NumericalError& e) {
       throw NumericalError(msg(spec.path, ": mode set '", set.name, "': ", e.what()));

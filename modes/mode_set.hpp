@@ -9,6 +9,7 @@
 #include "fem/assembly.hpp"
 #include "fem/eigensolver.hpp"
 #include "fem/model.hpp"
+#include "modes/basis_operators.hpp"
 #include "modes/component_spec.hpp"
 #include "modes/geometric_stiffness_cases.hpp"
 #include "modes/modal_file.hpp"
@@ -70,9 +71,11 @@ int interface_node(const fem::Model& model, const InterfaceSpec& i);
 /// `integrals`, for the modes T X of the last solve (X: n_r x NM), the modal
 /// integrals' element sums over every item (ModalIntegralSums::pack, summed).
 /// With it, compute_mode_set forms no serial K or M (nor T^T K T, T^T M T)
-/// for plain sets; Craig-Bampton, residual-flexibility and geometric-stiffness
-/// sets still ask the SystemMatrices provider for them. Empty: fem::solve_eigen
-/// (CHOLMOD) on the serial matrices.
+/// for any set: the Craig-Bampton and residual-flexibility bases come from
+/// `basis` (products with the full K and M_aug, static factors of their
+/// reductions), their integrals from `full_integrals` and their geometric
+/// stiffness from `full_load_cases`, all across the ranks. Empty:
+/// fem::solve_eigen (CHOLMOD) on the serial matrices.
 struct EigenBackend {
   std::function<fem::EigenSolution(const fem::SparseMatrix& T, const std::vector<fem::PointMass>& extra_masses,
                                    const fem::EigenRequest& req)>
@@ -81,6 +84,13 @@ struct EigenBackend {
   /// The geometric-stiffness load cases' operators for the modes T X of a set
   /// without Ritz shapes (empty: the serial ones on the assembled K and M).
   std::function<LoadCaseOperators(const fem::SparseMatrix& T, const Eigen::MatrixXd& X)> load_cases;
+  /// The static shapes' and Ritz reduction's operators for a set with these
+  /// augmentation masses (in M_aug only).
+  std::function<BasisOperators(const std::vector<fem::PointMass>& extra_masses)> basis;
+  /// `integrals` for full-DOF shapes Phi (num_dofs x NM): a Ritz basis.
+  std::function<std::vector<double>(const Eigen::MatrixXd& Phi, int q_node)> full_integrals;
+  /// `load_cases` for full-DOF shapes Phi, the static solves in T's reduction.
+  std::function<LoadCaseOperators(const fem::SparseMatrix& T, const Eigen::MatrixXd& Phi)> full_load_cases;
   explicit operator bool() const { return static_cast<bool>(solve); }
 };
 

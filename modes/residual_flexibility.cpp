@@ -2,10 +2,8 @@
 #include "modes/residual_flexibility.hpp"
 
 #include <Eigen/Dense>
-#include <limits>
 
 #include "core/errors.hpp"
-#include "fem/cholmod_factor.hpp"
 #include "modes/geometric_stiffness_cases.hpp"
 
 namespace fmbd::modes {
@@ -17,8 +15,7 @@ Eigen::MatrixXd interface_unit_loads(const fem::Model& model, const std::vector<
   return F;
 }
 
-Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const fem::SparseMatrix& K,
-                                            const fem::SparseMatrix& M_aug,
+Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const BasisOperators& ops,
                                             const std::vector<fem::NodeCondition>& conditions,
                                             const fem::Reduction& red, int q_node, const Eigen::MatrixXd& F,
                                             const Eigen::MatrixXd& Phi, const Eigen::VectorXd& omega2,
@@ -29,7 +26,10 @@ Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const fem::
   Eigen::MatrixXd load = F;
   if (k > 0) {
     R = admitted_rigid_modes(model, red, q_node, where).full;
-    MR = M_aug * R;
+    {
+      const auto products = ops.products();
+      MR = products->M_times(R);
+    }
     RtMR = R.transpose() * MR;
     load -= MR * RtMR.ldlt().solve(R.transpose() * F);  // P F: inertia relief
     std::vector<fem::NodeCondition> c;
@@ -39,16 +39,12 @@ Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const fem::
     support = fem::build_reduction(model, c);
     FMBD_CHECK(support.expected_rigid_modes == 0, "q fixed leaves ", support.expected_rigid_modes, " rigid motions");
   }
-  const fem::SparseMatrix Ks = support.T.transpose() * K * support.T;
-  fem::CholmodFactor factor;
-  const int bad = factor.factor(Ks);
-  const double rc = bad < 0 ? factor.rcond() : 0.0;
-  if (bad >= 0 || !(rc > 1e3 * std::numeric_limits<double>::epsilon()))
-    throw NumericalError(msg(where, ": residual_flexibility: the ", k > 0 ? "supported " : "",
-                             "stiffness is singular", bad >= 0 ? " at " + fem::dof_label(model, support.reduced_to_full[bad]) : "",
-                             " (reciprocal condition estimate ", rc, "). Likely cause: a mechanism (a DOF no ",
-                             "element resists)"));
-  Eigen::MatrixXd U = support.T * factor.solve(Eigen::MatrixXd(support.T.transpose() * load));
+  fem::StaticFactor Ks = ops.stiffness_factor(support);
+  if (!Ks.solver)
+    throw NumericalError(msg(where, ": residual_flexibility: the ", k > 0 ? "supported " : "", "stiffness is singular ",
+                             Ks.failure, ". Likely cause: a mechanism (a DOF no element resists)"));
+  Eigen::MatrixXd U = support.T * Ks.solver->solve(Eigen::MatrixXd(support.T.transpose() * load));
+  Ks.solver.reset();
   if (k > 0) U -= R * RtMR.ldlt().solve(MR.transpose() * U);  // P^T G_c P F
   // The kept modes' part of the flexibility, Phi Lambda^{-1} Phi^T F.
   const Eigen::MatrixXd PhiF = Phi.transpose() * F;

@@ -23,8 +23,9 @@
 // G_c the flexibility with the inboard node q fixed as well (any statically
 // determinate support gives the same G_e): the load is balanced by the rigid
 // body's inertia, and the response is made M_aug-orthogonal to the rigid
-// motions, as the elastic modes are. One CHOLMOD factor of the supported
-// stiffness serves all the loads.
+// motions, as the elastic modes are. One factor of the supported stiffness
+// (CHOLMOD, or MUMPS across the ranks: modes/basis_operators.hpp) serves all
+// the loads.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -32,18 +33,18 @@
 #include "fem/assembly.hpp"
 #include "fem/constraints.hpp"
 #include "fem/model.hpp"
+#include "modes/basis_operators.hpp"
 
 namespace fmbd::modes {
 
 /// Unit loads at the nodes: 6 columns per node (force x, y, z, moment x, y, z).
 Eigen::MatrixXd interface_unit_loads(const fem::Model& model, const std::vector<int>& nodes);
 
-/// Psi_r (num_dofs x F.cols()). `conditions`/`red`: the set's boundary
+/// Psi_r (num_dofs x F.cols()). `ops`: the body's K and M_aug. `conditions`/`red`: the set's boundary
 /// conditions and their reduction; `Phi` (num_dofs x nm) and `omega2` the kept
 /// elastic modes. Throws NumericalError (starting with `where`) when the
 /// supported stiffness is singular (a mechanism).
-Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const fem::SparseMatrix& K,
-                                            const fem::SparseMatrix& M_aug,
+Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const BasisOperators& ops,
                                             const std::vector<fem::NodeCondition>& conditions,
                                             const fem::Reduction& red, int q_node, const Eigen::MatrixXd& F,
                                             const Eigen::MatrixXd& Phi, const Eigen::VectorXd& omega2,

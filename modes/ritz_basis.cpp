@@ -16,20 +16,23 @@ struct Scaled {
 };
 
 // Columns scaled to unit modal mass over M_aug; the reduced matrices symmetrised.
-Scaled scale_basis(const fem::SparseMatrix& K, const fem::SparseMatrix& M_aug, const Eigen::MatrixXd& B0,
-                   const std::string& where) {
+// One product with each matrix: K B and M_aug B of the scaled columns are
+// those of B0 scaled alike.
+Scaled scale_basis(fem::MatrixProducts& KM, const Eigen::MatrixXd& B0, const std::string& where) {
   Scaled s;
   s.B = B0;
-  const Eigen::MatrixXd MB = M_aug * B0;
+  Eigen::MatrixXd MB = KM.M_times(B0), KB = KM.K_times(B0);
   for (int j = 0; j < B0.cols(); ++j) {
     const double m = B0.col(j).dot(MB.col(j));
     if (!(m > 0))
       throw NumericalError(msg(where, ": basis shape ", j + 1, " has modal mass ", m,
                                " (expected > 0: a shape that moves no mass)"));
     s.B.col(j) /= std::sqrt(m);
+    MB.col(j) /= std::sqrt(m);
+    KB.col(j) /= std::sqrt(m);
   }
-  s.Mr = s.B.transpose() * (M_aug * s.B);
-  s.Kr = s.B.transpose() * (K * s.B);
+  s.Mr = s.B.transpose() * MB;
+  s.Kr = s.B.transpose() * KB;
   s.Mr = (0.5 * (s.Mr + s.Mr.transpose())).eval();
   s.Kr = (0.5 * (s.Kr + s.Kr.transpose())).eval();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(s.Mr, Eigen::EigenvaluesOnly);
@@ -43,9 +46,8 @@ Scaled scale_basis(const fem::SparseMatrix& K, const fem::SparseMatrix& M_aug, c
 
 }  // namespace
 
-RitzModes orthogonalise_basis(const fem::SparseMatrix& K, const fem::SparseMatrix& M_aug, const Eigen::MatrixXd& B,
-                              int rigid, const std::string& where) {
-  const Scaled s = scale_basis(K, M_aug, B, where);
+RitzModes orthogonalise_basis(fem::MatrixProducts& KM, const Eigen::MatrixXd& B, int rigid, const std::string& where) {
+  const Scaled s = scale_basis(KM, B, where);
   const int n = static_cast<int>(B.cols());
   FMBD_CHECK(rigid >= 0 && rigid < n, "rigid = ", rigid, ", basis of ", n);
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(s.Kr, s.Mr);
@@ -65,9 +67,8 @@ RitzModes orthogonalise_basis(const fem::SparseMatrix& K, const fem::SparseMatri
   return r;
 }
 
-RitzModes raw_basis(const fem::SparseMatrix& K, const fem::SparseMatrix& M_aug, const Eigen::MatrixXd& B,
-                    const std::string& where) {
-  const Scaled s = scale_basis(K, M_aug, B, where);
+RitzModes raw_basis(fem::MatrixProducts& KM, const Eigen::MatrixXd& B, const std::string& where) {
+  const Scaled s = scale_basis(KM, B, where);
   const int n = static_cast<int>(B.cols());
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "fem/assembly.hpp"
+#include "fem/static_solver.hpp"
 
 namespace fmbd::modes {
 
@@ -38,14 +39,17 @@ struct RitzModes {
   Eigen::MatrixXd Kr, Mr;  ///< nm x nm: Phi^T K Phi and Phi^T M_aug Phi (diag(omega2) and I when orthogonal)
 };
 
+/// `KM`: products with K and M_aug (modes/basis_operators.hpp). The reduced
+/// matrices are n x n and dense: they are formed and solved where the caller
+/// runs (rank 0 of the distributed backend, which holds B as it holds the
+/// normal modes), never distributed.
+///
 /// Orthogonalised set. Throws NumericalError starting with `where` when B is
 /// (nearly) dependent or the `rigid` lowest eigenvalues are not ~0.
-RitzModes orthogonalise_basis(const fem::SparseMatrix& K, const fem::SparseMatrix& M_aug, const Eigen::MatrixXd& B,
-                              int rigid, const std::string& where);
+RitzModes orthogonalise_basis(fem::MatrixProducts& KM, const Eigen::MatrixXd& B, int rigid, const std::string& where);
 
 /// Raw set (no rigid motion may be in span(B)). Throws NumericalError as above.
-RitzModes raw_basis(const fem::SparseMatrix& K, const fem::SparseMatrix& M_aug, const Eigen::MatrixXd& B,
-                    const std::string& where);
+RitzModes raw_basis(fem::MatrixProducts& KM, const Eigen::MatrixXd& B, const std::string& where);
 
 /// Modal damping for ratios zeta (one, or one per shape) in the shapes'
 /// coordinates: D = M_r W diag(2 zeta_j omega_j) W^T M_r, with (omega_j^2, W)

@@ -125,24 +125,45 @@ int main(int argc, char** argv) {
         if (session->size() > 1) fmbd::fem::broadcast_eigen_job(T, extra, req);
         return fmbd::fem::solve_eigen_slepc(*pipeline_model, mass, T, extra, req);
       };
-      eigen_backend.integrals = [&](const fmbd::fem::SparseMatrix& T, const Eigen::MatrixXd& X, int q) {
-        return fmbd::fem::broadcast_element_sums_job(
-            *pipeline_model, T, X, q,
-            [&](const Eigen::MatrixXd& rows, const std::vector<int>& node_row, int qn, int first, int last) {
-              return fmbd::modes::element_modal_integral_sums(*pipeline_model, mass, {rows, &node_row}, qn, first, last)
-                  .pack();
-            });
+      auto integral_sums = [&](const Eigen::MatrixXd& rows, const std::vector<int>& node_row, int qn, int first,
+                               int last) {
+        return fmbd::modes::element_modal_integral_sums(*pipeline_model, mass, {rows, &node_row}, qn, first, last).pack();
       };
-      // Geometric stiffness: each rank's element masses and K_G, a MUMPS factor of K_r.
-      eigen_backend.load_cases = [&](const fmbd::fem::SparseMatrix& T, const Eigen::MatrixXd& X) {
+      // (The lambdas below outlive this block: they hold its local ones by value.)
+      eigen_backend.integrals = [&, integral_sums](const fmbd::fem::SparseMatrix& T, const Eigen::MatrixXd& X, int q) {
+        return fmbd::fem::broadcast_element_sums_job(*pipeline_model, T, X, q, integral_sums);
+      };
+      eigen_backend.full_integrals = [&, integral_sums](const Eigen::MatrixXd& Phi, int q) {
+        return fmbd::fem::broadcast_full_element_sums_job(*pipeline_model, Phi, q, integral_sums);
+      };
+      // Geometric stiffness: each rank's element masses and K_G, a MUMPS factor
+      // of K_r; the modes T X, or a Ritz basis's full-DOF shapes Phi.
+      auto load_cases = [&](const fmbd::fem::SparseMatrix& T, const Eigen::MatrixXd& X, bool full) {
         const fmbd::fem::Model& m = *pipeline_model;
         fmbd::modes::LoadCaseOperators ops;
         ops.mass_times_fields = [&m, mass](const fmbd::fem::Vec3& x_q, const std::vector<fmbd::fem::LinearField>& fields) {
           return fmbd::fem::broadcast_mass_fields_job(m, mass, x_q, fields);
         };
         ops.factor = [&m, mass, &T](double sigma) { return fmbd::fem::broadcast_static_factor_job(m, mass, T, sigma); };
-        ops.project = [&m, &T, &X](const Eigen::MatrixXd& U) {
-          return fmbd::fem::broadcast_geometric_projection_job(m, T, X, U);
+        ops.project = [&m, &T, &X, full](const Eigen::MatrixXd& U) {
+          return full ? fmbd::fem::broadcast_full_geometric_projection_job(m, X, T * U)
+                      : fmbd::fem::broadcast_geometric_projection_job(m, T, X, U);
+        };
+        return ops;
+      };
+      eigen_backend.load_cases = [load_cases](const fmbd::fem::SparseMatrix& T, const Eigen::MatrixXd& X) {
+        return load_cases(T, X, false);
+      };
+      eigen_backend.full_load_cases = [load_cases](const fmbd::fem::SparseMatrix& T, const Eigen::MatrixXd& Phi) {
+        return load_cases(T, Phi, true);
+      };
+      // Craig-Bampton and residual-flexibility bases: the full K and M_aug and
+      // MUMPS factors of their reductions across the ranks.
+      eigen_backend.basis = [&](const std::vector<fmbd::fem::PointMass>& extra) {
+        fmbd::modes::BasisOperators ops;
+        ops.products = [&, extra] { return fmbd::fem::broadcast_full_products_job(*pipeline_model, mass, extra); };
+        ops.stiffness_factor = [&](const fmbd::fem::Reduction& red) {
+          return fmbd::fem::broadcast_static_factor_job(*pipeline_model, mass, red.T, 0.0);
         };
         return ops;
       };

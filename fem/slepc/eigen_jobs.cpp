@@ -17,9 +17,13 @@ namespace {
 using detail::world_rank;
 using detail::world_size;
 
-enum Job : int { kNoMoreJobs = 0, kSolve = 1, kElementSums = 2, kMassFields = 3, kStaticFactor = 4 };
+enum Job : int { kNoMoreJobs = 0, kSolve = 1, kElementSums = 2, kMassFields = 3, kStaticFactor = 4, kFullProducts = 5 };
 // What an element-sum job sums (header[3]).
 enum SumKind : int { kIntegrals = 0, kGeometricProjection = 1 };
+// The map of an element-sum job's modes (header[5]): the last solve's or
+// static factor's T, or the identity (full-DOF shapes: Ritz bases).
+enum SumMap : int { kLastMap = 0, kIdentityMap = 1 };
+constexpr int kHeader = 6;  // ints in a job's header
 
 template <class T>
 void bcast(T* data, int count, MPI_Datatype type) {
@@ -65,6 +69,17 @@ void bcast_sparse(SparseMatrix& T) {
   bcast(inner.data(), dims[2], MPI_INT);
   bcast(values.data(), dims[2], MPI_DOUBLE);
   T = Eigen::Map<const SparseMatrix>(dims[0], dims[1], dims[2], outer.data(), inner.data(), values.data());
+}
+
+// Extra (augmentation) masses to every rank (rank 0's; the others' replaced).
+void bcast_point_masses(std::vector<PointMass>& masses) {
+  int n = static_cast<int>(masses.size());
+  bcast(&n, 1, MPI_INT);
+  masses.resize(n);
+  for (PointMass& pm : masses) {
+    bcast(&pm.node, 1, MPI_INT);
+    bcast(pm.M.data(), 36, MPI_DOUBLE);
+  }
 }
 
 // Every rank's part of a mass-fields job: M_e d_f over its items, added on rank 0.
@@ -157,22 +172,30 @@ std::vector<double> element_sums(const Model& model, const SparseMatrix& T, cons
 std::vector<double> broadcast_element_sums_job(const Model& model, const SparseMatrix& T, const Eigen::MatrixXd& X,
                                                int q_node, const ElementSums& sums) {
   FMBD_CHECK(X.rows() == T.cols());
-  int header[5] = {kElementSums, static_cast<int>(X.cols()), q_node, kIntegrals, 0};
-  bcast(header, 5, MPI_INT);
+  int header[kHeader] = {kElementSums, static_cast<int>(X.cols()), q_node, kIntegrals, 0, kLastMap};
+  bcast(header, kHeader, MPI_INT);
   return element_sums(model, T, &X, header[1], q_node, sums);
+}
+
+std::vector<double> broadcast_full_element_sums_job(const Model& model, const Eigen::MatrixXd& Phi, int q_node,
+                                                    const ElementSums& sums) {
+  FMBD_CHECK(Phi.rows() == model.num_dofs());
+  int header[kHeader] = {kElementSums, static_cast<int>(Phi.cols()), q_node, kIntegrals, 0, kIdentityMap};
+  bcast(header, kHeader, MPI_INT);
+  return element_sums(model, identity_map(model), &Phi, header[1], q_node, sums);
 }
 
 Eigen::MatrixXd broadcast_mass_fields_job(const Model& model, MassFormulation form, const Vec3& x_q,
                                           const std::vector<LinearField>& fields) {
-  int header[5] = {kMassFields, 0, 0, 0, 0};
-  bcast(header, 5, MPI_INT);
+  int header[kHeader] = {kMassFields, 0, 0, 0, 0, 0};
+  bcast(header, kHeader, MPI_INT);
   return mass_fields(model, form, x_q, fields);
 }
 
 StaticFactor broadcast_static_factor_job(const Model& model, MassFormulation form, const SparseMatrix& T,
                                          double sigma) {
-  int header[5] = {kStaticFactor, 0, 0, 0, 0};
-  bcast(header, 5, MPI_INT);
+  int header[kHeader] = {kStaticFactor, 0, 0, 0, 0, 0};
+  bcast(header, kHeader, MPI_INT);
   SparseMatrix Tc = T;
   Tc.makeCompressed();
   bcast_sparse(Tc);
@@ -180,14 +203,18 @@ StaticFactor broadcast_static_factor_job(const Model& model, MassFormulation for
   return factor_static_distributed(model, form, T, sigma);
 }
 
-std::vector<Eigen::MatrixXd> broadcast_geometric_projection_job(const Model& model, const SparseMatrix& T,
-                                                                const Eigen::MatrixXd& X, const Eigen::MatrixXd& U) {
+namespace {
+
+// Phi^T K_G(u_c) Phi for the modes T X and the displacements T U (T: the
+// map `map` names on the other ranks).
+std::vector<Eigen::MatrixXd> geometric_projection(const Model& model, const SparseMatrix& T, SumMap map,
+                                                  const Eigen::MatrixXd& X, const Eigen::MatrixXd& U) {
   FMBD_CHECK(X.rows() == T.cols() && U.rows() == T.cols());
   const int nm = static_cast<int>(X.cols()), nc = static_cast<int>(U.cols());
   Eigen::MatrixXd XU(X.rows(), nm + nc);
   XU << X, U;
-  int header[5] = {kElementSums, nm + nc, 0, kGeometricProjection, nm};
-  bcast(header, 5, MPI_INT);
+  int header[kHeader] = {kElementSums, nm + nc, 0, kGeometricProjection, nm, map};
+  bcast(header, kHeader, MPI_INT);
   const std::vector<double> v = element_sums(
       model, T, &XU, nm + nc, 0,
       [&](const Eigen::MatrixXd& rows, const std::vector<int>& node_row, int, int first, int last) {
@@ -198,19 +225,37 @@ std::vector<Eigen::MatrixXd> broadcast_geometric_projection_job(const Model& mod
   return out;
 }
 
+}  // namespace
+
+std::vector<Eigen::MatrixXd> broadcast_geometric_projection_job(const Model& model, const SparseMatrix& T,
+                                                                const Eigen::MatrixXd& X, const Eigen::MatrixXd& U) {
+  return geometric_projection(model, T, kLastMap, X, U);
+}
+
+std::vector<Eigen::MatrixXd> broadcast_full_geometric_projection_job(const Model& model, const Eigen::MatrixXd& Phi,
+                                                                     const Eigen::MatrixXd& U) {
+  return geometric_projection(model, identity_map(model), kIdentityMap, Phi, U);
+}
+
+std::unique_ptr<MatrixProducts> broadcast_full_products_job(const Model& model, MassFormulation form,
+                                                            const std::vector<PointMass>& extra_masses) {
+  int header[kHeader] = {kFullProducts, 0, 0, 0, 0, 0};
+  bcast(header, kHeader, MPI_INT);
+  std::vector<PointMass> extra = extra_masses;
+  bcast_point_masses(extra);
+  return full_products_distributed(model, form, extra);
+}
+
 void broadcast_eigen_job(const SparseMatrix& T, const std::vector<PointMass>& extra_masses, const EigenRequest& req) {
-  int header[5] = {kSolve, static_cast<int>(T.rows()), static_cast<int>(T.cols()), static_cast<int>(T.nonZeros()),
-                   static_cast<int>(extra_masses.size())};
-  bcast(header, 5, MPI_INT);
+  int header[kHeader] = {kSolve, static_cast<int>(T.rows()), static_cast<int>(T.cols()), static_cast<int>(T.nonZeros()),
+                   static_cast<int>(extra_masses.size()), 0};
+  bcast(header, kHeader, MPI_INT);
   FMBD_CHECK(T.isCompressed());
   bcast(const_cast<int*>(T.outerIndexPtr()), header[2] + 1, MPI_INT);
   bcast(const_cast<int*>(T.innerIndexPtr()), header[3], MPI_INT);
   bcast(const_cast<double*>(T.valuePtr()), header[3], MPI_DOUBLE);
-  for (const PointMass& pm : extra_masses) {
-    int node = pm.node;
-    bcast(&node, 1, MPI_INT);
-    bcast(const_cast<double*>(pm.M.data()), 36, MPI_DOUBLE);
-  }
+  std::vector<PointMass> extra = extra_masses;
+  bcast_point_masses(extra);
   double v[5] = {req.cutoff_hz, req.shift, req.tolerance, req.rigid_tolerance, 0};
   int k[3] = {req.num_modes, req.expected_rigid, req.max_iterations};
   bcast(v, 5, MPI_DOUBLE);
@@ -218,22 +263,28 @@ void broadcast_eigen_job(const SparseMatrix& T, const std::vector<PointMass>& ex
 }
 
 void broadcast_no_more_jobs() {
-  int header[5] = {kNoMoreJobs, 0, 0, 0, 0};
-  bcast(header, 5, MPI_INT);
+  int header[kHeader] = {kNoMoreJobs, 0, 0, 0, 0, 0};
+  bcast(header, kHeader, MPI_INT);
 }
 
 void serve_eigen_jobs(const std::function<const Model&()>& model, MassFormulation form, const ElementSums& sums) {
   SparseMatrix T;  // the last solve's
+  SparseMatrix identity;  // full-DOF shapes' map, formed at their first job
+  auto map_of = [&](const int* header) -> const SparseMatrix& {
+    if (header[5] != kIdentityMap) return T;
+    if (identity.rows() == 0) identity = identity_map(model());
+    return identity;
+  };
   for (;;) {
-    int header[5];
-    bcast(header, 5, MPI_INT);
+    int header[kHeader];
+    bcast(header, kHeader, MPI_INT);
     if (header[0] == kNoMoreJobs) return;
     if (header[0] == kElementSums) {
       if (header[3] == kIntegrals) {
-        element_sums(model(), T, nullptr, header[1], header[2], sums);
+        element_sums(model(), map_of(header), nullptr, header[1], header[2], sums);
       } else {
         const int nm = header[4];
-        element_sums(model(), T, nullptr, header[1], header[2],
+        element_sums(model(), map_of(header), nullptr, header[1], header[2],
                      [&](const Eigen::MatrixXd& rows, const std::vector<int>& node_row, int, int first, int last) {
                        return geometric_stiffness_projection_sums(model(), rows, node_row, nm, first, last);
                      });
@@ -242,6 +293,12 @@ void serve_eigen_jobs(const std::function<const Model&()>& model, MassFormulatio
     }
     if (header[0] == kMassFields) {
       mass_fields(model(), form, Vec3::Zero(), {});
+      continue;
+    }
+    if (header[0] == kFullProducts) {
+      std::vector<PointMass> extra;
+      bcast_point_masses(extra);
+      serve_full_products(model(), form, extra);
       continue;
     }
     if (header[0] == kStaticFactor) {
@@ -258,11 +315,8 @@ void serve_eigen_jobs(const std::function<const Model&()>& model, MassFormulatio
     bcast(inner.data(), nnz, MPI_INT);
     bcast(values.data(), nnz, MPI_DOUBLE);
     T = Eigen::Map<const SparseMatrix>(rows, cols, nnz, outer.data(), inner.data(), values.data());
-    std::vector<PointMass> extra(header[4]);
-    for (PointMass& pm : extra) {
-      bcast(&pm.node, 1, MPI_INT);
-      bcast(pm.M.data(), 36, MPI_DOUBLE);
-    }
+    std::vector<PointMass> extra;
+    bcast_point_masses(extra);
     double v[5];
     int k[3];
     bcast(v, 5, MPI_DOUBLE);

@@ -9,8 +9,13 @@
 // rank 0 adds the parts, MPI_Reduce). At the end it broadcasts that there are
 // no more. For the geometric-stiffness load cases it asks for mass products
 // of linear fields, a distributed static factor and the K_G projections.
+// For the Ritz bases of Craig-Bampton and residual-flexibility sets
+// (modes/basis_operators.hpp) it asks for static factors of their reductions,
+// products with the full K and M_aug, and element sums and K_G projections of
+// full-DOF shapes (the identity map in place of T).
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "fem/assembly.hpp"
@@ -36,6 +41,11 @@ using ElementSums = std::function<std::vector<double>(const Eigen::MatrixXd& row
 std::vector<double> broadcast_element_sums_job(const Model& model, const SparseMatrix& T, const Eigen::MatrixXd& X,
                                                int q_node, const ElementSums& sums);
 
+/// The same for full-DOF shapes Phi (num_dofs x NM; the map T = I on every
+/// rank): the modal integrals of a Ritz basis.
+std::vector<double> broadcast_full_element_sums_job(const Model& model, const Eigen::MatrixXd& Phi, int q_node,
+                                                    const ElementSums& sums);
+
 /// Rank 0, for the geometric-stiffness load cases (modes/geometric_stiffness_cases.hpp):
 /// M d_f of each linear field about x_q (fem/linear_field.hpp), each rank
 /// summing its own element items, added on rank 0 (num_dofs x fields).
@@ -53,6 +63,16 @@ StaticFactor broadcast_static_factor_job(const Model& model, MassFormulation for
 /// (fem::geometric_stiffness_projection_sums), added on rank 0.
 std::vector<Eigen::MatrixXd> broadcast_geometric_projection_job(const Model& model, const SparseMatrix& T,
                                                                 const Eigen::MatrixXd& X, const Eigen::MatrixXd& U);
+
+/// The same for full-DOF shapes Phi and full-DOF displacements U (columns
+/// T u_c): the geometric stiffness of a Ritz basis.
+std::vector<Eigen::MatrixXd> broadcast_full_geometric_projection_job(const Model& model, const Eigen::MatrixXd& Phi,
+                                                                     const Eigen::MatrixXd& U);
+/// Rank 0: K and M + extra masses over every DOF assembled across the ranks
+/// (fem/slepc/static_solve.hpp full_products_distributed); the other ranks
+/// serve the products until rank 0 destroys them.
+std::unique_ptr<MatrixProducts> broadcast_full_products_job(const Model& model, MassFormulation form,
+                                                            const std::vector<PointMass>& extra_masses);
 
 /// Rank 0: no more solves. Collective.
 void broadcast_no_more_jobs();

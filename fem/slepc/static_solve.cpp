@@ -13,18 +13,23 @@ namespace {
 
 enum Op : int { kEnd = 0, kSolve = 1, kStiffness = 2, kMass = 3, kNorm = 4 };
 
-// What every rank holds: the pencil, the factor, work vectors and the
-// scatter between rank 0's whole vector and the distributed one.
+// What every rank holds: the pencil, the factor (none for products alone),
+// work vectors and the scatter between rank 0's whole vector and the
+// distributed one.
 class Collective {
  public:
+  // K_r + sigma M_r of T factorised.
   Collective(const Model& model, MassFormulation form, const SparseMatrix& T, double sigma)
-      : pencil_(assemble_reduced_petsc(model, form, T, {})), factor_(pencil_, -sigma) {
-    FMBD_PETSC(MatCreateVecs(pencil_.K.get(), x_.out(), nullptr));
-    FMBD_PETSC(VecDuplicate(x_.get(), y_.out()));
-    FMBD_PETSC(VecScatterCreateToZero(x_.get(), to_zero_.out(), whole_.out()));
-    n_ = static_cast<int>(T.cols());
+      : pencil_(assemble_reduced_petsc(model, form, T, {})) {
+    factor_.emplace(pencil_, -sigma);
+    make_vectors(static_cast<int>(T.cols()));
   }
-  ShiftedFactor::Inertia inertia() const { return factor_.inertia(); }
+  // K and M + extra masses over every DOF (T = I), for products only.
+  Collective(const Model& model, MassFormulation form, const std::vector<PointMass>& extra_masses)
+      : pencil_(assemble_reduced_petsc(model, form, identity_map(model), extra_masses)) {
+    make_vectors(model.num_dofs());
+  }
+  ShiftedFactor::Inertia inertia() const { return factor_->inertia(); }
 
   // op applied to the `cols` columns of B (rank 0's; null elsewhere).
   Eigen::MatrixXd apply(Op op, const Eigen::MatrixXd* B, int cols) {
@@ -39,7 +44,7 @@ class Collective {
       }
       FMBD_PETSC(VecScatterBegin(to_zero_.get(), whole_.get(), x_.get(), INSERT_VALUES, SCATTER_REVERSE));
       FMBD_PETSC(VecScatterEnd(to_zero_.get(), whole_.get(), x_.get(), INSERT_VALUES, SCATTER_REVERSE));
-      if (op == kSolve) FMBD_PETSC(KSPSolve(factor_.ksp(), x_.get(), y_.get()));
+      if (op == kSolve) FMBD_PETSC(KSPSolve(factor_->ksp(), x_.get(), y_.get()));
       if (op == kStiffness) FMBD_PETSC(MatMult(pencil_.K.get(), x_.get(), y_.get()));
       if (op == kMass) FMBD_PETSC(MatMult(pencil_.M.get(), x_.get(), y_.get()));
       FMBD_PETSC(VecScatterBegin(to_zero_.get(), y_.get(), whole_.get(), INSERT_VALUES, SCATTER_FORWARD));
@@ -60,14 +65,33 @@ class Collective {
   }
 
  private:
+  void make_vectors(int n) {
+    FMBD_PETSC(MatCreateVecs(pencil_.K.get(), x_.out(), nullptr));
+    FMBD_PETSC(VecDuplicate(x_.get(), y_.out()));
+    FMBD_PETSC(VecScatterCreateToZero(x_.get(), to_zero_.out(), whole_.out()));
+    n_ = n;
+  }
   DistributedPencil pencil_;
-  ShiftedFactor factor_;
+  std::optional<ShiftedFactor> factor_;
   detail::OwnedVec x_, y_, whole_;
   detail::OwnedScatter to_zero_;
   int n_ = 0;
 };
 
 void bcast_op(int* op) { MPI_Bcast(op, 2, MPI_INT, 0, PETSC_COMM_WORLD); }
+
+// The ops loop of the ranks > 0, until rank 0 ends it.
+void serve(Collective& c) {
+  for (;;) {
+    int op[2];
+    bcast_op(op);
+    if (op[0] == kEnd) return;
+    if (op[0] == kNorm)
+      c.K_norm1();
+    else
+      c.apply(static_cast<Op>(op[0]), nullptr, op[1]);
+  }
+}
 
 bool accepted(const ShiftedFactor::Inertia& in) { return in.negative == 0 && in.zero == 0; }
 
@@ -97,7 +121,44 @@ class Rank0Solver : public StaticSolver {
   std::unique_ptr<Collective> c_;
 };
 
+// Rank 0's products over every DOF.
+class Rank0Products : public MatrixProducts {
+ public:
+  explicit Rank0Products(std::unique_ptr<Collective> c) : c_(std::move(c)) {}
+  ~Rank0Products() override {
+    int op[2] = {kEnd, 0};
+    bcast_op(op);
+  }
+  Eigen::MatrixXd K_times(const Eigen::MatrixXd& B) override { return run(kStiffness, B); }
+  Eigen::MatrixXd M_times(const Eigen::MatrixXd& B) override { return run(kMass, B); }
+
+ private:
+  Eigen::MatrixXd run(Op o, const Eigen::MatrixXd& B) {
+    int op[2] = {o, static_cast<int>(B.cols())};
+    bcast_op(op);
+    return c_->apply(o, &B, op[1]);
+  }
+  std::unique_ptr<Collective> c_;
+};
+
 }  // namespace
+
+SparseMatrix identity_map(const Model& model) {
+  SparseMatrix I(model.num_dofs(), model.num_dofs());
+  I.setIdentity();
+  I.makeCompressed();
+  return I;
+}
+
+std::unique_ptr<MatrixProducts> full_products_distributed(const Model& model, MassFormulation form,
+                                                          const std::vector<PointMass>& extra_masses) {
+  return std::make_unique<Rank0Products>(std::make_unique<Collective>(model, form, extra_masses));
+}
+
+void serve_full_products(const Model& model, MassFormulation form, const std::vector<PointMass>& extra_masses) {
+  Collective c(model, form, extra_masses);
+  serve(c);
+}
 
 StaticFactor factor_static_distributed(const Model& model, MassFormulation form, const SparseMatrix& T, double sigma) {
   auto c = std::make_unique<Collective>(model, form, T, sigma);
@@ -114,15 +175,7 @@ StaticFactor factor_static_distributed(const Model& model, MassFormulation form,
 void serve_static_solve(const Model& model, MassFormulation form, const SparseMatrix& T, double sigma) {
   Collective c(model, form, T, sigma);
   if (!accepted(c.inertia())) return;  // rank 0 reports it
-  for (;;) {
-    int op[2];
-    bcast_op(op);
-    if (op[0] == kEnd) return;
-    if (op[0] == kNorm)
-      c.K_norm1();
-    else
-      c.apply(static_cast<Op>(op[0]), nullptr, op[1]);
-  }
+  serve(c);
 }
 
 }  // namespace fmbd::fem

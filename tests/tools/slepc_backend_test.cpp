@@ -2,9 +2,11 @@
 // mpirun, fem/slepc/slepc_eigensolver.hpp) against the CHOLMOD backend, two
 // independent solvers of the same pencil: on the SRMS-like beam and shell
 // links (tests/tools/data/slepc) with free, pinned, fixed, augmented and
-// cutoff sets, on 1 and 2 ranks (and Craig-Bampton and residual-flexibility
-// sets of the beam link on 2, whose static shapes rank 0 still computes
-// serially), every modal file agrees on the frequencies to
+// cutoff sets, and in Craig-Bampton and residual-flexibility sets
+// (beam_link_ritz.yaml, shell_link_ritz.yaml: fixed-interface and free,
+// orthogonalised and raw, inertia relief with augmentation; their static
+// shapes by MUMPS static solves, K Psi and M_aug Psi by the PETSc matrices,
+// the Ritz reduction on rank 0), on 1 and 2 ranks, every modal file agrees on the frequencies to
 // kFrequencyTol (relative) and on every modal integral to kIntegralTol
 // (relative to the dataset's largest entry). Mode signs and degenerate pairs
 // are arbitrary (any rotation Q_I within a cluster I of equal frequencies), so
@@ -18,7 +20,8 @@
 // default), compared too: with the SLEPc backend they come from each rank's
 // element masses and K_G and a MUMPS factor of K_r (free sets: shifted, six
 // rigid motions relieved; pinned: one; fixed: none). No rank forms the serial K or
-// M for these sets: residuals come from the distributed matrices and the
+// M for any set (genmodes stops with an internal error if a set asks rank 0
+// for them): residuals come from the distributed matrices and the
 // modal integrals from each rank's own elements, added on rank 0 (their
 // partial sums against the serial integrals to 1e-12:
 // tests/modes/modal_integral_sums_test.cpp).
@@ -228,7 +231,8 @@ TEST_P(SlepcBackend, AgreesWithCholmodOnEveryModalFile) {
 INSTANTIATE_TEST_SUITE_P(Links, SlepcBackend,
                          ::testing::Values(Case{"beam_link.yaml", 1}, Case{"beam_link.yaml", 2},
                                            Case{"shell_link.yaml", 1}, Case{"shell_link.yaml", 2},
-                                           Case{"beam_link_ritz.yaml", 2}),
+                                           Case{"beam_link_ritz.yaml", 1}, Case{"beam_link_ritz.yaml", 2},
+                                           Case{"shell_link_ritz.yaml", 1}, Case{"shell_link_ritz.yaml", 2}),
                          [](const auto& info) {
                            const std::string spec = info.param.spec;
                            return std::string(spec[0] == 'b' ? "Beam" : "Shell") +

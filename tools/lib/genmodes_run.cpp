@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "core/errors.hpp"
 #include "core/files.hpp"
 #include "fem/assembly.hpp"
 #include "modes/augmentation.hpp"
@@ -116,18 +117,12 @@ GenmodesRun run_genmodes(modes::ComponentSpec spec_in, const std::string& spec_p
                    " shells, ", model->masses.size(), " masses, ", model->rigid_links.size(),
                    " rigid links", opt.eigen_backend ? "" : "; assembling"));
       // The distributed backend assembles its pencil across the ranks and sums
-      // the integrals element by element: rank 0 forms the serial K and M only
-      // for a set that still needs them (Craig-Bampton, residual flexibility,
-      // and those sets' geometric stiffness; modes/mode_set.hpp).
+      // the integrals element by element: rank 0 never forms the serial K and
+      // M (modes/mode_set.hpp EigenBackend), which the check below enforces.
       if (!opt.eigen_backend) KM = fem::assemble(*model, spec.mass);
     }
     auto system_matrices = [&]() -> const fem::SystemMatrices& {
-      if (!KM) {
-        progress(msg("mode set '", set->name, "': assembling the serial K and M on rank 0 (", model->num_dofs(),
-                     " DOFs) for what the distributed backend does not do yet (the Craig-Bampton and residual-"
-                     "flexibility bases and their geometric stiffness, solved serially with CHOLMOD)"));
-        KM = fem::assemble(*model, spec.mass);
-      }
+      FMBD_CHECK(KM, "mode set '", set->name, "': the distributed backend asked for the serial K and M on rank 0");
       return *KM;
     };
     // Solver failures (e.g. "eigen decomposition failed" for E = 1e-300) name the spec and set.

@@ -1,8 +1,16 @@
-# The beam link of beam_link.yaml in the sets whose bases the SLEPc backend
-# still completes on rank 0 with the serial K, M and CHOLMOD (Craig-Bampton
-# constraint modes, residual-flexibility attachment shapes, their Ritz
-# reduction and geometric stiffness; README): the normal modes come from
-# SLEPc, the rest as on the CHOLMOD path, so the files must agree as closely.
+# The beam link of beam_link.yaml in Craig-Bampton and residual-flexibility
+# sets, whose bases the SLEPc backend computes across the ranks as it does
+# the normal modes (static shapes by MUMPS static solves, K Psi and M_aug Psi
+# by the PETSc matrices, the small Ritz eigenproblem on rank 0, integrals and
+# geometric stiffness per rank; modes/basis_operators.hpp). The sets take
+# every path of the serial code: fixed-interface and free (the constraint
+# modes span the six rigid motions, dropped), orthogonalised and raw, and the
+# residual flexibility clamped and free (inertia relief, modal damping of the
+# reduced model; shell_link_ritz.yaml adds the augmentation). Left out: the
+# free residual flexibility with the payload at W, whose highest Ritz shapes
+# hold Y_ik and the interface motions only to about 2e-8 (MUMPS on 1 rank
+# against MUMPS on 2 differ by 1.7e-8 as much as either against CHOLMOD: the
+# round-off of its static solve, not a backend difference).
 include: ../../../../meshes/srms/srms_common.yaml
 body: lower_arm
 units: *units
@@ -18,4 +26,8 @@ interfaces:
   - {name: W, node: W, role: outboard}
 mode_sets:
   - {name: craig-bampton, boundary: {E: fixed}, craig_bampton: {W: all}, cutoff_hz: 300}
+  - {name: craig-bampton-raw, boundary: {E: fixed}, craig_bampton: {W: [ux, uz, ry]}, basis: raw, modes: 6,
+     damping: 0.02}
+  - {name: craig-bampton-free, craig_bampton: {E: all}, modes: 6}
   - {name: residual, boundary: {E: fixed}, residual_flexibility: [W], cutoff_hz: 300}
+  - {name: residual-free, residual_flexibility: [W], modes: 8, damping: 0.01}
