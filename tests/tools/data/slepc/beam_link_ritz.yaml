@@ -6,11 +6,10 @@
 # every path of the serial code: fixed-interface and free (the constraint
 # modes span the six rigid motions, dropped), orthogonalised and raw, and the
 # residual flexibility clamped and free (inertia relief, modal damping of the
-# reduced model; shell_link_ritz.yaml adds the augmentation). Left out: the
-# free residual flexibility with the payload at W, whose highest Ritz shapes
-# hold Y_ik and the interface motions only to about 2e-8 (MUMPS on 1 rank
-# against MUMPS on 2 differ by 1.7e-8 as much as either against CHOLMOD: the
-# round-off of its static solve, not a backend difference).
+# reduced model; shell_link_ritz.yaml adds the augmentation and says why
+# residual-flexibility sets are not augmented here: with the payload at W the
+# highest Ritz shapes of the free set hold the interface motions to about
+# 2e-8 only, MUMPS on 1 rank against MUMPS on 2 differing by 1.7e-8 too).
 include: ../../../../meshes/srms/srms_common.yaml
 body: lower_arm
 units: *units

@@ -2,14 +2,17 @@
 # about 1.8k DOFs) in Craig-Bampton and residual-flexibility sets for the
 # backend comparison (slepc_backend_test): free with the constraint modes of
 # E (spanning the six rigid motions, dropped), clamped at E with those of W
-# (the tube's exactly degenerate bending pairs among the fixed-interface
-# modes), and the residual flexibility of W clamped at E with the payload
-# augmentation (M_aug in the Ritz reduction). Left out: the free residual
-# flexibility with the payload, whose highest Ritz pair (454 Hz) holds its
-# frequency to 1.5e-9 and its interface motions to 3e-8 only: MUMPS on 1 and
-# on 2 ranks differ by 0.9e-9 and 1e-8 themselves, so that is the round-off of
-# the set (its relief against a payload heavier than the tube), not a
-# difference of the backends; beam_link_ritz.yaml has the free one unaugmented.
+# and the payload augmentation there (M_aug in the Ritz reduction; the
+# tube's exactly degenerate bending pairs among the fixed-interface modes),
+# and the residual flexibility of W clamped at E.
+#
+# Left out: residual-flexibility sets with the payload augmentation. Their
+# highest Ritz pair holds its frequency to 2e-8 only (clamped, 10 modes), and
+# MUMPS on 1 rank against MUMPS on 2 differs by as much (2.2e-8; a tighter
+# eigen tolerance changes nothing): the round-off of the set, not a
+# difference of the backends. The augmented modes carry nearly all of the
+# interface flexibility, so Psi_r = G F - Phi Lambda^-1 Phi^T F is a small
+# difference of large terms and holds the static solve's round-off magnified.
 include: ../../../../meshes/srms/srms_common.yaml
 body: lower_arm
 units: *units
@@ -28,6 +31,6 @@ interfaces:
   - {name: W, node: W, role: outboard}
 mode_sets:
   - {name: craig-bampton-free, craig_bampton: {E: all}, modes: 8}
-  - {name: craig-bampton-fixed, boundary: {E: fixed}, craig_bampton: {W: all}, cutoff_hz: 150}
-  - {name: residual-fixed-augmented, boundary: {E: fixed}, residual_flexibility: [W], augmentation: {W: *payload},
-     modes: 10}
+  - {name: craig-bampton-fixed-augmented, boundary: {E: fixed}, craig_bampton: {W: all},
+     augmentation: {W: *payload}, cutoff_hz: 150}
+  - {name: residual-fixed, boundary: {E: fixed}, residual_flexibility: [W], modes: 10}
