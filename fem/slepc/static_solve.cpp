@@ -95,50 +95,53 @@ void serve(Collective& c) {
 
 bool accepted(const ShiftedFactor::Inertia& in) { return in.negative == 0 && in.zero == 0; }
 
-// Rank 0's solver: each call tells the other ranks which operation follows.
-class Rank0Solver : public StaticSolver {
+// Rank 0's side of the collective: each call tells the other ranks which
+// operation follows; the end when it is destroyed.
+class Rank0Ops {
  public:
-  explicit Rank0Solver(std::unique_ptr<Collective> c) : c_(std::move(c)) {}
-  ~Rank0Solver() override {
+  explicit Rank0Ops(std::unique_ptr<Collective> c) : c_(std::move(c)) {}
+  ~Rank0Ops() {
     int op[2] = {kEnd, 0};
     bcast_op(op);
   }
-  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) override { return run(kSolve, B); }
-  Eigen::MatrixXd K_times(const Eigen::MatrixXd& U) override { return run(kStiffness, U); }
-  Eigen::MatrixXd M_times(const Eigen::MatrixXd& X) override { return run(kMass, X); }
-  double K_norm1() override {
+  Rank0Ops(const Rank0Ops&) = delete;
+  Rank0Ops& operator=(const Rank0Ops&) = delete;
+  Eigen::MatrixXd run(Op o, const Eigen::MatrixXd& B) {
+    int op[2] = {o, static_cast<int>(B.cols())};
+    bcast_op(op);
+    return c_->apply(o, &B, op[1]);
+  }
+  double K_norm1() {
     int op[2] = {kNorm, 0};
     bcast_op(op);
     return c_->K_norm1();
   }
 
  private:
-  Eigen::MatrixXd run(Op o, const Eigen::MatrixXd& B) {
-    int op[2] = {o, static_cast<int>(B.cols())};
-    bcast_op(op);
-    return c_->apply(o, &B, op[1]);
-  }
   std::unique_ptr<Collective> c_;
+};
+
+class Rank0Solver : public StaticSolver {
+ public:
+  explicit Rank0Solver(std::unique_ptr<Collective> c) : ops_(std::move(c)) {}
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) override { return ops_.run(kSolve, B); }
+  Eigen::MatrixXd K_times(const Eigen::MatrixXd& U) override { return ops_.run(kStiffness, U); }
+  Eigen::MatrixXd M_times(const Eigen::MatrixXd& X) override { return ops_.run(kMass, X); }
+  double K_norm1() override { return ops_.K_norm1(); }
+
+ private:
+  Rank0Ops ops_;
 };
 
 // Rank 0's products over every DOF.
 class Rank0Products : public MatrixProducts {
  public:
-  explicit Rank0Products(std::unique_ptr<Collective> c) : c_(std::move(c)) {}
-  ~Rank0Products() override {
-    int op[2] = {kEnd, 0};
-    bcast_op(op);
-  }
-  Eigen::MatrixXd K_times(const Eigen::MatrixXd& B) override { return run(kStiffness, B); }
-  Eigen::MatrixXd M_times(const Eigen::MatrixXd& B) override { return run(kMass, B); }
+  explicit Rank0Products(std::unique_ptr<Collective> c) : ops_(std::move(c)) {}
+  Eigen::MatrixXd K_times(const Eigen::MatrixXd& B) override { return ops_.run(kStiffness, B); }
+  Eigen::MatrixXd M_times(const Eigen::MatrixXd& B) override { return ops_.run(kMass, B); }
 
  private:
-  Eigen::MatrixXd run(Op o, const Eigen::MatrixXd& B) {
-    int op[2] = {o, static_cast<int>(B.cols())};
-    bcast_op(op);
-    return c_->apply(o, &B, op[1]);
-  }
-  std::unique_ptr<Collective> c_;
+  Rank0Ops ops_;
 };
 
 }  // namespace

@@ -258,6 +258,29 @@ TEST(SlepcBackendErrors, ErrorOnRankZeroEndsEveryRank) {
   fs::remove_all(dir);
 }
 
+// A Craig-Bampton set whose boundary DOFs leave rigid motions free: the
+// distributed factor of K_ii is refused by its inertia (CHOLMOD by a pivot),
+// on every rank, with the set named and no file.
+TEST(SlepcBackendErrors, SingularConstraintModeStiffnessIsReported) {
+#ifndef FMBD_HAVE_SLEPC
+  GTEST_SKIP() << "genmodes built without the SLEPc backend";
+#endif
+  const fs::path dir = fs::temp_directory_path() / ("fmbd-slepc-cb-error-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path spec = fs::path(FMBD_SOURCE_DIR) / "tests/tools/data/slepc/bad_craig_bampton.yaml";
+  const RunResult r = run(mpi(2) + genmodes(spec, dir / "out") + " --backend slepc", dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_THAT(r.err, HasSubstr("mode set 'one-dof': craig_bampton: the stiffness with the boundary DOFs fixed is "
+                               "singular (MUMPS LDL^T on 2 ranks"));
+  EXPECT_THAT(r.err, HasSubstr("leave a rigid motion or a mechanism free"));
+  EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out"));
+  const RunResult c = run(genmodes(spec, dir / "out"), dir);
+  EXPECT_NE(c.status, 0);
+  EXPECT_THAT(c.err, HasSubstr("the stiffness with the boundary DOFs fixed is singular at node"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 
 namespace {

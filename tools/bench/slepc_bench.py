@@ -6,7 +6,10 @@ tube of meshes/srms/upper_arm_shell.yaml clamped at S, at the mesh densities of
 shell_bench (about 20k, 100k, 400k, 1M DOFs), for the lowest 20 modes
 (`modes20`) and every mode below 1000 Hz (`cutoff1000Hz`), geometric stiffness
 off, and the lowest 20 with the geometric-stiffness load cases (`modes20gs`:
-18 unit load cases, E loaded; distributed on the SLEPc backend). Backends:
+18 unit load cases, E loaded; distributed on the SLEPc backend), and the
+Craig-Bampton (`cb20`) and residual-flexibility (`rf20`) bases of 20 modes and
+the 6 static shapes of E (static solves, products, integrals distributed on the
+SLEPc backend). Backends:
 cholmod (no MPI), slepc under mpirun with 1 and 2 ranks. Per run: wall time of
 the process, genmodes' eigen seconds, and per rank the peak resident memory and
 CPU time (/usr/bin/time around each rank). Prints a markdown table; nothing is
@@ -26,7 +29,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 GENMODES = os.path.join(ROOT, "build/release/tools/genmodes")
 # quads around and along, as shell_bench's kSizes (6 n_around (n_along + 1) DOFs)
 SIZES = {"20k": (24, 140), "100k": (52, 320), "400k": (104, 640), "1M": (164, 1010)}
-REQUESTS = {"modes20": "modes: 20", "cutoff1000Hz": "cutoff_hz: 1000", "modes20gs": "modes: 20, geometric stiffness on"}
+REQUESTS = {"modes20": "modes: 20", "cutoff1000Hz": "cutoff_hz: 1000", "modes20gs": "modes: 20, geometric stiffness on",
+            "cb20": "Craig-Bampton: 20 fixed-interface modes + 6 constraint modes of E",
+            "rf20": "residual flexibility: 20 modes + 6 attachment shapes of E"}
 
 SPEC = """include: {srms}/srms_common.yaml
 body: upper_arm
@@ -47,6 +52,8 @@ mode_sets:
   - {{name: modes20, boundary: {{S: fixed}}, modes: 20, geometric_stiffness: false}}
   - {{name: cutoff1000Hz, boundary: {{S: fixed}}, cutoff_hz: 1000, geometric_stiffness: false}}
   - {{name: modes20gs, boundary: {{S: fixed}}, modes: 20, geometric_stiffness: true}}
+  - {{name: cb20, boundary: {{S: fixed}}, craig_bampton: {{E: all}}, modes: 20, geometric_stiffness: false}}
+  - {{name: rf20, boundary: {{S: fixed}}, residual_flexibility: [E], modes: 20, geometric_stiffness: false}}
 """
 
 
