@@ -240,42 +240,47 @@ INSTANTIATE_TEST_SUITE_P(Links, SlepcBackend,
                                   std::to_string(info.param.ranks) + "Ranks";
                          });
 
+// Runs `spec` (under tests/tools/data) on 2 ranks of the SLEPc backend, which
+// must fail: a nonzero status and no file. Returns stderr.
+std::string failing_run_on_two_ranks(const std::string& spec) {
+  const fs::path dir = fs::temp_directory_path() / ("fmbd-slepc-error-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const RunResult r =
+      run(mpi(2) + genmodes(fs::path(FMBD_SOURCE_DIR) / "tests/tools/data" / spec, dir / "out") + " --backend slepc",
+          dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out"));
+  fs::remove_all(dir);
+  return r.err;
+}
+
 // bad_cutoff.yaml keeps no mode: rank 0 fails after the solve while rank 1
 // waits for its next job; both must end, nonzero, with the message and no file.
 TEST(SlepcBackendErrors, ErrorOnRankZeroEndsEveryRank) {
 #ifndef FMBD_HAVE_SLEPC
   GTEST_SKIP() << "genmodes built without the SLEPc backend";
 #endif
-  const fs::path dir = fs::temp_directory_path() / ("fmbd-slepc-error-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path spec = fs::path(FMBD_SOURCE_DIR) / "tests/tools/data/bad_cutoff.yaml";
-  const RunResult r = run(mpi(2) + genmodes(spec, dir / "out") + " --backend slepc", dir);
-  EXPECT_NE(r.status, 0);
-  EXPECT_THAT(r.err, HasSubstr("error on MPI rank 0 of 2"));
-  EXPECT_THAT(r.err, HasSubstr("no elastic mode below the cutoff"));
-  EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out"));
-  fs::remove_all(dir);
+  const std::string err = failing_run_on_two_ranks("bad_cutoff.yaml");
+  EXPECT_THAT(err, HasSubstr("error on MPI rank 0 of 2"));
+  EXPECT_THAT(err, HasSubstr("no elastic mode below the cutoff"));
 }
 
 // A Craig-Bampton set whose boundary DOFs leave rigid motions free: the
-// distributed factor of K_ii is refused by its inertia (CHOLMOD by a pivot),
-// on every rank, with the set named and no file.
+// distributed factor of K_ii is refused by its inertia (CHOLMOD's by a
+// pivot), on every rank, with the set named and no file.
 TEST(SlepcBackendErrors, SingularConstraintModeStiffnessIsReported) {
 #ifndef FMBD_HAVE_SLEPC
   GTEST_SKIP() << "genmodes built without the SLEPc backend";
 #endif
-  const fs::path dir = fs::temp_directory_path() / ("fmbd-slepc-cb-error-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const std::string err = failing_run_on_two_ranks("slepc/bad_craig_bampton.yaml");
+  EXPECT_THAT(err, HasSubstr("mode set 'one-dof': craig_bampton: the stiffness with the boundary DOFs fixed is "
+                             "singular (MUMPS LDL^T on 2 ranks"));
+  EXPECT_THAT(err, HasSubstr("leave a rigid motion or a mechanism free"));
+  const fs::path dir = fs::temp_directory_path() / ("fmbd-slepc-cb-cholmod-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path spec = fs::path(FMBD_SOURCE_DIR) / "tests/tools/data/slepc/bad_craig_bampton.yaml";
-  const RunResult r = run(mpi(2) + genmodes(spec, dir / "out") + " --backend slepc", dir);
-  EXPECT_NE(r.status, 0);
-  EXPECT_THAT(r.err, HasSubstr("mode set 'one-dof': craig_bampton: the stiffness with the boundary DOFs fixed is "
-                               "singular (MUMPS LDL^T on 2 ranks"));
-  EXPECT_THAT(r.err, HasSubstr("leave a rigid motion or a mechanism free"));
-  EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out"));
-  const RunResult c = run(genmodes(spec, dir / "out"), dir);
+  const RunResult c =
+      run(genmodes(fs::path(FMBD_SOURCE_DIR) / "tests/tools/data/slepc/bad_craig_bampton.yaml", dir / "out"), dir);
   EXPECT_NE(c.status, 0);
   EXPECT_THAT(c.err, HasSubstr("the stiffness with the boundary DOFs fixed is singular at node"));
   fs::remove_all(dir);
