@@ -2,7 +2,10 @@
 file(GLOB FEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(fmbd_fem ${FEM_SOURCES})
 fmbd_include_view(fmbd_fem PUBLIC fem)
-target_link_libraries(fmbd_fem PUBLIC fmbd_core Eigen3::Eigen Spectra::Spectra SuiteSparse::CHOLMOD PRIVATE gmsh::gmsh)
+# BLAS: fem/block_lanczos.cpp calls dgemm (CHOLMOD links it anyway).
+find_package(BLAS REQUIRED)
+target_link_libraries(fmbd_fem PUBLIC fmbd_core Eigen3::Eigen Spectra::Spectra SuiteSparse::CHOLMOD PRIVATE gmsh::gmsh
+                      BLAS::BLAS)
 
 # The distributed eigen backend (PETSc/SLEPc over MPI), only when found (top CMakeLists.txt).
 if(FMBD_HAVE_SLEPC)

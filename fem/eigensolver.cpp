@@ -12,6 +12,7 @@
 #include <numeric>
 
 #include "core/errors.hpp"
+#include "fem/block_lanczos.hpp"
 #include "fem/cholmod_factor.hpp"
 #include "fem/cutoff_lanczos.hpp"
 #include "fem/eigen_pairs.hpp"
@@ -75,6 +76,13 @@ class ShiftInvertOp {
     ++stats_.operator_applications;
     stats_.seconds_solves += seconds_since(t0);
   }
+  // Y = (K - sigma M)^{-1} P for a block of columns (one pass over the factor).
+  void solve_block(const Eigen::MatrixXd& P, Eigen::MatrixXd& Y) const {
+    const auto t0 = Clock::now();
+    Y = factor_.solve(P);
+    stats_.operator_applications += static_cast<int>(P.cols());
+    stats_.seconds_solves += seconds_since(t0);
+  }
   double shift() const { return sigma_; }
 
  private:
@@ -87,12 +95,60 @@ class ShiftInvertOp {
   bool factored_ = false;
 };
 
-// Lowest `nev` eigenpairs at shift sigma, ascending.
+// Right-hand sides per block Lanczos solve: at 85.5k DOFs (the issue-13 tube)
+// 8 columns cost 6.5 ms each against 24 ms for one, 16 columns 5 ms each
+// (tools/bench/README.md); 8 keeps the basis, which grows by whole blocks, small.
+constexpr int kLanczosBlock = 8;
+// Block Lanczos only where its basis is small against the DOFs (below that
+// the restarted single-vector solver is as quick and needs less memory).
+constexpr int kBlockMinDofsPerBasisVector = 4;
+
+// Lowest `nev` eigenpairs at shift sigma by block Lanczos (fem/block_lanczos.hpp);
+// false when it is not used or does not converge within its basis.
+bool block_lanczos_pairs(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma, double tol,
+                         const EigenRequest& req, RawPairs& out) {
+  BlockLanczosOptions opt;
+  opt.nev = nev;
+  opt.block = kLanczosBlock;
+  opt.tolerance = tol;
+  opt.progress = req.progress;
+  const int limit = block_lanczos_basis_limit(M.rows(), opt);
+  if (limit == 0 || M.rows() < kBlockMinDofsPerBasisVector * static_cast<Eigen::Index>(limit)) return false;
+  op.set_shift(sigma);
+  if (req.progress) req.progress(msg("block Lanczos: ", nev, " eigenpairs, blocks of ", opt.block, ", at most ", limit,
+                                     " basis vectors"));
+  const ShiftInvertBlockSolve solve = [&](const Eigen::MatrixXd& P, Eigen::MatrixXd& Y) { op.solve_block(P, Y); };
+  BlockLanczosResult res = block_lanczos(solve, M, opt);
+  if (!res.converged) {
+    if (req.progress)
+      req.progress(msg("block Lanczos: not converged within ", res.basis, " basis vectors; restarted Lanczos instead"));
+    return false;
+  }
+  out.lambda = (sigma + res.theta.array().inverse()).matrix();  // ascending: theta descends
+  out.X = std::move(res.X);
+  return true;
+}
+
+// Lowest `nev` eigenpairs at shift sigma, ascending: by block Lanczos when
+// `block` (and it converges), else Spectra's restarted Lanczos.
 RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma, double tol, int maxit,
-                 EigenSolution& stats, const EigenRequest& req) {
+                 EigenSolution& stats, const EigenRequest& req, bool block = false) {
   const auto t0 = Clock::now();
   const double c0 = cpu_now();
   const double factor_before = stats.seconds_factorization, cpu_factor_before = stats.cpu_seconds_factorization;
+  if (block) {
+    RawPairs out;
+    const bool done = block_lanczos_pairs(op, M, nev, sigma, tol, req, out);
+    stats.seconds_lanczos += seconds_since(t0) - (stats.seconds_factorization - factor_before);
+    stats.cpu_seconds_lanczos += cpu_now() - c0 - (stats.cpu_seconds_factorization - cpu_factor_before);
+    if (done) {
+      ++stats.lanczos_iterations;
+      return out;
+    }
+  }
+  const auto t1 = Clock::now();
+  const double c1 = cpu_now();
+  const double factor_before1 = stats.seconds_factorization, cpu_factor_before1 = stats.cpu_seconds_factorization;
   using BOp = Spectra::SparseSymMatProd<double>;
   BOp bop(M);
   const int n = static_cast<int>(M.rows());
@@ -111,8 +167,8 @@ RawPairs lanczos(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma
                              "requested mode, or too tight a tolerance; ask for a few more modes"));
   }
   RawPairs out{solver.eigenvalues(), solver.eigenvectors()};
-  stats.seconds_lanczos += seconds_since(t0) - (stats.seconds_factorization - factor_before);
-  stats.cpu_seconds_lanczos += cpu_now() - c0 - (stats.cpu_seconds_factorization - cpu_factor_before);
+  stats.seconds_lanczos += seconds_since(t1) - (stats.seconds_factorization - factor_before1);
+  stats.cpu_seconds_lanczos += cpu_now() - c1 - (stats.cpu_seconds_factorization - cpu_factor_before1);
   // Ascending order (SmallestAlge sort already ascends; keep it explicit).
   std::vector<int> idx(out.lambda.size());
   std::iota(idx.begin(), idx.end(), 0);
@@ -228,7 +284,7 @@ EigenSolution solve_eigen(const SparseMatrix& K, const SparseMatrix& M, const Ei
     auto run = [&](int want) {
       if (by_count) {
         want = std::min(want, n - 1);
-        raw = lanczos(op, M, want, sigma, req.tolerance, req.max_iterations, sol, req);
+        raw = lanczos(op, M, want, sigma, req.tolerance, req.max_iterations, sol, req, true);
         return;
       }
       op.set_shift(sigma);
