@@ -104,7 +104,11 @@ constexpr int kLanczosBlock = 8;
 constexpr int kBlockMinDofsPerBasisVector = 4;
 
 // Lowest `nev` eigenpairs at shift sigma by block Lanczos (fem/block_lanczos.hpp);
-// false when it is not used or does not converge within its basis.
+// false when it is not used or does not converge within its basis. The count
+// path (a number of modes) runs it first; Spectra's SymGEigsShiftSolver stays
+// for small models, for the probe that places the shift, and as the fallback.
+// With it EigenSolution::lanczos_iterations counts the block run as 1 and
+// operator_applications counts right-hand sides (basis vectors built).
 bool block_lanczos_pairs(ShiftInvertOp& op, const SparseMatrix& M, int nev, double sigma, double tol,
                          const EigenRequest& req, RawPairs& out) {
   BlockLanczosOptions opt;
