@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "fem/huge_pages.hpp"
+#include "fem/lanczos_basis.hpp"
 
 // BLAS (OpenBLAS where installed, tools/setup-deps): the basis products below
 // are most of the work outside the solves, and Eigen's own kernels, compiled
@@ -22,15 +23,11 @@ namespace fmbd::fem {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-// The default basis: this many vectors per wanted pair plus kBasisSlack (the
-// single-vector cutoff path's figures) plus kBasisBlocksSlack blocks (a block
-// Krylov space grows faster than it converges: the tube's 22 pairs at 24
-// around need 92 vectors with blocks of 4, 128 with 8, 192 with 16).
-constexpr int kBasisPerPair = 3;
-constexpr int kBasisSlack = 60;
+// The default basis: the cutoff path's (fem/lanczos_basis.hpp) plus
+// kBasisBlocksSlack blocks (a block Krylov space grows faster than it
+// converges: the tube's 22 pairs at 24 around need 92 vectors with blocks of
+// 4, 128 with 8, 192 with 16).
 constexpr int kBasisBlocksSlack = 6;
-// V and M V together at most this much memory (as fem/cutoff_lanczos).
-constexpr double kMaxBasisBytes = 4.0 * (1 << 30);
 // Cholesky QR of a block only when its Cholesky factor's diagonal spans less
 // than this ratio (condition number below 1e7: two passes then orthonormalise
 // to rounding); else column by column.
@@ -270,8 +267,9 @@ int block_lanczos_basis_limit(Eigen::Index n, const BlockLanczosOptions& opt) {
   const int b = opt.block;
   if (b < 1 || opt.nev < 1) return 0;
   const double wanted =
-      opt.max_basis > 0 ? opt.max_basis : kBasisPerPair * opt.nev + kBasisSlack + kBasisBlocksSlack * b;
-  const double memory_cap = kMaxBasisBytes / (2.0 * sizeof(double) * static_cast<double>(std::max<Eigen::Index>(n, 1)));
+      opt.max_basis > 0 ? opt.max_basis
+                        : lanczos_basis::kPerPair * opt.nev + lanczos_basis::kSlack + kBasisBlocksSlack * b;
+  const double memory_cap = lanczos_basis::kMaxBytes / (2.0 * sizeof(double) * static_cast<double>(std::max<Eigen::Index>(n, 1)));
   const double limit = std::min({std::ceil(wanted / b) * b, std::floor(memory_cap / b) * b,
                                  std::floor(static_cast<double>(n) / b) * b});
   return limit >= opt.nev + b ? static_cast<int>(limit) : 0;

@@ -11,6 +11,7 @@
 
 #include "core/errors.hpp"
 #include "fem/huge_pages.hpp"
+#include "fem/lanczos_basis.hpp"
 
 namespace fmbd::fem {
 namespace {
@@ -19,14 +20,14 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // DGKS: a second Gram-Schmidt pass when the first one removed more than this
 // fraction of the vector's norm (cancellation).
 constexpr double kReorthRatio = 0.7071067811865476;
-// The basis of a run stops at this many times the pairs still wanted plus
-// kBasisSlack (about 2.1 times was enough for the SRMS tube); a run that
-// reaches it hands its converged pairs to the next run, which locks them.
-constexpr double kBasisPerPair = 3.0;
-constexpr int kBasisSlack = 60;
-// ... and at most this much memory for V and M V together (then the restarts
-// with locking take over; 670 vectors at 400k DOFs), but at least kMinBasis.
-constexpr double kMaxBasisBytes = 4.0 * (1 << 30);
+// The basis of a run stops at lanczos_basis::kPerPair times the pairs still
+// wanted plus kSlack; a run that reaches it hands its converged pairs to the
+// next run, which locks them. At most lanczos_basis::kMaxBytes for V and M V
+// (then the restarts with locking take over; 670 vectors at 400k DOFs), but
+// at least kMinBasis.
+constexpr double kBasisPerPair = lanczos_basis::kPerPair;
+constexpr int kBasisSlack = lanczos_basis::kSlack;
+constexpr double kMaxBasisBytes = lanczos_basis::kMaxBytes;
 constexpr int kMinBasis = 40;
 // A run whose every wanted Ritz value has converged, yet fewer than wanted,
 // and no new one has appeared for this many steps (or a quarter of the pairs
