@@ -81,6 +81,11 @@ def read(path):
             r["blas"] = "OpenBLAS" if "openblas" in line else "reference"
         elif line.startswith("# load") and "load average:" in line:  # tube_runs.sh: uptime before and after
             r["load"].append(float(line.split("load average:")[1].split(",")[0]))
+        elif p and p[0] == "STAGES" and "solves" in line:
+            # The eigen solver of a MITC run: block Lanczos (fem/block_lanczos.hpp) builds whole blocks
+            # of 8, 136 solves here; the runs before it (Spectra's restarted Lanczos) made 70-84.
+            solves = int(line.split("solves")[1].split(",")[0])
+            r["solver"] = "block Lanczos" if solves % 8 == 0 and solves >= 100 else "Spectra"
         elif p and p[0] == "mode":
             r["f"].append(float(p[2]))
         elif p and p[0] == "SUMMARY":
@@ -253,14 +258,14 @@ def main():
     w("")
     w("### Largest relative error of the 20 frequencies, per run\n")
     w("| element | threads | around x along | DOFs / equations | wall s | CPU s | peak MiB | vs MITC9 limit | "
-      "vs S8R limit | BLAS | load before / after (1 min) |")
-    w("|---|---|---|---|---|---|---|---|---|---|---|")
+      "vs S8R limit | BLAS | eigen solver | load before / after (1 min) |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in m4 + m9 + cx + cx2:
         e9 = max_err(r["f"], ref9)
         ec = f"{max_err(r['f'], refc):.1e}" if refc else ""
         ld = " / ".join(f"{v:.2f}" for v in r["load"])
         w(f"| {r['element']} | {r['threads']} | {r['around']} x {r['along']} | {r['dofs']} | {r['wall']:.1f} | "
-          f"{r['cpu']:.1f} | {r['peak']:.0f} | {e9:.1e} | {ec} | {r['blas']} | {ld} |")
+          f"{r['cpu']:.1f} | {r['peak']:.0f} | {e9:.1e} | {ec} | {r['blas']} | {r.get('solver', '')} | {ld} |")
     w("")
     w("### Cost to reach a largest 20-frequency error (each code against its own limit; log-log interpolation "
       "between runs, '>' = not reached by the finest run)\n")
@@ -309,6 +314,11 @@ def main():
         e = [max_err(r["f"], ref) for r in rs]
         ax[0].loglog([r["dofs"] for r in rs], e, mk, label=name)
         ax[1].loglog([r["cpu"] for r in rs], e, mk, label=name)
+        if name == "MITC9":  # the runs made before block Lanczos (Spectra's solver), ringed
+            old = [(r, x) for r, x in zip(rs, e) if r.get("solver") == "Spectra"]
+            for a, key in zip(ax, ("dofs", "cpu")):
+                a.loglog([r[key] for r, _ in old], [x for _, x in old], "o", ms=11, mfc="none", color="k",
+                         label="MITC9 run with Spectra's solver (before block Lanczos)" if key == "dofs" else None)
     for a, xl in zip(ax, ("DOFs (CalculiX: 6 x shell nodes)", "CPU time, s (whole run)")):
         for t in (1e-3, 1e-4, 2e-5):
             a.axhline(t, color="grey", lw=0.5, ls=":")
