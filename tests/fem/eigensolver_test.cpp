@@ -209,7 +209,11 @@ TEST(Eigensolver, DofWithoutStiffnessOrMassFailsTheFactorisation) {
 
 TEST(Eigensolver, NonConvergenceIsReported) {
   // Many clustered eigenvalues, one restart allowed, a tolerance near eps.
-  const int n = 2000;
+  // 1000 DOFs: below the size at which the count path runs block Lanczos
+  // first (4 DOFs per basis vector, 296 vectors for 62 pairs), so this is
+  // Spectra's failure; a block run that does not converge hands over to
+  // Spectra, and its failure is reported the same way (block_lanczos_test).
+  const int n = 1000;
   EigenRequest req;
   req.num_modes = 60;
   req.max_iterations = 1;
