@@ -4,7 +4,10 @@
 // definite for free-free and pinned sets as well. Modes are mass-normalised
 // (x^T M x = 1).
 //
-// A number of modes: Spectra's SymGEigsShiftSolver (ShiftInvert mode).
+// A number of modes: block Lanczos (fem/block_lanczos.hpp, blocks of right-hand
+// sides per solve, so the factor is read once per block); Spectra's
+// SymGEigsShiftSolver (ShiftInvert mode) for small models, for the probe that
+// places the shift, and as the fallback when the block basis fills unconverged.
 // All modes below a cutoff: first the Sturm count of K - lambda_cut M (the
 // number of eigenvalues below the cutoff, fem/sturm_count.hpp), then one
 // Lanczos run that stops when exactly that many pairs have converged
@@ -46,8 +49,8 @@ struct EigenSolution {
   Eigen::MatrixXd rigid_modes;     ///< rigid modes (mass-normalised)
   double shift = 0;                ///< sigma used
   double rigid_limit_omega2 = 0;   ///< |w^2| below this counted as rigid (tolerance or roundoff floor)
-  int lanczos_iterations = 0;      ///< Spectra restarts; on the cutoff path, Lanczos runs
-  int operator_applications = 0;   ///< forward-backward solves (= Lanczos basis vectors built)
+  int lanczos_iterations = 0;      ///< Spectra restarts (a block run counts 1); on the cutoff path, Lanczos runs
+  int operator_applications = 0;   ///< right-hand sides solved (= Lanczos basis vectors built)
   int sturm_count = -1;            ///< eigenvalues below the cutoff by inertia, rigid included (-1: not computed)
   int factorizations = 0;
   long factor_nonzeros = 0;        ///< nonzeros of the (last) Cholesky factor L
