@@ -5,7 +5,9 @@ E and W, and the rotation of the shoulder node S, for the one-body truth and
 the non-augmented and augmented three-body models.
 
 usage: plot_srms_comparison.py HISTORIES.csv OUT.png [LABEL]
-(HISTORIES.csv is written by srms_compare.)"""
+(HISTORIES.csv: mbsweep's NAME-histories-CUT.csv of examples/srms_comparison,
+columns "MODEL:SIGNAL:COLUMN", MODEL "reference" for the truth; a signal's
+components are taken in column order.)"""
 import sys
 
 import matplotlib
@@ -23,29 +25,32 @@ def main():
         title = f.readline().lstrip("# ").strip()
         header = f.readline().strip().split(",")
     data = np.loadtxt(path, delimiter=",", skiprows=2)
-    col = {name: k for k, name in enumerate(header)}
+    # (model, signal) -> the signal's columns in order
+    col = {}
+    for k, name in enumerate(header[1:], start=1):
+        model, sig, _ = name.rsplit(":", 2)
+        col.setdefault((model, sig), []).append(k)
     t = data[:, 0]
-    styles = {"truth": dict(color="k", lw=2.0, label="truth (one body)"),
+    styles = {"reference": dict(color="k", lw=2.0, label="truth (one body)"),
               "nonaugmented": dict(color="tab:red", lw=1.2, ls="--", label="three bodies, non-augmented"),
               "augmented": dict(color="tab:blue", lw=1.2, ls=":", label="three bodies, augmented"),
               "craig_bampton": dict(color="tab:green", lw=1.0, ls="-.", label="three bodies, Craig-Bampton"),
               "residual_flexibility": dict(color="tab:orange", lw=1.0, ls=(0, (1, 2)),
                                            label="three bodies, free + residual flexibility")}
-    panels = [("payload rotation", "x", "payload Euler angle 1 (deg)", 180 / np.pi),
-              ("payload rotation", "y", "payload Euler angle 2 (deg)", 180 / np.pi),
-              ("payload rotation", "z", "payload Euler angle 3 (deg)", 180 / np.pi),
-              ("payload position", "x", "payload centre x (ft)", 1.0),
-              ("payload position", "y", "payload centre y (ft)", 1.0),
-              ("payload position", "z", "payload centre z (ft)", 1.0),
-              ("E displacement", "y", "E displacement y (ft)", 1.0),
-              ("W displacement", "y", "W displacement y (ft)", 1.0),
-              ("S rotation", "z", "shoulder node S rotation z (deg)", 180 / np.pi)]
+    panels = [("payload rotation", 0, "payload Euler angle 1 (deg)", 180 / np.pi),
+              ("payload rotation", 1, "payload Euler angle 2 (deg)", 180 / np.pi),
+              ("payload rotation", 2, "payload Euler angle 3 (deg)", 180 / np.pi),
+              ("payload position", 0, "payload centre x (ft)", 1.0),
+              ("payload position", 1, "payload centre y (ft)", 1.0),
+              ("payload position", 2, "payload centre z (ft)", 1.0),
+              ("E displacement", 1, "E displacement y (ft)", 1.0),
+              ("W displacement", 1, "W displacement y (ft)", 1.0),
+              ("S rotation", 2, "shoulder node S rotation z (deg)", 180 / np.pi)]
     fig, axes = plt.subplots(3, 3, figsize=(14, 10), sharex=True)
     for ax, (sig, comp, ylabel, scale) in zip(axes.flat, panels):
         for model, st in styles.items():
-            key = f"{model}:{sig}:{comp}"
-            if key in col:
-                ax.plot(t, scale * data[:, col[key]], **st)
+            if (model, sig) in col:
+                ax.plot(t, scale * data[:, col[(model, sig)][comp]], **st)
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
     for ax in axes[-1]:

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Error against run time and against shapes kept (log-log) of the SRMS
-three-body models, from srms_compare's comparison.json: one line per family
+three-body models, from mbsweep's NAME.json of examples/srms_comparison: one line per family
 (non-augmented, augmented, Craig-Bampton, residual flexibility) through its
 modal cuts, one column per gated signal, the truth's run time as a vertical
 line (issue 7 item 1, issue 15 item 3).
 
-usage: plot_srms_work_precision.py COMPARISON.json OUT.png"""
+usage: plot_srms_work_precision.py STUDY.json OUT.png"""
 import json
 import sys
 
@@ -42,15 +42,14 @@ def main():
                     ax.annotate(f'{r["cut_hz"]:.0f} Hz', (xi, yi), textcoords="offset points", xytext=(4, 4),
                                 fontsize=7)
             if row == 0:
-                ax.axvline(report["truth"]["wall_seconds"], color="k", lw=0.8, ls=":", label="truth run time")
+                ax.axvline(report["reference"]["wall_seconds"], color="k", lw=0.8, ls=":", label="truth run time")
                 ax.set_title(sig)
             ax.set_xlabel(xlabel)
             ax.grid(True, which="both", alpha=0.3)
         axes[0, 0].set_ylabel("error against the truth")
         axes[1, 0].set_ylabel("error against the truth")
     axes[0, 0].legend(fontsize=8)
-    fig.suptitle(f'SRMS locked joints, {report["label"]} links, {report["t_end"]} s: error against run time '
-                 f'and against shapes kept', fontsize=11)
+    fig.suptitle(f'{report["title"]}: error against run time and against shapes kept', fontsize=11)
     fig.tight_layout()
     fig.savefig(sys.argv[2], dpi=110)
 

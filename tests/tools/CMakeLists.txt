@@ -27,6 +27,10 @@ if(TARGET slepc_backend_test)
     target_compile_definitions(slepc_backend_test PRIVATE FMBD_HAVE_SLEPC=1 MPIEXEC="${FMBD_MPIEXEC}")
   endif()
 endif()
+# study_test: the study driver's parts (tools/study/) against closed forms.
+if(TARGET study_test AND TARGET fmbd_study)
+  target_link_libraries(study_test PRIVATE fmbd_study)
+endif()
 # mbsweep_test (tiny sweep of the pendulum scene) runs the mbsweep program.
 if(TARGET mbsweep_test AND TARGET mbsweep)
   add_dependencies(mbsweep_test mbsweep)
