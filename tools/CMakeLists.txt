@@ -1,7 +1,7 @@
 # Command-line programs. Each tools/<name>.cpp with a main() becomes a program;
 # the ones listed here link the engine as well (genmodes for augmentation from
 # a scene), the rest only the FE and modal libraries.
-set(FMBD_ENGINE_TOOLS first_order_study genmodes mbrun mbsweep srms_compare)
+set(FMBD_ENGINE_TOOLS genmodes mbrun mbsweep)
 # The genmodes pipeline, shared by the genmodes program and the Python module.
 add_library(fmbd_genmodes_run STATIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/genmodes_run.cpp)
 set_target_properties(fmbd_genmodes_run PROPERTIES POSITION_INDEPENDENT_CODE ON)

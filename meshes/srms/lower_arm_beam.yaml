@@ -25,7 +25,7 @@ mode_sets:
     boundary: {E: fixed}
     augmentation: {W: *payload}
     cutoff_hz: 1000
-  # Issue 15, cut when generated at 100, 300 and 1000 Hz (srms_compare reads
+  # Issue 15, cut when generated at 100, 300 and 1000 Hz (the study reads
   # each): Craig-Bampton, the modes with E and W clamped plus the six
   # constraint modes of W; and the fixed-free modes plus the six
   # residual-flexibility shapes of W.

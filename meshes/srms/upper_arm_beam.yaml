@@ -22,7 +22,7 @@ mode_sets:
     augmentation:
       E: {rigid_of: [{spec: lower_arm_beam.yaml, mode_set: fixed-augmented}]}
     cutoff_hz: 1000
-  # Issue 15, cut when generated at 100, 300 and 1000 Hz (srms_compare reads
+  # Issue 15, cut when generated at 100, 300 and 1000 Hz (the study reads
   # each): Craig-Bampton, the modes with E clamped (S free) plus the six
   # constraint modes of E, whose rigid motions are dropped; and free-free modes
   # plus the six inertia-relief residual-flexibility shapes of E.

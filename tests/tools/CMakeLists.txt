@@ -77,83 +77,34 @@ set_tests_properties(genmodes.smoke genmodes.one_set genmodes.bad_flag genmodes.
                      genmodes.missing_spec genmodes.unknown_field genmodes.cutoff_keeps_no_mode genmodes.unknown_set
                      PROPERTIES TIMEOUT 120)
 
-# The SRMS locked-joint comparison on the beam models (issue 6 item 4).
-if(TARGET srms_locked_test AND TARGET srms_compare)
-  add_dependencies(srms_locked_test genmodes srms_compare)
-  target_compile_definitions(srms_locked_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>"
-                                                      SRMS_COMPARE_EXE="$<TARGET_FILE:srms_compare>")
-endif()
-
-# SRMS Example 2, the first-order study, on the beam models (issue 6 item 5),
-# and first_order_study's bad input (exit status, message, nothing written).
-# spinning_cantilever_test runs genmodes and mbrun on the shipped scene (issue 11).
+# The examples as CTest cases at reduced size (issue 16 item 4): the SRMS
+# locked-joint comparison on the beam models (issue 6 item 4) and Example 2,
+# the first-order study (issue 6 item 5), each genmodes then mbsweep on the
+# example's study file. spinning_cantilever_test runs genmodes and mbrun on the
+# shipped scene (issue 11).
+foreach(example srms_comparison_example_test first_order_example_test)
+  if(TARGET ${example} AND TARGET mbsweep)
+    add_dependencies(${example} genmodes mbsweep)
+    target_compile_definitions(${example} PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>" MBSWEEP_EXE="$<TARGET_FILE:mbsweep>")
+  endif()
+endforeach()
 if(TARGET spinning_cantilever_test AND TARGET mbrun)
   add_dependencies(spinning_cantilever_test genmodes mbrun)
 endif()
-if(TARGET first_order_study_test AND TARGET first_order_study)
-  add_dependencies(first_order_study_test genmodes first_order_study)
-  target_compile_definitions(first_order_study_test PRIVATE GENMODES_EXE="$<TARGET_FILE:genmodes>"
-                                                           FIRST_ORDER_STUDY_EXE="$<TARGET_FILE:first_order_study>")
-endif()
-if(TARGET first_order_study)
-  add_test(NAME first_order_study.missing_case
-           COMMAND ${CMAKE_COMMAND}
-                   "-DCMD=$<TARGET_FILE:first_order_study>|--scenes|${PROJECT_SOURCE_DIR}/meshes/srms/example2|-m|${data}|-o|${out}/fos_missing|--cases|huge"
-                   -DEXPECT=nonzero -DCLEAN=${out}/fos_missing -DNO_FILES=${out}/fos_missing
-                   "-DREGEX=--cases: no scene '.*example2/huge\\.yaml'" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  add_test(NAME first_order_study.negative_cut
-           COMMAND ${CMAKE_COMMAND}
-                   "-DCMD=$<TARGET_FILE:first_order_study>|-m|${data}|-o|${out}/fos_cut|--cut|-5"
-                   -DEXPECT=nonzero -DCLEAN=${out}/fos_cut -DNO_FILES=${out}/fos_cut
-                   "-DREGEX=--cut: expected a frequency >= 0 Hz, found -5" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(first_order_study.missing_case first_order_study.negative_cut PROPERTIES TIMEOUT 60)
-endif()
-# srms_compare's lists are checked element by element by CLI11 before any run (usage error, exit 2).
-if(TARGET srms_compare)
-  add_test(NAME srms_compare.cut_not_positive
-           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:srms_compare>|-m|${data}|-o|${out}/sc_cut|--cut|100,-5"
-                   -DEXPECT=nonzero -DCLEAN=${out}/sc_cut -DNO_FILES=${out}/sc_cut
-                   "-DREGEX=--cut: expected a cut > 0 Hz, found -5" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  add_test(NAME srms_compare.unknown_model
-           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:srms_compare>|-m|${data}|-o|${out}/sc_model|--models|augmented,rigid"
-                   -DEXPECT=nonzero -DCLEAN=${out}/sc_model -DNO_FILES=${out}/sc_model
-                   "-DREGEX=--models: .*rigid.*craig_bampton" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  add_test(NAME srms_compare.modal_dir_missing
-           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:srms_compare>|-m|${out}/none|-o|${out}/sc_none"
-                   -DEXPECT=nonzero "-DREGEX=--modal-dir: Directory does not exist: .*none"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(srms_compare.cut_not_positive srms_compare.unknown_model srms_compare.modal_dir_missing
-                       PROPERTIES TIMEOUT 60)
-endif()
-
-# srms_compare and first_order_study check their report folder before any run
-# (issue 14): -o a file is refused (-o is always a folder); a report file that is
-# one of the inputs (a histories.csv in the modal folder, given also as -o, or
-# a modes-report.md among the specs) is refused, not replaced.
+# mbsweep checks its report folder before any run (issue 14): a report file
+# that is one of the inputs (a histories.csv in the modal folder, given also as
+# -o) is refused, not replaced (mbsweep_test covers -o a file).
 set(clash ${data}/report_clash)
-set(srms_scenes ${PROJECT_SOURCE_DIR}/meshes/srms/scenes)
-set(example2 ${PROJECT_SOURCE_DIR}/meshes/srms/example2)
-set(report_tests)
-foreach(tool srms_compare first_order_study)
-  if(NOT TARGET ${tool})
-    continue()
-  endif()
-  set(scenes ${srms_scenes})
-  if(tool STREQUAL first_order_study)
-    set(scenes ${example2})
-  endif()
-  add_test(NAME ${tool}.output_is_a_file
-           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${tool}>|--scenes|${scenes}|-m|${data}|-o|${data}/beam.yaml"
-                   -DEXPECT=nonzero "-DREGEX=-o .*beam\\.yaml: is a file; expected a folder"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  add_test(NAME ${tool}.output_onto_input
-           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${tool}>|--scenes|${scenes}|-m|${clash}|-o|${clash}"
+if(TARGET mbsweep)
+  add_test(NAME mbsweep.output_onto_input
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:mbsweep>|${data}/histories.yaml|-m|${clash}|-o|${clash}|--no-plot"
                    -DEXPECT=nonzero "-DREGEX=-o .*report_clash/histories\\.csv: is the input"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  list(APPEND report_tests ${tool}.output_is_a_file ${tool}.output_onto_input)
-endforeach()
-if(report_tests)
-  set_tests_properties(${report_tests} PROPERTIES TIMEOUT 60)
+  add_test(NAME mbsweep.modal_dir_missing
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:mbsweep>|${data}/histories.yaml|-m|${out}/none|-o|${out}/sw_none"
+                   -DEXPECT=nonzero "-DREGEX=--modal-dir: Directory does not exist: .*none"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  set_tests_properties(mbsweep.output_onto_input mbsweep.modal_dir_missing PROPERTIES TIMEOUT 60)
 endif()
 if(TARGET srms_modes_report)
   add_test(NAME srms_modes_report.output_onto_input

@@ -174,6 +174,59 @@ TEST(Mbsweep, FileAsOutputIsRefusedBeforeAnyRun) {
   EXPECT_THAT(r.out, ::testing::Not(HasSubstr("[1/")));  // no run started
 }
 
+// Bad study files (issue 14, formerly first_order_study's and srms_compare's
+// flags): refused by file, line and field before any run, nothing written.
+TEST(Mbsweep, MissingCaseSceneIsNamedAndNothingWritten) {
+  const fs::path sweep = write("missing_case.yaml", "cases:\n  - {name: huge, scene: huge.yaml}\nsignals: [pivot.q]\n");
+  const fs::path out = work_dir() / "missing_case";
+  fs::remove_all(out);
+  const Result r = run(sweep.string() + " -o " + out.string() + " --no-plot");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("huge.yaml"));
+  EXPECT_FALSE(fs::exists(out / "missing_case.csv"));
+}
+
+TEST(Mbsweep, NegativeCutIsRefusedWithItsLine) {
+  const fs::path sweep = write("negative_cut.yaml", sweep_text("cut_hz: [100, -5]\n"));
+  const fs::path out = work_dir() / "negative_cut";
+  fs::remove_all(out);
+  const Result r = run(sweep.string() + " -o " + out.string() + " --no-plot");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("negative_cut.yaml:9: cut_hz: expected a positive number, found"));
+  EXPECT_FALSE(fs::exists(out / "negative_cut.csv"));
+}
+
+TEST(Mbsweep, UnknownReferenceVariantIsNamed) {
+  const fs::path sweep = write("ref_variant.yaml", "scene: " + kPendulum + "\nt_end: 0.1\nsignals: [pivot.q]\n"
+                               "variants: [{name: a}]\nreference: {variant: b}\n");
+  const Result r = run(sweep.string() + " -o " + (work_dir() / "ref_variant").string() + " --no-plot");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.out, HasSubstr("ref_variant.yaml:5: reference.variant: expected the name of a variant, found 'b'"));
+}
+
+// A variant as the reference, the scene's own integrator, a derived signal and
+// the energy balance: a run compared with itself has error 0, the same model
+// at 1/100 of the tolerances a small nonzero one; with no loads the work is 0,
+// so the balance is the energy drift over itself (1 where E moves at all).
+TEST(Mbsweep, VariantReferenceAndDerivedSignals) {
+  const fs::path sweep = write("variant_ref.yaml", "scene: " + kPendulum + "\nt_end: 1\nrepeats: 1\n"
+                               "signals:\n  - {name: tip, point: {frame: bar, offset: [1, 0, 0]}, change_from_start: true,"
+                               " metric: rms}\n  - {name: swing, dataset: pivot.q, compare: false, summary: peak}\n"
+                               "variants:\n  - {name: own}\n  - {name: tight, tolerance_scale: 0.01}\n"
+                               "reference: {variant: own}\n");
+  const fs::path out = work_dir() / "variant_ref";
+  const Result r = run(sweep.string() + " -o " + out.string() + " --no-plot -q");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto rows = read_csv(out / "variant_ref.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  const int err = column(rows[0], "error[tip]"), peak = column(rows[0], "peak[swing]");
+  EXPECT_EQ(std::stod(rows[1][err]), 0.0);
+  EXPECT_GT(std::stod(rows[2][err]), 0.0);
+  EXPECT_LT(std::stod(rows[2][err]), 1e-6);
+  // the pendulum swings from 5 degrees (0.0873 rad) through the bottom: its peak |q| is its amplitude
+  EXPECT_NEAR(std::stod(rows[1][peak]), 5 * M_PI / 180, 1e-6);
+}
+
 TEST(Mbsweep, BadFlagPrintsUsage) {
   const Result r = run("--bogus");
   EXPECT_NE(r.status, 0);

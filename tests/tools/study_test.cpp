@@ -128,17 +128,23 @@ TEST(StudyEnergyBalance, BalancedAndUnbalancedMotions) {
 
 const std::string kPendulum = std::string(FMBD_SOURCE_DIR) + "/meshes/scenes/pendulum.yaml";
 
-std::string study_error(const std::string& name, const std::string& text) {
+// The message read_study gives for the study file `name` holding `text`.
+std::string read_error(const std::string& name, const std::string& text) {
   const fs::path dir = fs::path(FMBD_BINARY_DIR) / "tests" / "tools" / "study-files";
   fs::create_directories(dir);
   const fs::path p = dir / name;
-  std::ofstream(p) << "scene: " << kPendulum << "\nsignals: [pivot.q]\n" << text;
+  std::ofstream(p) << text;
   try {
     st::read_study(p.string(), "");
   } catch (const fmbd::InputError& e) {
     return e.what();
   }
   return "no error";
+}
+
+// The pendulum study with one signal and `text` after it (from line 3).
+std::string study_error(const std::string& name, const std::string& text) {
+  return read_error(name, "scene: " + kPendulum + "\nsignals: [pivot.q]\n" + text);
 }
 
 TEST(StudyFile, BadFieldsAreNamedWithTheirLine) {
@@ -155,15 +161,9 @@ TEST(StudyFile, BadFieldsAreNamedWithTheirLine) {
 }
 
 TEST(StudyFile, BadSignalsAreNamedWithTheirLine) {
+  // the signal on line 3
   const auto bad = [](const std::string& name, const std::string& signal) {
-    const fs::path p = fs::path(FMBD_BINARY_DIR) / "tests" / "tools" / "study-files" / name;
-    std::ofstream(p) << "scene: " << kPendulum << "\nsignals:\n  - " << signal << "\n";
-    try {
-      st::read_study(p.string(), "");
-    } catch (const fmbd::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return read_error(name, "scene: " + kPendulum + "\nsignals:\n  - " + signal + "\n");
   };
   EXPECT_THAT(bad("point.yaml", "{name: tip, point: {frame: bar.tip, offset: [1, 0]}}"),
               HasSubstr("point.yaml:3: signals[0].point.offset: expected 3 numbers, found a list of 2"));

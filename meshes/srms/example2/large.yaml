@@ -30,7 +30,7 @@
 #   augmented mode nearly reproduces its rigid rotation (h mu^-1 h^T is 0.9996
 #   of I_q), and an inertia truncated before the P_ik eta eta term of Eq. 12
 #   has almost no margin to lose.
-# The study (tools/first_order_study) runs this scene with first-order terms
+# The study (examples/first_order/first-order.yaml) runs this scene with first-order terms
 # on and off; `terms` below is overridden there.
 description: SRMS Example 2, base and pitch joints, large torques
 units: slug-ft-s

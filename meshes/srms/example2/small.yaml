@@ -13,7 +13,7 @@
 # given there): in the rigid system the base turns about 80 deg, the shoulder
 # about 120 deg and the elbow about 170 deg, the paper's "rotations limited to
 # about 120 deg".
-# The study (tools/first_order_study) runs this scene with first-order terms
+# The study (examples/first_order/first-order.yaml) runs this scene with first-order terms
 # on and off; `terms` below is overridden there.
 description: SRMS Example 2, base and pitch joints, small torques (large / 8)
 units: slug-ft-s

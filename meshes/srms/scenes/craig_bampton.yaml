@@ -4,7 +4,7 @@
 # dropped), lower arm fixed at E with the modes of E and W clamped plus the
 # six constraint modes of W; each set orthogonalised, payload rigid; the elbow
 # and the wrist locked. The sets are cut when generated (cutoff_hz 100, 300,
-# 1000 in the specs, the static shapes on top); srms_compare reads the set of
+# 1000 in the specs, the static shapes on top); the study reads the set of
 # each cut, this scene names the 1000 Hz one. Free joint from the inertial
 # frame at S, 5 ft lbf about z at S for 0.2 s. Units slug-ft-s.
 description: SRMS arm, locked joints, three bodies, Craig-Bampton modes

@@ -1,6 +1,8 @@
-// The SRMS locked-joint comparison in CI (issue 6 item 4), on the beam link
-// models: genmodes for every set, then srms_compare for the one-body truth and
-// the four three-body families at cuts of 100 and 1000 Hz over 0.5 s.
+// The SRMS locked-joint comparison in CI (issue 6 item 4), the example
+// examples/srms_comparison at reduced size: genmodes for every beam-link set,
+// then mbsweep on the example's study file (comparison-beam.yaml) with the cuts
+// reduced to 100 and 1000 Hz, the plots off: the one-body truth and the four
+// three-body families over 0.5 s.
 // The truth is the one-body model (free-free modes of the whole arm); the
 // paper's claim (Sec. V) is that only augmented component modes let the
 // three-body model match it. Gates, on the payload's rotation and position and
@@ -19,6 +21,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/tools/example_study.hpp"
 #include "modes/augmentation.hpp"
 #include "modes/component_spec.hpp"
 #include "scene/outboard_inertia.hpp"
@@ -49,8 +52,11 @@ class SrmsLocked : public ::testing::Test {
   static const nlohmann::json& report() {
     if (report_.is_null()) {
       const std::string modes = (dir_ / "modes").string();
-      EXPECT_EQ(run(std::string(SRMS_COMPARE_EXE) + " --scenes " + kSource + "/meshes/srms/scenes -m " + modes + " -o " +
-                    (dir_ / "report").string() + " --cut 100,1000 --t-end 0.5 --label beam > /dev/null"),
+      // The example's study file, its cuts reduced.
+      const fs::path study_path = example_study("srms_comparison/comparison-beam.yaml", dir_ / "comparison.yaml",
+                                                {{R"(cut_hz: \[100, 300, 1000\])", "cut_hz: [100, 1000]"}});
+      EXPECT_EQ(run(std::string(MBSWEEP_EXE) + " " + study_path.string() + " -m " + modes + " -o " +
+                    (dir_ / "report").string() + " --no-plot -q > /dev/null"),
                 0);
       std::ifstream f(dir_ / "report" / "comparison.json");
       report_ = nlohmann::json::parse(f);

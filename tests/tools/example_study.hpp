@@ -1,0 +1,32 @@
+#pragma once
+// The study file of an example (examples/<name>/<file>.yaml) made runnable from
+// the build tree at reduced size: each (pattern, replacement) applied in turn,
+// each pattern required to match (so that a changed example is noticed), the
+// example's relative paths ("../../") made absolute. Written to `to`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+inline std::filesystem::path example_study(const std::string& example, const std::filesystem::path& to,
+                                           const std::vector<std::pair<std::string, std::string>>& changes) {
+  const std::string source = FMBD_SOURCE_DIR;
+  std::ifstream in(source + "/examples/" + example);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string study = text.str();
+  EXPECT_FALSE(study.empty()) << "no example " << example;
+  for (const auto& [pattern, replacement] : changes) {
+    const std::string changed = std::regex_replace(study, std::regex(pattern), replacement);
+    EXPECT_NE(changed, study) << example << ": no longer holds " << pattern;
+    study = changed;
+  }
+  study = std::regex_replace(study, std::regex(R"(\.\./\.\./)"), source + "/");
+  std::ofstream(to) << study;
+  return to;
+}
