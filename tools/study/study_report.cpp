@@ -172,8 +172,12 @@ std::string json_text(const Study& st, const StudyResult& res, const std::map<st
                      {"wall_seconds", r.wall_median}, {"cpu_seconds", r.cpu_median}, {"steps", r.steps},
                      {"rhs_evaluations", r.rhs}, {"complete", r.complete}, {"valid", r.valid},
                      {"max_deflection_ratio", r.max_deflection_ratio}, {"warnings", r.warnings}};
-    if (!r.setting.fixed) j["rtol"] = r.setting.opt.rtol, j["atol"] = r.setting.opt.atol;
-    else j["step"] = r.setting.opt.step;
+    if (r.setting.fixed) {
+      j["step"] = r.setting.opt.step;
+    } else {
+      j["rtol"] = r.setting.opt.rtol;
+      j["atol"] = r.setting.opt.atol;
+    }
     if (r.variant) {
       j["model"] = r.variant->name;
       j["variant"] = r.variant->label;
