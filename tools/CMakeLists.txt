@@ -1,12 +1,20 @@
 # Command-line programs. Each tools/<name>.cpp with a main() becomes a program;
 # the ones listed here link the engine as well (genmodes for augmentation from
 # a scene), the rest only the FE and modal libraries.
-set(FMBD_ENGINE_TOOLS first_order_study genmodes mbrun mbsweep srms_compare)
+set(FMBD_ENGINE_TOOLS genmodes mbrun mbsweep)
 # The genmodes pipeline, shared by the genmodes program and the Python module.
 add_library(fmbd_genmodes_run STATIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/genmodes_run.cpp)
 set_target_properties(fmbd_genmodes_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(fmbd_genmodes_run PUBLIC fmbd_modes fmbd_scene nlohmann_json::nlohmann_json)
 fmbd_include_view(fmbd_genmodes_run PUBLIC tools)
+# The study driver's parts (tools/study/, issue 16 item 4), a tools-level library:
+# mbsweep and its unit tests link it.
+if(TARGET fmbd_scene)
+  file(GLOB STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp)
+  add_library(fmbd_study STATIC ${STUDY_SOURCES})
+  target_link_libraries(fmbd_study PUBLIC fmbd_scene nlohmann_json::nlohmann_json)
+  fmbd_include_view(fmbd_study PUBLIC tools)
+endif()
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -19,6 +27,9 @@ foreach(src ${TOOL_SOURCES})
       message(FATAL_ERROR "tools/${name} needs the engine library fmbd_multibody")
     endif()
     target_link_libraries(${name} PRIVATE fmbd_scene)
+  endif()
+  if(name STREQUAL mbsweep)
+    target_link_libraries(${name} PRIVATE fmbd_study)
   endif()
   if(name STREQUAL genmodes)
     target_link_libraries(${name} PRIVATE fmbd_genmodes_run)
