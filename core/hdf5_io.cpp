@@ -78,12 +78,9 @@ Handle string_type() {
   return type;
 }
 
-herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* out) {
-  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-  return 0;
-}
-
-herr_t collect_attribute(hid_t, const char* name, const H5A_info_t*, void* out) {
+// The callback of H5Literate (Info = H5L_info_t) and H5Aiterate2 (H5A_info_t).
+template <class Info>
+herr_t collect_name(hid_t, const char* name, const Info*, void* out) {
   static_cast<std::vector<std::string>*>(out)->emplace_back(name);
   return 0;
 }
@@ -142,13 +139,7 @@ void Group::write_bytes(const std::string& name, const std::vector<unsigned char
 }
 
 void Group::write_long(const std::string& name, long value) const {
-  Handle space = scalar_space();
-  Handle set(H5Dcreate2(id(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT,
-                        H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose);
-  if (!set.valid() ||
-      H5Dwrite(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
-    fail("dataset", child_path(name), "HDF5 could not write it");
+  write_raw(name, &value, 1, {}, H5T_STD_I64LE, H5T_NATIVE_LONG);
 }
 
 void Group::write_ascii_attribute(const std::string& name, const std::string& value) const {
@@ -214,7 +205,7 @@ std::vector<std::string> Group::child_names() const {
   const H5_index_t index = (flags & H5P_CRT_ORDER_INDEXED) ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
   std::vector<std::string> names;
   hsize_t position = 0;
-  if (H5Literate(id(), index, H5_ITER_INC, &position, collect_link, &names) < 0)
+  if (H5Literate(id(), index, H5_ITER_INC, &position, collect_name<H5L_info_t>, &names) < 0)
     fail("group", path_, "HDF5 could not list its members");
   return names;
 }
@@ -268,14 +259,8 @@ long Group::read_long(const std::string& name) const {
   const Shape found = dataset_shape(name);
   if (!found.empty() && element_count(found) != 1)
     fail("dataset", child_path(name), msg("expected a scalar, found shape ", shape_text(found)));
-  Handle set = open_dataset(name);
-  Handle type(H5Dget_type(set.get()), H5Tclose);
-  if (!type.valid() || H5Tget_class(type.get()) != H5T_INTEGER)
-    fail("dataset", child_path(name), "expected an integer, found another type");
-  long value = 0;
-  if (H5Dread(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
-    fail("dataset", child_path(name), "HDF5 could not read it (file damaged?)");
-  return value;
+  Shape shape;
+  return read_longs_any(name, shape)[0];
 }
 
 std::vector<long> Group::read_longs_any(const std::string& name, Shape& shape) const {
@@ -297,7 +282,7 @@ bool Group::has_attribute(const std::string& name) const {
 std::vector<std::string> Group::attribute_names() const {
   std::vector<std::string> names;
   hsize_t position = 0;
-  if (H5Aiterate2(id(), H5_INDEX_NAME, H5_ITER_INC, &position, collect_attribute, &names) < 0)
+  if (H5Aiterate2(id(), H5_INDEX_NAME, H5_ITER_INC, &position, collect_name<H5A_info_t>, &names) < 0)
     fail("group", path_, "HDF5 could not list its attributes");
   return names;
 }

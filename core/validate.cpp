@@ -34,9 +34,7 @@ double require_positive(double v, const std::string& what) {
 
 long require_count(double v, long lo, long hi, const std::string& what) {
   // Compare as doubles first: a cast of 1e30 (or NaN) to long is undefined.
-  if (!(std::isfinite(v) && v == std::floor(v)))
-    throw InputError(msg(what, ": expected a whole number from ", lo, " to ", hi, ", found ", v));
-  if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+  if (!(std::isfinite(v) && v == std::floor(v) && v >= static_cast<double>(lo) && v <= static_cast<double>(hi)))
     throw InputError(msg(what, ": expected a whole number from ", lo, " to ", hi, ", found ", v));
   return static_cast<long>(v);
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/validate.hpp"
+
 namespace fmbd::core {
 
 std::string YamlFields::at_line(int line0) const {
@@ -10,11 +12,26 @@ std::string YamlFields::at_line(int line0) const {
   return msg(file_, ":", line0 - included_lines_ + 1);
 }
 
+YAML::Node YamlFields::load(const std::string& text) const {
+  refuse_duplicate_keys(text, [&](int line0) { return at_line(line0); });
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(msg(at_line(e.mark.line), ": not valid YAML: ", e.msg));
+  }
+}
+
 std::string YamlFields::found(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
   if (n.IsSequence()) return msg("a list of ", n.size());
   if (n.IsMap()) return "a map";
   return "nothing";
+}
+
+std::string YamlFields::dump(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
 }
 
 void YamlFields::only(const YAML::Node& map, const std::string& what, std::initializer_list<const char*> allowed) const {
@@ -86,6 +103,12 @@ std::string YamlFields::key(const YAML::Node& k, const std::string& what) const 
   return k.Scalar();
 }
 
+std::string YamlFields::file_name_part(const YAML::Node& n, const std::string& what) const {
+  const std::string v = text(n, what);
+  check(n, [&] { require_file_name_safe(v, what); });
+  return v;
+}
+
 std::vector<double> YamlFields::numbers(const YAML::Node& n, const std::string& what, int expected) const {
   if (n.IsScalar() && expected < 0) return {number(n, what)};
   if (!n.IsSequence()) fail(n, msg(what, ": expected a list of numbers, found ", found(n)));
@@ -103,11 +126,33 @@ Eigen::VectorXd YamlFields::vector(const YAML::Node& n, const std::string& what,
 
 Eigen::Vector3d YamlFields::vec3(const YAML::Node& n, const std::string& what) const { return vector(n, what, 3); }
 
+Eigen::Vector3d YamlFields::axis(const YAML::Node& n, const std::string& what) const {
+  const Eigen::Vector3d a = vec3(n, what);
+  if (!(a.norm() > 0)) fail(n, msg(what, ": expected a nonzero axis, got '", dump(n), "'"));
+  return a;
+}
+
+std::vector<Eigen::Vector3d> YamlFields::axes(const YAML::Node& n, const std::string& what) const {
+  if (!n.IsSequence() || n.size() == 0) fail(n, what + ": expected a list of [x, y, z] axes");
+  std::vector<Eigen::Vector3d> out;
+  for (size_t k = 0; k < n.size(); ++k) out.push_back(vec3(n[k], msg(what, "[", k, "]")));
+  for (size_t k = 0; k < out.size(); ++k)
+    if (!(out[k].norm() > 0)) fail(n, msg(what, "[", k, "]: expected a nonzero axis"));
+  return out;
+}
+
 Eigen::Matrix3d YamlFields::mat3(const YAML::Node& n, const std::string& what) const {
   if (!n.IsSequence() || n.size() != 3) fail(n, msg(what, ": expected 3 rows of 3 numbers, found ", found(n)));
   Eigen::Matrix3d m;
   for (int r = 0; r < 3; ++r) m.row(r) = vec3(n[r], msg(what, " row ", r + 1)).transpose();
   return m;
+}
+
+Eigen::Matrix3d YamlFields::inertia(const YAML::Node& n, const std::string& what, bool definite) const {
+  const bool diagonal = n.IsSequence() && n.size() == 3 && n[0].IsScalar();
+  const Eigen::Matrix3d I = diagonal ? Eigen::Matrix3d(vec3(n, what).asDiagonal()) : mat3(n, what);
+  check(n, [&] { require_physical_inertia(I, what, definite); });
+  return I;
 }
 
 std::vector<YAML::Node> YamlFields::scalars(const YAML::Node& n, const std::string& what) const {

@@ -25,6 +25,9 @@ class YamlFields {
       : file_(std::move(file)), included_(std::move(included)), included_lines_(lines) {}
 
   const std::string& file() const { return file_; }
+  /// Loads the document's text: a repeated key (core/validate.hpp) or a syntax
+  /// error is an InputError "FILE:LINE: ...".
+  YAML::Node load(const std::string& text) const;
   /// "FILE:LINE" of the node (or FILE when it has no mark).
   std::string at(const YAML::Node& n) const { return at_line(n.Mark().line); }
   std::string at_line(int line0) const;
@@ -32,6 +35,8 @@ class YamlFields {
   [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const { throw InputError(at(n) + ": " + what); }
   /// How a found value reads in a message: 'text', a list of N, a map, nothing.
   static std::string found(const YAML::Node& n);
+  /// The node as YAML flow text ("[0, 0, 0]"), for messages that quote it.
+  static std::string dump(const YAML::Node& n);
 
   /// A map whose keys are all names in `allowed`.
   void only(const YAML::Node& map, const std::string& what, std::initializer_list<const char*> allowed) const;
@@ -43,11 +48,19 @@ class YamlFields {
   bool flag(const YAML::Node& n, const std::string& what) const;      ///< true/false (yes/no, on/off)
   std::string text(const YAML::Node& n, const std::string& what) const;  ///< a nonempty scalar
   std::string key(const YAML::Node& k, const std::string& what) const;   ///< a map key that is a name
+  /// A name that becomes part of an output file or dataset name (require_file_name_safe).
+  std::string file_name_part(const YAML::Node& n, const std::string& what) const;
   /// A list of numbers (exactly `expected` when >= 0; a bare number when expected < 0).
   std::vector<double> numbers(const YAML::Node& n, const std::string& what, int expected = -1) const;
   Eigen::VectorXd vector(const YAML::Node& n, const std::string& what, int expected = -1) const;
   Eigen::Vector3d vec3(const YAML::Node& n, const std::string& what) const;
+  Eigen::Vector3d axis(const YAML::Node& n, const std::string& what) const;  ///< a nonzero vec3
+  /// A nonempty list of nonzero [x, y, z] axes.
+  std::vector<Eigen::Vector3d> axes(const YAML::Node& n, const std::string& what) const;
   Eigen::Matrix3d mat3(const YAML::Node& n, const std::string& what) const;  ///< 3 rows of 3
+  /// A rigid inertia dyadic: [Ixx, Iyy, Izz] (a diagonal) or 3 rows of 3,
+  /// checked by require_physical_inertia (core/validate.hpp).
+  Eigen::Matrix3d inertia(const YAML::Node& n, const std::string& what, bool definite = false) const;
   /// A scalar or a nonempty list of scalars.
   std::vector<YAML::Node> scalars(const YAML::Node& n, const std::string& what) const;
 

@@ -235,21 +235,52 @@ Mat12 beam_mass(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamS
   return to_model_axes(M, g.R);
 }
 
-Eigen::Matrix<double, 3, 12> beam_translation_shape(const Vec3& x1, const Vec3& x2, const Material& mat,
-                                                    const BeamSection& sec, double xi) {
-  const Geometry g = geometry(x1, x2, sec.orientation);
-  check_stiffness_input(mat, sec);
-  const double L = g.L;
+namespace {
+
+// The translation field at xi (d/dxi of it with `derivative`), element axes.
+Eigen::Matrix<double, 3, 12> local_translation_shape(double L, const Material& mat, const BeamSection& sec, double xi,
+                                                     bool derivative) {
   Eigen::Matrix<double, 3, 12> N = Eigen::Matrix<double, 3, 12>::Zero();
-  N(0, 0) = 1 - xi;
-  N(0, 6) = xi;
-  const Eigen::RowVector4d Ny = transverse_shape(L, phi_xy(L, mat, sec), xi);
-  const Eigen::RowVector4d Nz = transverse_shape(L, phi_xz(L, mat, sec), xi);
+  N(0, 0) = derivative ? -1.0 : 1 - xi;
+  N(0, 6) = derivative ? 1.0 : xi;
+  const auto shape = derivative ? transverse_shape_dxi : transverse_shape;
+  const Eigen::RowVector4d Ny = shape(L, phi_xy(L, mat, sec), xi);
+  const Eigen::RowVector4d Nz = shape(L, phi_xz(L, mat, sec), xi);
   for (int j = 0; j < 4; ++j) {
     N(1, kPlaneXY[j]) = kSignXY[j] * Ny(j);
     N(2, kPlaneXZ[j]) = kSignXZ[j] * Nz(j);
   }
+  return N;
+}
+
+}  // namespace
+
+Eigen::Matrix<double, 3, 12> beam_translation_shape(const Vec3& x1, const Vec3& x2, const Material& mat,
+                                                    const BeamSection& sec, double xi) {
+  const Geometry g = geometry(x1, x2, sec.orientation);
+  check_stiffness_input(mat, sec);
   // u_model = R^T u_local, d_local = T d_model.
+  return g.R.transpose() * local_translation_shape(g.L, mat, sec, xi, false) * transformation(g.R);
+}
+
+Eigen::Matrix<double, 3, 12> beam_rotation_shape(const Vec3& x1, const Vec3& x2, const Material& mat,
+                                                 const BeamSection& sec, double xi) {
+  const Geometry g = geometry(x1, x2, sec.orientation);
+  const double L = g.L;
+  auto slope = [&](double P) {  // the rotation s over (v1, s1, v2, s2)
+    Eigen::RowVector4d N;
+    N << 6 * (xi * xi - xi) / L, 1 - 4 * xi + 3 * xi * xi + P * (1 - xi), -6 * (xi * xi - xi) / L,
+        -2 * xi + 3 * xi * xi + P * xi;
+    return Eigen::RowVector4d(N / (1 + P));
+  };
+  const Eigen::RowVector4d Sy = slope(phi_xy(L, mat, sec)), Sz = slope(phi_xz(L, mat, sec));
+  Eigen::Matrix<double, 3, 12> N = Eigen::Matrix<double, 3, 12>::Zero();  // local rotations of local DOFs
+  N(0, 3) = 1 - xi;
+  N(0, 9) = xi;
+  for (int j = 0; j < 4; ++j) {
+    N(2, kPlaneXY[j]) = Sy(j);                // theta_z = s
+    N(1, kPlaneXZ[j]) = -kSignXZ[j] * Sz(j);  // theta_y = -s
+  }
   return g.R.transpose() * N * transformation(g.R);
 }
 
@@ -257,17 +288,8 @@ Eigen::Matrix<double, 3, 12> beam_translation_shape_derivative(const Vec3& x1, c
                                                                const BeamSection& sec, double xi) {
   const Geometry g = geometry(x1, x2, sec.orientation);
   check_stiffness_input(mat, sec);
-  const double L = g.L;
-  Eigen::Matrix<double, 3, 12> B = Eigen::Matrix<double, 3, 12>::Zero();
-  B(0, 0) = -1.0;
-  B(0, 6) = 1.0;
-  const Eigen::RowVector4d By = transverse_shape_dxi(L, phi_xy(L, mat, sec), xi);
-  const Eigen::RowVector4d Bz = transverse_shape_dxi(L, phi_xz(L, mat, sec), xi);
-  for (int j = 0; j < 4; ++j) {
-    B(1, kPlaneXY[j]) = kSignXY[j] * By(j);
-    B(2, kPlaneXZ[j]) = kSignXZ[j] * Bz(j);
-  }
-  return g.R.transpose() * (B / L) * transformation(g.R);
+  const Eigen::Matrix<double, 3, 12> B = local_translation_shape(g.L, mat, sec, xi, true) / g.L;  // d/ds = d/dxi / L
+  return g.R.transpose() * B * transformation(g.R);
 }
 
 }  // namespace fmbd::fem

@@ -40,6 +40,14 @@ Mat12 beam_mass(const Vec3& x1, const Vec3& x2, const Material& mat, const BeamS
 Eigen::Matrix<double, 3, 12> beam_translation_shape(const Vec3& x1, const Vec3& x2, const Material& mat,
                                                     const BeamSection& sec, double xi);
 
+/// Rotation field at xi in [0, 1], 3x12 in model axes: the interpolation whose
+/// rho I int N^T N dx is beam_mass's rotary part (linear torsion; the bending
+/// rotations of the exact static Timoshenko solution, Przemieniecki eq. 11.42,
+/// the derivatives of the Hermite cubics when Phi = 0). For the rotary modal
+/// integrals (modes/modal_integrals.hpp).
+Eigen::Matrix<double, 3, 12> beam_rotation_shape(const Vec3& x1, const Vec3& x2, const Material& mat,
+                                                 const BeamSection& sec, double xi);
+
 /// Derivative along the element of beam_translation_shape: du/ds = B(xi) * d,
 /// s the arc length (d/ds = (1/L) d/dxi), B is 3x12 in model axes. Used by the
 /// geometric stiffness (fem/geometric_stiffness.hpp).

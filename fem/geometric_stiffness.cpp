@@ -84,6 +84,17 @@ Mat12 beam_geometric_stiffness(const Vec3& x1, const Vec3& x2, const Material& m
 
 namespace {
 
+// A shell's K_G acts on the translations only: G(a, b) on each of x, y, z of
+// nodes a and b ([6 n, 6 n] from G [n, n]).
+Eigen::MatrixXd on_translations(const Eigen::MatrixXd& G) {
+  const int n = static_cast<int>(G.rows());
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(kDofsPerNode * n, kDofsPerNode * n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int i = 0; i < 3; ++i) K(kDofsPerNode * a + i, kDofsPerNode * b + i) = G(a, b);
+  return K;
+}
+
 // 9-node: resultants from the MITC9 membrane strains in each point's tangent
 // frame; K_G with the shape gradients in that frame.
 std::vector<Eigen::Vector3d> membrane_resultants9(const std::vector<Vec3>& x, const Material& mat, double thickness,
@@ -111,10 +122,7 @@ Eigen::MatrixXd shell_geometric_stiffness9(const std::vector<Vec3>& x, const Mat
     S << Nab[k](0), Nab[k](2), Nab[k](2), Nab[k](1);
     G += q.weights[k] * dN.transpose() * S * dN;
   }
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(54, 54);
-  for (int a = 0; a < 9; ++a)
-    for (int b = 0; b < 9; ++b)
-      for (int i = 0; i < 3; ++i) K(kDofsPerNode * a + i, kDofsPerNode * b + i) = G(a, b);
+  const Eigen::MatrixXd K = on_translations(G);
   return 0.5 * (K + K.transpose());
 }
 
@@ -156,12 +164,8 @@ Eigen::MatrixXd shell_geometric_stiffness(const std::vector<Vec3>& x, const Mate
   }
   // On the translations of the projected points (element axes), then to the
   // nodes' DOFs through the rigid offsets: K = A^T K_local A.
-  Eigen::MatrixXd K_local = Eigen::MatrixXd::Zero(kDofsPerNode * f.n, kDofsPerNode * f.n);
-  for (int a = 0; a < f.n; ++a)
-    for (int b = 0; b < f.n; ++b)
-      for (int i = 0; i < 3; ++i) K_local(kDofsPerNode * a + i, kDofsPerNode * b + i) = G(a, b);
   const Eigen::MatrixXd A = shell::local_from_model(f);
-  Eigen::MatrixXd K = A.transpose() * K_local * A;
+  Eigen::MatrixXd K = A.transpose() * on_translations(G) * A;
   return 0.5 * (K + K.transpose());
 }
 

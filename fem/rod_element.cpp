@@ -88,15 +88,6 @@ Shape3x12 rod_translation_shape(double xi) {
   return N;
 }
 
-Shape3x12 rod_translation_shape_derivative(const Vec3& x1, const Vec3& x2) {
-  rod_axis(x1, x2);
-  const double L = (x2 - x1).norm();
-  Shape3x12 B = Shape3x12::Zero();
-  B.block<3, 3>(0, 0) = -Mat3::Identity() / L;
-  B.block<3, 3>(0, 6) = Mat3::Identity() / L;
-  return B;
-}
-
 Shape3x12 rod_rotation_shape(const Vec3& x1, const Vec3& x2, double xi) {
   const Vec3 e = rod_axis(x1, x2);
   const Mat3 P = e * e.transpose();

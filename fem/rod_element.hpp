@@ -41,9 +41,6 @@ Mat12 rod_mass(const Vec3& x1, const Vec3& x2, const Material& mat, const RodSec
 /// interpolation of the consistent mass.
 Shape3x12 rod_translation_shape(double xi);
 
-/// du/ds (3 x 12), constant along the element.
-Shape3x12 rod_translation_shape_derivative(const Vec3& x1, const Vec3& x2);
-
 /// Rotation field whose rho J int N^T N ds is the rotary part of rod_mass:
 /// the axial component e e^T of the linear interpolation of the nodal
 /// rotations (3 x 12, model axes).

@@ -41,6 +41,28 @@ Eigen::Matrix3d plane_stress(const Material& mat) {
   return C;
 }
 
+namespace {
+constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
+constexpr int kBending[3] = {2, 3, 4};   // w, rx, ry
+}  // namespace
+
+Eigen::MatrixXd membrane_plus_bending(const Eigen::MatrixXd& Km, const Eigen::MatrixXd& Kb) {
+  const int n = static_cast<int>(Km.rows());
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      K(6 * (a / 3) + kMembrane[a % 3], 6 * (b / 3) + kMembrane[b % 3]) += Km(a, b);
+      K(6 * (a / 3) + kBending[a % 3], 6 * (b / 3) + kBending[b % 3]) += Kb(a, b);
+    }
+  return K;
+}
+
+Eigen::VectorXd membrane_dofs(const Eigen::VectorXd& d_local) {
+  Eigen::VectorXd d(d_local.size() / 2);
+  for (int a = 0; a < d.size(); ++a) d(a) = d_local(6 * (a / 3) + kMembrane[a % 3]);
+  return d;
+}
+
 ShellFrame shell_frame(const std::vector<Vec3>& x, long tag) {
   const int n = static_cast<int>(x.size());
   if (n != 3 && n != 4)

@@ -42,6 +42,13 @@ Eigen::Matrix3d plane_stress(const Material& mat);
 
 using core::skew;  // skew(a) b = a x b
 
+/// The flat elements' local stiffness [6 n, 6 n] from its membrane-drilling
+/// part Km (u, v, rz of each node) and its bending part Kb (w, rx, ry), each
+/// [3 n, 3 n] in node order: the two fields do not couple in a flat element.
+Eigen::MatrixXd membrane_plus_bending(const Eigen::MatrixXd& Km, const Eigen::MatrixXd& Kb);
+/// The membrane-drilling DOFs (u, v, rz of each node, [3 n]) of element-local DOFs [6 n].
+Eigen::VectorXd membrane_dofs(const Eigen::VectorXd& d_local);
+
 /// Element-local stiffness, 24 x 24: MITC4 bending/shear + QM6 membrane + drilling.
 Eigen::MatrixXd mitc4_local_stiffness(const ShellFrame& f, const Material& mat, double thickness);
 /// Element-local stiffness, 18 x 18: DKT bending + Allman membrane + drilling.

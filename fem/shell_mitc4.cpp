@@ -45,25 +45,21 @@ MembranePoint membrane_point(const ShellFrame& f, double xi, double eta) {
   const Mat2 dP = (det0 / p.det) * J0inv * dPnat;  // columns: modes 1-xi^2, 1-eta^2
   p.B.setZero();
   p.g.setZero();
+  // The strains and the rotation omega = (v,x - u,y) / 2 of a field with
+  // x, y derivatives (dx, dy) in DOF u (of u) and DOF v (of v).
+  auto field = [&](int u, int v, double dx, double dy) {
+    p.B(0, u) = dx;
+    p.B(1, v) = dy;
+    p.B(2, u) = dy;
+    p.B(2, v) = dx;
+    p.g(u) = 0.5 * dy;
+    p.g(v) = -0.5 * dx;
+  };
   for (int i = 0; i < 4; ++i) {
-    const int u = 3 * i, v = 3 * i + 1, r = 3 * i + 2;
-    p.B(0, u) = dN(0, i);
-    p.B(1, v) = dN(1, i);
-    p.B(2, u) = dN(1, i);
-    p.B(2, v) = dN(0, i);
-    p.g(u) = 0.5 * dN(1, i);
-    p.g(v) = -0.5 * dN(0, i);
-    p.g(r) = N(i);
+    field(3 * i, 3 * i + 1, dN(0, i), dN(1, i));
+    p.g(3 * i + 2) = N(i);
   }
-  for (int k = 0; k < 2; ++k) {
-    const int u = 12 + k, v = 14 + k;
-    p.B(0, u) = dP(0, k);
-    p.B(1, v) = dP(1, k);
-    p.B(2, u) = dP(1, k);
-    p.B(2, v) = dP(0, k);
-    p.g(u) = 0.5 * dP(1, k);
-    p.g(v) = -0.5 * dP(0, k);
-  }
+  for (int k = 0; k < 2; ++k) field(12 + k, 14 + k, dP(0, k), dP(1, k));
   return p;
 }
 
@@ -137,25 +133,14 @@ Eigen::Matrix<double, 12, 12> bending_shear(const ShellFrame& f, const Material&
 }  // namespace
 
 Eigen::MatrixXd mitc4_local_stiffness(const ShellFrame& f, const Material& mat, double thickness) {
-  const Eigen::Matrix<double, 12, 12> Km = membrane_drilling(f, mat, thickness);
-  const Eigen::Matrix<double, 12, 12> Kb = bending_shear(f, mat, thickness);
-  static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
-  static constexpr int kBending[3] = {2, 3, 4};   // w, rx, ry
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(24, 24);
-  for (int a = 0; a < 12; ++a)
-    for (int b = 0; b < 12; ++b) {
-      K(6 * (a / 3) + kMembrane[a % 3], 6 * (b / 3) + kMembrane[b % 3]) += Km(a, b);
-      K(6 * (a / 3) + kBending[a % 3], 6 * (b / 3) + kBending[b % 3]) += Kb(a, b);
-    }
-  return K;
+  return membrane_plus_bending(membrane_drilling(f, mat, thickness), bending_shear(f, mat, thickness));
 }
 
 std::vector<Eigen::Vector3d> mitc4_membrane_strains(const ShellFrame& f, const Material& mat, double thickness,
                                                     const Eigen::VectorXd& d_local,
                                                     const std::vector<std::array<double, 2>>& points) {
-  static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
   Eigen::Matrix<double, 16, 1> d = Eigen::Matrix<double, 16, 1>::Zero();
-  for (int a = 0; a < 12; ++a) d(a) = d_local(6 * (a / 3) + kMembrane[a % 3]);
+  d.head<12>() = membrane_dofs(d_local);
   // The condensed incompatible amplitudes: K_ii alpha = -K_ic d_c.
   const Eigen::Matrix<double, 16, 16> K = membrane_drilling_full(f, mat, thickness);
   const Eigen::Matrix4d Kii = K.bottomRightCorner<4, 4>();

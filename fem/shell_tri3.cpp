@@ -139,24 +139,12 @@ Eigen::Matrix<double, 9, 9> bending(const ShellFrame& f, const Material& mat, do
 }  // namespace
 
 Eigen::MatrixXd tri3_local_stiffness(const ShellFrame& f, const Material& mat, double thickness) {
-  const Eigen::Matrix<double, 9, 9> Km = membrane_drilling(f, mat, thickness);
-  const Eigen::Matrix<double, 9, 9> Kb = bending(f, mat, thickness);
-  static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
-  static constexpr int kBending[3] = {2, 3, 4};   // w, rx, ry
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(18, 18);
-  for (int a = 0; a < 9; ++a)
-    for (int b = 0; b < 9; ++b) {
-      K(6 * (a / 3) + kMembrane[a % 3], 6 * (b / 3) + kMembrane[b % 3]) += Km(a, b);
-      K(6 * (a / 3) + kBending[a % 3], 6 * (b / 3) + kBending[b % 3]) += Kb(a, b);
-    }
-  return K;
+  return membrane_plus_bending(membrane_drilling(f, mat, thickness), bending(f, mat, thickness));
 }
 
 std::vector<Eigen::Vector3d> tri3_membrane_strains(const ShellFrame& f, const Eigen::VectorXd& d_local,
                                                    const std::vector<std::array<double, 2>>& points) {
-  static constexpr int kMembrane[3] = {0, 1, 5};  // u, v, rz within a node's 6
-  Eigen::Matrix<double, 9, 1> d;
-  for (int a = 0; a < 9; ++a) d(a) = d_local(6 * (a / 3) + kMembrane[a % 3]);
+  const Eigen::Matrix<double, 9, 1> d = membrane_dofs(d_local);
   const Triangle T = triangle(f);
   std::vector<Eigen::Vector3d> strains;
   strains.reserve(points.size());

@@ -29,33 +29,6 @@ class Spec : public core::YamlFields {
  public:
   using YamlFields::YamlFields;
 
-  /// A name that becomes part of an output file name (core/validate.hpp).
-  std::string file_name_part(const YAML::Node& n, const std::string& what) const {
-    const std::string v = text(n, what);
-    check(n, [&] { core::require_file_name_safe(v, what); });
-    return v;
-  }
-  Vec3 axis(const YAML::Node& n, const std::string& what) const {
-    const Vec3 a = vec3(n, what);
-    if (!(a.norm() > 0)) fail(n, msg(what, ": expected a nonzero axis, got '", dump(n), "'"));
-    return a;
-  }
-  /// A rigid inertia: symmetric, positive semi-definite, principal moments
-  /// obeying the triangle inequality (core/validate.hpp).
-  void physical_inertia(const YAML::Node& n, const Mat3& I, const std::string& what) const {
-    check(n, [&] { core::require_physical_inertia(I, what, false); });
-  }
-  // [a, b, c] diagonal or [[...],[...],[...]] full.
-  Mat3 diagonal_or_full(const YAML::Node& n, const std::string& what) const {
-    if (n.IsSequence() && n.size() == 3 && n[0].IsScalar()) {
-      const Vec3 d = vec3(n, what);
-      return d.asDiagonal();
-    }
-    if (!n.IsSequence() || n.size() != 3) fail(n, msg(what, ": expected [Ixx, Iyy, Izz] or a 3x3 matrix"));
-    Mat3 M;
-    for (int i = 0; i < 3; ++i) M.row(i) = vec3(n[i], what).transpose();
-    return M;
-  }
   Mat6 mat6(const YAML::Node& n, const std::string& what) const {
     if (!n.IsSequence() || n.size() != 6) fail(n, msg(what, ": expected a 6x6 matrix (6 rows of 6 numbers)"));
     Mat6 M;
@@ -75,12 +48,6 @@ class Spec : public core::YamlFields {
     }
     return r;
   }
-  static std::string dump(const YAML::Node& n) {
-    YAML::Emitter e;
-    e << YAML::Flow << n;
-    return e.c_str();
-  }
-
 };
 
 fem::BeamSection beam_section(const Spec& s, const YAML::Node& n, const std::string& what, double nu) {
@@ -161,13 +128,7 @@ BoundarySpec boundary(const Spec& s, const YAML::Node& n, const std::string& wha
 Mat6 rigid_point_mass(const Spec& s, const YAML::Node& n, const std::string& what, std::string& description) {
   const double m = s.number(s.required(n, "mass", what), what + ".mass");
   if (!(m > 0)) s.fail(n["mass"], msg(what, ".mass: expected a value > 0, got ", m));
-  const Mat3 I = n["inertia"] ? s.diagonal_or_full(n["inertia"], what + ".inertia") : Mat3::Zero();
-  if (n["inertia"]) {
-    Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (I + I.transpose()));
-    if ((I - I.transpose()).norm() > 1e-12 * I.norm() || !(es.eigenvalues().minCoeff() > 0))
-      s.fail(n["inertia"], msg(what, ".inertia: expected a symmetric positive definite inertia, eigenvalues ",
-                               es.eigenvalues().transpose()));    s.physical_inertia(n["inertia"], I, what + ".inertia");
-  }
+  const Mat3 I = n["inertia"] ? s.inertia(n["inertia"], what + ".inertia", true) : Mat3::Zero();
   const Vec3 c = n["offset"] ? s.vec3(n["offset"], what + ".offset") : Vec3::Zero();
   description = msg("mass ", m, ", inertia about centre diag(", I.diagonal().transpose(), "), offset (",
                     c.transpose(), ")");
@@ -302,8 +263,6 @@ std::string include_line(const std::string& text) {
   return {};
 }
 
-std::string read_text(const std::string& path, const std::string& what) { return core::read_text_file(path, what); }
-
 }  // namespace
 
 const InterfaceSpec& ComponentSpec::inboard() const {
@@ -398,17 +357,16 @@ void component_modes(const Spec& s, const YAML::Node& m, const std::string& w, c
 }
 
 ComponentSpec read_component_spec(const std::string& path) {
-  YAML::Node root;
   // `include: FILE`: FILE's text goes first so that its anchors are defined.
   std::string included, included_text;
   int included_lines = 0;
-  const std::string text = read_text(path, "component spec");
+  const std::string text = core::read_text_file(path, "component spec");
   {
     const std::string inc = include_line(text);
     if (!inc.empty()) {
       included = (std::filesystem::path(path).parent_path() / inc).string();
       try {
-        included_text = read_text(included, "file");
+        included_text = core::read_text_file(included, "file");
       } catch (const InputError& e) {
         throw InputError(msg(path, ": include: cannot open ", e.what()));
       }
@@ -435,15 +393,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       // its syntax errors are reported below, with the spec's lines
     }
   }
-  {
-    const std::string all = included_text + text;
-    core::refuse_duplicate_keys(all, [&](int line0) { return s.at_line(line0); });
-    try {
-      root = YAML::Load(all);
-    } catch (const YAML::Exception& e) {
-      throw InputError(msg(s.at_line(e.mark.line), ": not valid YAML: ", e.msg));
-    }
-  }
+  const YAML::Node root = s.load(included_text + text);
   ComponentSpec spec;
   spec.path = path;
   if (!included.empty()) spec.sources.push_back(included);
@@ -463,11 +413,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   // The body and set names make the output file names <body>.<set>.h5.
   spec.body = s.file_name_part(s.required(root, "body", "the component spec"), "body");
   spec.units = s.text(s.required(root, "units", "the component spec"), "units");
-  try {
-    core::require_known_units(spec.units, "units");
-  } catch (const InputError& e) {
-    s.fail(root["units"], e.what());
-  }
+  s.check(root["units"], [&] { return core::require_known_units(spec.units, "units"); });
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   read_mesh_field(s, s.required(root, "mesh", "the component spec"), dir, spec);
   const bool deck = spec.mesh_format != fem::MeshFormat::Gmsh;
@@ -481,13 +427,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       spec.mesh_options.element_size = s.positive(mo["element_size"], "mesh_options.element_size");
       spec.mesh_options.element_size_origin = s.at(mo["element_size"]);
     }
-    if (mo["recombine"]) {
-      try {
-        spec.mesh_options.recombine = mo["recombine"].as<bool>();
-      } catch (const YAML::Exception&) {
-        s.fail(mo["recombine"], msg("mesh_options.recombine: expected true or false, got '", Spec::dump(mo["recombine"]), "'"));
-      }
-    }
+    if (mo["recombine"]) spec.mesh_options.recombine = s.flag(mo["recombine"], "mesh_options.recombine");
     if (const YAML::Node p = mo["parameters"]) {
       if (!p.IsMap()) s.fail(p, "mesh_options.parameters: expected a map name: value");
       // gmsh takes these as they are (a NaN or 1e300 crashed it inside meshing), so
@@ -497,12 +437,9 @@ ComponentSpec read_component_spec(const std::string& path) {
         const std::string w = "mesh_options.parameters." + name;
         const double v = s.number(kv.second, w);
         if (name.rfind("n_", 0) == 0) {
-          try {
-            const long count = core::require_count(v, 1, 1000000000L, w);
-            core::check_limit(static_cast<double>(count), core::kMaxElements, w);
-          } catch (const InputError& e) {
-            s.fail(kv.second, e.what());
-          }
+          s.check(kv.second, [&] {
+            core::check_limit(static_cast<double>(core::require_count(v, 1, 1000000000L, w)), core::kMaxElements, w);
+          });
         } else if (!(std::abs(v) <= kMaxMeshParameter)) {
           s.fail(kv.second, msg(w, ": expected a finite number of magnitude at most ", kMaxMeshParameter,
                                 " (gmsh would mesh with it), got ", v));
@@ -582,10 +519,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       const std::string w = "concentrated mass '" + r.name + "'";
       r.node = s.node_ref(s.required(m, "node", w), w + ".node");
       r.mass = s.positive(s.required(m, "mass", w), w + ".mass");
-      if (m["inertia"]) {
-        r.inertia = s.diagonal_or_full(m["inertia"], w + ".inertia");
-        s.physical_inertia(m["inertia"], r.inertia, w + ".inertia");
-      }
+      if (m["inertia"]) r.inertia = s.inertia(m["inertia"], w + ".inertia");
       if (m["offset"]) r.offset = s.vec3(m["offset"], w + ".offset");
       spec.recipe.masses.push_back(r);
     }
@@ -693,10 +627,7 @@ ComponentSpec read_component_spec(const std::string& path) {
     if (m["cutoff_hz"]) ms.cutoff_hz = s.positive(m["cutoff_hz"], w + ".cutoff_hz");
     if (ms.num_modes == 0 && ms.cutoff_hz == 0) s.fail(m, w + ": give modes (a count) or cutoff_hz (or both)");
     if (const YAML::Node d = m["damping"]) {
-      if (d.IsScalar()) ms.damping.push_back(s.number(d, w + ".damping"));
-      else if (d.IsSequence())
-        for (const auto& x : d) ms.damping.push_back(s.number(x, w + ".damping"));
-      else s.fail(d, w + ".damping: expected a ratio or a list of ratios");
+      ms.damping = s.numbers(d, w + ".damping");
       for (double z : ms.damping)
         if (!(z >= 0 && z < 1)) s.fail(d, msg(w, ".damping: ratios must lie in [0, 1), got ", z));
     }

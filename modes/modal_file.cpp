@@ -304,30 +304,18 @@ void write_modal_file(const std::string& path, const ModalData& data) {
   validate_modal_data(data, msg("cannot write modal file ", path));
   check_folder(path);
 
-  core::AtomicOutput out(path);
-  try {
-    Group root = h5::create_file(out.temporary());
-    write_contents(root, data);
-    root.close();
-  } catch (const InputError& e) {
-    throw InputError(msg("cannot write modal file ", path, " (writing ", out.temporary(), "): ", e.what()));
-  }
-  try {
-    out.commit();
-  } catch (const InputError& e) {
-    throw InputError(msg("cannot write modal file ", e.what()));
-  }
+  core::write_atomically(path, "cannot write modal file", [&](const std::string& temporary) {
+    try {
+      Group root = h5::create_file(temporary);
+      write_contents(root, data);
+      root.close();
+    } catch (const InputError& e) {
+      throw InputError(msg("cannot write modal file ", path, " (writing ", temporary, "): ", e.what()));
+    }
+  });
 }
 
-ModalData read_modal_file(const std::string& path) {
-  ModalData data;
-  {
-    const Group root = h5::open_file(path);
-    read_contents(root, data);
-  }
-  validate_modal_data(data, "modal file " + path);
-  return data;
-}
+ModalData read_modal_file(const std::string& path) { return read_modal_root(h5::open_file(path), path); }
 
 ModalData read_modal_root(const Group& root, const std::string& name) {
   ModalData data;

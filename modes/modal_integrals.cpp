@@ -57,43 +57,6 @@ Mat3 rotary_P(const Mat3& J, const Vec3& x, const Vec3& y) {  // P_ik: 1/2([x][y
   return 0.5 * (skew(x) * skew(y) * J + J * skew(y) * skew(x)) - skew(x) * J * skew(y);
 }
 
-// Rotation field of a beam element at xi in [0, 1], 3 x 12 in model axes: the
-// interpolation whose rho I int N^T N dx is the consistent beam mass's rotary
-// part (fem/beam_element.cpp: linear torsion; bending rotations of the exact
-// static Timoshenko solution, Przemieniecki eq. 11.42, the derivatives of the
-// Hermite cubics when Phi = 0). Bending in x-y: theta_z = s(v1, tz1, v2, tz2);
-// in x-z: theta_y = -s(w1, -ty1, w2, -ty2) (theta_y = -dw/dx).
-// TODO(fem): belongs next to fem::beam_translation_shape; kept here because
-// this change may not touch fem/. rotary_integrals_test checks it against
-// fem::beam_mass.
-Eigen::Matrix<double, 3, 12> beam_rotation_shape(const Vec3& x1, const Vec3& x2, const fem::Material& mat,
-                                                 const fem::BeamSection& sec, double xi) {
-  const Mat3 R = fem::beam_axes(x1, x2, sec.orientation);  // rows e_x, e_y, e_z
-  const double L = (x2 - x1).norm();
-  const bool timo = sec.theory == fem::BeamTheory::Timoshenko;
-  const double Py = timo ? 12.0 * mat.E * sec.Iz / (sec.ky * mat.G() * sec.A * L * L) : 0.0;
-  const double Pz = timo ? 12.0 * mat.E * sec.Iy / (sec.kz * mat.G() * sec.A * L * L) : 0.0;
-  auto slope = [&](double P) {  // s over (v1, s1, v2, s2)
-    Eigen::RowVector4d N;
-    N << 6 * (xi * xi - xi) / L, 1 - 4 * xi + 3 * xi * xi + P * (1 - xi), -6 * (xi * xi - xi) / L,
-        -2 * xi + 3 * xi * xi + P * xi;
-    return Eigen::RowVector4d(N / (1 + P));
-  };
-  const Eigen::RowVector4d Sy = slope(Py), Sz = slope(Pz);
-  Eigen::Matrix<double, 3, 12> N = Eigen::Matrix<double, 3, 12>::Zero();  // local rotations of local DOFs
-  N(0, 3) = 1 - xi;
-  N(0, 9) = xi;
-  const int xy[4] = {1, 5, 7, 11}, xz[4] = {2, 4, 8, 10};
-  const double sxz[4] = {1, -1, 1, -1};
-  for (int j = 0; j < 4; ++j) {
-    N(2, xy[j]) = Sy(j);
-    N(1, xz[j]) = -sxz[j] * Sz(j);
-  }
-  Eigen::Matrix<double, 12, 12> T = Eigen::Matrix<double, 12, 12>::Zero();  // d_local = T d_model
-  for (int b = 0; b < 4; ++b) T.block<3, 3>(3 * b, 3 * b) = R;
-  return R.transpose() * N * T;
-}
-
 Eigen::MatrixXd element_dofs(const ModeRows& Phi, const int* nodes, int n) {
   Eigen::MatrixXd d(6 * n, Phi.cols());
   for (int a = 0; a < n; ++a) d.middleRows(6 * a, 6) = Phi.at(nodes[a], 0, 6);
@@ -175,7 +138,7 @@ void mass_points(const fem::Model& model, fem::MassFormulation form, const ModeR
     for (int g = 0; g < 4; ++g) {
       const auto N = fem::beam_translation_shape(x1, x2, set.material, set.beam, gx[g]);
       pts.add(x1 + gx[g] * (x2 - x1) - xq, mass * gw[g], N * d);
-      rot.add((L * gw[g]) * J_len, beam_rotation_shape(x1, x2, set.material, set.beam, gx[g]) * d);
+      rot.add((L * gw[g]) * J_len, fem::beam_rotation_shape(x1, x2, set.material, set.beam, gx[g]) * d);
     }
   }
   std::vector<Vec3> xs;
@@ -484,8 +447,7 @@ Eigen::MatrixXd rigid_elastic_mass(const ModalData& d) {
   const int nm = d.num_modes();
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(6 + nm, 6 + nm);
   const Vec3 s = d.mass * d.r_qc;
-  Mat3 Sx;
-  Sx << 0, -s.z(), s.y(), s.z(), 0, -s.x(), -s.y(), s.x(), 0;
+  const Mat3 Sx = core::skew(s);
   G.block<3, 3>(0, 0) = d.mass * Mat3::Identity();
   G.block<3, 3>(0, 3) = -Sx;
   G.block<3, 3>(3, 0) = Sx;

@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "core/files.hpp"
 #include "core/hdf5_io.hpp"
+#include "modes/modal_layout.hpp"
 
 namespace fmbd::modes {
 namespace {
@@ -35,13 +36,6 @@ std::vector<std::string> split(const std::string& s) {
   return parts;
 }
 
-std::vector<double> row_major(const MatrixXd& A) {
-  std::vector<double> v(A.size());
-  for (int r = 0; r < A.rows(); ++r)
-    for (int c = 0; c < A.cols(); ++c) v[r * A.cols() + c] = A(r, c);
-  return v;
-}
-
 }  // namespace
 
 std::string mode_views_path(const std::string& modal_file) {
@@ -67,7 +61,7 @@ void write_mode_views(const std::string& path, const ModeViews& v) {
     g.write_longs("NumberOfPoints", {static_cast<long>(nn)}, {1});
     g.write_longs("NumberOfCells", {static_cast<long>(nc)}, {1});
     g.write_longs("NumberOfConnectivityIds", {static_cast<long>(m.connectivity.size())}, {1});
-    g.write_doubles("Points", row_major(m.nodes), {nn, 3});
+    g.write_doubles("Points", layout::row_major(m.nodes), {nn, 3});
     std::vector<unsigned char> types;
     for (ViewCell t : m.types) types.push_back(static_cast<unsigned char>(t));
     g.write_bytes("Types", types, {nc});
@@ -78,8 +72,8 @@ void write_mode_views(const std::string& path, const ModeViews& v) {
     for (int i = 0; i < v.num_modes(); ++i) {
       disp.push_back(mode_field_name(i, v.frequency_hz(i), "displacement"));
       rot.push_back(mode_field_name(i, v.frequency_hz(i), "rotation"));
-      pd.write_doubles(disp.back(), row_major(v.shapes[i].leftCols(3)), {nn, 3});
-      pd.write_doubles(rot.back(), row_major(v.shapes[i].rightCols(3)), {nn, 3});
+      pd.write_doubles(disp.back(), layout::row_major(v.shapes[i].leftCols(3)), {nn, 3});
+      pd.write_doubles(rot.back(), layout::row_major(v.shapes[i].rightCols(3)), {nn, 3});
     }
     h5::Group cd = g.create_group("CellData", true);
     cd.write_doubles("section_radius", m.section_radius, {nc});

@@ -204,30 +204,6 @@ BodyInertia body_inertia(const BodyModel& b, const VectorXd& e) {
   return r;
 }
 
-BodyInertiaRate body_inertia_rate(const BodyModel& b, const VectorXd& e, const VectorXd& ed) {
-  InertiaScratch s;
-  s.resize(b.nm);
-  stack_products(b, e, &ed, s);
-  BodyInertiaRate r;
-  size_like(b, r);
-  rate_from(b, e, ed, s, r);
-  return r;
-}
-
-VectorXd kinetic_energy_gradient(const BodyModel& b, const VectorXd& e, const Vec3& v, const Vec3& w,
-                                 const VectorXd& ed) {
-  if (b.nm == 0) return VectorXd();
-  InertiaScratch s;
-  s.resize(b.nm);
-  stack_products(b, e, &ed, s);
-  BodyInertia in;
-  size_like(b, in);
-  inertia_from(b, e, s, in);
-  VectorXd dT(b.nm);
-  gradient_from(b, e, v, w, ed, in.A, s, dT);
-  return dT;
-}
-
 void body_inertia_terms(const BodyModel& b, const ConstVecRef& e, const ConstVecRef& ed_ref, const Vec3& v,
                         const Vec3& w, BodyInertia& out, BodyInertiaRate& rate, Eigen::Ref<VectorXd> dT,
                         InertiaScratch& s) {

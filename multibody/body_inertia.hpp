@@ -84,14 +84,10 @@ struct BodyInertiaRate {
   Mat3 I = Mat3::Zero();
   MatrixXd A, H;
 };
-BodyInertiaRate body_inertia_rate(const BodyModel& b, const VectorXd& eta, const VectorXd& eta_dot);
 
-/// dT/deta [NM] at x = (v, w, eta_dot).
-VectorXd kinetic_energy_gradient(const BodyModel& b, const VectorXd& eta, const Vec3& v, const Vec3& w,
-                                 const VectorXd& eta_dot);
-
-/// The three above in one pass, in place (out.A, out.H, rate.A, rate.H and dT
-/// sized by the caller, or resized here once): what the right-hand side calls.
+/// The inertia, its rate and dT/deta [NM] at x = (v, w, eta_dot) in one pass,
+/// in place (out.A, out.H, rate.A, rate.H and dT sized by the caller, or
+/// resized here once): what the right-hand side calls.
 using ConstVecRef = Eigen::Ref<const VectorXd>;
 void body_inertia_terms(const BodyModel& b, const ConstVecRef& eta, const ConstVecRef& eta_dot, const Vec3& v,
                         const Vec3& w, BodyInertia& out, BodyInertiaRate& rate, Eigen::Ref<VectorXd> dT,

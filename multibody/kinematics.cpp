@@ -22,6 +22,32 @@ void add_node_quadratic(const std::vector<MatrixXd>& Ks, const VX<T>& e, const M
   }
 }
 
+// The elastic small rotation th and displacement u of interface itf of body b
+// at q, with their rates per column of U (zero for a rigid body).
+template <class T>
+void interface_motion(const System& sys, int body, const InterfaceModel& itf, const VX<T>& q, const MX<T>& U,
+                      V3<T>& th, V3<T>& u, MX<T>& thd, MX<T>& ud) {
+  const BodyModel& b = sys.bodies[body];
+  const int K = static_cast<int>(U.cols());
+  th = V3<T>::Zero();
+  u = V3<T>::Zero();
+  thd = MX<T>::Zero(3, K);
+  ud = MX<T>::Zero(3, K);
+  if (b.nm == 0) return;
+  const VX<T> e = q.segment(sys.layout.q_eta[body], b.nm);
+  const MX<T> ed = U.middleRows(sys.layout.u_eta[body], b.nm);
+  const MX<T> phr = itf.phi_rot.template cast<T>().transpose();
+  const MX<T> ph = itf.phi.template cast<T>().transpose();
+  th = phr * e;
+  u = ph * e;
+  thd = phr * ed;
+  ud = ph * ed;
+  if (b.geometric_stiffness && itf.has_stiffening()) {
+    add_node_quadratic<T>(itf.KG_force, e, ed, u, ud);
+    add_node_quadratic<T>(itf.KG_moment, e, ed, th, thd);
+  }
+}
+
 template <class T>
 struct Propagated {
   std::vector<M3<T>> R_WB;
@@ -51,24 +77,10 @@ Propagated<T> propagate(const System& sys, const VX<T>& q, const MX<T>& U) {
       p_WF = j.p_WF.template cast<T>();
     } else {
       const int P = j.parent;
-      const BodyModel& pb = sys.bodies[P];
-      const InterfaceModel& itf = pb.interfaces[j.parent_interface];
-      V3<T> th = V3<T>::Zero(), u = V3<T>::Zero();
-      MX<T> thd = MX<T>::Zero(3, K), ud = MX<T>::Zero(3, K);
-      if (pb.nm > 0) {
-        const VX<T> e = q.segment(L.q_eta[P], pb.nm);
-        const MX<T> ed = U.middleRows(L.u_eta[P], pb.nm);
-        const MX<T> phr = itf.phi_rot.template cast<T>().transpose();
-        const MX<T> ph = itf.phi.template cast<T>().transpose();
-        th = phr * e;
-        u = ph * e;
-        thd = phr * ed;
-        ud = ph * ed;
-        if (pb.geometric_stiffness && itf.has_stiffening()) {
-          add_node_quadratic<T>(itf.KG_force, e, ed, u, ud);
-          add_node_quadratic<T>(itf.KG_moment, e, ed, th, thd);
-        }
-      }
+      const InterfaceModel& itf = sys.bodies[P].interfaces[j.parent_interface];
+      V3<T> th, u;
+      MX<T> thd, ud;
+      interface_motion<T>(sys, P, itf, q, U, th, u, thd, ud);
       const M3<T> R_PF = exp_so3(th) * j.R_PF.template cast<T>();
       const V3<T> p_PF = itf.position.template cast<T>() + u;
       R_WF = out.R_WB[P] * R_PF;
@@ -92,23 +104,9 @@ Propagated<T> propagate(const System& sys, const VX<T>& q, const MX<T>& U) {
       wM = R_FM.transpose() * wF;
       vM = R_FM.transpose() * (vF - skew(p_FM) * wF);
     }
-    const InterfaceModel& qi = b.interfaces[b.inboard];
-    V3<T> th = V3<T>::Zero(), uq = V3<T>::Zero();
-    MX<T> thd = MX<T>::Zero(3, K), uqd = MX<T>::Zero(3, K);
-    if (b.nm > 0) {
-      const VX<T> e = q.segment(L.q_eta[i], b.nm);
-      const MX<T> ed = U.middleRows(L.u_eta[i], b.nm);
-      const MX<T> phr = qi.phi_rot.template cast<T>().transpose();
-      const MX<T> ph = qi.phi.template cast<T>().transpose();
-      th = phr * e;
-      uq = ph * e;
-      thd = phr * ed;
-      uqd = ph * ed;
-      if (b.geometric_stiffness && qi.has_stiffening()) {
-        add_node_quadratic<T>(qi.KG_force, e, ed, uq, uqd);
-        add_node_quadratic<T>(qi.KG_moment, e, ed, th, thd);
-      }
-    }
+    V3<T> th, uq;
+    MX<T> thd, uqd;
+    interface_motion<T>(sys, i, b.interfaces[b.inboard], q, U, th, uq, thd, uqd);
     const M3<T> R_BM = exp_so3(th) * j.R_BM.template cast<T>();
     out.R_WB[i] = R_WM * R_BM.transpose();
     out.p_WB[i] = p_WM - out.R_WB[i] * uq;

@@ -3,6 +3,7 @@
 // accelerations): exp and the left Jacobian of SO(3), joint
 // transforms and motion subspaces. Internal header of kinematics.cpp and
 // hinge_kinematics.cpp, so that both passes use one copy of each formula.
+#include <array>
 #include <cmath>
 
 #include "core/so3.hpp"
@@ -22,38 +23,31 @@ template <class T> using VX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
 using core::skew;
 
-// exp([theta]) = I + sin(a)/a K + (1-cos a)/a^2 K^2, a = |theta|; series below 1e-4.
+// sin(a)/a, (1-cos a)/a^2 and (a - sin a)/a^3 of a = |theta|, by their series below a = 1e-4.
+template <class T>
+std::array<T, 3> so3_coefficients(const V3<T>& th) {
+  const T a2 = th.squaredNorm();
+  if (value(a2) < 1e-8)
+    return {T(1) - a2 / T(6) + a2 * a2 / T(120), T(0.5) - a2 / T(24) + a2 * a2 / T(720),
+            T(1.0 / 6.0) - a2 / T(120) + a2 * a2 / T(5040)};
+  const T a = sqrt(a2);
+  return {sin(a) / a, (T(1) - cos(a)) / a2, (a - sin(a)) / (a2 * a)};
+}
+
+// exp([theta]) = I + sin(a)/a K + (1-cos a)/a^2 K^2.
 template <class T>
 M3<T> exp_so3(const V3<T>& th) {
-  const T a2 = th.squaredNorm();
-  T c0, c1;
-  if (value(a2) < 1e-8) {
-    c0 = T(1) - a2 / T(6) + a2 * a2 / T(120);
-    c1 = T(0.5) - a2 / T(24) + a2 * a2 / T(720);
-  } else {
-    const T a = sqrt(a2);
-    c0 = sin(a) / a;
-    c1 = (T(1) - cos(a)) / a2;
-  }
+  const std::array<T, 3> c = so3_coefficients(th);
   const M3<T> K = skew(th);
-  return M3<T>::Identity() + c0 * K + c1 * (K * K);
+  return M3<T>::Identity() + c[0] * K + c[1] * (K * K);
 }
 
 // J_l = I + (1-cos a)/a^2 K + (a - sin a)/a^3 K^2: angular velocity of exp([theta]) in the fixed frame.
 template <class T>
 M3<T> jl_so3(const V3<T>& th) {
-  const T a2 = th.squaredNorm();
-  T c1, c2;
-  if (value(a2) < 1e-8) {
-    c1 = T(0.5) - a2 / T(24) + a2 * a2 / T(720);
-    c2 = T(1.0 / 6.0) - a2 / T(120) + a2 * a2 / T(5040);
-  } else {
-    const T a = sqrt(a2);
-    c1 = (T(1) - cos(a)) / a2;
-    c2 = (a - sin(a)) / (a2 * a);
-  }
+  const std::array<T, 3> c = so3_coefficients(th);
   const M3<T> K = skew(th);
-  return M3<T>::Identity() + c1 * K + c2 * (K * K);
+  return M3<T>::Identity() + c[1] * K + c[2] * (K * K);
 }
 
 template <class T>

@@ -17,29 +17,23 @@
 namespace fmbd::multibody {
 namespace {
 
-bool finite(const MatrixXd& a) { return a.allFinite(); }
-
 void require_finite(const MatrixXd& a, const std::string& where) {
-  if (!finite(a)) throw InputError(msg(where, ": expected finite numbers, found NaN or Inf"));
+  if (!a.allFinite()) throw InputError(msg(where, ": expected finite numbers, found NaN or Inf"));
 }
 
-int joint_nq(JointType t, int nt, int nr) {
-  switch (t) {
-    case JointType::Locked: return 0;
-    case JointType::Axes: return nt + nr;
-    case JointType::Spherical: return 4;
-    case JointType::Free: return 7;
+// The coordinates and velocities of a joint (nt translation and nr rotation
+// axes for Axes).
+struct JointSize {
+  int nq = 0, nv = 0;
+};
+JointSize joint_size(JointType type, int nt, int nr) {
+  switch (type) {
+    case JointType::Locked: return {0, 0};
+    case JointType::Axes: return {nt + nr, nt + nr};
+    case JointType::Spherical: return {4, 3};
+    case JointType::Free: return {7, 6};
   }
-  return 0;
-}
-int joint_nv(JointType t, int nt, int nr) {
-  switch (t) {
-    case JointType::Locked: return 0;
-    case JointType::Axes: return nt + nr;
-    case JointType::Spherical: return 3;
-    case JointType::Free: return 6;
-  }
-  return 0;
+  return {};
 }
 
 // The file's /geometric_stiffness cases for the kept modes (body_inertia.hpp).
@@ -156,22 +150,18 @@ BodyModel make_body(const BodySpec& s, const std::string& units) {
     b.M.assign(d.M.begin(), d.M.begin() + nm);
     for (int i = 0; i < nm; ++i) require_finite(b.M[i], where + ": /first/M");
   }
-  if (nm > 0 && static_cast<int>(d.Y.size()) >= nm) {
-    b.Y.resize(nm);
+  // Y_ik and P_ik (i, k < nm) of the kept modes.
+  auto pairs = [&](const auto& from, auto& to, const char* name) {
+    if (nm == 0 || static_cast<int>(from.size()) < nm) return;
+    to.resize(nm);
     for (int i = 0; i < nm; ++i) {
-      if (static_cast<int>(d.Y[i].size()) < nm) throw InputError(msg(where, ": /first/Y: wrong shape"));
-      b.Y[i].assign(d.Y[i].begin(), d.Y[i].begin() + nm);
-      for (int k = 0; k < nm; ++k) require_finite(b.Y[i][k], where + ": /first/Y");
+      if (static_cast<int>(from[i].size()) < nm) throw InputError(msg(where, ": ", name, ": wrong shape"));
+      to[i].assign(from[i].begin(), from[i].begin() + nm);
+      for (int k = 0; k < nm; ++k) require_finite(to[i][k], where + ": " + name);
     }
-  }
-  if (nm > 0 && static_cast<int>(d.P.size()) >= nm) {
-    b.P.resize(nm);
-    for (int i = 0; i < nm; ++i) {
-      if (static_cast<int>(d.P[i].size()) < nm) throw InputError(msg(where, ": /second/P: wrong shape"));
-      b.P[i].assign(d.P[i].begin(), d.P[i].begin() + nm);
-      for (int k = 0; k < nm; ++k) require_finite(b.P[i][k], where + ": /second/P");
-    }
-  }
+  };
+  pairs(d.Y, b.Y, "/first/Y");
+  pairs(d.P, b.P, "/second/P");
   int inboard = -1;
   for (const auto& itf : d.interfaces) {
     InterfaceModel m;
@@ -615,8 +605,9 @@ System build_system(const SystemSpec& spec) {
       throw InputError::about("joint", s.name, msg("axes are only for revolute/Euler/translation joints"));
     }
     const int nt = static_cast<int>(j.translation_axes.size()), nr = static_cast<int>(j.rotation_axes.size());
-    j.nq = joint_nq(j.type, nt, nr);
-    j.nv = joint_nv(j.type, nt, nr);
+    const JointSize size = joint_size(j.type, nt, nr);
+    j.nq = size.nq;
+    j.nv = size.nv;
     require_finite(s.p_WF, msg("joint '", s.name, "': position"));
     require_finite(s.R_PF, msg("joint '", s.name, "': R_PF"));
     require_finite(s.R_BM, msg("joint '", s.name, "': R_BM"));
@@ -641,6 +632,14 @@ System build_system(const SystemSpec& spec) {
   }
   sys.initial_q = VectorXd::Zero(L.nq);
   sys.initial_u = VectorXd::Zero(L.nv);
+  // A given initial value (q0, u0, eta0, eta_dot0) replaces the default in `to`.
+  auto initial = [](const VectorXd& given, auto&& to, const char* kind, const std::string& name, const char* field) {
+    if (given.size() == 0) return;
+    if (given.size() != to.size())
+      throw InputError::about(kind, name, msg(field, ": expected ", to.size(), " values, found ", given.size()));
+    require_finite(given, msg(kind, " '", name, "': ", field));
+    to = given;
+  };
   for (int n = 0; n < nb; ++n) {
     const JointSpec& s = spec.joints[joint_of[order[n]]];
     const BodySpec& bs = spec.bodies[order[n]];
@@ -648,27 +647,11 @@ System build_system(const SystemSpec& spec) {
     auto q = sys.initial_q.segment(L.q_joint[n], j.nq);
     if (j.type == JointType::Spherical) q(0) = 1;
     if (j.type == JointType::Free) q(3) = 1;
-    if (s.q0.size() > 0) {
-      if (s.q0.size() != j.nq) throw InputError::about("joint", s.name, msg("q0: expected ", j.nq, " values, found ", s.q0.size()));
-      require_finite(s.q0, msg("joint '", s.name, "': q0"));
-      q = s.q0;
-    }
-    if (s.u0.size() > 0) {
-      if (s.u0.size() != j.nv) throw InputError::about("joint", s.name, msg("u0: expected ", j.nv, " values, found ", s.u0.size()));
-      require_finite(s.u0, msg("joint '", s.name, "': u0"));
-      sys.initial_u.segment(L.u_joint[n], j.nv) = s.u0;
-    }
+    initial(s.q0, q, "joint", s.name, "q0");
+    initial(s.u0, sys.initial_u.segment(L.u_joint[n], j.nv), "joint", s.name, "u0");
     const int nm = sys.bodies[n].nm;
-    if (bs.eta0.size() > 0) {
-      if (bs.eta0.size() != nm) throw InputError::about("body", bs.name, msg("eta0: expected ", nm, " values, found ", bs.eta0.size()));
-      require_finite(bs.eta0, msg("body '", bs.name, "': eta0"));
-      sys.initial_q.segment(L.q_eta[n], nm) = bs.eta0;
-    }
-    if (bs.eta_dot0.size() > 0) {
-      if (bs.eta_dot0.size() != nm) throw InputError::about("body", bs.name, msg("eta_dot0: expected ", nm, " values, found ", bs.eta_dot0.size()));
-      require_finite(bs.eta_dot0, msg("body '", bs.name, "': eta_dot0"));
-      sys.initial_u.segment(L.u_eta[n], nm) = bs.eta_dot0;
-    }
+    initial(bs.eta0, sys.initial_q.segment(L.q_eta[n], nm), "body", bs.name, "eta0");
+    initial(bs.eta_dot0, sys.initial_u.segment(L.u_eta[n], nm), "body", bs.name, "eta_dot0");
   }
   normalize_quaternions(sys, sys.initial_q);
   for (int n = 0; n < nb; ++n) {

@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/files.hpp"
+#include "core/so3.hpp"
 #include "multibody/dynamics.hpp"
 #include "multibody/kinematics.hpp"
 #include "scene/scene.hpp"
@@ -16,18 +17,12 @@ namespace {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-Mat3 cross_matrix(const Vec3& r) {
-  Mat3 c;
-  c << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  return c;
-}
-
 // x_B = X a: the twist of a body frame (origin p_WB, axes R_WB) in its own
 // axes when the world frame moves rigidly with twist a = (v_O, w_O) (W axes).
 Mat6 twist_transform(const Mat3& R_WB, const Vec3& p_WB) {
   Mat6 X = Mat6::Zero();
   X.topLeftCorner<3, 3>() = R_WB.transpose();
-  X.topRightCorner<3, 3>() = -R_WB.transpose() * cross_matrix(p_WB);
+  X.topRightCorner<3, 3>() = -R_WB.transpose() * core::skew(p_WB);
   X.bottomRightCorner<3, 3>() = R_WB.transpose();
   return X;
 }

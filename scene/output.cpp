@@ -1,17 +1,12 @@
 // Signal expansion and sampling; HDF5 (through core/hdf5_io) and CSV writers.
 #include "scene/output.hpp"
 
-#include "core/files.hpp"
-
-#include <unistd.h>
-
 #include <Eigen/Geometry>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 
 #include "core/errors.hpp"
+#include "core/files.hpp"
 #include "core/hdf5_io.hpp"
 #include "core/so3.hpp"
 #include "multibody/energy.hpp"
@@ -40,17 +35,6 @@ Eigen::Vector4d quaternion_of(const Mat3& R) {
   q.normalize();
   if (q.w() < 0) q.coeffs() *= -1;  // one hemisphere, so that the history has no sign jumps at rest
   return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
-}
-
-std::string temp_name(const std::string& path) { return core::temporary_name(path); }
-
-void rename_into_place(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(msg("output ", path, ": cannot be renamed from ", tmp, ": ", ec.message()));
-  }
 }
 
 }  // namespace
@@ -192,43 +176,37 @@ void write_history_hdf5(const std::string& path, const TimeHistory& h, const std
                         const std::string& stop_reason, const std::map<std::string, std::string>& attributes) {
   namespace h5 = modes::h5;
   h5::silence_errors();
-  const std::string tmp = temp_name(path);
-  try {
-    h5::Group f = h5::create_file(tmp);
-    f.write_string_attribute("format", "fmbd-run");
-    f.write_string_attribute("units", units);
-    f.write_long_attribute("complete", complete ? 1 : 0);
-    f.write_string_attribute("stop_reason", stop_reason);
-    for (const auto& [k, v] : attributes)
-      if (k != "format" && k != "units" && k != "complete" && k != "stop_reason") f.write_string_attribute(k, v);
-    const hsize_t nt = h.time.size();
-    f.write_doubles("time", h.time, {nt});
-    h5::Group g = f.create_group("signals", true);
-    for (size_t s = 0; s < h.signals.size(); ++s) {
-      const Signal& sig = h.signals[s];
-      g.write_doubles(sig.name, h.values[s], {nt, static_cast<hsize_t>(sig.width())});
-      // attributes on the dataset: open it by name through the C API
-      const hid_t d = H5Dopen2(g.id(), sig.name.c_str(), H5P_DEFAULT);
-      if (d < 0) throw InputError(msg("output ", path, ": dataset /signals/", sig.name, " cannot be reopened"));
-      h5::Group ds(h5::Handle(d, H5Dclose), tmp, "/signals/" + sig.name);
-      std::string cols;
-      for (const auto& c : sig.columns) cols += (cols.empty() ? "" : ",") + c;
-      ds.write_string_attribute("columns", cols);
-      ds.write_string_attribute("unit", sig.unit);
+  core::write_atomically(path, "output", [&](const std::string& tmp) {
+    try {
+      h5::Group f = h5::create_file(tmp);
+      f.write_string_attribute("format", "fmbd-run");
+      f.write_string_attribute("units", units);
+      f.write_long_attribute("complete", complete ? 1 : 0);
+      f.write_string_attribute("stop_reason", stop_reason);
+      for (const auto& [k, v] : attributes)
+        if (k != "format" && k != "units" && k != "complete" && k != "stop_reason") f.write_string_attribute(k, v);
+      const hsize_t nt = h.time.size();
+      f.write_doubles("time", h.time, {nt});
+      h5::Group g = f.create_group("signals", true);
+      for (size_t s = 0; s < h.signals.size(); ++s) {
+        const Signal& sig = h.signals[s];
+        g.write_doubles(sig.name, h.values[s], {nt, static_cast<hsize_t>(sig.width())});
+        const h5::Group ds = g.open_object(sig.name);
+        std::string cols;
+        for (const auto& c : sig.columns) cols += (cols.empty() ? "" : ",") + c;
+        ds.write_string_attribute("columns", cols);
+        ds.write_string_attribute("unit", sig.unit);
+      }
+      g.close();
+      f.close();
+    } catch (const InputError& e) {
+      throw InputError(msg("output ", path, ": cannot be written (", e.what(), ")"));
     }
-    g.close();
-    f.close();
-  } catch (const InputError& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw InputError(msg("output ", path, ": cannot be written (", e.what(), ")"));
-  }
-  rename_into_place(tmp, path);
+  });
 }
 
 void write_history_csv(const std::string& path, const TimeHistory& h, bool complete) {
-  const std::string tmp = temp_name(path);
-  {
+  core::write_atomically(path, "output", [&](const std::string& tmp) {
     std::ofstream f(tmp);
     if (!f) throw InputError(msg("output ", path, ": cannot be written (folder missing or not writable)"));
     f.precision(17);
@@ -246,13 +224,8 @@ void write_history_csv(const std::string& path, const TimeHistory& h, bool compl
       f << "\n";
     }
     f.flush();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(msg("output ", path, ": write failed"));
-    }
-  }
-  rename_into_place(tmp, path);
+    if (!f) throw InputError(msg("output ", path, ": write failed"));
+  });
 }
 
 HistoryFileInfo read_history_info(const std::string& path) {

@@ -5,14 +5,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "core/so3.hpp"
 #include "core/yaml_fields.hpp"
@@ -24,8 +20,6 @@ namespace fmbd::multibody {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-/// Relative tolerance on the symmetry of a given inertia matrix.
-constexpr double kInertiaSymmetryTolerance = 1e-9;
 
 using Keys = std::initializer_list<const char*>;
 
@@ -114,23 +108,6 @@ struct BodyInfo {
   bool flexible = false;
 };
 
-// Inertia matrix of a rigid body: 3 numbers (principal/diagonal) or 3x3.
-Mat3 inertia_matrix(const Reader& rd, const YAML::Node& n, const std::string& what) {
-  Mat3 I = Mat3::Zero();
-  if (n.IsSequence() && n.size() == 3 && n[0].IsScalar()) {
-    I.diagonal() = rd.vec3(n, what);
-  } else {
-    I = rd.mat3(n, what);
-  }
-  if ((I - I.transpose()).norm() > kInertiaSymmetryTolerance * std::max(I.norm(), 1e-300))
-    rd.fail(n, msg(what, ": expected a symmetric matrix"));
-  Eigen::SelfAdjointEigenSolver<Mat3> es(I);
-  if (es.eigenvalues().minCoeff() < -kInertiaSymmetryTolerance * std::max(I.norm(), 1e-300))
-    rd.fail(n, msg(what, ": expected a positive semi-definite inertia, found an eigenvalue ", es.eigenvalues().minCoeff()));
-  rd.check(n, [&] { core::require_physical_inertia(I, what, false); });
-  return I;
-}
-
 BodySpec parse_rigid(const Reader& rd, const YAML::Node& n, const std::string& name) {
   const std::string w = quoted("body", name);
   rd.only(n, w, {"name", "type", "mass", "centre", "inertia", "inertia_q", "interfaces"});
@@ -140,10 +117,10 @@ BodySpec parse_rigid(const Reader& rd, const YAML::Node& n, const std::string& n
   if (!n["inertia"] && !n["inertia_q"]) rd.fail(n, w + ": missing field 'inertia' (about the centre of mass)");
   Mat3 I_q;
   if (n["inertia"]) {
-    const Mat3 I_c = inertia_matrix(rd, n["inertia"], w + ": inertia");
+    const Mat3 I_c = rd.inertia(n["inertia"], w + ": inertia");
     I_q = I_c + m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());  // parallel axes
   } else {
-    I_q = inertia_matrix(rd, n["inertia_q"], w + ": inertia_q");
+    I_q = rd.inertia(n["inertia_q"], w + ": inertia_q");
   }
   std::vector<std::pair<std::string, Vec3>> itfs;
   if (n["interfaces"]) {
@@ -235,15 +212,13 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
   const std::string w0 = msg("joints[", index, "]");
   if (!n.IsMap()) rd.fail(n, w0 + ": expected a map of fields, found " + Reader::found(n));
   JointSpec j;
-  j.name = rd.text(rd.required(n, "name", w0), w0 + ": name");
-  rd.check(n["name"], [&] { return core::require_file_name_safe(j.name, w0 + ": name"); });
+  j.name = rd.file_name_part(rd.required(n, "name", w0), w0 + ": name");
   const std::string w = quoted("joint", j.name);
   const std::string type = rd.text(rd.required(n, "type", w), w + ": type");
   type_out = type;
   Keys common = {"name", "type", "parent", "interface", "child", "position", "frame", "child_frame"};
   std::vector<const char*> allowed(common);
   auto allow = [&](Keys more) { allowed.insert(allowed.end(), more.begin(), more.end()); };
-  int nt = 0, nr = 0;
   if (type == "revolute") allow({"axis", "q0", "u0", "prescribed"});
   else if (type == "euler") allow({"sequence", "axes", "translations", "q0", "u0", "prescribed"});
   else if (type == "translation") allow({"translations", "q0", "u0", "prescribed"});
@@ -265,15 +240,13 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
   if (type == "locked") {
     j.type = JointType::Locked;
   } else if (type == "revolute") {
-    j.rotation_axes = {rd.vec3(rd.required(n, "axis", w), w + ": axis")};
+    j.rotation_axes = {rd.axis(rd.required(n, "axis", w), w + ": axis")};
   } else if (type == "euler") {
     if (n["sequence"] && n["axes"]) rd.fail(n, w + ": give either 'sequence' or 'axes', not both");
     if (n["sequence"]) {
       j.rotation_axes = core::euler_sequence_axes(rd.text(n["sequence"], w + ": sequence"), rd.at(n["sequence"]) + ": " + w + ": sequence");
     } else {
-      const YAML::Node ax = rd.required(n, "axes", w);
-      if (!ax.IsSequence() || ax.size() == 0) rd.fail(ax, w + ": axes: expected a list of [x, y, z] axes");
-      for (size_t k = 0; k < ax.size(); ++k) j.rotation_axes.push_back(rd.vec3(ax[k], msg(w, ": axes[", k, "]")));
+      j.rotation_axes = rd.axes(rd.required(n, "axes", w), w + ": axes");
     }
   } else if (type == "translation") {
     rd.required(n, "translations", w);
@@ -282,19 +255,8 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
   } else if (type == "free") {
     j.type = JointType::Free;
   }
-  if (n["translations"]) {
-    const YAML::Node ax = n["translations"];
-    if (!ax.IsSequence() || ax.size() == 0) rd.fail(ax, w + ": translations: expected a list of [x, y, z] axes");
-    for (size_t k = 0; k < ax.size(); ++k) j.translation_axes.push_back(rd.vec3(ax[k], msg(w, ": translations[", k, "]")));
-  }
-  nt = static_cast<int>(j.translation_axes.size());
-  nr = static_cast<int>(j.rotation_axes.size());
-  for (size_t k = 0; k < j.translation_axes.size(); ++k)
-    if (j.translation_axes[k].norm() == 0) rd.fail(n["translations"], msg(w, ": translations[", k, "]: expected a nonzero axis"));
-  if (type == "revolute" && j.rotation_axes[0].norm() == 0) rd.fail(n["axis"], w + ": axis: expected a nonzero axis");
-  if (n["axes"])
-    for (size_t k = 0; k < j.rotation_axes.size(); ++k)
-      if (j.rotation_axes[k].norm() == 0) rd.fail(n["axes"], msg(w, ": axes[", k, "]: expected a nonzero axis"));
+  if (n["translations"]) j.translation_axes = rd.axes(n["translations"], w + ": translations");
+  const int nt = static_cast<int>(j.translation_axes.size()), nr = static_cast<int>(j.rotation_axes.size());
 
   // connection
   const std::string parent = n["parent"] ? rd.text(n["parent"], w + ": parent") : "world";
@@ -578,13 +540,7 @@ void parse_output(const Reader& rd, const YAML::Node& n, Scene& sc, const std::m
 
 Scene parse_scene_text(const std::string& text, const std::string& name) {
   Reader rd{name};
-  YAML::Node root;
-  core::refuse_duplicate_keys(text, [&](int line0) { return msg(name, ":", line0 + 1); });
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(msg(name, ":", e.mark.line + 1, ": not valid YAML: ", e.msg));
-  }
+  const YAML::Node root = rd.load(text);
   if (!root.IsMap()) throw InputError(msg(name, ": expected a map of scene fields at the top"));
   rd.only(root, "scene", {"description", "units", "gravity", "terms", "bodies", "joints", "loads", "integrator", "t_end",
                           "output", "linearize", "dynamics"});
@@ -622,9 +578,8 @@ Scene parse_scene_text(const std::string& text, const std::string& name) {
     const YAML::Node n = bn[k];
     const std::string w0 = msg("bodies[", k, "]");
     if (!n.IsMap()) rd.fail(n, w0 + ": expected a map of fields, found " + Reader::found(n));
-    const std::string bname = rd.text(rd.required(n, "name", w0), w0 + ": name");
     // Names become dataset names of the history ("<body>.position").
-    rd.check(n["name"], [&] { return core::require_file_name_safe(bname, w0 + ": name"); });
+    const std::string bname = rd.file_name_part(rd.required(n, "name", w0), w0 + ": name");
     if (bname == "world") rd.fail(n["name"], w0 + ": name: 'world' is the inertial frame; choose another name");
     if (bodies.count(bname)) rd.fail(n["name"], msg("body '", bname, "': defined twice (first at line ", bodies[bname].line, ")"));
     const std::string type = rd.text(rd.required(n, "type", quoted("body", bname)), quoted("body", bname) + ": type");
