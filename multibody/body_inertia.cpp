@@ -122,7 +122,7 @@ void rate_from(const BodyModel& b, const ConstVecRef& e, const VectorXd& ed, con
 }
 
 // dT/deta with A = the translational coupling at eta (inertia_from's r.A).
-void gradient_from(const BodyModel& b, const ConstVecRef& e, const Vec3& v, const Vec3& w, const VectorXd& ed,
+void gradient_from(const BodyModel& b, const Vec3& v, const Vec3& w, const VectorXd& ed,
                    const MatrixXd& A, const InertiaScratch& s, Eigen::Ref<VectorXd> dT) {
   const int nm = b.nm;
   if (nm == 0) return;
@@ -214,7 +214,7 @@ void body_inertia_terms(const BodyModel& b, const ConstVecRef& e, const ConstVec
   stack_products(b, e, &s.t, s);
   inertia_from(b, e, s, out);
   rate_from(b, e, s.t, s, rate);
-  gradient_from(b, e, v, w, s.t, out.A, s, dT);
+  gradient_from(b, v, w, s.t, out.A, s, dT);
 }
 
 }  // namespace fmbd::multibody
