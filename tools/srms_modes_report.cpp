@@ -251,7 +251,7 @@ int main(int argc, char** argv) {
     }
     if (!json_files.empty()) sets_report(os, json_files);
     std::cout << os.str();
-    if (!out_path.empty()) fmbd::tools::write_file(out_path, os.str());
+    if (!out_path.empty()) fmbd::core::write_text_file(out_path, os.str());
   } catch (const std::exception& e) {
     std::cerr << "srms_modes_report: error: " << e.what() << std::endl;
     return 1;

@@ -323,7 +323,7 @@ int main(int argc, char** argv) {
       std::cout << "stiff_report: " << name << " done (" << fmt("%.1f", seconds_since(t)) << " s)" << std::endl;
     }
     os << "Total run time " << fmt("%.1f", seconds_since(t0)) << " s.\n";
-    fmbd::tools::write_file(out, os.str());
+    fmbd::core::write_text_file(out, os.str());
     std::cout << "stiff_report: written " << out << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "stiff_report: error: " << e.what() << std::endl;

@@ -41,6 +41,16 @@ std::string scene_error(const std::string& text, const std::string& dir = ".") {
   return "";
 }
 
+// `text` with its first `from` replaced by `to` (a failure when `from` is not in it).
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "'" << from << "' is not in the scene text";
+    return text;
+  }
+  return text.replace(at, from.size(), to);
+}
+
 // A folder with a 3-mode pinned-free beam modal file (units "nondimensional").
 std::string modal_folder() {
   static std::string dir;
@@ -331,9 +341,8 @@ TEST(Scene, ParsingReadsNoModalFileResolvingDoes) {
   itf.insert(itf.find("joints:"), "  - {name: tip, type: rigid, mass: 1, inertia: [1, 1, 1]}\n");
   EXPECT_FALSE(mb::parse_scene_text(itf, "s.yaml").resolved);  // parses: beam's interfaces are not known yet
   EXPECT_THAT(scene_error(itf, dir), HasSubstr("joint 'weld': interface: body 'beam' has no interface 'nowhere' (it has: "));
-  std::string huge = kFlexible;
-  huge.replace(huge.find("modes: 2"), 8, "modes: 4294967296");
-  EXPECT_THAT(scene_error(huge, dir), HasSubstr("modes: expected a count below 2^31, found 4294967296"));
+  EXPECT_THAT(scene_error(replaced(kFlexible, "modes: 2", "modes: 4294967296"), dir),
+              HasSubstr("modes: expected a count below 2^31, found 4294967296"));
 }
 
 // --------------------------------------------------------------- bad input
@@ -345,12 +354,9 @@ TEST(SceneErrors, UnknownFieldNamesFieldAndLine) {
   EXPECT_THAT(e, HasSubstr("s.yaml:6:"));
   EXPECT_THAT(e, HasSubstr("unknown field 'mas'"));
   EXPECT_THAT(scene_error(std::string(kPendulum) + "t_ned: 3\n"), HasSubstr("unknown field 't_ned'"));
-  std::string j = kPendulum;
-  j.replace(j.find("axis: [0, 0, 2]"), 15, "axes: [0, 0, 2]");
-  EXPECT_THAT(scene_error(j), HasSubstr("unknown field 'axes' for a revolute joint"));
-  std::string p = kPendulum;
-  p.replace(p.find("duration: 0.2"), 13, "duraton: 0.2");
-  EXPECT_THAT(scene_error(p), HasSubstr("unknown field 'duraton'"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "axis: [0, 0, 2]", "axes: [0, 0, 2]")),
+              HasSubstr("unknown field 'axes' for a revolute joint"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "duration: 0.2", "duraton: 0.2")), HasSubstr("unknown field 'duraton'"));
 }
 
 TEST(SceneErrors, UnknownBodyOrInterfaceInAJoint) {
@@ -421,42 +427,24 @@ TEST(SceneErrors, UnitsAndModes) {
   const std::string e2 = scene_error(many, dir);
   EXPECT_THAT(e2, HasSubstr("modes: 5 asked for"));
   EXPECT_THAT(e2, HasSubstr("has only 3 modes"));
-  std::string eta = kFlexible;
-  eta.replace(eta.find("eta0: [0.1, 0]"), 14, "eta0: [0.1]");
-  EXPECT_THAT(scene_error(eta, dir), HasSubstr("expected 2 numbers, found a list of 1"));
-  std::string missing = kFlexible;
-  missing.replace(missing.find("beam.h5"), 7, "nothere.h5");
-  EXPECT_THAT(scene_error(missing, dir), HasSubstr("nothere.h5"));
+  EXPECT_THAT(scene_error(replaced(kFlexible, "eta0: [0.1, 0]", "eta0: [0.1]"), dir),
+              HasSubstr("expected 2 numbers, found a list of 1"));
+  EXPECT_THAT(scene_error(replaced(kFlexible, "beam.h5", "nothere.h5"), dir), HasSubstr("nothere.h5"));
 }
 
 TEST(SceneErrors, ValuesAndNames) {
-  std::string s = kPendulum;
-  s.replace(s.find("mass: 2.0"), 9, "mass: two");
-  EXPECT_THAT(scene_error(s), HasSubstr("mass: expected a number, found 'two'"));
-  std::string neg = kPendulum;
-  neg.replace(neg.find("mass: 2.0"), 9, "mass: -1");
-  EXPECT_THAT(scene_error(neg), HasSubstr("expected a positive number"));
-  std::string nan = kPendulum;
-  nan.replace(nan.find("mass: 2.0"), 9, "mass: .nan");
-  EXPECT_THAT(scene_error(nan), HasSubstr("finite"));
-  std::string type = kPendulum;
-  type.replace(type.find("type: revolute"), 14, "type: hinge");
-  EXPECT_THAT(scene_error(type), HasSubstr("type: expected one of locked, revolute"));
-  std::string prof = kPendulum;
-  prof.replace(prof.find("type: pulse"), 11, "type: square");
-  EXPECT_THAT(scene_error(prof), HasSubstr("found 'square'"));
-  std::string integ = kPendulum;
-  integ.replace(integ.find("arkode-erk"), 10, "rk45");
-  EXPECT_THAT(scene_error(integ), HasSubstr("found 'rk45'"));
-  std::string euler = kPendulum;
-  euler.replace(euler.find("euler: \"321\""), 12, "euler: \"331\"");
-  EXPECT_THAT(scene_error(euler), HasSubstr("Euler sequence"));
-  std::string load = kPendulum;
-  load.replace(load.find("joint: pivot,"), 13, "joint: pivt,");
-  EXPECT_THAT(scene_error(load), HasSubstr("unknown joint 'pivt'"));
-  std::string sig = kPendulum;
-  sig.replace(sig.find("{body: bar, interface: tip}"), 27, "{body: bar, interface: top}");
-  EXPECT_THAT(scene_error(sig), HasSubstr("has no interface 'top'"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "mass: 2.0", "mass: two")),
+              HasSubstr("mass: expected a number, found 'two'"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "mass: 2.0", "mass: -1")), HasSubstr("expected a positive number"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "mass: 2.0", "mass: .nan")), HasSubstr("finite"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "type: revolute", "type: hinge")),
+              HasSubstr("type: expected one of locked, revolute"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "type: pulse", "type: square")), HasSubstr("found 'square'"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "arkode-erk", "rk45")), HasSubstr("found 'rk45'"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "euler: \"321\"", "euler: \"331\"")), HasSubstr("Euler sequence"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "joint: pivot,", "joint: pivt,")), HasSubstr("unknown joint 'pivt'"));
+  EXPECT_THAT(scene_error(replaced(kPendulum, "{body: bar, interface: tip}", "{body: bar, interface: top}")),
+              HasSubstr("has no interface 'top'"));
   EXPECT_THAT(scene_error("units: SI\njoints: []\n"), HasSubstr("missing field 'bodies'"));
   EXPECT_THAT(scene_error("units: [SI\n"), HasSubstr("not valid YAML"));
 }

@@ -5,7 +5,9 @@
 // example's relative paths ("../../") made absolute. Written to `to`.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -29,4 +31,10 @@ inline std::filesystem::path example_study(const std::string& example, const std
   study = std::regex_replace(study, std::regex(R"(\.\./\.\./)"), source + "/");
   std::ofstream(to) << study;
   return to;
+}
+
+// Runs a tool's command line, echoed to stderr; its exit status.
+inline int run_command(const std::string& cmd) {
+  std::cerr << "+ " << cmd << std::endl;
+  return std::system(cmd.c_str());
 }

@@ -31,11 +31,6 @@ namespace {
 
 const std::string kSource = FMBD_SOURCE_DIR;
 
-int run(const std::string& cmd) {
-  std::cerr << "+ " << cmd << std::endl;
-  return std::system(cmd.c_str());
-}
-
 // One test: CTest runs each gtest case in its own process, and the study (six
 // 90 s runs) should run once.
 TEST(FirstOrderExample, Example2TermsEnergyAndNoise) {
@@ -43,12 +38,13 @@ TEST(FirstOrderExample, Example2TermsEnergyAndNoise) {
   fs::create_directories(dir);
   const std::string modes = (dir / "modes").string();
   for (const char* spec : {"lower_arm_pitch_beam", "upper_arm_pitch_beam"})  // lower first: E's augmentation needs it
-    ASSERT_EQ(run(std::string(GENMODES_EXE) + " " + kSource + "/meshes/srms/" + spec + ".yaml -q -o " + modes), 0);
+    ASSERT_EQ(run_command(std::string(GENMODES_EXE) + " " + kSource + "/meshes/srms/" + spec + ".yaml -q -o " + modes),
+              0);
   // The example's study file at a 20 Hz cut, sampled every 2 ms.
   const fs::path study_path = example_study("first_order/first-order.yaml", dir / "first-order.yaml",
                                             {{R"(\ncut_hz: 100\n)", "\ncut_hz: 20\ninterval: 0.002\n"}});
-  ASSERT_EQ(run(std::string(MBSWEEP_EXE) + " " + study_path.string() + " -m " + modes + " -o " + (dir / "report").string() +
-                " --no-plot -q > /dev/null"),
+  ASSERT_EQ(run_command(std::string(MBSWEEP_EXE) + " " + study_path.string() + " -m " + modes + " -o " +
+                        (dir / "report").string() + " --no-plot -q > /dev/null"),
             0);
   std::ifstream f(dir / "report" / "first-order.json");
   const nlohmann::json report = nlohmann::json::parse(f);

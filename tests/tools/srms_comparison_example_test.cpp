@@ -33,11 +33,6 @@ namespace {
 const std::string kSource = FMBD_SOURCE_DIR;
 const std::vector<std::string> kGated = {"payload rotation", "payload position", "E displacement", "W displacement"};
 
-int run(const std::string& cmd) {
-  std::cerr << "+ " << cmd << std::endl;
-  return std::system(cmd.c_str());
-}
-
 class SrmsLocked : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -45,7 +40,8 @@ class SrmsLocked : public ::testing::Test {
     fs::create_directories(dir_);
     const std::string modes = (dir_ / "modes").string();
     for (const char* spec : {"lower_arm_beam", "upper_arm_beam", "arm_beam"})
-      ASSERT_EQ(run(std::string(GENMODES_EXE) + " " + kSource + "/meshes/srms/" + spec + ".yaml -q -o " + modes), 0);
+      ASSERT_EQ(
+          run_command(std::string(GENMODES_EXE) + " " + kSource + "/meshes/srms/" + spec + ".yaml -q -o " + modes), 0);
   }
   // The comparison runs only for the test that needs it (CTest runs each test
   // in its own process).
@@ -55,8 +51,8 @@ class SrmsLocked : public ::testing::Test {
       // The example's study file, its cuts reduced.
       const fs::path study_path = example_study("srms_comparison/comparison-beam.yaml", dir_ / "comparison.yaml",
                                                 {{R"(cut_hz: \[100, 300, 1000\])", "cut_hz: [100, 1000]"}});
-      EXPECT_EQ(run(std::string(MBSWEEP_EXE) + " " + study_path.string() + " -m " + modes + " -o " +
-                    (dir_ / "report").string() + " --no-plot -q > /dev/null"),
+      EXPECT_EQ(run_command(std::string(MBSWEEP_EXE) + " " + study_path.string() + " -m " + modes + " -o " +
+                            (dir_ / "report").string() + " --no-plot -q > /dev/null"),
                 0);
       std::ifstream f(dir_ / "report" / "comparison.json");
       report_ = nlohmann::json::parse(f);
