@@ -115,7 +115,7 @@ void resolve_in(ComponentSpec& spec, const SceneInertiaSource* scene, const std:
     if (!set_name.empty() && set.name != set_name) continue;
     for (auto& a : set.augmentation) {
       if (a.resolved) continue;
-      const std::string where = msg(spec.path, ":", a.line, ": mode set '", set.name, "': augmentation at ", a.interface);
+      const std::string where = msg(a.at, ": mode set '", set.name, "': augmentation at ", a.interface);
       if (!a.scene_path.empty()) {
         if (!scene)
           throw InputError(msg(where, " comes from scene ", a.scene_path,
@@ -138,7 +138,7 @@ void resolve_in(ComponentSpec& spec, const SceneInertiaSource* scene, const std:
           try {
             r = rigid_mass_in(src, a.interface, scene, chain);
           } catch (const InputError& e) {
-            throw InputError(msg(spec.path, ":", src.line, ": mode set '", set.name, "': augmentation at ",
+            throw InputError(msg(src.at, ": mode set '", set.name, "': augmentation at ",
                                  a.interface, ": rigid_of: ", e.what()));
           }
           M += r.M;

@@ -64,7 +64,7 @@ fem::Model build_component_model(const ComponentSpec& spec) {
   // Interfaces: deck nodes; with an ASET, exactly the ASET grids.
   std::vector<int> nodes;
   for (const auto& i : spec.interfaces)
-    nodes.push_back(deck_node(spec, model, i.node, msg(spec.path, ":", i.line), msg("interface '", i.name, "'")));
+    nodes.push_back(deck_node(spec, model, i.node, msg(i.at), msg("interface '", i.name, "'")));
   if (auto a = model.node_sets.find("ASET"); a != model.node_sets.end()) {
     std::vector<int> sorted = nodes;
     std::sort(sorted.begin(), sorted.end());
@@ -81,7 +81,7 @@ fem::Model build_component_model(const ComponentSpec& spec) {
     if (!model.spc_sets.count(set.spc)) {
       std::string names;
       for (const auto& [n, _] : model.spc_sets) names += (names.empty() ? "" : ", ") + n;
-      throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': spc '", set.spc,
+      throw InputError(msg(set.at, ": mode set '", set.name, "': spc '", set.spc,
                            "' is not a constraint set of the deck ", spec.mesh_path, " (it has: ",
                            names.empty() ? "none" : names, ")"));
     }

@@ -141,7 +141,7 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
                                            const std::string& what, std::vector<std::string>& sources) {
   AugmentationSpec a;
   a.interface = name;
-  a.line = n.Mark().line + 1;
+  a.at = s.at(n);
   const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
   std::string desc;
   if (const YAML::Node list = n["rigid_of"]) {
@@ -149,7 +149,7 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
       s.fail(list, what + ".rigid_of: expected a list of component specs [SPEC.yaml | {spec, mode_set, about}]");
     for (const auto& e : list) {
       RigidSource src;
-      src.line = e.Mark().line + 1;
+      src.at = s.at(e);
       if (e.IsScalar()) {
         src.spec_path = e.as<std::string>();
       } else {
@@ -197,7 +197,7 @@ AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::str
     s.only(f, what + ".from_scene", {"scene", "body"});
     AugmentationSpec a;
     a.interface = name;
-    a.line = f.Mark().line + 1;
+    a.at = s.at(f);
     const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
     a.scene_path = (dir / s.text(s.required(f, "scene", what + ".from_scene"), what + ".from_scene.scene")).string();
     a.scene_body = s.text(s.required(f, "body", what + ".from_scene"), what + ".from_scene.body");
@@ -548,7 +548,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   for (const auto& i : ifs) {
     s.only(i, "interface", {"name", "node", "role", "joint"});
     InterfaceSpec is;
-    is.line = i.Mark().line + 1;
+    is.at = s.at(i);
     is.name = s.text(s.required(i, "name", "interface"), "interface.name");
     const std::string w = "interface '" + is.name + "'";
     is.node = s.node_ref(s.required(i, "node", w), w + ".node");
@@ -572,7 +572,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       const bool same_node = other.node.group.empty() ? other.node.node_id == is.node.node_id && is.node.group.empty()
                                                       : other.node.group == is.node.group;
       if (same_node)
-        s.fail(i["node"], msg(w, ".node: the node of interface '", other.name, "' (line ", other.line,
+        s.fail(i["node"], msg(w, ".node: the node of interface '", other.name, "' (", other.at,
                               "); two interfaces cannot share a node (expected a different node, found the same)"));
     }
     spec.interfaces.push_back(is);
@@ -592,7 +592,7 @@ ComponentSpec read_component_spec(const std::string& path) {
     s.only(m, "mode set", {"name", "boundary", "augmentation", "modes", "cutoff_hz", "damping", "geometric_stiffness",
                            "craig_bampton", "residual_flexibility", "basis", "spc"});
     ModeSetSpec ms;
-    ms.line = m.Mark().line + 1;
+    ms.at = s.at(m);
     ms.name = s.file_name_part(s.required(m, "name", "mode set"), "mode set.name");
     const std::string w = "mode set '" + ms.name + "'";
     for (const auto& other : spec.mode_sets)

@@ -96,7 +96,7 @@ struct InterfaceSpec {
   fem::NodeRef node;
   std::string role;  ///< inboard | outboard
   JointSpec joint;
-  int line = 0;      ///< line in the spec (for messages)
+  std::string at;    ///< "FILE:LINE" where it is written (for messages)
 };
 
 struct BoundarySpec {
@@ -110,7 +110,7 @@ struct RigidSource {
   std::string spec_path;  ///< component spec (YAML), resolved against the spec's folder
   std::string mode_set;   ///< optional: add this set's own augmentation
   std::string about;      ///< optional: the interface of that spec to take the 6x6 about
-  int line = 0;           ///< in the spec, for messages
+  std::string at;         ///< "FILE:LINE" where it is written, for messages
 };
 
 /// Parsing fills what the spec gives itself (matrix, mass/inertia/offset,
@@ -126,7 +126,7 @@ struct AugmentationSpec {
   /// modes/scene_inertia.hpp, scene/outboard_inertia.hpp).
   std::string scene_path;   ///< resolved against the spec's folder; empty = none
   std::string scene_body;
-  int line = 0;             ///< of the augmentation in the spec, for messages
+  std::string at;           ///< "FILE:LINE" of the augmentation, for messages
   bool resolved = true;     ///< false until rigid_of / from_scene are in M
 };
 
@@ -156,7 +156,7 @@ struct ModeSetSpec {
   /// Field `spc`: an imported deck's constraint set fixed in this set as well
   /// (NASTRAN SPC/SPC1 SID, or an Abaqus NSET clamped; fem/fe_deck.hpp).
   std::string spc;
-  int line = 0;
+  std::string at;  ///< "FILE:LINE" where it is written, for messages
 };
 
 struct ComponentSpec {

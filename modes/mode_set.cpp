@@ -108,7 +108,7 @@ ModeSetSpec with_spc(const ComponentSpec& spec, const fem::Model& model, const M
   if (set.spc.empty()) return set;
   const auto it = model.spc_sets.find(set.spc);
   if (it == model.spc_sets.end())
-    throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': spc '", set.spc,
+    throw InputError(msg(set.at, ": mode set '", set.name, "': spc '", set.spc,
                          "' is not a constraint set of the model"));
   ModeSetSpec out = set;
   for (const auto& spc : it->second) {
@@ -133,7 +133,7 @@ ModeSetSpec with_spc(const ComponentSpec& spec, const fem::Model& model, const M
     }
     for (const auto& [name, given] : set.boundary)
       if (name == at->name)
-        throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': interface '", name,
+        throw InputError(msg(set.at, ": mode set '", set.name, "': interface '", name,
                              "' has a boundary condition and is constrained by spc '", set.spc,
                              "' too; expected one of them"));
     out.boundary.emplace_back(at->name, b);
@@ -252,7 +252,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   std::vector<fem::PointMass> aug;
   for (const auto& a : set.augmentation) {
     if (!a.resolved)
-      throw InputError(msg(spec.path, ":", a.line, ": mode set '", set.name, "': the augmentation at ", a.interface,
+      throw InputError(msg(a.at, ": mode set '", set.name, "': the augmentation at ", a.interface,
                            " comes from ", a.scene_path.empty() ? "rigid_of components" : "scene " + a.scene_path,
                            " and must be resolved first (modes::resolve_augmentations; genmodes does)"));
     const InterfaceSpec* is = nullptr;
@@ -301,7 +301,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       fem::refine_rigid_eigenvalues(model, red_eig, Mr, sol);
     }
   } catch (const InputError& e) {
-    throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': ", e.what()));
+    throw InputError(msg(set.at, ": mode set '", set.name, "': ", e.what()));
   } catch (const NumericalError& e) {
     throw NumericalError(msg(spec.path, ": mode set '", set.name, "': ", e.what()));
   }
@@ -329,7 +329,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   std::optional<RitzModes> ritz;
   Eigen::VectorXd ritz_residual;  // of the Ritz shapes, from their K Phi and M_aug Phi
   if (!set.craig_bampton.empty() || !set.residual_flexibility.empty()) {
-    const std::string where = msg(spec.path, ":", set.line, ": mode set '", set.name, "'");
+    const std::string where = msg(set.at, ": mode set '", set.name, "'");
     const int n_normal = static_cast<int>(Phi.cols());
     // The distributed backend's products and factors, or the assembled matrices and CHOLMOD.
     const BasisOperators ops = backend.basis ? backend.basis(aug) : serial_basis_operators(model, KM_of().K, Maug());
@@ -431,7 +431,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   d.modal_damping = Eigen::MatrixXd::Zero(nm, nm);
   if (!set.damping.empty()) {
     if (set.damping.size() != 1 && static_cast<int>(set.damping.size()) < nm)
-      throw InputError(msg(spec.path, ":", set.line, ": mode set '", set.name, "': ", set.damping.size(),
+      throw InputError(msg(set.at, ": mode set '", set.name, "': ", set.damping.size(),
                            " damping ratios for ", nm, " modes; give one ratio or one per mode"));
     // 2 zeta_i w_i in the modes' own normalisation (Phi^T M_aug Phi = I).
     if (ritz) {

@@ -130,7 +130,7 @@ TEST_F(ComponentSpecTest, GoodSpecReadsEveryField) {
   EXPECT_NEAR(s.recipe.beams[0].section.J, 2e-6, kExactTol);
   ASSERT_EQ(s.interfaces.size(), 2u);
   EXPECT_EQ(s.inboard().name, "root");
-  EXPECT_EQ(s.inboard().line, 13);
+  EXPECT_EQ(s.inboard().at, s.path + ":13");
   EXPECT_EQ(s.inboard().joint.type, "revolute");
   ASSERT_EQ(s.inboard().joint.axes.size(), 1u);
   EXPECT_EQ(s.inboard().joint.axes[0], Vec3::UnitZ());
@@ -150,7 +150,7 @@ TEST_F(ComponentSpecTest, GoodSpecReadsEveryField) {
   EXPECT_LT((a.augmentation[0].M - ref).norm(), kExactTol * ref.norm());
   ASSERT_EQ(a.damping.size(), 1u);
   EXPECT_EQ(a.damping[0], 0.02);
-  EXPECT_EQ(a.line, 19);
+  EXPECT_EQ(a.at, s.path + ":19");
   EXPECT_THAT(error(0, ""), ::testing::IsEmpty());
 }
 

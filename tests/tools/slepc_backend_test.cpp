@@ -283,6 +283,9 @@ TEST(SlepcBackendErrors, SingularConstraintModeStiffnessIsReported) {
       run(genmodes(fs::path(FMBD_SOURCE_DIR) / "tests/tools/data/slepc/bad_craig_bampton.yaml", dir / "out"), dir);
   EXPECT_NE(c.status, 0);
   EXPECT_THAT(c.err, HasSubstr("the stiffness with the boundary DOFs fixed is singular at node"));
+  // The spec includes srms_common.yaml (29 lines): the set's own line in the
+  // spec, not its line in the included-plus-spec text.
+  EXPECT_THAT(c.err, HasSubstr("bad_craig_bampton.yaml:19: mode set 'one-dof'"));
   fs::remove_all(dir);
 }
 

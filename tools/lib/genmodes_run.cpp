@@ -127,7 +127,7 @@ GenmodesRun run_genmodes(modes::ComponentSpec spec_in, const std::string& spec_p
     };
     // Solver failures (e.g. "eigen decomposition failed" for E = 1e-300) name the spec and set.
     auto with_where = [&](const std::string& m) {
-      return m.rfind(spec_path, 0) == 0 ? m : msg(spec_path, ":", set->line, ": mode set '", set->name, "': ", m);
+      return m.rfind(spec_path, 0) == 0 ? m : msg(set->at, ": mode set '", set->name, "': ", m);
     };
     auto res = [&] {
       try {
