@@ -56,6 +56,19 @@ std::string msg(const Parts&... parts) {
   return os.str();
 }
 
+/// "a, b, c": a list for an error message, each item through name_of
+/// (default: the item itself); "" for an empty list.
+template <class Range, class NameOf>
+std::string join_names(const Range& items, NameOf name_of) {
+  std::string list;
+  for (const auto& item : items) list += (list.empty() ? "" : ", ") + std::string(name_of(item));
+  return list;
+}
+template <class Range>
+std::string join_names(const Range& items) {
+  return join_names(items, [](const auto& item) -> decltype(auto) { return item; });
+}
+
 }  // namespace fmbd
 
 #define FMBD_CHECK(cond, ...)                                                        \

@@ -40,12 +40,8 @@ void YamlFields::only(const YAML::Node& map, const std::string& what, std::initi
     if (!it->first.IsScalar()) fail(it->first, msg(what, ": expected a field name as key, found ", found(it->first)));
     const std::string& name = it->first.Scalar();
     bool ok = false;
-    std::string list;
-    for (const char* a : allowed) {
-      ok = ok || name == a;
-      list += (list.empty() ? "" : ", ") + std::string(a);
-    }
-    if (!ok) fail(it->first, msg(what, ": unknown field '", name, "' (expected one of: ", list, ")"));
+    for (const char* a : allowed) ok = ok || name == a;
+    if (!ok) fail(it->first, msg(what, ": unknown field '", name, "' (expected one of: ", join_names(allowed), ")"));
   }
 }
 
