@@ -91,8 +91,7 @@ TEST(CraigBampton, FrequenciesConvergeFromAboveAsFixedInterfaceModesAreAdded) {
     const Eigen::VectorXd f = solve(cb_set(n, true), "fixed").res.data.frequency_hz;
     const int k = std::min<int>(f.size(), f_full.size());
     for (int i = 0; i < k; ++i) EXPECT_GE(f(i), f_full(i) * (1 - kRitzTol)) << "mode " << i + 1 << ", n " << n;
-    if (previous.size())
-      for (int i = 0; i < previous.size(); ++i) EXPECT_LE(f(i), previous(i) * (1 + kRitzTol)) << "mode " << i + 1;
+    for (int i = 0; i < previous.size(); ++i) EXPECT_LE(f(i), previous(i) * (1 + kRitzTol)) << "mode " << i + 1;
     std::printf("  n = %2d: f1 %.6f (full %.6f), f6 %.4f (full %.4f) Hz\n", n, f(0), f_full(0), f(5), f_full(5));
     if (!first.size()) first = f;
     previous = f;

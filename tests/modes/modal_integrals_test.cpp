@@ -135,8 +135,9 @@ TEST(ModalIntegrals, BendingInTwoPlanesMatchesClosedForms) {
   // The pairs that carry Y: x-y mode n with x-z mode n (e_y x e_z = e_x), |Y| = 1.
   for (int i : use)
     for (int k : use)
-      if (c[i].kind == Kind::BendXY && c[k].kind == Kind::BendXZ && c[i].n == c[k].n)
+      if (c[i].kind == Kind::BendXY && c[k].kind == Kind::BendXZ && c[i].n == c[k].n) {
         EXPECT_NEAR(std::abs(d.Y[i][k].x()), 1.0, kClosedFormTol) << "pair " << i << ", " << k;
+      }
 }
 
 TEST(ModalIntegrals, AxialAndTorsionModesMatchClosedForms) {

@@ -113,7 +113,7 @@ void expect_same(const ModalData& a, const ModalData& b, const Eigen::Matrix3d& 
   EXPECT_LT(rel(a.modal_stiffness, S.cwiseProduct(b.modal_stiffness)), kTolerance);
   EXPECT_LT(rel(a.alpha, s.asDiagonal() * b.alpha), kTolerance);
   EXPECT_LT(rel(a.h, s.asDiagonal() * b.h), kTolerance);
-  for (const std::string& itf : {"E", "W"}) {
+  for (const char* itf : {"E", "W"}) {
     EXPECT_LT((a.interface(itf).phi - s.asDiagonal() * b.interface(itf).phi).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LT((a.interface(itf).phi_rot - s.asDiagonal() * b.interface(itf).phi_rot).cwiseAbs().maxCoeff(), 1e-9);
   }
