@@ -162,7 +162,7 @@ void boom_report(std::ostream& os, const std::string& title, const Clamped& beam
 
 void sets_report(std::ostream& os, const std::vector<std::string>& json_files) {
   os << "## Mode sets (genmodes)\n\n"
-     << "| spec | set | DOFs (reduced) | modes < 1000 Hz | rigid found / expected | first f [Hz] | max residual | "
+     << "| spec | set | DOFs (reduced) | modes | rigid found / expected | first f [Hz] | max residual | "
         "eigen + integrals [s] |\n|---|---|---|---|---|---|---|---|\n";
   std::ostringstream checks;
   for (const auto& file : json_files) {
@@ -199,6 +199,11 @@ void sets_report(std::ostream& os, const std::vector<std::string>& json_files) {
       checks << "\n";
     }
   }
+  os << "\nmodes: for a normal-mode set, every mode below 1000 Hz; for a Craig-Bampton (`craig-bampton-<cut>`) or "
+        "residual-flexibility (`residual-<cut>`) set, its Ritz vectors for that cut. max residual: the largest "
+        "||K phi - omega^2 M phi|| / ||K phi|| in the full model. For a normal-mode set it measures the eigen solver; "
+        "a Ritz vector is not a mode of the full model, so its residual is large by design and says how far the "
+        "vector is from one, not that anything failed.\n";
   os << "\nInboard-joint checks, max over the modes of |g . alpha_i| / sqrt(m) and |l . h_i| / sqrt(l . I_q . l) "
         "(paper Eqs. 27-28), body alone / with the augmentation (zero: the modes fit the joint):\n\n"
      << checks.str() << "\n";
