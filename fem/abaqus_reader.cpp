@@ -34,6 +34,17 @@ std::string squeeze(const std::string& s) {
   return out;
 }
 
+// s as a whole integer (std::stol's syntax, in range).
+bool parse_integer(const std::string& s, long& v) {
+  size_t pos = 0;
+  try {
+    v = std::stol(s, &pos);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return pos == s.size() && !s.empty();
+}
+
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
   std::string tok;
@@ -72,8 +83,8 @@ class AbaqusReader {
       if (b.key == "*ELEMENT") elements(b);
     nset_ids_ = pending_nset_;
     for (const Block& b : blocks_) {
-      if (b.key == "*NSET") nset(b);
-      else if (b.key == "*ELSET") elset(b);
+      if (b.key == "*NSET") id_set(b, "NSET", nset_ids_, [&](long id) { return index_.count(id) > 0; });
+      else if (b.key == "*ELSET") id_set(b, "ELSET", elsets_, [&](long id) { return elements_.count(id) > 0; });
     }
     finish_nsets();
     materials();
@@ -98,12 +109,7 @@ class AbaqusReader {
       throw InputError(msg(path_, ": no beam or shell elements (expected *ELEMENT, TYPE=B31, S4, S4R or S3)"));
     for (const auto& [name, nodes] : nsets_) {
       auto& spc = model_.spc_sets[name];
-      for (int n : nodes) {
-        NodeSpc s;
-        s.node = n;
-        s.fixed.fill(true);
-        spc.push_back(s);
-      }
+      for (int n : nodes) spc.push_back(NodeSpc{.node = n, .fixed = {true, true, true, true, true, true}});
     }
     model_.node_sets = nsets_;
     return std::move(model_);
@@ -210,8 +216,7 @@ class AbaqusReader {
       bool ok = false;
       for (const char* a : allowed) ok = ok || name == a;
       if (!ok) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        const std::string list = join_names(allowed);
         fail(b, b.line, msg("parameter ", name, " is not supported (expected ", list.empty() ? "none" : list, ")"));
       }
     }
@@ -238,16 +243,9 @@ class AbaqusReader {
   long integer(const Block& b, const DataLine& d, size_t i, const std::string& what) const {
     if (i >= d.fields.size() || d.fields[i].empty())
       fail(b, d.line, msg(what, " (data field ", i + 1, "): expected an integer, found none"));
-    const std::string& s = d.fields[i];
-    size_t pos = 0;
     long v = 0;
-    try {
-      v = std::stol(s, &pos);
-    } catch (const std::exception&) {
-      pos = 0;
-    }
-    if (pos != s.size() || s.empty())
-      fail(b, d.line, msg(what, " (data field ", i + 1, "): expected an integer, got '", s, "'"));
+    if (!parse_integer(d.fields[i], v))
+      fail(b, d.line, msg(what, " (data field ", i + 1, "): expected an integer, got '", d.fields[i], "'"));
     return v;
   }
   void no_more(const Block& b, const DataLine& d, size_t n) const {
@@ -349,11 +347,12 @@ class AbaqusReader {
   }
 
   std::map<std::string, std::vector<long>> nset_ids_;
-  void nset(const Block& b) {
-    only(b, {"NSET", "GENERATE"});
-    const std::string name = upper_case(param(b, "NSET", true));
-    auto& ids = nset_ids_[name];
-    set_data(b, b.params.count("GENERATE") > 0, ids, nset_ids_, [&](long id) { return index_.count(id) > 0; });
+  // *NSET (kind "NSET") or *ELSET: the named set gets the block's ids.
+  template <class Exists>
+  void id_set(const Block& b, const char* kind, std::map<std::string, std::vector<long>>& sets, Exists exists) {
+    only(b, {kind, "GENERATE"});
+    auto& ids = sets[upper_case(param(b, kind, true))];
+    set_data(b, b.params.count("GENERATE") > 0, ids, sets, exists);
   }
   void finish_nsets() {
     for (const auto& [name, ids] : nset_ids_) {
@@ -363,12 +362,6 @@ class AbaqusReader {
       n.erase(std::unique(n.begin(), n.end()), n.end());
       nsets_[name] = n;
     }
-  }
-  void elset(const Block& b) {
-    only(b, {"ELSET", "GENERATE"});
-    const std::string name = upper_case(param(b, "ELSET", true));
-    auto& ids = elsets_[name];
-    set_data(b, b.params.count("GENERATE") > 0, ids, elsets_, [&](long id) { return elements_.count(id) > 0; });
   }
 
   void materials() {
@@ -462,10 +455,7 @@ class AbaqusReader {
     const DataLine& d = b.data.front();
     std::vector<double> dim;
     for (size_t i = 0; i < d.fields.size(); ++i) dim.push_back(number(b, d, i, msg("dimension ", i + 1)));
-    ElementSet es;
-    es.name = upper_case(param(b, "ELSET", true));
-    es.kind = SetKind::Beam;
-    es.material = m;
+    ElementSet es{.name = upper_case(param(b, "ELSET", true)), .kind = SetKind::Beam, .material = m};
     try {
       es.beam = abaqus_library_section(type, dim, m.nu);
     } catch (const InputError& e) {
@@ -490,21 +480,15 @@ class AbaqusReader {
     if (b.data.size() != 1) fail(b, b.line, msg("expected one data line (the thickness), got ", b.data.size()));
     const DataLine& d = b.data.front();
     no_more(b, d, 2);  // thickness, integration points (not used)
-    ElementSet es;
-    es.name = upper_case(param(b, "ELSET", true));
-    es.kind = SetKind::Shell;
-    es.material = material(b);
-    es.shell.thickness = number(b, d, 0, "thickness");
+    const ElementSet es{.name = upper_case(param(b, "ELSET", true)), .kind = SetKind::Shell, .material = material(b),
+                        .shell = {.thickness = number(b, d, 0, "thickness")}};
     if (!(es.shell.thickness > 0)) fail(b, d.line, msg("expected a thickness > 0, got ", es.shell.thickness));
     const int set = static_cast<int>(model_.sets.size());
     model_.sets.push_back(es);
     for (long id : members(b, {"S4", "S4R", "S3"})) {
       const Element& e = elements_[id];
-      ShellElement se;
-      se.set = set;
-      se.num_nodes = static_cast<int>(e.nodes.size());
+      ShellElement se{.set = set, .num_nodes = static_cast<int>(e.nodes.size()), .tag = id};
       std::copy(e.nodes.begin(), e.nodes.end(), se.nodes.begin());
-      se.tag = id;
       model_.shells.push_back(se);
     }
   }
@@ -516,11 +500,8 @@ class AbaqusReader {
     const double m = number(b, b.data[0], 0, "mass");
     if (!(m > 0)) fail(b, b.data[0].line, msg("expected a mass > 0, got ", m));
     for (long id : members(b, {"MASS"})) {
-      PointMass pm;
-      pm.name = msg("MASS ", id);
-      pm.node = elements_[id].nodes[0];
-      pm.M = point_mass_matrix(m, Mat3::Zero(), Vec3::Zero());
-      model_.masses.push_back(pm);
+      model_.masses.push_back(PointMass{.name = msg("MASS ", id), .node = elements_[id].nodes[0],
+                                        .M = point_mass_matrix(m, Mat3::Zero(), Vec3::Zero())});
     }
   }
 
@@ -541,9 +522,7 @@ class AbaqusReader {
       fail(b, d.line, e.what());
     }
     for (long id : members(b, {"ROTARYI"})) {
-      PointMass pm;
-      pm.name = msg("ROTARYI ", id);
-      pm.node = elements_[id].nodes[0];
+      PointMass pm{.name = msg("ROTARYI ", id), .node = elements_[id].nodes[0]};
       pm.M.bottomRightCorner<3, 3>() = I;
       model_.masses.push_back(pm);
     }
@@ -555,14 +534,7 @@ class AbaqusReader {
     RigidLink link;
     const std::string ref = param(b, "REFNODE", true);
     const std::string set = upper_case(param(b, "TIENSET", true));
-    long id = 0;
-    size_t pos = 0;
-    try {
-      id = std::stol(ref, &pos);
-    } catch (const std::exception&) {
-      pos = 0;
-    }
-    if (pos == ref.size() && pos > 0) {
+    if (long id = 0; parse_integer(ref, id)) {
       auto it = index_.find(id);
       if (it == index_.end()) fail(b, b.line, msg("REF NODE=", ref, ": node ", id, " is not defined by *NODE"));
       link.reference = it->second;

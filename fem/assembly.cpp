@@ -13,7 +13,7 @@
 namespace fmbd::fem {
 namespace {
 
-using detail::element_where;
+using detail::for_each_element;
 using detail::scatter;
 using detail::Triplets;
 
@@ -27,40 +27,19 @@ void visit_elements(const Model& model, MassFormulation form, int first, int las
   const int nb = static_cast<int>(model.beams.size()), ns = static_cast<int>(model.shells.size());
   first = std::max(first, 0);
   last = std::min(last, num_element_items(model));
-  for (int k = first; k < std::min(last, nb); ++k) {
-    const BeamElement& e = model.beams[k];
-    FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
-    const ElementSet& set = model.sets[e.set];
-    const Vec3& x1 = model.nodes[e.nodes[0]];
-    const Vec3& x2 = model.nodes[e.nodes[1]];
-    try {
-      const Eigen::MatrixXd Ke = line_element_stiffness(x1, x2, set);
-      const Eigen::MatrixXd Me = line_element_mass(x1, x2, set, form);
-      visit(e.nodes.data(), 2, &Ke, Me);
-    } catch (const InputError& err) {
-      throw InputError(element_where(model, line_element_kind(set), e.tag, e.set) + err.what());
-    }
-  }
-
-  if (last > nb && first < nb + ns) {
-    const std::vector<std::array<Vec3, 9>> directors = shell_directors(model);
-    std::vector<Vec3> xs;
-    for (int k = std::max(first - nb, 0); k < std::min(last - nb, ns); ++k) {
-      const ShellElement& e = model.shells[k];
-      FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
-      const ElementSet& set = model.sets[e.set];
-      if (set.kind != SetKind::Shell)
-        throw InputError(element_where(model, "shell", e.tag, e.set) + "its set is not a shell set");
-      xs.clear();
-      for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
-      try {
+  std::vector<std::array<Vec3, 9>> directors;
+  if (last > nb && first < nb + ns) directors = shell_directors(model);
+  for_each_element(
+      model, first, last, "",
+      [&](const BeamElement& e, const ElementSet& set, const Vec3& x1, const Vec3& x2) {
+        const Eigen::MatrixXd Ke = line_element_stiffness(x1, x2, set);
+        const Eigen::MatrixXd Me = line_element_mass(x1, x2, set, form);
+        visit(e.nodes.data(), 2, &Ke, Me);
+      },
+      [&](int k, const ShellElement& e, const ElementSet& set, const std::vector<Vec3>& xs) {
         const ShellMatrices sm = shell_matrices(xs, set.material, set.shell.thickness, form, e.tag, &directors[k]);
         visit(e.nodes.data(), e.num_nodes, &sm.K, sm.M);
-      } catch (const InputError& err) {
-        throw InputError(element_where(model, "shell", e.tag, e.set) + err.what());
-      }
-    }
-  }
+      });
 
   for (int k = std::max(first - nb - ns, 0); k < last - nb - ns; ++k) {
     const PointMass& pm = model.masses[k];

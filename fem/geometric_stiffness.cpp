@@ -28,10 +28,6 @@ Eigen::VectorXd element_dofs(const Eigen::VectorXd& u, const int* nodes, int n) 
   return d;
 }
 
-std::string element_where(const Model& model, const char* kind, long tag, int set) {
-  return detail::element_where(model, std::string("geometric stiffness of ") + kind, tag, set);
-}
-
 // In-plane gradients (rows d/de1, d/de2) of the translation shape functions
 // at a quadrature point: bilinear (quadrilateral) or linear (triangle).
 Eigen::MatrixXd shape_gradients(const shell::ShellFrame& f, double xi, double eta) {
@@ -169,38 +165,28 @@ Eigen::MatrixXd shell_geometric_stiffness(const std::vector<Vec3>& x, const Mate
   return 0.5 * (K + K.transpose());
 }
 
-void visit_geometric_stiffness(const Model& model, int first, int last, const ElementDofs& dofs,
-                               const GeometricStiffnessVisitor& visit) {
-  const int nb = static_cast<int>(model.beams.size()), ns = static_cast<int>(model.shells.size());
-  for (int item = std::max(first, 0); item < std::min(last, nb); ++item) {
-    const auto& e = model.beams[item];
-    FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
-    const ElementSet& set = model.sets[e.set];
-    const Vec3& x1 = model.nodes[e.nodes[0]];
-    const Vec3& x2 = model.nodes[e.nodes[1]];
-    try {
-      const Eigen::Matrix<double, 12, 1> d = dofs(e.nodes.data(), 2);
-      const double N = line_element_axial_force(x1, x2, set, d);
-      visit(e.nodes.data(), 2, Eigen::MatrixXd(line_element_geometric_stiffness(x1, x2, set, N)));
-    } catch (const InputError& err) {
-      throw InputError(element_where(model, line_element_kind(set), e.tag, e.set) + err.what());
-    }
-  }
-  std::vector<Vec3> xs;
-  for (int item = std::max(first, nb); item < std::min(last, nb + ns); ++item) {
-    const auto& e = model.shells[item - nb];
-    FMBD_CHECK(e.set >= 0 && e.set < static_cast<int>(model.sets.size()));
-    const ElementSet& set = model.sets[e.set];
-    xs.clear();
-    for (int a = 0; a < e.num_nodes; ++a) xs.push_back(model.nodes[e.nodes[a]]);
-    try {
-      visit(e.nodes.data(), e.num_nodes,
-            shell_geometric_stiffness(xs, set.material, set.shell.thickness, dofs(e.nodes.data(), e.num_nodes), e.tag));
-    } catch (const InputError& err) {
-      throw InputError(element_where(model, "shell", e.tag, e.set) + err.what());
-    }
-  }
+namespace {
+
+// Calls visit(nodes, num_nodes, K_G) for each element item in [first, last)
+// (fem::visit_elements' order: beams and rods, shells; concentrated masses
+// carry no stress), the element's prestress DOFs from dofs(nodes, num_nodes).
+// Shared by the serial assembly and a rank's share of the projections.
+template <class Dofs, class Visit>
+void visit_geometric_stiffness(const Model& model, int first, int last, Dofs&& dofs, Visit&& visit) {
+  detail::for_each_element(
+      model, first, last, "geometric stiffness of ",
+      [&](const BeamElement& e, const ElementSet& set, const Vec3& x1, const Vec3& x2) {
+        const Eigen::Matrix<double, 12, 1> d = dofs(e.nodes.data(), 2);
+        const double N = line_element_axial_force(x1, x2, set, d);
+        visit(e.nodes.data(), 2, Eigen::MatrixXd(line_element_geometric_stiffness(x1, x2, set, N)));
+      },
+      [&](int, const ShellElement& e, const ElementSet& set, const std::vector<Vec3>& xs) {
+        visit(e.nodes.data(), e.num_nodes,
+              shell_geometric_stiffness(xs, set.material, set.shell.thickness, dofs(e.nodes.data(), e.num_nodes), e.tag));
+      });
 }
+
+}  // namespace
 
 SparseMatrix assemble_geometric_stiffness(const Model& model, const Eigen::VectorXd& u) {
   FMBD_CHECK(u.size() == model.num_dofs(), "displacement has ", u.size(), " entries, the model ", model.num_dofs());

@@ -50,7 +50,6 @@
 // converges more slowly than the quadrilateral's: prefer quadrilaterals for
 // buckling.
 #include <Eigen/Core>
-#include <functional>
 #include <vector>
 
 #include "fem/assembly.hpp"
@@ -78,20 +77,6 @@ std::vector<Eigen::Vector3d> shell_membrane_resultants(const std::vector<Vec3>& 
 /// InputError naming `tag` as fem::shell_matrices does.
 Eigen::MatrixXd shell_geometric_stiffness(const std::vector<Vec3>& x, const Material& mat, double thickness,
                                           const Eigen::VectorXd& d_e, long tag);
-
-/// The DOFs (6 per node, model axes) of the prestressing displacement over an
-/// element's nodes.
-using ElementDofs = std::function<Eigen::VectorXd(const int* nodes, int num_nodes)>;
-/// One element's K_G over its nodes' 6-DOF blocks (model axes).
-using GeometricStiffnessVisitor = std::function<void(const int* nodes, int num_nodes, const Eigen::MatrixXd& KG)>;
-
-/// Calls `visit` with the K_G of each element item with index in [first,
-/// last) (fem::visit_elements' order: beams and rods, shells; concentrated
-/// masses carry no stress), from the element DOFs `dofs` gives. Shared by the
-/// serial assembly and a rank's share of the distributed projection. Element
-/// errors as for assemble_geometric_stiffness.
-void visit_geometric_stiffness(const Model& model, int first, int last, const ElementDofs& dofs,
-                               const GeometricStiffnessVisitor& visit);
 
 /// A rank's part of the modal projections Phi^T K_G(u_c) Phi over the items
 /// [first, last): `rows` holds, at rows node_row[n].. for each node n of those

@@ -21,8 +21,7 @@ const MeshGroup& Mesh::group(const std::string& name) const {
 }
 
 std::string Mesh::group_names() const {
-  std::string names;
-  for (const auto& [name, g] : groups) names += (names.empty() ? "" : ", ") + name;
+  const std::string names = join_names(groups, [](const auto& named) { return named.first; });
   return names.empty() ? std::string("none") : names;
 }
 
@@ -263,10 +262,7 @@ Mesh read_mesh(const std::string& path, const MeshOptions& options) {
                                "), which the solver does not support; ", unsupported_hint(types[t])));
         FMBD_CHECK(node_tags[t].size() == n * element_tags[t].size());
         for (size_t e = 0; e < element_tags[t].size(); ++e) {
-          MeshElement el;
-          el.num_nodes = n;
-          el.tag = static_cast<long>(element_tags[t][e]);
-          group.elements.push_back(el);
+          group.elements.push_back(MeshElement{.num_nodes = n, .tag = static_cast<long>(element_tags[t][e])});
           std::array<std::size_t, 9> nt{};
           for (int k = 0; k < n; ++k) {
             nt[k] = node_tags[t][n * e + k];

@@ -22,17 +22,15 @@ int Model::node_index(long tag) const {
 int Model::set_index(const std::string& name) const {
   for (size_t i = 0; i < sets.size(); ++i)
     if (sets[i].name == name) return static_cast<int>(i);
-  std::string names;
-  for (const auto& s : sets) names += (names.empty() ? "" : ", ") + s.name;
-  throw InputError(msg(source, ": no element set named '", name, "' (sets: ", names, ")"));
+  throw InputError(msg(source, ": no element set named '", name, "' (sets: ",
+                       join_names(sets, [](const ElementSet& s) { return s.name; }), ")"));
 }
 
 const std::vector<int>& Model::node_set(const std::string& name) const {
   auto it = node_sets.find(name);
   if (it != node_sets.end()) return it->second;
-  std::string names;
-  for (const auto& [n, _] : node_sets) names += (names.empty() ? "" : ", ") + n;
-  throw InputError(msg(source, ": no node set (Physical group) named '", name, "' (node sets: ", names,
+  throw InputError(msg(source, ": no node set (Physical group) named '", name, "' (node sets: ",
+                       join_names(node_sets, [](const auto& named) { return named.first; }),
                        "); define it as a Physical group in the mesh"));
 }
 

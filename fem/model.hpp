@@ -73,13 +73,14 @@ struct RodSection {
 enum class SetKind { Beam, Shell, Rod };
 
 /// A named element set (a Physical group of the mesh) with its material and section.
+/// Every member is initialised, so that designated initialisers may omit any.
 struct ElementSet {
-  std::string name;
+  std::string name{};
   SetKind kind = SetKind::Beam;
-  Material material;
-  BeamSection beam;    ///< used when kind == Beam
-  ShellSection shell;  ///< used when kind == Shell
-  RodSection rod{};    ///< used when kind == Rod (initialised: aggregate initialisers may omit it)
+  Material material{};
+  BeamSection beam{};    ///< used when kind == Beam
+  ShellSection shell{};  ///< used when kind == Shell
+  RodSection rod{};      ///< used when kind == Rod
 };
 
 struct BeamElement {
@@ -99,7 +100,7 @@ struct ShellElement {
 /// node. Built by point_mass_matrix() from mass, inertia about its own centre and
 /// the centre's offset from the node, or given directly as a 6x6 (augmentation).
 struct PointMass {
-  std::string name;
+  std::string name{};
   int node = -1;
   Mat6 M = Mat6::Zero();
 };
@@ -107,9 +108,9 @@ struct PointMass {
 /// RBE2-style rigid link: every DOF of each dependent node follows the reference
 /// node's rigid motion. Eliminated exactly in the constraint reduction.
 struct RigidLink {
-  std::string name;
+  std::string name{};
   int reference = -1;
-  std::vector<int> dependents;
+  std::vector<int> dependents{};
 };
 
 /// A single-point constraint of an imported deck (NASTRAN SPC/SPC1, an Abaqus

@@ -50,10 +50,14 @@ Model build_model(const Mesh& mesh, const ModelRecipe& recipe) {
   std::set<std::string> accounted(recipe.node_set_groups.begin(), recipe.node_set_groups.end());
   for (const auto& name : recipe.node_set_groups) recipe_group(mesh, name, "node-set");
   std::set<std::string> sectioned;
-  auto claim = [&](const MeshGroup& g) {
+  // Group g becomes element set `es` (named after g); returns its index.
+  auto add_set = [&](const MeshGroup& g, ElementSet es) {
     if (!sectioned.insert(g.name).second)
       throw InputError(msg(mesh.source, ": group '", g.name, "' is given a section twice in the recipe"));
     accounted.insert(g.name);
+    es.name = g.name;
+    model.sets.push_back(es);
+    return static_cast<int>(model.sets.size()) - 1;
   };
 
   for (const auto& b : recipe.beams) {
@@ -61,14 +65,7 @@ Model build_model(const Mesh& mesh, const ModelRecipe& recipe) {
     if (g.dim != 1)
       throw InputError(msg(mesh.source, ": beam group '", g.name, "' holds ", dim_word(g.dim),
                            "; expected 2-node line elements (a Physical Curve)"));
-    claim(g);
-    const int set = static_cast<int>(model.sets.size());
-    ElementSet es;
-    es.name = g.name;
-    es.kind = SetKind::Beam;
-    es.material = b.material;
-    es.beam = b.section;
-    model.sets.push_back(es);
+    const int set = add_set(g, ElementSet{.kind = SetKind::Beam, .material = b.material, .beam = b.section});
     for (const auto& e : g.elements) {
       if (e.num_nodes != 2)
         throw InputError(msg(mesh.source, ": beam group '", g.name, "' holds ", e.num_nodes,
@@ -85,15 +82,8 @@ Model build_model(const Mesh& mesh, const ModelRecipe& recipe) {
                            "; expected triangles or quadrilaterals (a Physical Surface)"));
     if (!(s.thickness > 0))
       throw InputError(msg(mesh.source, ": shell group '", g.name, "': expected thickness > 0, got ", s.thickness));
-    claim(g);
-    const int set = static_cast<int>(model.sets.size());
-    ElementSet es;
-    es.name = g.name;
-    es.kind = SetKind::Shell;
-    es.material = s.material;
-    es.shell.thickness = s.thickness;
-    es.shell.formulation = s.formulation;
-    model.sets.push_back(es);
+    const int set = add_set(g, ElementSet{.kind = SetKind::Shell, .material = s.material,
+                                          .shell = {s.thickness, s.formulation}});
     const bool mitc9 = s.formulation == ShellFormulation::Mitc9;
     for (const auto& e : g.elements) {
       if (mitc9 ? e.num_nodes != 9 : (e.num_nodes != 3 && e.num_nodes != 4))
@@ -102,20 +92,13 @@ Model build_model(const Mesh& mesh, const ModelRecipe& recipe) {
                              mitc9 ? "MITC9 takes 9-node quadrilaterals (complete second-order mesh)"
                                    : "MITC4 takes 3-node triangles and 4-node quadrilaterals (first-order mesh; "
                                      "for a second-order mesh choose element: mitc9)"));
-      ShellElement se;
-      se.set = set;
-      se.num_nodes = e.num_nodes;
-      se.nodes = e.nodes;
-      se.tag = e.tag;
-      model.shells.push_back(se);
+      model.shells.push_back(ShellElement{set, e.num_nodes, e.nodes, e.tag});
     }
   }
 
   for (const auto& m : recipe.masses) {
     const std::string what = msg("concentrated mass '", m.name, "'");
-    PointMass pm;
-    pm.name = m.name;
-    pm.node = resolve_node(mesh, model, m.node, what, accounted);
+    PointMass pm{.name = m.name, .node = resolve_node(mesh, model, m.node, what, accounted)};
     try {
       pm.M = point_mass_matrix(m.mass, m.inertia, m.offset);
     } catch (const InputError& e) {
@@ -126,9 +109,7 @@ Model build_model(const Mesh& mesh, const ModelRecipe& recipe) {
 
   for (const auto& r : recipe.rigid_links) {
     const std::string what = msg("rigid link '", r.name, "'");
-    RigidLink link;
-    link.name = r.name;
-    link.reference = resolve_node(mesh, model, r.reference, what + " reference", accounted);
+    RigidLink link{.name = r.name, .reference = resolve_node(mesh, model, r.reference, what + " reference", accounted)};
     const MeshGroup& g = recipe_group(mesh, r.dependents_group, "rigid-link");
     accounted.insert(g.name);
     if (g.nodes.empty())

@@ -74,24 +74,22 @@ struct Fields {
   [[noreturn]] void fail(size_t i, const std::string& what, const std::string& problem) const {
     throw InputError(msg(c.where_field(i, what), ": ", problem));
   }
-  long integer(size_t i, const std::string& what) const {
-    long v = 0;
-    if (blank(i)) fail(i, what, "expected an integer, found a blank field");
-    if (!parse_integer(text(i), v)) fail(i, what, msg("expected an integer, got '", text(i), "'"));
+  // Field i read by parse (parse_integer or parse_real), `kind` naming what it expects.
+  template <class T>
+  T parsed(size_t i, const std::string& what, bool (*parse)(const std::string&, T&), const char* kind) const {
+    T v = 0;
+    if (blank(i)) fail(i, what, msg("expected ", kind, ", found a blank field"));
+    if (!parse(text(i), v)) fail(i, what, msg("expected ", kind, ", got '", text(i), "'"));
     return v;
   }
+  long integer(size_t i, const std::string& what) const { return parsed(i, what, parse_integer, "an integer"); }
   long integer_or(size_t i, const std::string& what, long def) const { return blank(i) ? def : integer(i, what); }
   long id(size_t i, const std::string& what) const {
     const long v = integer(i, what);
     if (v <= 0) fail(i, what, msg("expected an id > 0, got ", v));
     return v;
   }
-  double real(size_t i, const std::string& what) const {
-    double v = 0;
-    if (blank(i)) fail(i, what, "expected a real number, found a blank field");
-    if (!parse_real(text(i), v)) fail(i, what, msg("expected a real number, got '", text(i), "'"));
-    return v;
-  }
+  double real(size_t i, const std::string& what) const { return parsed(i, what, parse_real, "a real number"); }
   double real_or(size_t i, const std::string& what, double def) const { return blank(i) ? def : real(i, what); }
   double positive(size_t i, const std::string& what) const {
     const double v = real(i, what);
@@ -100,10 +98,12 @@ struct Fields {
   }
   /// A field our model cannot represent unless blank or zero.
   void zero(size_t i, const std::string& what, const std::string& why) const {
-    if (blank(i)) return;
-    double v = 0;
-    if (!parse_real(text(i), v)) fail(i, what, msg("expected a real number, got '", text(i), "'"));
-    if (v != 0) fail(i, what, msg("expected blank or 0, got ", text(i), ": ", why));
+    if (!blank(i) && real(i, what) != 0) fail(i, what, msg("expected blank or 0, got ", text(i), ": ", why));
+  }
+  /// Fields i, i + 1, ... to the card's end must be blank; `problem` says so.
+  void blank_from(size_t i, const std::string& problem) const {
+    for (; i < c.fields.size(); ++i)
+      if (!blank(i)) fail(i, "extra", problem);
   }
   /// DOF components "123456" (each digit once) -> flags.
   std::array<bool, 6> components(size_t i, const std::string& what) const {
@@ -349,8 +349,7 @@ class NastranReader {
     s.J = f.positive(5, "J");
     f.zero(6, "NSM", "non-structural mass is not supported (add it as CONM2 masses)");
     f.zero(18, "I12", "our beam takes principal section axes");
-    for (size_t i = 19; i < f.c.fields.size(); ++i)
-      if (!f.blank(i)) f.fail(i, "extra", "expected no fields after I12");
+    f.blank_from(19, "expected no fields after I12");
     shear_factors(f, 16, f.real_or(16, "K1", 0), f.real_or(17, "K2", 0), s);
     s.shape = "general";
     return s;
@@ -386,8 +385,7 @@ class NastranReader {
                                    "M2(B)", "N1(A)", "N2(A)", "N1(B)", "N2(B)"};
       for (int k = 0; k < 14; ++k)
         f.zero(p + 2 + k, rest[k], "shear relief, non-structural inertia, warping and centre offsets are not supported");
-      for (size_t i = p + 16; i < n; ++i)
-        if (!f.blank(i)) f.fail(i, "extra", "expected no fields after N2(B)");
+      f.blank_from(p + 16, "expected no fields after N2(B)");
     }
     shear_factors(f, p, k1, k2, s);
     return s;
@@ -407,10 +405,7 @@ class NastranReader {
     f.zero(8 + n, "NSM", "non-structural mass is not supported (add it as CONM2 masses)");
     size_t p = 8 + n + 1;
     const size_t size = f.c.fields.size();
-    if (!beam) {
-      for (size_t i = p; i < size; ++i)
-        if (!f.blank(i)) f.fail(i, "extra", "expected no fields after NSM");
-    }
+    if (!beam) f.blank_from(p, "expected no fields after NSM");
     while (beam && p < size) {  // further stations: SO, X/XB, DIMi, NSM; constant sections only
       bool any = false;
       for (size_t i = p; i < p + n + 3 && i < size; ++i) any = any || !f.blank(i);
@@ -461,18 +456,12 @@ class NastranReader {
     s.nsm = f.real_or(i + 3, "NSM", 0);
     if (s.nsm < 0) f.fail(i + 3, "NSM", msg("expected a non-structural mass per length >= 0 or blank, got ",
                                             f.text(i + 3)));
-    for (size_t k = i + 4; k < f.c.fields.size(); ++k)
-      if (!f.blank(k)) f.fail(k, "extra", "expected no fields after NSM");
+    f.blank_from(i + 4, "expected no fields after NSM");
     return s;
   }
 
   int add_rod_set(const std::string& name, const Material& m, const RodSection& s) {
-    ElementSet es;
-    es.name = name;
-    es.kind = SetKind::Rod;
-    es.material = m;
-    es.rod = s;
-    model_.sets.push_back(es);
+    model_.sets.push_back(ElementSet{.name = name, .kind = SetKind::Rod, .material = m, .rod = s});
     return static_cast<int>(model_.sets.size()) - 1;
   }
 
@@ -493,8 +482,7 @@ class NastranReader {
       if (it == conrod_sets.end()) it = conrod_sets.emplace(key, add_rod_set(msg("CONROD ", eid), m, s)).first;
       set = it->second;
     } else {
-      for (size_t k = 4; k < f.c.fields.size(); ++k)
-        if (!f.blank(k)) f.fail(k, "extra", "expected no fields after G2");
+      f.blank_from(4, "expected no fields after G2");
       const long pid = f.integer_or(1, "PID", eid);
       auto it = prod_sets.find(pid);
       if (it == prod_sets.end()) {
@@ -549,18 +537,14 @@ class NastranReader {
           if (!f.blank(16)) f.fail(16, "SA", "scalar points for warping are not supported; expected blank");
           if (!f.blank(17)) f.fail(17, "SB", "scalar points for warping are not supported; expected blank");
         }
-        for (size_t i = cbeam ? 18 : 16; i < c->fields.size(); ++i)
-          if (!f.blank(i)) f.fail(i, "extra", "expected no further fields");
+        f.blank_from(cbeam ? 18 : 16, "expected no further fields");
         const Vec3 u = v.normalized();
         const auto key = std::make_pair(pid, std::array<double, 3>{u.x(), u.y(), u.z()});
         auto it = beam_sets.find(key);
         if (it == beam_sets.end()) {
           const int k = orientations[pid]++;
-          ElementSet es;
-          es.name = k == 0 ? msg("PID ", pid) : msg("PID ", pid, " v", k + 1);
-          es.kind = SetKind::Beam;
-          es.material = bp.material;
-          es.beam = bp.section;
+          ElementSet es{.name = k == 0 ? msg("PID ", pid) : msg("PID ", pid, " v", k + 1), .kind = SetKind::Beam,
+                        .material = bp.material, .beam = bp.section};
           es.beam.orientation = u;
           it = beam_sets.emplace(key, static_cast<int>(model_.sets.size())).first;
           model_.sets.push_back(es);
@@ -572,11 +556,8 @@ class NastranReader {
         auto it = shell_sets.find(pid);
         if (it == shell_sets.end()) {
           const Fields p{property(f, 1, pid, {"PSHELL"})};
-          ElementSet es;
-          es.name = msg("PID ", pid);
-          es.kind = SetKind::Shell;
-          es.material = material(p, 1);
-          es.shell.thickness = p.positive(2, "T");
+          const ElementSet es{.name = msg("PID ", pid), .kind = SetKind::Shell, .material = material(p, 1),
+                              .shell = {.thickness = p.positive(2, "T")}};
           if (p.blank(3))
             p.fail(3, "MID2", "blank MID2 makes a membrane without bending stiffness, which our shells cannot be; "
                               "expected MID2 = MID1");
@@ -593,10 +574,7 @@ class NastranReader {
           it = shell_sets.emplace(pid, static_cast<int>(model_.sets.size())).first;
           model_.sets.push_back(es);
         }
-        ShellElement se;
-        se.set = it->second;
-        se.num_nodes = nn;
-        se.tag = eid;
+        ShellElement se{.set = it->second, .num_nodes = nn, .tag = eid};
         for (int k = 0; k < nn; ++k) se.nodes[k] = node(f, 2 + k, msg("G", k + 1));
         const size_t zoffs = nn == 4 ? 7 : 6;
         f.zero(zoffs, "ZOFFS", "offset shells are not supported");
@@ -613,9 +591,7 @@ class NastranReader {
     for (const BulkCard* c : by_name_["CONM2"]) {
       const Fields f{*c};
       const long eid = f.id(0, "EID");
-      PointMass pm;
-      pm.name = msg("CONM2 ", eid);
-      pm.node = node(f, 1, "G");
+      PointMass pm{.name = msg("CONM2 ", eid), .node = node(f, 1, "G")};
       const long cid = f.integer_or(2, "CID", 0);
       if (cid < -1) f.fail(2, "CID", msg("expected -1, 0 or a coordinate system id, got ", cid));
       const double m = f.positive(3, "M");
@@ -671,9 +647,7 @@ class NastranReader {
   void read_rigid_links() {
     for (const BulkCard* c : by_name_["RBE2"]) {
       const Fields f{*c};
-      RigidLink link;
-      link.name = msg("RBE2 ", f.id(0, "EID"));
-      link.reference = node(f, 1, "GN");
+      RigidLink link{.name = msg("RBE2 ", f.id(0, "EID")), .reference = node(f, 1, "GN")};
       const auto cm = f.components(2, "CM");
       if (std::find(cm.begin(), cm.end(), false) != cm.end())
         f.fail(2, "CM", msg("expected 123456 (our rigid links tie all six DOFs), got '", f.text(2), "'"));
@@ -694,11 +668,7 @@ class NastranReader {
         for (int k = 0; k < 6; ++k) s.fixed[k] = s.fixed[k] || comp[k];
         return;
       }
-    NodeSpc s;
-    s.node = node;
-    s.axes = cd_axes(node);
-    s.fixed = comp;
-    set.push_back(s);
+    set.push_back(NodeSpc{node, cd_axes(node), comp});
   }
 
   void read_constraints() {

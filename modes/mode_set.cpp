@@ -189,28 +189,17 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       if (i.name == name) is = &i;
     FMBD_CHECK(is);
     if (b.condition == "free") continue;
-    fem::NodeCondition c;
-    c.node = interface_node(model, *is);
-    c.name = name;
-    c.free_rotations = b.free_rotations;
-    c.free_translations = b.free_translations;
-    conds.push_back(c);
-    BoundaryRecord r;
-    r.interface = name;
-    r.condition = b.condition;
-    r.free_rotations = b.free_rotations;
-    r.free_translations = b.free_translations;
-    d.boundary.push_back(r);
+    conds.push_back(fem::NodeCondition{interface_node(model, *is), name, b.free_translations, b.free_rotations});
+    d.boundary.push_back(BoundaryRecord{.interface = name, .condition = b.condition,
+                                        .free_rotations = b.free_rotations, .free_translations = b.free_translations});
   }
   for (const auto& i : spec.interfaces) {
     bool listed = false;
     for (const auto& r : d.boundary) listed = listed || r.interface == i.name;
     if (!listed) {
-      BoundaryRecord r;
-      r.interface = i.name;
-      r.condition = "free";
-      r.free_translations = r.free_rotations = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
-      d.boundary.push_back(r);
+      const std::vector<Vec3> all = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+      d.boundary.push_back(BoundaryRecord{.interface = i.name, .condition = "free", .free_rotations = all,
+                                          .free_translations = all});
     }
   }
   for (const auto& c : spc_conditions) conds.push_back(c);
