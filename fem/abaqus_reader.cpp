@@ -45,15 +45,6 @@ bool parse_integer(const std::string& s, long& v) {
   return pos == s.size() && !s.empty();
 }
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::string tok;
-  std::istringstream in(s);
-  while (std::getline(in, tok, ',')) out.push_back(trim_blanks(tok));
-  if (!s.empty() && s.back() == ',') out.push_back("");
-  return out;
-}
-
 struct DataLine {
   std::vector<std::string> fields;
   int line = 0;
@@ -75,9 +66,8 @@ class AbaqusReader {
     cut(core::read_text_file(path_, "Abaqus input"));
     model_.source = path_;
     // Model data in dependency order; each block is checked for its parameters.
-    for (const Block& b : blocks_) {
+    for (const Block& b : blocks_)
       if (b.key == "*NODE") nodes(b);
-    }
     if (index_.empty()) throw InputError(msg(path_, ": no *NODE data"));
     for (const Block& b : blocks_)
       if (b.key == "*ELEMENT") elements(b);
@@ -187,7 +177,7 @@ class AbaqusReader {
       if (blocks_.empty()) throw InputError(msg(where(ln), ": data line before any keyword"));
       Block& b = blocks_.back();
       if (b.key == "*HEADING") continue;  // the title
-      auto fields = split(t);
+      auto fields = split_commas(t);
       if (continue_data) {
         auto& last = b.data.back().fields;
         last.pop_back();  // the empty field after the trailing comma
@@ -201,7 +191,7 @@ class AbaqusReader {
   }
 
   void add_params(Block& b, const std::string& text, int ln) {
-    for (const std::string& p : split(text)) {
+    for (const std::string& p : split_commas(text)) {
       if (p.empty()) continue;
       const size_t eq = p.find('=');
       const std::string name = squeeze(p.substr(0, eq));
@@ -213,12 +203,9 @@ class AbaqusReader {
 
   void only(const Block& b, std::initializer_list<const char*> allowed) const {
     for (const auto& [name, value] : b.params) {
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || name == a;
-      if (!ok) {
-        const std::string list = join_names(allowed);
-        fail(b, b.line, msg("parameter ", name, " is not supported (expected ", list.empty() ? "none" : list, ")"));
-      }
+      if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; })) continue;
+      const std::string list = join_names(allowed);
+      fail(b, b.line, msg("parameter ", name, " is not supported (expected ", list.empty() ? "none" : list, ")"));
     }
   }
   std::string param(const Block& b, const char* name, bool required) const {

@@ -93,11 +93,7 @@ struct Reader {
     std::vector<std::string> fields;
     bool large = false;
     if (text.find(',') != std::string::npos) {
-      std::vector<std::string> tokens;
-      std::string tok;
-      std::istringstream in(text);
-      while (std::getline(in, tok, ',')) tokens.push_back(trim_blanks(tok));
-      if (text.back() == ',') tokens.push_back("");
+      const std::vector<std::string> tokens = split_commas(text);
       head = tokens.front();
       large = !head.empty() && (head.back() == '*' || head.front() == '*');
       const size_t n = large ? 4 : 8;

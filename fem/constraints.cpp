@@ -11,7 +11,6 @@ namespace fmbd::fem {
 using core::skew;
 namespace {
 
-
 // Orthonormal basis (columns) of the span of `dirs`; throws on zero vectors.
 Eigen::MatrixXd span_basis(const std::vector<Vec3>& dirs, const std::string& where) {
   if (dirs.empty()) return Eigen::MatrixXd(3, 0);
@@ -158,18 +157,12 @@ Reduction build_reduction(const Model& model, const std::vector<NodeCondition>& 
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < nt + nr; ++j)
         if (std::abs(rows(i, j)) > 0) trip.emplace_back(6 * n + i, c0 + j, rows(i, j));
-    if (n == m) {
-      for (int j = 0; j < nt; ++j) {
+    if (n == m)  // a master's column stands for the DOF of its largest component
+      for (int j = 0; j < nt + nr; ++j) {
         Eigen::Index k;
-        Bt[m].col(j).cwiseAbs().maxCoeff(&k);
+        rows.col(j).cwiseAbs().maxCoeff(&k);
         red.reduced_to_full[c0 + j] = 6 * n + static_cast<int>(k);
       }
-      for (int j = 0; j < nr; ++j) {
-        Eigen::Index k;
-        Br[m].col(j).cwiseAbs().maxCoeff(&k);
-        red.reduced_to_full[c0 + nt + j] = 6 * n + 3 + static_cast<int>(k);
-      }
-    }
   }
   red.T.resize(model.num_dofs(), ncols);
   red.T.setFromTriplets(trip.begin(), trip.end());

@@ -25,9 +25,6 @@ constexpr double kReorthRatio = 0.7071067811865476;
 // next run, which locks them. At most lanczos_basis::kMaxBytes for V and M V
 // (then the restarts with locking take over; 670 vectors at 400k DOFs), but
 // at least kMinBasis.
-constexpr double kBasisPerPair = lanczos_basis::kPerPair;
-constexpr int kBasisSlack = lanczos_basis::kSlack;
-constexpr double kMaxBasisBytes = lanczos_basis::kMaxBytes;
 constexpr int kMinBasis = 40;
 // A run whose every wanted Ritz value has converged, yet fewer than wanted,
 // and no new one has appeared for this many steps (or a quarter of the pairs
@@ -70,7 +67,7 @@ class Run {
   Run(const ShiftInvertSolve& solve, const SparseMatrix& M, const Eigen::MatrixXd& locked,
       const CutoffLanczosOptions& opt, int want, int max_basis, unsigned seed)
       : solve_(solve), M_(M), L_(locked), opt_(opt), want_(want), gen_(seed), n_(M.rows()) {
-    const double memory_cap = std::max<double>(kMinBasis, kMaxBasisBytes / (2.0 * sizeof(double) * n_));
+    const double memory_cap = std::max<double>(kMinBasis, lanczos_basis::kMaxBytes / (2.0 * sizeof(double) * n_));
     kmax_ = static_cast<int>(
         std::min<double>(static_cast<double>(n_ - L_.cols()), std::min<double>(max_basis, memory_cap)));
     stall_window_ = std::max(kStallMinSteps, want / 4);
@@ -289,8 +286,8 @@ CutoffLanczosResult cutoff_lanczos(const ShiftInvertSolve& solve, const SparseMa
     if (opt.progress && res.runs > 0)
       opt.progress(msg("Lanczos: restart ", res.runs, " with the ", theta.size(), " pairs found locked, ", want,
                        " still wanted"));
-    const int basis =
-        opt.max_basis > 0 ? opt.max_basis : static_cast<int>(std::ceil(kBasisPerPair * want + kBasisSlack));
+    const double default_basis = std::ceil(lanczos_basis::kPerPair * want + lanczos_basis::kSlack);
+    const int basis = opt.max_basis > 0 ? opt.max_basis : static_cast<int>(default_basis);
     const int limit = static_cast<int>(std::min<long>(static_cast<long>(basis) << doublings, n));
     Run lanczos(solve, M, res.X, opt, want, limit, 1u + static_cast<unsigned>(res.runs));
     RunResult r = lanczos.run();

@@ -199,10 +199,8 @@ std::string top_dofs(const Eigen::VectorXd& x, const EigenRequest& req, int coun
   count = std::min<int>(count, x.size());
   std::partial_sort(idx.begin(), idx.begin() + count, idx.end(),
                     [&](int a, int b) { return std::abs(x(a)) > std::abs(x(b)); });
-  std::string s;
-  for (int k = 0; k < count; ++k)
-    s += (k ? ", " : "") + (req.dof_label ? req.dof_label(idx[k]) : msg("DOF ", idx[k]));
-  return s;
+  idx.resize(count);
+  return join_names(idx, [&](int i) { return req.dof_label ? req.dof_label(i) : msg("DOF ", i); });
 }
 
 }  // namespace

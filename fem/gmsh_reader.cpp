@@ -75,19 +75,16 @@ class GmshSession {
   GmshSession& operator=(const GmshSession&) = delete;
 
  private:
+  static void quietly(void (*step)()) {
+    try {
+      step();
+    } catch (...) {
+    }
+  }
   static void finalize_quietly() {
-    try {
-      gmsh::onelab::clear();  // ONELAB outlives finalize in gmsh 4.8
-    } catch (...) {
-    }
-    try {
-      gmsh::logger::stop();
-    } catch (...) {
-    }
-    try {
-      gmsh::finalize();
-    } catch (...) {
-    }
+    quietly([] { gmsh::onelab::clear(); });  // ONELAB outlives finalize in gmsh 4.8
+    quietly([] { gmsh::logger::stop(); });
+    quietly([] { gmsh::finalize(); });
   }
   std::lock_guard<std::mutex> lock_;
 };

@@ -40,7 +40,6 @@ int Model::add_node(const Vec3& x, long tag) {
   return static_cast<int>(nodes.size()) - 1;
 }
 
-
 Mat6 point_mass_matrix(double m, const Mat3& I_c, const Vec3& offset) {
   if (!(m > 0) || !std::isfinite(m)) throw InputError(msg("concentrated mass: expected mass > 0, got ", m));
   if ((I_c - I_c.transpose()).norm() > 1e-12 * (1.0 + I_c.norm()))

@@ -117,6 +117,12 @@ struct Fields {
     }
     return f;
   }
+  /// Components that must be all six, 123456; `why` says so.
+  void all_six(size_t i, const std::string& what, const std::string& why) const {
+    const auto comp = components(i, what);
+    if (std::find(comp.begin(), comp.end(), false) != comp.end())
+      fail(i, what, msg("expected 123456 (", why, "), got '", text(i), "'"));
+  }
   std::string upper_text(size_t i) const { return upper_case(text(i)); }
 };
 
@@ -648,9 +654,7 @@ class NastranReader {
     for (const BulkCard* c : by_name_["RBE2"]) {
       const Fields f{*c};
       RigidLink link{.name = msg("RBE2 ", f.id(0, "EID")), .reference = node(f, 1, "GN")};
-      const auto cm = f.components(2, "CM");
-      if (std::find(cm.begin(), cm.end(), false) != cm.end())
-        f.fail(2, "CM", msg("expected 123456 (our rigid links tie all six DOFs), got '", f.text(2), "'"));
+      f.all_six(2, "CM", "our rigid links tie all six DOFs");
       link.dependents = grid_list(f, 3, "GM", true);
       std::sort(link.dependents.begin(), link.dependents.end());
       link.dependents.erase(std::unique(link.dependents.begin(), link.dependents.end()), link.dependents.end());
@@ -695,22 +699,18 @@ class NastranReader {
 
   void read_sets() {
     std::vector<int> aset;
-    auto all_six = [](const Fields& f, size_t i) {
-      const auto comp = f.components(i, "C");
-      if (std::find(comp.begin(), comp.end(), false) != comp.end())
-        f.fail(i, "C", msg("expected 123456 (an interface is a node with all six DOFs), got '", f.text(i), "'"));
-    };
+    const char* interface_dofs = "an interface is a node with all six DOFs";
     for (const BulkCard* c : by_name_["ASET"]) {
       const Fields f{*c};
       for (size_t i = 0; i < 8; i += 2) {
         if (f.blank(i) && i > 0) continue;
         aset.push_back(node(f, i, msg("ID", i / 2 + 1)));
-        all_six(f, i + 1);
+        f.all_six(i + 1, "C", interface_dofs);
       }
     }
     for (const BulkCard* c : by_name_["ASET1"]) {
       const Fields f{*c};
-      all_six(f, 0);
+      f.all_six(0, "C", interface_dofs);
       const auto nodes = grid_list(f, 1, "G");
       aset.insert(aset.end(), nodes.begin(), nodes.end());
     }

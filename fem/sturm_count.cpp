@@ -80,15 +80,9 @@ Symbolic analyse(const SparseMatrix& K, const SparseMatrix& M) {
 
 }  // namespace
 
-// Multifrontal LDL^T over the supernodal tree, keeping nothing of L: each
-// supernode's front F (its rows x its rows) collects the entries of A in its
-// columns and its children's update matrices; its leading columns are
-// factorised (dense LDL^T with symmetric pivoting inside the supernode, which
-// leaves the sparsity alone), their signs counted, and the Schur complement
-// F22 - F21 F11^{-1} F21^T is the update matrix passed to the parent. With the
-// supernodes in postorder the pending update matrices form a stack. Memory is
-// the largest front plus the stack's peak, a small part of nnz(L); the work is
-// that of the Cholesky factor, in Eigen's dense kernels.
+// The multifrontal LDL^T of the header: each front F (its rows x its rows)
+// passes F22 - F21 F11^{-1} F21^T to its parent; with the supernodes in
+// postorder the pending update matrices form a stack.
 SturmCount sturm_count(const SparseMatrix& K, const SparseMatrix& M, double lambda) {
   const auto t0 = std::chrono::steady_clock::now();
   if (K.rows() != K.cols() || M.rows() != K.rows() || M.cols() != K.cols())

@@ -110,8 +110,8 @@ TEST(ModelBuilder, UpperArmShellMassAgainstTubeAndPolygon) {
   const Mesh mesh = read_mesh(srms("upper_arm_shell.geo"), with_parameters({{"n_along_upper", 30}}));
   ModelRecipe r;
   r.shells.push_back({"boom", kAluminium, kWall});
-  r.rigid_links.push_back({"shoulder_ring", {"S"}, "ring_inboard"});
-  r.rigid_links.push_back({"elbow_ring", {"E"}, "ring_outboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"shoulder_ring", NodeRef{"S", -1}, "ring_inboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"elbow_ring", NodeRef{"E", -1}, "ring_outboard"});
   const Model model = build_model(mesh, r);
   ASSERT_EQ(model.shells.size(), static_cast<size_t>(kAround * 30));
   for (const auto& e : model.shells) ASSERT_EQ(e.num_nodes, 4);
@@ -144,8 +144,8 @@ TEST(ModelBuilder, LowerArmShellBracketLink) {
   const Mesh mesh = read_mesh(srms("lower_arm_shell.geo"), with_parameters({{"n_along_lower", 33}}));
   ModelRecipe r;
   r.shells.push_back({"boom", kAluminium, kWall});
-  r.rigid_links.push_back({"elbow_bracket", {"E"}, "ring_inboard"});
-  r.rigid_links.push_back({"wrist_ring", {"W"}, "ring_outboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"elbow_bracket", NodeRef{"E", -1}, "ring_inboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"wrist_ring", NodeRef{"W", -1}, "ring_outboard"});
   r.masses.push_back({"wrist", {"W"}, 10, 1.2 * Mat3::Identity(), Vec3::Zero()});
   const Model model = build_model(mesh, r);
   const int E = model.node_set("E")[0];
@@ -165,7 +165,7 @@ TEST(ModelBuilder, OneBodyArmBeamWithHousingsAndPayload) {
   ModelRecipe r;
   r.beams.push_back({"upper_boom", kAluminium, boom_section()});
   r.beams.push_back({"lower_boom", kAluminium, boom_section()});
-  r.rigid_links.push_back({"elbow_bracket", {"E"}, "lower_boom_inboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"elbow_bracket", NodeRef{"E", -1}, "lower_boom_inboard"});
   r.masses.push_back({"shoulder", {"S"}, 8, 0.6 * Mat3::Identity(), Vec3::Zero()});
   r.masses.push_back({"elbow", {"E"}, 7, 0.5 * Mat3::Identity(), Vec3::Zero()});
   r.masses.push_back({"wrist", {"W"}, 10, 1.2 * Mat3::Identity(), Vec3::Zero()});
@@ -196,10 +196,10 @@ TEST(ModelBuilder, OneBodyArmShellLinks) {
   ModelRecipe r;
   r.shells.push_back({"upper_boom", kAluminium, kWall});
   r.shells.push_back({"lower_boom", kAluminium, kWall});
-  r.rigid_links.push_back({"shoulder_ring", {"S"}, "upper_ring_inboard"});
-  r.rigid_links.push_back({"elbow_ring", {"E"}, "upper_ring_outboard"});
-  r.rigid_links.push_back({"elbow_bracket", {"E"}, "lower_ring_inboard"});
-  r.rigid_links.push_back({"wrist_ring", {"W"}, "lower_ring_outboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"shoulder_ring", NodeRef{"S", -1}, "upper_ring_inboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"elbow_ring", NodeRef{"E", -1}, "upper_ring_outboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"elbow_bracket", NodeRef{"E", -1}, "lower_ring_inboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"wrist_ring", NodeRef{"W", -1}, "lower_ring_outboard"});
   const Model model = build_model(mesh, r);
   EXPECT_EQ(model.sets.size(), 2u);
   EXPECT_EQ(model.rigid_links.size(), 4u);
@@ -274,7 +274,7 @@ TEST(ModelBuilderBadInput, EmptyRigidLinkSet) {
   mesh.groups["empty"] = {"empty", 1, {}, {}};
   ModelRecipe r;
   r.beams.push_back({"beam", kAluminium, boom_section()});
-  r.rigid_links.push_back({"clamp", {"root"}, "empty"});
+  r.rigid_links.push_back(RigidLinkRecipe{"clamp", NodeRef{"root", -1}, "empty"});
   const std::string what = error_of(mesh, r);
   EXPECT_THAT(what, HasSubstr("rigid link 'clamp'"));
   EXPECT_THAT(what, HasSubstr("dependent group 'empty' has no nodes"));
@@ -284,7 +284,7 @@ TEST(ModelBuilderBadInput, RigidLinkContainingItsReference) {
   const Mesh mesh = read_mesh(srms("upper_arm_beam.geo"));
   ModelRecipe r;
   r.beams.push_back({"boom", kAluminium, boom_section()});
-  r.rigid_links.push_back({"stiffener", {"S"}, "boom"});
+  r.rigid_links.push_back(RigidLinkRecipe{"stiffener", NodeRef{"S", -1}, "boom"});
   const std::string what = error_of(mesh, r);
   EXPECT_THAT(what, HasSubstr("rigid link 'stiffener'"));
   EXPECT_THAT(what, HasSubstr("group 'boom' contains the link's own reference node"));
@@ -294,7 +294,7 @@ TEST(ModelBuilderBadInput, UnknownElementGroup) {
   const Mesh mesh = read_mesh(srms("upper_arm_shell.geo"));
   ModelRecipe r;
   r.shells.push_back({"boom", kAluminium, kWall});
-  r.rigid_links.push_back({"shoulder_ring", {"S"}, "ring_inboard"});
+  r.rigid_links.push_back(RigidLinkRecipe{"shoulder_ring", NodeRef{"S", -1}, "ring_inboard"});
   const std::string what = error_of(mesh, r);
   EXPECT_THAT(what, HasSubstr("unknown group 'ring_outboard'"));
   EXPECT_THAT(what, HasSubstr("no material and section"));
