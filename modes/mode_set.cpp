@@ -348,7 +348,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
           if (i.name == name) nodes.push_back(interface_node(model, i));
       if (progress) progress(msg("residual flexibility: ", 6 * nodes.size(), " attachment shapes"));
       statics = residual_flexibility_shapes(model, ops, conds, red, q_node, interface_unit_loads(model, nodes), Phi,
-                                            sol.omega2, where);
+                                            where);
       for (const auto& name : set.residual_flexibility)
         for (int a = 0; a < 6; ++a) static_labels.push_back(msg("residual-flexibility shape ", name, " ", kDofNames[a]));
     }

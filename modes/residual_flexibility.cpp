@@ -18,20 +18,25 @@ Eigen::MatrixXd interface_unit_loads(const fem::Model& model, const std::vector<
 Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const BasisOperators& ops,
                                             const std::vector<fem::NodeCondition>& conditions,
                                             const fem::Reduction& red, int q_node, const Eigen::MatrixXd& F,
-                                            const Eigen::MatrixXd& Phi, const Eigen::VectorXd& omega2,
-                                            const std::string& where) {
+                                            const Eigen::MatrixXd& Phi, const std::string& where) {
   const int k = red.expected_rigid_modes;
-  Eigen::MatrixXd R, MR, RtMR;
-  fem::Reduction support = red;
-  Eigen::MatrixXd load = F;
-  if (k > 0) {
-    R = admitted_rigid_modes(model, red, q_node, where).full;
-    {
-      const auto products = ops.products();
+  Eigen::MatrixXd R, MR, RtMR, MPhi;
+  // The load without the kept modes' inertia, F - M_aug Phi Phi^T F (the
+  // header says why not subtract Phi Lambda^{-1} Phi^T F after the solve).
+  Eigen::MatrixXd load;
+  {
+    const auto products = ops.products();
+    MPhi = products->M_times(Phi);
+    load = F - MPhi * (Phi.transpose() * F);
+    if (k > 0) {
+      R = admitted_rigid_modes(model, red, q_node, where).full;
       MR = products->M_times(R);
     }
+  }
+  fem::Reduction support = red;
+  if (k > 0) {
     RtMR = R.transpose() * MR;
-    load -= MR * RtMR.ldlt().solve(R.transpose() * F);  // P F: inertia relief
+    load -= MR * RtMR.ldlt().solve(R.transpose() * load);  // P: inertia relief
     std::vector<fem::NodeCondition> c;
     for (const auto& x : conditions)
       if (x.node != q_node) c.push_back(x);
@@ -45,10 +50,13 @@ Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const Basis
                              Ks.failure, ". Likely cause: a mechanism (a DOF no element resists)"));
   Eigen::MatrixXd U = support.T * Ks.solver->solve(Eigen::MatrixXd(support.T.transpose() * load));
   Ks.solver.reset();
-  if (k > 0) U -= R * RtMR.ldlt().solve(MR.transpose() * U);  // P^T G_c P F
-  // The kept modes' part of the flexibility, Phi Lambda^{-1} Phi^T F.
-  const Eigen::MatrixXd PhiF = Phi.transpose() * F;
-  return U - Phi * (omega2.cwiseInverse().asDiagonal() * PhiF);
+  if (k > 0) U -= R * RtMR.ldlt().solve(MR.transpose() * U);  // P^T G_c P (F - M_aug Phi Phi^T F)
+  // M_aug-orthogonal to Phi, as Psi_r is in exact arithmetic: components
+  // along Phi that the kept modes' error leaves (removing them does not
+  // change span[Phi, Psi_r]) would make the Ritz basis nearly dependent and
+  // move the kept modes' Ritz frequencies by its round-off.
+  U -= Phi * (MPhi.transpose() * U);
+  return U;
 }
 
 }  // namespace fmbd::modes

@@ -12,7 +12,24 @@
 // so that the set [Phi, Psi_r] reproduces the static flexibility F^T G_e F at
 // the interfaces exactly, for any number of kept modes; Psi_r is K- and
 // M_aug-orthogonal to Phi (both follow from G_e = sum over all elastic modes
-// phi phi^T / omega^2).
+// phi phi^T / omega^2). It is computed as the response to the load with the
+// kept modes' inertia taken out, which is the same in exact arithmetic
+// (G_e M_aug Phi = Phi Lambda^{-1}):
+//
+//   Psi_r = G_e (F - M_aug Phi Phi^T F).
+//
+// Why not subtract after the solve: when the kept modes carry nearly all the
+// interface flexibility (an augmentation mass at the interface), Psi_r is a
+// small part of G_e F (2e-6 to 8e-5 of it, M_aug-norm, on the clamped shell
+// link of tests/tools/data/slepc/shell_link_ritz.yaml), so the direction of
+// G_e F - Phi Lambda^{-1} Phi^T F carries the kept modes' own error E_i
+// (kept mode i's components along dropped modes j), weighted by 1/omega_i^2,
+// magnified by that ratio: the Ritz basis [Phi, Psi_r] moved its highest
+// frequencies by 7e-4 between the CHOLMOD and the SLEPc modes of that set.
+// In G_e (F - M_aug Phi Phi^T F) the error enters as G_e M_aug E_i, weighted
+// by 1/omega_j^2 instead: damped by (omega_i / omega_j)^2. What that leaves
+// along Phi is removed (Psi_r -= Phi Phi^T M_aug Psi_r; span[Phi, Psi_r]
+// does not change), so that the Ritz basis is not nearly dependent.
 //
 // G_e is the flexibility under the set's boundary conditions. When they leave
 // k rigid motions R free (a free body), K is singular and G_e is the elastic
@@ -41,13 +58,12 @@ namespace fmbd::modes {
 Eigen::MatrixXd interface_unit_loads(const fem::Model& model, const std::vector<int>& nodes);
 
 /// Psi_r (num_dofs x F.cols()). `ops`: the body's K and M_aug. `conditions`/`red`: the set's boundary
-/// conditions and their reduction; `Phi` (num_dofs x nm) and `omega2` the kept
-/// elastic modes. Throws NumericalError (starting with `where`) when the
+/// conditions and their reduction; `Phi` (num_dofs x nm) the kept elastic
+/// modes (Phi^T M_aug Phi = I). Throws NumericalError (starting with `where`) when the
 /// supported stiffness is singular (a mechanism).
 Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const BasisOperators& ops,
                                             const std::vector<fem::NodeCondition>& conditions,
                                             const fem::Reduction& red, int q_node, const Eigen::MatrixXd& F,
-                                            const Eigen::MatrixXd& Phi, const Eigen::VectorXd& omega2,
-                                            const std::string& where);
+                                            const Eigen::MatrixXd& Phi, const std::string& where);
 
 }  // namespace fmbd::modes

@@ -6,10 +6,10 @@
 # every path of the serial code: fixed-interface and free (the constraint
 # modes span the six rigid motions, dropped), orthogonalised and raw, and the
 # residual flexibility clamped and free (inertia relief, modal damping of the
-# reduced model; shell_link_ritz.yaml adds the augmentation and says why
-# residual-flexibility sets are not augmented here: with the payload at W the
-# highest Ritz shapes of the free set hold the interface motions to about
-# 2e-8 only, MUMPS on 1 rank against MUMPS on 2 differing by 1.7e-8 too).
+# reduced model), the free one also with the payload augmentation at W: its
+# kept modes carry all but 4e-4 of the transverse interface flexibility, so
+# the shapes hold the kept modes' error magnified unless computed as
+# G_e (F - M_aug Phi Phi^T F) (modes/residual_flexibility.hpp).
 include: ../../../../meshes/srms/srms_common.yaml
 body: lower_arm
 units: *units
@@ -30,3 +30,5 @@ mode_sets:
   - {name: craig-bampton-free, craig_bampton: {E: all}, modes: 6}
   - {name: residual, boundary: {E: fixed}, residual_flexibility: [W], cutoff_hz: 300}
   - {name: residual-free, residual_flexibility: [W], modes: 8, damping: 0.01}
+  - {name: residual-free-augmented, residual_flexibility: [W], augmentation: {W: *payload}, modes: 8,
+     damping: 0.01}

@@ -4,15 +4,20 @@
 # E (spanning the six rigid motions, dropped), clamped at E with those of W
 # and the payload augmentation there (M_aug in the Ritz reduction; the
 # tube's exactly degenerate bending pairs among the fixed-interface modes),
-# and the residual flexibility of W clamped at E.
+# and the residual flexibility of W clamped at E, and free with the payload
+# augmentation at W (inertia relief; the shapes by
+# G_e (F - M_aug Phi Phi^T F), modes/residual_flexibility.hpp).
 #
-# Left out: residual-flexibility sets with the payload augmentation. Their
-# highest Ritz pair holds its frequency to 2e-8 only (clamped, 10 modes), and
-# MUMPS on 1 rank against MUMPS on 2 differs by as much (2.2e-8; a tighter
-# eigen tolerance changes nothing): the round-off of the set, not a
-# difference of the backends. The augmented modes carry nearly all of the
-# interface flexibility, so Psi_r = G F - Phi Lambda^-1 Phi^T F is a small
-# difference of large terms and holds the static solve's round-off magnified.
+# Left out: the clamped residual-flexibility set with the payload
+# augmentation. Its kept modes carry all but 2e-6 to 8e-5 (M_aug-norm) of the
+# interface flexibility, so its Ritz shapes hold the kept modes' error
+# magnified, and the CHOLMOD backend's block Lanczos (fem/block_lanczos.hpp)
+# leaves that error large there: residuals ||K x - w^2 M x|| / ||K x|| up to
+# 8e-7 (the 0.6 Hz pair; SLEPc 6e-11), 4.5e-8 of those modes outside the
+# span of SLEPc's. The set then agrees to 3.7e-9 in frequency and 1.8e-6 in
+# geometric stiffness (CHOLMOD's restarted Lanczos instead: 8e-11 and 2e-10;
+# MUMPS on 1 against 2 ranks: 4e-11 and 2e-10); the normal modes alone of
+# that set agree to 2.7e-8 only in geometric stiffness.
 include: ../../../../meshes/srms/srms_common.yaml
 body: lower_arm
 units: *units
@@ -34,3 +39,4 @@ mode_sets:
   - {name: craig-bampton-fixed-augmented, boundary: {E: fixed}, craig_bampton: {W: all},
      augmentation: {W: *payload}, cutoff_hz: 150}
   - {name: residual-fixed, boundary: {E: fixed}, residual_flexibility: [W], modes: 10}
+  - {name: residual-free-augmented, residual_flexibility: [W], augmentation: {W: *payload}, modes: 10}
