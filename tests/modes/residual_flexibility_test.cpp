@@ -11,7 +11,9 @@
 //     (inertia-relief) flexibility computed with another support (the middle
 //     node clamped instead of q) by a dense factorisation (a second
 //     algorithm; any statically determinate support gives the same one), and
-//     the shapes carry no momentum (alpha = h = 0).
+//     the shapes carry no momentum (alpha = h = 0);
+//   - an error of a kept mode along a dropped one changes the shapes by the
+//     first-order closed form (damped by the dropped mode's frequency).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -22,7 +24,9 @@
 #include "fem/assembly.hpp"
 #include "core/errors.hpp"
 #include "fem/constraints.hpp"
+#include "modes/basis_operators.hpp"
 #include "modes/mode_set.hpp"
+#include "modes/residual_flexibility.hpp"
 
 namespace fmbd::modes {
 namespace {
@@ -129,6 +133,56 @@ TEST(ResidualFlexibility, FreeFreeInterfaceFlexibilityEqualsTheInertiaReliefFlex
   const double e = scaled_difference(modal_flexibility(d, "tip"), G);
   std::printf("  free-free, 4 kept modes + 6 shapes: interface flexibility vs dense inertia relief %.2e\n", e);
   EXPECT_LT(e, kDenseTol);
+}
+
+}  // namespace
+}  // namespace fmbd::modes
+
+namespace fmbd::modes {
+namespace {
+
+// The shapes' sensitivity to an error in the kept modes, to first order in
+// closed form: with kept mode 1 off by epsilon along a dropped mode d
+// (phi_1 + epsilon phi_d), Psi_r = G_e (F - M_aug Phi Phi^T F) changes
+// outside span(Phi) by -epsilon phi_d (phi_1^T F) / omega_d^2, where
+// G_e F - Phi Lambda^-1 Phi^T F would change by -epsilon phi_d (phi_1^T F) /
+// omega_1^2 (omega_d^2 / omega_1^2 = 66 times more here; the second-order
+// terms are epsilon times that relative). A tip mass 100
+// times the beam's makes the kept modes carry nearly all the tip flexibility
+// (modes/residual_flexibility.hpp says why that matters). The modes come
+// from a dense eigensolver (a second algorithm).
+TEST(ResidualFlexibility, KeptModeErrorIsDampedByTheDroppedModesFrequency) {
+  constexpr int kElements = 20, kKept = 2;
+  constexpr double kEpsilon = 1e-7, kFirstOrderTol = 1e-3;
+  const fem::Model model = straight_beam(kElements);
+  const fem::SystemMatrices KM = fem::assemble(model);
+  fem::Mat6 tip_mass = fem::Mat6::Zero();
+  tip_mass.diagonal() << 100, 100, 100, 1, 1, 1;
+  const fem::SparseMatrix M_aug = KM.M + fem::assemble_point_masses(model, {{"tip mass", kElements, tip_mass}});
+  const std::vector<fem::NodeCondition> conditions = {fem::NodeCondition::fixed(0, "root")};
+  const fem::Reduction red = fem::build_reduction(model, conditions);
+  const Eigen::MatrixXd Kr(fem::congruence(red.T, KM.K)), Mr(fem::congruence(red.T, M_aug));
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kr, Mr);
+  const Eigen::MatrixXd X = red.T * es.eigenvectors();  // M_aug-normalised, ascending
+  const Eigen::MatrixXd Phi = X.leftCols(kKept);
+  const Eigen::VectorXd phi_d = X.col(kKept);
+  const double omega2_1 = es.eigenvalues()(0), omega2_d = es.eigenvalues()(kKept);
+  const Eigen::MatrixXd F = interface_unit_loads(model, {kElements});
+  const BasisOperators ops = serial_basis_operators(model, KM.K, M_aug);
+  auto shapes = [&](const Eigen::MatrixXd& P) {
+    return residual_flexibility_shapes(model, ops, conditions, red, 0, F, P, "test");
+  };
+  Eigen::MatrixXd Phi_e = Phi;
+  Phi_e.col(0) += kEpsilon * phi_d;
+  Eigen::MatrixXd d = shapes(Phi_e) - shapes(Phi);
+  d -= Phi * (Phi.transpose() * (M_aug * d));  // outside span(Phi)
+  const Eigen::RowVectorXd c1 = Phi.col(0).transpose() * F;
+  const Eigen::MatrixXd predicted = -kEpsilon / omega2_d * phi_d * c1;
+  auto m_norm = [&](const Eigen::MatrixXd& A) { return std::sqrt((A.transpose() * M_aug * A).trace()); };
+  const double e = m_norm(d - predicted) / m_norm(predicted);
+  std::printf("  kept mode 1 off by %.0e along mode %d (omega_d^2 / omega_1^2 = %.0f): shapes' change outside "
+              "span(Phi) against first order %.2e\n", kEpsilon, kKept + 1, omega2_d / omega2_1, e);
+  EXPECT_LT(e, kFirstOrderTol);
 }
 
 }  // namespace
