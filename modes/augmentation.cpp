@@ -83,9 +83,8 @@ RigidMass rigid_mass_in(const RigidSource& src, const std::string& interface_nam
   for (const auto& i : spec.interfaces)
     if (i.name == want) at = &i;
   if (!at && !src.about.empty()) {
-    std::string names;
-    for (const auto& i : spec.interfaces) names += (names.empty() ? "" : ", ") + i.name;
-    throw InputError(msg(spec.path, ": rigid_of: no interface named '", src.about, "' (interfaces: ", names, ")"));
+    throw InputError(msg(spec.path, ": rigid_of: no interface named '", src.about, "' (interfaces: ",
+                         join_names(spec.interfaces, [](const InterfaceSpec& i) { return i.name; }), ")"));
   }
   if (!at) at = &spec.inboard();
   out.interface = at->name;

@@ -24,9 +24,10 @@ int deck_node(const ComponentSpec& spec, const fem::Model& model, const fem::Nod
   }
   auto it = model.node_sets.find(ref.group);
   if (it == model.node_sets.end() || it->second.size() != 1) {
-    std::string sets;
+    std::vector<std::string> single;
     for (const auto& [n, nodes] : model.node_sets)
-      if (nodes.size() == 1) sets += (sets.empty() ? "" : ", ") + n;
+      if (nodes.size() == 1) single.push_back(n);
+    const std::string sets = join_names(single);
     throw InputError(msg(where, ": ", what, ": '", ref.group, "' is not a node set of one node in the deck ",
                          spec.mesh_path, " (expected a node id or one of: ", sets.empty() ? "none" : sets, ")"));
   }
@@ -69,9 +70,8 @@ fem::Model build_component_model(const ComponentSpec& spec) {
     std::vector<int> sorted = nodes;
     std::sort(sorted.begin(), sorted.end());
     if (sorted != a->second) {
-      std::string aset, ifs;
-      for (int n : a->second) aset += (aset.empty() ? "" : ", ") + std::to_string(model.node_tags[n]);
-      for (int n : sorted) ifs += (ifs.empty() ? "" : ", ") + std::to_string(model.node_tags[n]);
+      auto tag = [&](int n) { return std::to_string(model.node_tags[n]); };
+      const std::string aset = join_names(a->second, tag), ifs = join_names(sorted, tag);
       throw InputError(msg(spec.path, ": interfaces: the deck ", spec.mesh_path, " lists ASET grids ", aset,
                            "; expected the interfaces to be exactly these grids, found ", ifs));
     }
@@ -79,8 +79,7 @@ fem::Model build_component_model(const ComponentSpec& spec) {
   for (const auto& set : spec.mode_sets) {
     if (set.spc.empty()) continue;
     if (!model.spc_sets.count(set.spc)) {
-      std::string names;
-      for (const auto& [n, _] : model.spc_sets) names += (names.empty() ? "" : ", ") + n;
+      const std::string names = join_names(model.spc_sets, [](const auto& set) { return set.first; });
       throw InputError(msg(set.at, ": mode set '", set.name, "': spc '", set.spc,
                            "' is not a constraint set of the deck ", spec.mesh_path, " (it has: ",
                            names.empty() ? "none" : names, ")"));

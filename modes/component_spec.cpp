@@ -12,6 +12,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "core/files.hpp"
 #include "core/validate.hpp"
@@ -48,6 +49,20 @@ class Spec : public core::YamlFields {
     }
     return r;
   }
+  /// A text that is `a` or `b`: "WHAT: expected 'a' or 'b', got 'x'" otherwise.
+  std::string one_of(const YAML::Node& n, const std::string& what, const char* a, const char* b) const {
+    const std::string v = text(n, what);
+    if (v != a && v != b) fail(n, msg(what, ": expected '", a, "' or '", b, "', got '", v, "'"));
+    return v;
+  }
+  /// A list item of `kind` (e.g. "rigid link") holding only `allowed`: its
+  /// `name`, and "KIND 'NAME'" for the messages about its other fields.
+  std::pair<std::string, std::string> named(const YAML::Node& item, const std::string& kind,
+                                            std::initializer_list<const char*> allowed) const {
+    only(item, kind, allowed);
+    const std::string name = text(required(item, "name", kind), kind + ".name");
+    return {name, kind + " '" + name + "'"};
+  }
 };
 
 fem::BeamSection beam_section(const Spec& s, const YAML::Node& n, const std::string& what, double nu) {
@@ -70,14 +85,9 @@ fem::BeamSection beam_section(const Spec& s, const YAML::Node& n, const std::str
     sec.Iz = s.positive(s.required(n, "Iz", what), what + ".Iz");
     sec.J = s.positive(s.required(n, "J", what), what + ".J");
   }
-  const std::string theory = n["theory"] ? s.text(n["theory"], what + ".theory") : "euler-bernoulli";
-  if (theory == "timoshenko") {
-    sec.theory = fem::BeamTheory::Timoshenko;
-  } else if (theory == "euler-bernoulli") {
-    sec.theory = fem::BeamTheory::EulerBernoulli;
-  } else {
-    s.fail(n["theory"], msg(what, ".theory: expected 'euler-bernoulli' or 'timoshenko', got '", theory, "'"));
-  }
+  const bool timoshenko =
+      n["theory"] && s.one_of(n["theory"], what + ".theory", "euler-bernoulli", "timoshenko") == "timoshenko";
+  sec.theory = timoshenko ? fem::BeamTheory::Timoshenko : fem::BeamTheory::EulerBernoulli;
   if (n["shear_factor"]) sec.ky = sec.kz = s.positive(n["shear_factor"], what + ".shear_factor");
   if (n["shear_factor_y"]) sec.ky = s.positive(n["shear_factor_y"], what + ".shear_factor_y");
   if (n["shear_factor_z"]) sec.kz = s.positive(n["shear_factor_z"], what + ".shear_factor_z");
@@ -272,12 +282,10 @@ const InterfaceSpec& ComponentSpec::inboard() const {
 }
 
 const ModeSetSpec& ComponentSpec::mode_set(const std::string& name) const {
-  std::string names;
-  for (const auto& m : mode_sets) {
+  for (const auto& m : mode_sets)
     if (m.name == name) return m;
-    names += (names.empty() ? "" : ", ") + m.name;
-  }
-  throw InputError(msg(path, ": no mode set named '", name, "' (mode sets: ", names, ")"));
+  throw InputError(msg(path, ": no mode set named '", name, "' (mode sets: ",
+                       join_names(mode_sets, [](const ModeSetSpec& m) { return m.name; }), ")"));
 }
 
 // `craig_bampton`, `residual_flexibility` and `basis` of a mode set: interfaces
@@ -289,11 +297,9 @@ void component_modes(const Spec& s, const YAML::Node& m, const std::string& w, c
   auto declared_free = [&](const YAML::Node& at, const std::string& iname, const std::string& field) {
     bool found = false;
     for (const auto& i : spec.interfaces) found = found || i.name == iname;
-    if (!found) {
-      std::string list;
-      for (const auto& i : spec.interfaces) list += (list.empty() ? "" : ", ") + i.name;
-      s.fail(at, msg(w, ".", field, ": '", iname, "' is not a declared interface (expected one of: ", list, ")"));
-    }
+    if (!found)
+      s.fail(at, msg(w, ".", field, ": '", iname, "' is not a declared interface (expected one of: ",
+                     join_names(spec.interfaces, [](const InterfaceSpec& i) { return i.name; }), ")"));
     for (const auto& [name, b] : ms.boundary)
       if (name == iname && b.condition != "free")
         s.fail(at, msg(w, ".", field, ": interface '", iname, "' is ", b.condition,
@@ -448,16 +454,9 @@ ComponentSpec read_component_spec(const std::string& path) {
       }
     }
   }
-  if (const YAML::Node mm = root["mass_matrix"]) {
-    const std::string v = s.text(mm, "mass_matrix");
-    if (v == "lumped") spec.mass = fem::MassFormulation::Lumped;
-    else if (v != "consistent") s.fail(mm, msg("mass_matrix: expected 'consistent' or 'lumped', got '", v, "'"));
-  }
-  if (const YAML::Node eb = root["eigen_backend"]) {
-    spec.eigen_backend = s.text(eb, "eigen_backend");
-    if (spec.eigen_backend != "cholmod" && spec.eigen_backend != "slepc")
-      s.fail(eb, msg("eigen_backend: expected 'cholmod' or 'slepc', got '", spec.eigen_backend, "'"));
-  }
+  if (const YAML::Node mm = root["mass_matrix"])
+    if (s.one_of(mm, "mass_matrix", "consistent", "lumped") == "lumped") spec.mass = fem::MassFormulation::Lumped;
+  if (const YAML::Node eb = root["eigen_backend"]) spec.eigen_backend = s.one_of(eb, "eigen_backend", "cholmod", "slepc");
 
   // Materials.
   std::map<std::string, fem::Material> materials;
@@ -493,11 +492,8 @@ ComponentSpec read_component_spec(const std::string& path) {
       const YAML::Node sh = kv.second["shell"];
       s.only(sh, what + ".shell", {"thickness", "element"});
       fem::ShellFormulation form = fem::ShellFormulation::Mitc4;
-      if (const YAML::Node el = sh["element"]) {
-        const std::string v = s.text(el, what + ".shell.element");
-        if (v == "mitc9") form = fem::ShellFormulation::Mitc9;
-        else if (v != "mitc4") s.fail(el, msg(what, ".shell.element: expected 'mitc4' or 'mitc9', got '", v, "'"));
-      }
+      if (const YAML::Node el = sh["element"])
+        if (s.one_of(el, what + ".shell.element", "mitc4", "mitc9") == "mitc9") form = fem::ShellFormulation::Mitc9;
       if (!spec.recipe.shells.empty() && spec.recipe.shells.front().formulation != form)
         s.fail(sh, msg(what, ".shell.element: every shell set of one mesh must use the same element (set '",
                        spec.recipe.shells.front().group, "' uses the other one); gmsh meshes at one order"));
@@ -512,11 +508,9 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (const YAML::Node ms = root["masses"]) {
     if (!ms.IsSequence()) s.fail(ms, "masses: expected a list");
     for (const auto& m : ms) {
-      const std::string what = "concentrated mass";
-      s.only(m, what, {"name", "node", "mass", "inertia", "offset"});
+      const auto [name, w] = s.named(m, "concentrated mass", {"name", "node", "mass", "inertia", "offset"});
       fem::ConcentratedMassRecipe r;
-      r.name = s.text(s.required(m, "name", what), what + ".name");
-      const std::string w = "concentrated mass '" + r.name + "'";
+      r.name = name;
       r.node = s.node_ref(s.required(m, "node", w), w + ".node");
       r.mass = s.positive(s.required(m, "mass", w), w + ".mass");
       if (m["inertia"]) r.inertia = s.inertia(m["inertia"], w + ".inertia");
@@ -527,10 +521,9 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (const YAML::Node rl = root["rigid_links"]) {
     if (!rl.IsSequence()) s.fail(rl, "rigid_links: expected a list");
     for (const auto& l : rl) {
-      s.only(l, "rigid link", {"name", "reference", "nodes"});
+      const auto [name, w] = s.named(l, "rigid link", {"name", "reference", "nodes"});
       fem::RigidLinkRecipe r;
-      r.name = s.text(s.required(l, "name", "rigid link"), "rigid link.name");
-      const std::string w = "rigid link '" + r.name + "'";
+      r.name = name;
       r.reference = s.node_ref(s.required(l, "reference", w), w + ".reference");
       r.dependents_group = s.text(s.required(l, "nodes", w), w + ".nodes");
       spec.recipe.rigid_links.push_back(r);
@@ -546,15 +539,12 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (!ifs.IsSequence() || ifs.size() == 0) s.fail(ifs, "interfaces: expected a list with one inboard interface");
   int inboard = 0;
   for (const auto& i : ifs) {
-    s.only(i, "interface", {"name", "node", "role", "joint"});
+    const auto [name, w] = s.named(i, "interface", {"name", "node", "role", "joint"});
     InterfaceSpec is;
     is.at = s.at(i);
-    is.name = s.text(s.required(i, "name", "interface"), "interface.name");
-    const std::string w = "interface '" + is.name + "'";
+    is.name = name;
     is.node = s.node_ref(s.required(i, "node", w), w + ".node");
-    is.role = s.text(s.required(i, "role", w), w + ".role");
-    if (is.role != "inboard" && is.role != "outboard")
-      s.fail(i["role"], msg(w, ".role: expected 'inboard' or 'outboard', got '", is.role, "'"));
+    is.role = s.one_of(s.required(i, "role", w), w + ".role", "inboard", "outboard");
     inboard += is.role == "inboard";
     if (const YAML::Node j = i["joint"]) {
       s.only(j, w + ".joint", {"type", "axis", "axes"});

@@ -28,22 +28,12 @@ using h5::Shape;
 
 const char* const kRotaryAttribute = "includes_rotary_terms";  // on /first and /second
 
-const std::set<std::string>& root_attribute_names() {
-  static const std::set<std::string> names{"format", "version", "units", "body",
-                                           "mode_set", "generator", "source_sha256"};
-  return names;
-}
-
 // ---------------------------------------------------------------- writing
 
 void write_contents(const Group& root, const ModalData& d) {
   root.write_string_attribute("format", d.format);
   root.write_long_attribute("version", d.version);
-  root.write_string_attribute("units", d.units);
-  root.write_string_attribute("body", d.body);
-  root.write_string_attribute("mode_set", d.mode_set);
-  root.write_string_attribute("generator", d.generator);
-  root.write_string_attribute("source_sha256", d.source_sha256);
+  for (const auto& [name, member] : layout::kRootTexts) root.write_string_attribute(name, d.*member);
   for (const auto& [name, value] : d.attributes) root.write_string_attribute(name, value);
 
   // Groups by full path; interfaces and boundary keep the order written.
@@ -68,9 +58,9 @@ void write_contents(const Group& root, const ModalData& d) {
   }
   if (!d.geometric_stiffness.empty()) {
     const Group& g = make("/geometric_stiffness", root, "geometric_stiffness", true);
-    std::string names;
-    for (const GeometricStiffnessCase& c : d.geometric_stiffness) names += (names.empty() ? "" : ",") + c.name;
-    g.write_string_attribute("load_cases", names);
+    std::vector<std::string> names;
+    for (const GeometricStiffnessCase& c : d.geometric_stiffness) names.push_back(c.name);
+    g.write_string_attribute("load_cases", layout::join_list(names, ','));
     g.write_string_attribute("relief", d.geometric_stiffness_relief);
   }
   if (d.mesh_nodes.rows() > 0) make("/mesh", root, "mesh");
@@ -144,27 +134,10 @@ void read_header(const Group& root, ModalData& d) {
     throw InputError(msg(root.where(), ": root attribute version: format version ", version,
                          ", this reader reads version ", kModalVersion));
   d.version = static_cast<int>(version);
-  d.units = root.read_string_attribute("units");
-  d.body = root.read_string_attribute("body");
-  d.mode_set = root.read_string_attribute("mode_set");
-  d.generator = root.read_string_attribute("generator");
-  d.source_sha256 = root.read_string_attribute("source_sha256");
+  for (const auto& [name, member] : layout::kRootTexts) d.*member = root.read_string_attribute(name);
   for (const std::string& name : root.attribute_names())
-    if (!root_attribute_names().count(name) && root.attribute_is_string(name))
+    if (!layout::standard_root_attribute(name) && root.attribute_is_string(name))
       d.attributes[name] = root.read_string_attribute(name);
-}
-
-// Comma-separated names; an empty text is an empty list.
-std::vector<std::string> split_names(const std::string& text) {
-  std::vector<std::string> names;
-  if (text.empty()) return names;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    names.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) return names;
-    start = comma + 1;
-  }
 }
 
 // /geometric_stiffness: the cases in the order of attribute load_cases. Names,
@@ -174,7 +147,7 @@ void read_geometric_stiffness(const Group& root, hsize_t nm, ModalData& d) {
   using Kind = GeometricStiffnessCase::Kind;
   const Group g = root.open_group("geometric_stiffness");
   d.geometric_stiffness_relief = g.read_string_attribute("relief");
-  const std::vector<std::string> names = split_names(g.read_string_attribute("load_cases"));
+  const std::vector<std::string> names = layout::split_list(g.read_string_attribute("load_cases"), ',');
   const std::set<std::string> listed(names.begin(), names.end());
   for (const std::string& child : g.child_names())
     if (!listed.count(child))
@@ -257,14 +230,13 @@ void read_contents(const Group& root, ModalData& d) {
   const Group interfaces = root.open_group("interfaces");
   for (const std::string& name : interfaces.child_names()) {
     const Group g = interfaces.open_group(name);
-    Interface f;
-    f.name = name;
-    f.role = g.read_string_attribute("role");
-    f.node = g.read_long("node");
-    f.position = vec3_at(g.read_doubles("position", {3}), 0);
-    f.phi = read_matrix(g, "phi", nm, 3);
-    f.phi_rot = read_matrix(g, "phi_rot", nm, 3);
-    d.interfaces.push_back(std::move(f));
+    // Braced initialisers run left to right: read in the order the file is checked.
+    d.interfaces.push_back({.name = name,
+                            .role = g.read_string_attribute("role"),
+                            .node = g.read_long("node"),
+                            .position = vec3_at(g.read_doubles("position", {3}), 0),
+                            .phi = read_matrix(g, "phi", nm, 3),
+                            .phi_rot = read_matrix(g, "phi_rot", nm, 3)});
   }
 
   const Group boundary = root.open_group("boundary");

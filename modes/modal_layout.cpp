@@ -2,9 +2,41 @@
 
 #include <Eigen/Core>
 
+#include "core/errors.hpp"
+
 namespace fmbd::modes::layout {
 
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Kind = GeometricStiffnessCase::Kind;
+
+// Every kind, in the order messages list them.
+constexpr Kind kKinds[] = {Kind::AngularVelocityProduct, Kind::AngularAcceleration, Kind::LinearAcceleration,
+                           Kind::InterfaceForce, Kind::InterfaceMoment};
+
+bool standard_root_attribute(const std::string& name) {
+  if (name == "format" || name == "version") return true;
+  for (const auto& [text, member] : kRootTexts)
+    if (name == text) return true;
+  return false;
+}
+
+std::string join_list(const std::vector<std::string>& names, char separator) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : std::string(1, separator)) + name;
+  return text;
+}
+
+std::vector<std::string> split_list(const std::string& text, char separator) {
+  std::vector<std::string> names;
+  if (text.empty()) return names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(separator, start);
+    names.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) return names;
+    start = end + 1;
+  }
+}
 
 std::vector<double> row_major(const MatrixXd& a) {
   std::vector<double> values(static_cast<std::size_t>(a.size()));
@@ -33,7 +65,6 @@ std::string index_text(const h5::Shape& shape, std::size_t flat) {
 }
 
 const char* kind_text(GeometricStiffnessCase::Kind kind) {
-  using Kind = GeometricStiffnessCase::Kind;
   switch (kind) {
     case Kind::AngularVelocityProduct:
       return "angular_velocity_product";
@@ -50,9 +81,7 @@ const char* kind_text(GeometricStiffnessCase::Kind kind) {
 }
 
 bool kind_from_text(const std::string& text, GeometricStiffnessCase::Kind& kind) {
-  using Kind = GeometricStiffnessCase::Kind;
-  for (Kind k : {Kind::AngularVelocityProduct, Kind::AngularAcceleration, Kind::LinearAcceleration,
-                 Kind::InterfaceForce, Kind::InterfaceMoment})
+  for (GeometricStiffnessCase::Kind k : kKinds)
     if (text == kind_text(k)) {
       kind = k;
       return true;
@@ -61,12 +90,7 @@ bool kind_from_text(const std::string& text, GeometricStiffnessCase::Kind& kind)
 }
 
 std::string kind_texts() {
-  using Kind = GeometricStiffnessCase::Kind;
-  std::string list;
-  for (Kind k : {Kind::AngularVelocityProduct, Kind::AngularAcceleration, Kind::LinearAcceleration,
-                 Kind::InterfaceForce, Kind::InterfaceMoment})
-    list += (list.empty() ? "" : ", ") + std::string(kind_text(k));
-  return list;
+  return join_names(kKinds, kind_text);
 }
 
 namespace {
@@ -80,7 +104,6 @@ std::string axes_text(const GeometricStiffnessCase& c) {
 }
 
 std::string case_name(const GeometricStiffnessCase& c) {
-  using Kind = GeometricStiffnessCase::Kind;
   const std::string axes = axes_text(c);
   switch (c.kind) {
     case Kind::AngularVelocityProduct:

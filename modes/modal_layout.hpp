@@ -4,6 +4,7 @@
 // ../shared/spec/modal-file.md and back. Used by the writer, the reader and
 // the finiteness check of validate_modal_data.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/hdf5_io.hpp"
@@ -21,6 +22,19 @@ struct Array {
 /// Every float64 dataset the file holds for `data`, in writing order.
 /// Sizes must already have been checked (validate_modal_data does it first).
 std::vector<Array> float_arrays(const ModalData& data);
+
+/// The root's string attributes after format and version, in writing order,
+/// with the member of ModalData each holds.
+inline constexpr std::pair<const char*, std::string ModalData::*> kRootTexts[] = {
+    {"units", &ModalData::units},         {"body", &ModalData::body},
+    {"mode_set", &ModalData::mode_set},   {"generator", &ModalData::generator},
+    {"source_sha256", &ModalData::source_sha256}};
+/// format, version or one of kRootTexts (not an extra attribute).
+bool standard_root_attribute(const std::string& name);
+
+/// Names joined by `separator` ("a,b,c"), and split back; "" is no names.
+std::string join_list(const std::vector<std::string>& names, char separator);
+std::vector<std::string> split_list(const std::string& text, char separator);
 
 /// Row-major flattening of a matrix of any storage order.
 std::vector<double> row_major(const MatrixXd& a);

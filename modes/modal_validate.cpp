@@ -198,8 +198,8 @@ void check_interfaces(const ModalData& d, const std::string& where) {
            msg("expected an FE node id >= 0, found ", f.node));
   }
   if (inboard != 1) {
-    std::string list;
-    for (const Interface& f : d.interfaces) list += (list.empty() ? "" : ", ") + f.name + " (" + f.role + ")";
+    const std::string list =
+        join_names(d.interfaces, [](const Interface& f) { return f.name + " (" + f.role + ")"; });
     fail(where, "group /interfaces",
          msg("expected exactly one interface with role 'inboard' (the node q), found ", inboard,
              "; interfaces: ", list.empty() ? "none" : list));
@@ -270,10 +270,8 @@ void check_attributes(const ModalData& d, const std::string& where) {
   if (d.version != kModalVersion)
     fail(where, "root attribute version",
          msg("format version ", d.version, ", this reader reads version ", kModalVersion));
-  static const std::set<std::string> reserved{"format", "version", "units", "body",
-                                              "mode_set", "generator", "source_sha256"};
   for (const auto& [name, value] : d.attributes)
-    if (reserved.count(name) || name.empty())
+    if (layout::standard_root_attribute(name) || name.empty())
       fail(where, "root attribute " + name, "extra attribute names must be non-empty and differ from the standard ones");
 }
 
@@ -296,8 +294,7 @@ void validate_modal_data(const ModalData& data, const std::string& where) {
 const Interface& ModalData::interface(const std::string& name) const {
   for (const Interface& f : interfaces)
     if (f.name == name) return f;
-  std::string list;
-  for (const Interface& f : interfaces) list += (list.empty() ? "" : ", ") + f.name;
+  const std::string list = join_names(interfaces, [](const Interface& f) { return f.name; });
   throw InputError(msg("modal data of body '", body, "': no interface '", name,
                        "'; interfaces: ", list.empty() ? "none" : list));
 }

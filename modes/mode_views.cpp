@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "core/files.hpp"
@@ -15,26 +16,11 @@ namespace {
 constexpr const char* kViewsFormat = "fmbd-mode-views";
 constexpr char kFieldSeparator = '|';
 
-std::string join(const std::vector<std::string>& parts) {
-  std::string s;
-  for (const auto& p : parts) s += (s.empty() ? "" : std::string(1, kFieldSeparator)) + p;
-  return s;
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : s) {
-    if (c == kFieldSeparator) {
-      parts.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!s.empty()) parts.push_back(cur);
-  return parts;
-}
+// The /fmbd string attributes copied from the modal file, written and read alike.
+constexpr std::pair<const char*, std::string ModeViews::*> kTexts[] = {{"body", &ModeViews::body},
+                                                                     {"mode_set", &ModeViews::mode_set},
+                                                                     {"units", &ModeViews::units},
+                                                                     {"source_sha256", &ModeViews::source_sha256}};
 
 }  // namespace
 
@@ -85,12 +71,9 @@ void write_mode_views(const std::string& path, const ModeViews& v) {
     h5::Group x = f.create_group("fmbd", true);
     x.write_string_attribute("format", kViewsFormat);
     x.write_long_attribute("version", 1);
-    x.write_string_attribute("body", v.body);
-    x.write_string_attribute("mode_set", v.mode_set);
-    x.write_string_attribute("units", v.units);
-    x.write_string_attribute("source_sha256", v.source_sha256);
-    x.write_string_attribute("displacement_fields", join(disp));
-    x.write_string_attribute("rotation_fields", join(rot));
+    for (const auto& [name, member] : kTexts) x.write_string_attribute(name, v.*member);
+    x.write_string_attribute("displacement_fields", layout::join_list(disp, kFieldSeparator));
+    x.write_string_attribute("rotation_fields", layout::join_list(rot, kFieldSeparator));
     x.write_longs("node_tags", m.node_tags, {nn});
     x.write_doubles("origin", {m.origin.x(), m.origin.y(), m.origin.z()}, {3});
     f.close();
@@ -104,10 +87,7 @@ ModeViews read_mode_views(const std::string& path) {
     const h5::Group x = f.open_group("fmbd");
     if (!x.has_attribute("format") || x.read_string_attribute("format") != kViewsFormat)
       throw InputError(msg("group /fmbd: attribute format: expected \"", kViewsFormat, "\""));
-    v.body = x.read_string_attribute("body");
-    v.mode_set = x.read_string_attribute("mode_set");
-    v.units = x.read_string_attribute("units");
-    v.source_sha256 = x.read_string_attribute("source_sha256");
+    for (const auto& [name, member] : kTexts) v.*member = x.read_string_attribute(name);
     const h5::Group g = f.open_group("VTKHDF");
     h5::Shape shape;
     const std::vector<double> pts = g.read_doubles_any("Points", shape);
@@ -135,8 +115,8 @@ ModeViews read_mode_views(const std::string& path) {
     for (double k : cd.read_doubles("kind", {m.types.size()})) m.kind.push_back(static_cast<int>(k));
     const std::vector<double> f_hz = g.open_group("FieldData").read_doubles_any("frequency_hz", shape);
     v.frequency_hz = Eigen::Map<const VectorXd>(f_hz.data(), static_cast<Eigen::Index>(f_hz.size()));
-    const std::vector<std::string> disp = split(x.read_string_attribute("displacement_fields"));
-    const std::vector<std::string> rot = split(x.read_string_attribute("rotation_fields"));
+    auto fields = [&](const char* name) { return layout::split_list(x.read_string_attribute(name), kFieldSeparator); };
+    const std::vector<std::string> disp = fields("displacement_fields"), rot = fields("rotation_fields");
     if (disp.size() != f_hz.size() || rot.size() != f_hz.size())
       throw InputError(msg("group /fmbd: ", disp.size(), " displacement and ", rot.size(), " rotation fields for ",
                            f_hz.size(), " frequencies"));

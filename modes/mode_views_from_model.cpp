@@ -23,12 +23,8 @@ void add_cell(ViewMesh& m, ViewCell type, const std::vector<long>& nodes, ViewCe
 ModeViews make_mode_views(const fem::Model& model, const MatrixXd& Phi, const ModalData& data) {
   const int nn = model.num_nodes();
   FMBD_CHECK(Phi.rows() == model.num_dofs() && Phi.cols() == data.num_modes());
-  ModeViews v;
-  v.body = data.body;
-  v.mode_set = data.mode_set;
-  v.units = data.units;
-  v.source_sha256 = data.source_sha256;
-  v.frequency_hz = data.frequency_hz;
+  ModeViews v{.body = data.body, .mode_set = data.mode_set, .units = data.units, .source_sha256 = data.source_sha256,
+              .mesh = {}, .frequency_hz = data.frequency_hz, .shapes = {}};  // mesh and shapes filled below
   ViewMesh& m = v.mesh;
   m.nodes.resize(nn, 3);
   for (int n = 0; n < nn; ++n) m.nodes.row(n) = model.nodes[n].transpose();
