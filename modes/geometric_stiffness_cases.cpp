@@ -69,14 +69,9 @@ std::vector<LoadCase> load_cases(const fem::Model& model, const std::vector<Load
   }
   for (const LoadedInterface& li : interfaces) {
     FMBD_CHECK(li.node >= 0 && li.node < model.num_nodes(), li.name);
-    for (int a = 0; a < 3; ++a) {
-      LoadCase lc = make_case(Kind::InterfaceForce, a, 0, li.name);
+    for (int a = 0; a < 6; ++a) {  // forces along x, y, z, then moments about them
+      LoadCase lc = make_case(a < 3 ? Kind::InterfaceForce : Kind::InterfaceMoment, a % 3, 0, li.name);
       lc.dof = fem::kDofsPerNode * li.node + a;
-      cases.push_back(lc);
-    }
-    for (int a = 0; a < 3; ++a) {
-      LoadCase lc = make_case(Kind::InterfaceMoment, a, 0, li.name);
-      lc.dof = fem::kDofsPerNode * li.node + 3 + a;
       cases.push_back(lc);
     }
   }
@@ -92,10 +87,6 @@ std::string relief_text(int k) {
 
 }  // namespace
 
-// Rigid modes about q that the reduction admits (declared in the header).
-// With X the least-squares reduced coordinates of R (T^T T X = T^T R), a
-// combination R c is admitted when its misfit E c = (R - T X) c vanishes: the
-// generalized eigenvectors of (E^T E, R^T R) with eigenvalue ~0.
 AdmittedRigid admitted_rigid_modes(const fem::Model& model, const fem::Reduction& red, int q_node,
                                    const std::string& where) {
   AdmittedRigid out;

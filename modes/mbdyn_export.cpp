@@ -70,6 +70,11 @@ void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeView
         os << "\n";
       }
     };
+    auto matrix_group = [&](const char* number_and_title, const MatrixXd& A) {
+      os << "** RECORD GROUP " << number_and_title << "\n";
+      matrix(A);
+      end_group();
+    };
     os << "** MBDyn modal element FEM file of body '" << d.body << "', mode set '" << d.mode_set << "' (units "
        << d.units << "), written by " << d.generator << "; origin: the inboard node q\n";
     if (release) {
@@ -89,12 +94,8 @@ void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeView
     os << "** RECORD GROUP 2, FINITE ELEMENT NODE LIST\n";
     for (int n = 0; n < nn; ++n) os << v.mesh.node_tags[n] << (n + 1 < nn ? " " : "\n");
     end_group();
-    os << "** RECORD GROUP 3, INITIAL MODAL DISPLACEMENTS\n";
-    matrix(MatrixXd::Zero(1, nm));
-    end_group();
-    os << "** RECORD GROUP 4, INITIAL MODAL VELOCITIES\n";
-    matrix(MatrixXd::Zero(1, nm));
-    end_group();
+    matrix_group("3, INITIAL MODAL DISPLACEMENTS", MatrixXd::Zero(1, nm));
+    matrix_group("4, INITIAL MODAL VELOCITIES", MatrixXd::Zero(1, nm));
     for (int a = 0; a < 3; ++a) {
       os << "** RECORD GROUP " << 5 + a << ", NODAL " << "XYZ"[a] << " COORDINATES\n";
       for (int n = 0; n < nn; ++n) os << v.mesh.nodes(n, a) - v.mesh.origin(a) << "\n";
@@ -106,12 +107,8 @@ void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeView
       matrix(v.shapes[i]);
     }
     end_group();
-    os << "** RECORD GROUP 9, MODAL MASS MATRIX\n";
-    matrix(d.modal_mass);
-    end_group();
-    os << "** RECORD GROUP 10, MODAL STIFFNESS MATRIX\n";
-    matrix(d.modal_stiffness);
-    end_group();
+    matrix_group("9, MODAL MASS MATRIX", d.modal_mass);
+    matrix_group("10, MODAL STIFFNESS MATRIX", d.modal_stiffness);
     if (release) {
       os << "** RECORD GROUP 11, DIAGONAL OF LUMPED MASS MATRIX\n";
       for (int n = 0; n < nn; ++n) {
@@ -126,19 +123,13 @@ void write_mbdyn_fem(const std::string& path, const ModalData& d, const ModeView
     matrix(d.r_qc.transpose());
     matrix(I_c);
     end_group();
-    os << "** RECORD GROUP 13, MODAL DAMPING MATRIX\n";
-    matrix(d.modal_damping);
-    end_group();
+    matrix_group("13, MODAL DAMPING MATRIX", d.modal_damping);
     if (release) {
       os << "** END OF FILE\n";
       return finish(os, tmp);
     }
-    os << "** RECORD GROUP 14, INVARIANT 3\n";
-    matrix(d.alpha.transpose());
-    end_group();
-    os << "** RECORD GROUP 15, INVARIANT 4\n";
-    matrix(d.h.transpose());
-    end_group();
+    matrix_group("14, INVARIANT 3", d.alpha.transpose());
+    matrix_group("15, INVARIANT 4", d.h.transpose());
     // Groups 16-18 (mbdyn_export.hpp): three rows, the columns of MBDyn's 3 x 3NM
     // and 3 x NM^2 blocks in its order (mode j slow, mode k fast).
     FMBD_CHECK(static_cast<int>(d.M.size()) == nm && static_cast<int>(d.Y.size()) == nm &&

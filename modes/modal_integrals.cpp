@@ -252,10 +252,6 @@ void add_rotary_terms(const RotaryPoints& rot, int nm, ModalData& out) {
     }
 }
 
-}  // namespace
-
-namespace {
-
 // /first and /second (out.M, Y, P) of the items [first, last) by quadrature:
 // stack sqrt(w)-weighted fields so that every sum over points is one matrix
 // product.
@@ -320,29 +316,18 @@ void compute_modal_integrals(const fem::Model& model, const fem::SparseMatrix& K
                              fem::MassFormulation form, const Eigen::MatrixXd& Phi, int q_node, ModalData& out) {
   FMBD_CHECK(Phi.rows() == model.num_dofs());
   const Vec3 xq = model.nodes[q_node];
-
-  // Zeroth order from M.
+  // The sums of the whole model at once: zeroth order from M and K, first and
+  // second order by quadrature over every item.
+  ModalIntegralSums s;
   const Eigen::MatrixXd R = fem::rigid_body_modes(model, xq);
   const Eigen::MatrixXd MR = M * R;
-  const Eigen::MatrixXd G = R.transpose() * MR;  // 6x6 rigid mass about q
-  out.mass = G(0, 0);
-  const Mat3 S = G.block<3, 3>(0, 3);            // S = -[m r_qc]x
-  const Vec3 s(S(1, 2), -S(0, 2), -S(1, 0));     // first moment m r_qc
-  out.r_qc = s / out.mass;
-  out.I_q = 0.5 * (G.block<3, 3>(3, 3) + G.block<3, 3>(3, 3).transpose());
-  const Eigen::MatrixXd PhiMR = Phi.transpose() * MR;  // NM x 6
-  out.alpha = PhiMR.leftCols(3);
-  out.h = PhiMR.rightCols(3);
+  s.G = R.transpose() * MR;
+  s.PhiMR = Phi.transpose() * MR;
   const Eigen::MatrixXd MPhi = M * Phi;
-  out.modal_mass = Phi.transpose() * MPhi;
-  out.modal_mass = 0.5 * (out.modal_mass + out.modal_mass.transpose()).eval();
-  out.modal_stiffness = Phi.transpose() * (K * Phi);
-  out.modal_stiffness = 0.5 * (out.modal_stiffness + out.modal_stiffness.transpose()).eval();
-
-  // First and second order by quadrature over every item.
-  quadrature_integrals(model, form, ModeRows{Phi}, xq, 0, fem::num_element_items(model), out);
-  out.first_includes_rotary = true;
-  out.second_includes_rotary = true;
+  s.modal_mass = Phi.transpose() * MPhi;
+  s.modal_stiffness = Phi.transpose() * (K * Phi);
+  quadrature_integrals(model, form, ModeRows{Phi}, xq, 0, fem::num_element_items(model), s.higher);
+  finish_modal_integrals(s, out);
 }
 
 ModalIntegralSums element_modal_integral_sums(const fem::Model& model, fem::MassFormulation form, const ModeRows& Phi,
@@ -369,49 +354,49 @@ ModalIntegralSums element_modal_integral_sums(const fem::Model& model, fem::Mass
   return s;
 }
 
+namespace {
+
+std::size_t packed_size(int nm) { return static_cast<std::size_t>(36 + 6 * nm + 2 * nm * nm + 9 * nm + 12 * nm * nm); }
+
+// Calls f(data, count) on every block of the sums in the packed order (pack and unpack).
+template <class Sums, class F>
+void for_each_block(Sums& s, int nm, F f) {
+  f(s.G.data(), 36);
+  f(s.PhiMR.data(), 6 * nm);
+  f(s.modal_mass.data(), nm * nm);
+  f(s.modal_stiffness.data(), nm * nm);
+  for (int i = 0; i < nm; ++i) f(s.higher.M[i].data(), 9);
+  for (int i = 0; i < nm; ++i)
+    for (int k = 0; k < nm; ++k) {
+      f(s.higher.Y[i][k].data(), 3);
+      f(s.higher.P[i][k].data(), 9);
+    }
+}
+
+}  // namespace
+
 std::vector<double> ModalIntegralSums::pack() const {
   const int nm = static_cast<int>(PhiMR.rows());
   std::vector<double> v;
-  v.reserve(36 + 6 * nm + 2 * nm * nm + 9 * nm + 12 * nm * nm);
-  auto put = [&](const double* p, int count) { v.insert(v.end(), p, p + count); };
-  put(G.data(), 36);
-  put(PhiMR.data(), 6 * nm);
-  put(modal_mass.data(), nm * nm);
-  put(modal_stiffness.data(), nm * nm);
-  for (int i = 0; i < nm; ++i) put(higher.M[i].data(), 9);
-  for (int i = 0; i < nm; ++i)
-    for (int k = 0; k < nm; ++k) {
-      put(higher.Y[i][k].data(), 3);
-      put(higher.P[i][k].data(), 9);
-    }
+  v.reserve(packed_size(nm));
+  for_each_block(*this, nm, [&](const double* p, int count) { v.insert(v.end(), p, p + count); });
   return v;
 }
 
 ModalIntegralSums ModalIntegralSums::unpack(const std::vector<double>& v, int nm) {
-  FMBD_CHECK(v.size() == static_cast<size_t>(36 + 6 * nm + 2 * nm * nm + 9 * nm + 12 * nm * nm), "packed sums of ",
-             v.size(), " values for ", nm, " modes");
+  FMBD_CHECK(v.size() == packed_size(nm), "packed sums of ", v.size(), " values for ", nm, " modes");
   ModalIntegralSums s;
-  size_t at = 0;
-  auto get = [&](double* p, int count) {
-    std::copy(v.begin() + at, v.begin() + at + count, p);
-    at += count;
-  };
-  get(s.G.data(), 36);
   s.PhiMR.resize(nm, 6);
-  get(s.PhiMR.data(), 6 * nm);
   s.modal_mass.resize(nm, nm);
-  get(s.modal_mass.data(), nm * nm);
   s.modal_stiffness.resize(nm, nm);
-  get(s.modal_stiffness.data(), nm * nm);
   s.higher.M.assign(nm, Mat3::Zero());
   s.higher.Y.assign(nm, std::vector<Vec3>(nm, Vec3::Zero()));
   s.higher.P.assign(nm, std::vector<Mat3>(nm, Mat3::Zero()));
-  for (int i = 0; i < nm; ++i) get(s.higher.M[i].data(), 9);
-  for (int i = 0; i < nm; ++i)
-    for (int k = 0; k < nm; ++k) {
-      get(s.higher.Y[i][k].data(), 3);
-      get(s.higher.P[i][k].data(), 9);
-    }
+  auto at = v.begin();
+  for_each_block(s, nm, [&](double* p, int count) {
+    std::copy(at, at + count, p);
+    at += count;
+  });
   return s;
 }
 

@@ -3,12 +3,14 @@
 #include <pybind11/stl.h>
 
 #include "modes/modal_file.hpp"
+#include "modes/modal_layout.hpp"
 #include "python/bindings.hpp"
 
 namespace fmbd::python {
 namespace {
 
 using modes::ModalData;
+using namespace pybind11::literals;
 using Self = const ModalData&;
 constexpr py::ssize_t kD = sizeof(double);
 
@@ -19,26 +21,29 @@ auto member_view(Member member, bool vector = false) {
 }
 
 py::dict interface_dict(const modes::Interface& i, py::object owner) {
-  py::dict d;
-  d["name"] = i.name;
-  d["role"] = i.role;
-  d["node"] = i.node;
-  d["position"] = view(i.position, owner, true);
-  d["phi"] = view(i.phi, owner);
-  d["phi_rot"] = view(i.phi_rot, owner);
-  return d;
+  return py::dict("name"_a = i.name, "role"_a = i.role, "node"_a = i.node, "position"_a = view(i.position, owner, true),
+                  "phi"_a = view(i.phi, owner), "phi_rot"_a = view(i.phi_rot, owner));
 }
 
-const char* kind_name(modes::GeometricStiffnessCase::Kind k) {
-  using K = modes::GeometricStiffnessCase::Kind;
-  switch (k) {
-    case K::AngularVelocityProduct: return "angular_velocity_product";
-    case K::AngularAcceleration: return "angular_acceleration";
-    case K::LinearAcceleration: return "linear_acceleration";
-    case K::InterfaceForce: return "interface_force";
-    case K::InterfaceMoment: return "interface_moment";
-  }
-  return "";
+py::dict boundary_dict(const modes::BoundaryRecord& b, py::object) {
+  auto axes = [](const std::vector<modes::Vec3>& list) {
+    py::list l;
+    for (const auto& v : list) l.append(py::make_tuple(v.x(), v.y(), v.z()));
+    return l;
+  };
+  return py::dict("interface"_a = b.interface, "condition"_a = b.condition, "augmented"_a = b.augmented,
+                  "augmentation"_a = py::array_t<double>({6, 6}, {kD, 6 * kD}, b.augmentation.data()),
+                  "free_rotations"_a = axes(b.free_rotations), "free_translations"_a = axes(b.free_translations));
+}
+
+// A list of one dict per item of a ModalData list member (item_dict(item, owner)).
+template <class Member, class ItemDict>
+auto dict_list(Member member, ItemDict item_dict) {
+  return [member, item_dict](py::object self) {
+    py::list l;
+    for (const auto& item : self.cast<Self>().*member) l.append(item_dict(item, self));
+    return l;
+  };
 }
 
 }  // namespace
@@ -104,48 +109,20 @@ Y_ik (21), P_ik (16).)")
           "[NM,NM,3,3] P_ik (16), a copy")
       .def_property_readonly("first_includes_rotary", [](Self d) { return d.first_includes_rotary; })
       .def_property_readonly("second_includes_rotary", [](Self d) { return d.second_includes_rotary; })
-      .def_property_readonly(
-          "interfaces",
-          [](py::object self) {
-            py::list l;
-            for (const auto& i : self.cast<Self>().interfaces) l.append(interface_dict(i, self));
-            return l;
-          },
-          "list of {name, role, node, position [3], phi [NM,3], phi_rot [NM,3]} (views)")
+      .def_property_readonly("interfaces", dict_list(&ModalData::interfaces, interface_dict),
+                             "list of {name, role, node, position [3], phi [NM,3], phi_rot [NM,3]} (views)")
       .def(
           "interface", [](py::object self, const std::string& name) { return interface_dict(self.cast<Self>().interface(name), self); },
           py::arg("name"), "the interface of that name (InputError when absent)")
-      .def_property_readonly(
-          "boundary",
-          [](py::object self) {
-            py::list l;
-            for (const auto& b : self.cast<Self>().boundary) {
-              py::dict d;
-              d["interface"] = b.interface;
-              d["condition"] = b.condition;
-              d["augmented"] = b.augmented;
-              d["augmentation"] = py::array_t<double>({6, 6}, {kD, 6 * kD}, b.augmentation.data());
-              py::list fr, ft;
-              for (const auto& v : b.free_rotations) fr.append(py::make_tuple(v.x(), v.y(), v.z()));
-              for (const auto& v : b.free_translations) ft.append(py::make_tuple(v.x(), v.y(), v.z()));
-              d["free_rotations"] = fr;
-              d["free_translations"] = ft;
-              l.append(d);
-            }
-            return l;
-          },
-          "the boundary conditions the set was generated with, per interface")
+      .def_property_readonly("boundary", dict_list(&ModalData::boundary, boundary_dict),
+                             "the boundary conditions the set was generated with, per interface")
       .def_property_readonly(
           "geometric_stiffness",
           [](py::object self) {
             py::dict d;
-            for (const auto& c : self.cast<Self>().geometric_stiffness) {
-              py::dict e;
-              e["kind"] = kind_name(c.kind);
-              e["interface"] = c.interface;
-              e["K"] = view(c.K, self);
-              d[py::str(c.name)] = e;
-            }
+            for (const auto& c : self.cast<Self>().geometric_stiffness)
+              d[py::str(c.name)] = py::dict("kind"_a = modes::layout::kind_text(c.kind), "interface"_a = c.interface,
+                                            "K"_a = view(c.K, self));
             return d;
           },
           "{case name: {kind, interface, K [NM,NM] (a view)}}, empty when the file has none")

@@ -93,16 +93,10 @@ std::shared_ptr<PyScene> make_scene(py::object source, std::optional<std::string
 }
 
 py::dict integrator_dict(const mb::IntegratorOptions& o) {
-  py::dict d;
-  d["method"] = mb::method_name(o.method);
-  d["rtol"] = o.rtol;
-  d["atol"] = o.atol;
-  d["step"] = o.step;
-  d["max_step"] = o.max_step;
-  d["order"] = o.order;
-  d["max_steps"] = o.max_steps;
-  d["jacobian"] = mb::jacobian_name(o.jacobian);
-  return d;
+  using namespace pybind11::literals;
+  return py::dict("method"_a = mb::method_name(o.method), "rtol"_a = o.rtol, "atol"_a = o.atol, "step"_a = o.step,
+                  "max_step"_a = o.max_step, "order"_a = o.order, "max_steps"_a = o.max_steps,
+                  "jacobian"_a = mb::jacobian_name(o.jacobian));
 }
 
 }  // namespace
