@@ -95,8 +95,7 @@ RigidMass rigid_mass_in(const RigidSource& src, const std::string& interface_nam
     const ModeSetSpec& set = spec.mode_set(src.mode_set);  // throws listing the sets
     std::vector<fem::PointMass> aug;
     for (const auto& a : set.augmentation) {
-      for (const auto& i : spec.interfaces)
-        if (i.name == a.interface) aug.push_back({"augmentation at " + a.interface, interface_node(model, i), a.M});
+      aug.push_back({"augmentation at " + a.interface, interface_node(model, spec, a.interface), a.M});
       extra += msg("; plus its mode set '", set.name, "' augmentation at ", a.interface, " (", a.description, ")");
     }
     if (!aug.empty()) M = M + fem::assemble_point_masses(model, aug);

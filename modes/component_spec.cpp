@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <limits>
 #include <set>
@@ -62,6 +63,10 @@ class Spec : public core::YamlFields {
     only(item, kind, allowed);
     const std::string name = text(required(item, "name", kind), kind + ".name");
     return {name, kind + " '" + name + "'"};
+  }
+  /// A path written in the spec, resolved against the spec's folder.
+  std::string beside(const std::string& path) const {
+    return (std::filesystem::path(file()).parent_path() / path).string();
   }
 };
 
@@ -152,8 +157,6 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
   AugmentationSpec a;
   a.interface = name;
   a.at = s.at(n);
-  const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
-  std::string desc;
   if (const YAML::Node list = n["rigid_of"]) {
     if (!list.IsSequence() || list.size() == 0)
       s.fail(list, what + ".rigid_of: expected a list of component specs [SPEC.yaml | {spec, mode_set, about}]");
@@ -168,7 +171,7 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
         if (e["mode_set"]) src.mode_set = s.text(e["mode_set"], what + ".rigid_of.mode_set");
         if (e["about"]) src.about = s.text(e["about"], what + ".rigid_of.about");
       }
-      src.spec_path = (dir / src.spec_path).string();
+      src.spec_path = s.beside(src.spec_path);
       if (!std::filesystem::exists(src.spec_path))
         s.fail(e, msg(what, ".rigid_of: component spec '", src.spec_path, "' does not exist"));
       sources.push_back(src.spec_path);
@@ -182,11 +185,10 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
       s.only(e, what + ".masses", {"mass", "inertia", "offset"});
       std::string d;
       a.M += rigid_point_mass(s, e, what + ".masses", d);
-      desc += (desc.empty() ? "" : "; ") + ("rigid " + d);
+      a.description += (a.description.empty() ? "" : "; ") + ("rigid " + d);
     }
   }
   a.M = 0.5 * (a.M + a.M.transpose());
-  a.description = desc;
   a.resolved = a.rigid_of.empty();
   if (a.resolved) {
     Eigen::SelfAdjointEigenSolver<Mat6> es(a.M);
@@ -208,8 +210,7 @@ AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::str
     AugmentationSpec a;
     a.interface = name;
     a.at = s.at(f);
-    const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
-    a.scene_path = (dir / s.text(s.required(f, "scene", what + ".from_scene"), what + ".from_scene.scene")).string();
+    a.scene_path = s.beside(s.text(s.required(f, "scene", what + ".from_scene"), what + ".from_scene.scene"));
     a.scene_body = s.text(s.required(f, "body", what + ".from_scene"), what + ".from_scene.body");
     if (!std::filesystem::exists(a.scene_path))
       s.fail(f, msg(what, ".from_scene: scene '", a.scene_path, "' does not exist"));
@@ -406,16 +407,11 @@ ComponentSpec read_component_spec(const std::string& path) {
   s.only(root, "the component spec",
          {"body", "units", "mesh", "mesh_options", "mass_matrix", "eigen_backend", "materials", "sets", "masses", "rigid_links",
           "node_sets", "interfaces", "mode_sets", "include", "definitions"});
-  if (!included.empty()) {
-    int definitions = 0;
-    for (const auto& kv : root) {
-      const std::string key = kv.first.Scalar();
-      definitions += key == "definitions";
-      if (s.from_included(kv.first) && key != "definitions")
-        s.fail(kv.first, msg("an included file may hold only 'definitions', found '", key, "'"));
-    }
-    if (definitions > 1) s.fail(root, "'definitions' is given both in the spec and in its include; keep one");
-  }
+  // (Both giving `definitions` is a duplicate key, refused by s.load.)
+  if (!included.empty())
+    for (const auto& kv : root)
+      if (s.from_included(kv.first) && kv.first.Scalar() != "definitions")
+        s.fail(kv.first, msg("an included file may hold only 'definitions', found '", kv.first.Scalar(), "'"));
   // The body and set names make the output file names <body>.<set>.h5.
   spec.body = s.file_name_part(s.required(root, "body", "the component spec"), "body");
   spec.units = s.text(s.required(root, "units", "the component spec"), "units");
@@ -633,25 +629,18 @@ ComponentSpec read_component_spec(const std::string& path) {
 }
 
 std::string source_sha256(const ComponentSpec& spec) {
-  EVP_MD_CTX* ctx = EVP_MD_CTX_new();
-  FMBD_CHECK(ctx && EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr) == 1);
+  // The hash of the files' bytes one after the other.
   std::vector<std::string> files{spec.path, spec.mesh_path};
   files.insert(files.end(), spec.sources.begin(), spec.sources.end());
+  std::string bytes;
   for (const std::string& file : files) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) {
-      EVP_MD_CTX_free(ctx);
-      throw InputError(msg(file, ": cannot open (needed for the source hash)"));
-    }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string bytes = ss.str();
-    EVP_DigestUpdate(ctx, bytes.data(), bytes.size());
+    if (!in) throw InputError(msg(file, ": cannot open (needed for the source hash)"));
+    bytes.append(std::istreambuf_iterator<char>(in), {});
   }
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
-  EVP_DigestFinal_ex(ctx, md, &len);
-  EVP_MD_CTX_free(ctx);
+  FMBD_CHECK(EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr) == 1);
   static const char* hex = "0123456789abcdef";
   std::string out;
   for (unsigned i = 0; i < len; ++i) {

@@ -164,17 +164,11 @@ struct ComponentSpec {
   std::string body;
   std::string units;
   std::string mesh_path;     ///< resolved against the spec's folder
-  /// `mesh: FILE` by extension, or `mesh: {file: FILE, format: gmsh|nastran|abaqus}`.
-  /// A NASTRAN or Abaqus deck (fem/fe_deck.hpp) brings its own materials,
-  /// sections, masses, rigid links and sets: the spec then gives no
-  /// `materials`, `sets`, `mesh_options` or `node_sets`, and its `masses` and
-  /// `rigid_links` (by deck node id or deck node set) are added to the deck's.
+  /// By extension or `format:` (above); a deck's masses and rigid links get the spec's added.
   fem::MeshFormat mesh_format = fem::MeshFormat::Gmsh;
   fem::MeshOptions mesh_options;
   fem::MassFormulation mass = fem::MassFormulation::Consistent;
-  /// Eigen solver: "cholmod" (one machine, the default) or "slepc" (PETSc/SLEPc
-  /// over MPI, fem/slepc_eigensolver.hpp); genmodes --backend overrides it.
-  std::string eigen_backend = "cholmod";
+  std::string eigen_backend = "cholmod";  ///< "cholmod" or "slepc" (above)
   fem::ModelRecipe recipe;
   std::vector<InterfaceSpec> interfaces;
   std::vector<ModeSetSpec> mode_sets;

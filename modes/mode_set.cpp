@@ -86,8 +86,7 @@ void check_joint_match(const ComponentSpec& spec, const ModeSetSpec& set, ModeSe
     if (i.role != "outboard") continue;
     bool aug = false;
     for (const auto& a : set.augmentation) aug = aug || a.interface == i.name;
-    BoundarySpec ob;
-    ob.condition = "free";
+    BoundarySpec ob;  // free unless the set says otherwise
     for (const auto& [name, b] : set.boundary)
       if (name == i.name) ob = b;
     for (const auto& c : set.craig_bampton) aug = aug || c.interface == i.name;  // static shapes load it
@@ -164,6 +163,12 @@ int interface_node(const fem::Model& model, const InterfaceSpec& i) {
   }
 }
 
+int interface_node(const fem::Model& model, const ComponentSpec& spec, const std::string& name) {
+  for (const auto& i : spec.interfaces)
+    if (i.name == name) return interface_node(model, i);
+  throw InternalError(msg(spec.path, ": no interface '", name, "'"));
+}
+
 ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model, const fem::SystemMatrices& KM,
                                const ModeSetSpec& set, const std::function<void(const std::string&)>& progress,
                                const EigenBackend& backend) {
@@ -220,11 +225,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   std::vector<BoundaryDof> cb_dofs;
   std::vector<fem::NodeCondition> conds_eig = conds;
   for (const auto& c : set.craig_bampton) {
-    const InterfaceSpec* is = nullptr;
-    for (const auto& i : spec.interfaces)
-      if (i.name == c.interface) is = &i;
-    FMBD_CHECK(is);
-    const int node = interface_node(model, *is);
+    const int node = interface_node(model, spec, c.interface);
     for (int a : c.dofs) cb_dofs.push_back({node, a, msg(c.interface, " ", kDofNames[a])});
     conds_eig.push_back(fixed_dofs_condition(node, c.dofs, c.interface));
   }
@@ -255,11 +256,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       throw InputError(msg(a.at, ": mode set '", set.name, "': the augmentation at ", a.interface,
                            " comes from ", a.scene_path.empty() ? "rigid_of components" : "scene " + a.scene_path,
                            " and must be resolved first (modes::resolve_augmentations; genmodes does)"));
-    const InterfaceSpec* is = nullptr;
-    for (const auto& i : spec.interfaces)
-      if (i.name == a.interface) is = &i;
-    FMBD_CHECK(is);
-    aug.push_back({"augmentation at " + a.interface, interface_node(model, *is), a.M});
+    aug.push_back({"augmentation at " + a.interface, interface_node(model, spec, a.interface), a.M});
     for (auto& r : d.boundary)
       if (r.interface == a.interface) {
         r.augmented = true;
@@ -343,9 +340,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       rigid = red.expected_rigid_modes;  // spanned by the constraint modes (modes/craig_bampton.hpp)
     } else {
       std::vector<int> nodes;
-      for (const auto& name : set.residual_flexibility)
-        for (const auto& i : spec.interfaces)
-          if (i.name == name) nodes.push_back(interface_node(model, i));
+      for (const auto& name : set.residual_flexibility) nodes.push_back(interface_node(model, spec, name));
       if (progress) progress(msg("residual flexibility: ", 6 * nodes.size(), " attachment shapes"));
       statics = residual_flexibility_shapes(model, ops, conds, red, q_node, interface_unit_loads(model, nodes), Phi,
                                             sol.omega2, where);

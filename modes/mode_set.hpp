@@ -64,6 +64,8 @@ struct ModeSetResult {
 
 /// Resolves an interface's node (a one-node Physical group or a node id).
 int interface_node(const fem::Model& model, const InterfaceSpec& i);
+/// The node of the spec's interface `name` (the parser checked that it exists).
+int interface_node(const fem::Model& model, const ComponentSpec& spec, const std::string& name);
 
 /// A backend that assembles the pencil itself (fem/slepc/slepc_eigensolver.hpp):
 /// `solve` gets the set's elimination map T, the extra (augmentation) masses

@@ -95,7 +95,7 @@ ModeViews read_mode_views(const std::string& path) {
       throw InputError(msg("dataset /VTKHDF/Points: expected shape [NN,3], found ", h5::shape_text(shape)));
     const auto nn = static_cast<int>(shape[0]);
     ViewMesh& m = v.mesh;
-    m.nodes = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(pts.data(), nn, 3);
+    m.nodes = layout::from_row_major(pts, nn, 3);
     m.node_tags = x.read_longs_any("node_tags", shape);
     if (static_cast<int>(m.node_tags.size()) != nn)
       throw InputError(msg("dataset /fmbd/node_tags: expected ", nn, " ids, found ", m.node_tags.size()));
@@ -121,13 +121,11 @@ ModeViews read_mode_views(const std::string& path) {
       throw InputError(msg("group /fmbd: ", disp.size(), " displacement and ", rot.size(), " rotation fields for ",
                            f_hz.size(), " frequencies"));
     const h5::Group pd = g.open_group("PointData");
-    using RowMat = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
     const auto n3 = static_cast<hsize_t>(nn);
     for (size_t i = 0; i < disp.size(); ++i) {
       const std::vector<double> d = pd.read_doubles(disp[i], {n3, 3}), r = pd.read_doubles(rot[i], {n3, 3});
       MatrixXd s(nn, 6);
-      s.leftCols(3) = Eigen::Map<const RowMat>(d.data(), nn, 3);
-      s.rightCols(3) = Eigen::Map<const RowMat>(r.data(), nn, 3);
+      s << layout::from_row_major(d, nn, 3), layout::from_row_major(r, nn, 3);
       v.shapes.push_back(std::move(s));
     }
   } catch (const InputError& e) {
