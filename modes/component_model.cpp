@@ -41,25 +41,17 @@ fem::Model build_component_model(const ComponentSpec& spec) {
     return fem::build_model(fem::read_mesh(spec.mesh_path, spec.mesh_options), spec.recipe);
 
   fem::Model model = fem::read_fe_deck(spec.mesh_path, spec.mesh_format);
-  for (const auto& m : spec.recipe.masses) {
-    const std::string what = msg("concentrated mass '", m.name, "'");
-    fem::PointMass pm;
-    pm.name = m.name;
-    pm.node = deck_node(spec, model, m.node, spec.path, what);
-    pm.M = fem::point_mass_matrix(m.mass, m.inertia, m.offset);
-    model.masses.push_back(pm);
-  }
+  for (const auto& m : spec.recipe.masses)
+    model.masses.push_back({m.name, deck_node(spec, model, m.node, spec.path, msg("concentrated mass '", m.name, "'")),
+                            fem::point_mass_matrix(m.mass, m.inertia, m.offset)});
   for (const auto& r : spec.recipe.rigid_links) {
     const std::string what = msg("rigid link '", r.name, "'");
-    fem::RigidLink link;
-    link.name = r.name;
-    link.reference = deck_node(spec, model, r.reference, spec.path, what + " reference");
+    const int reference = deck_node(spec, model, r.reference, spec.path, what + " reference");
     const auto it = model.node_sets.find(r.dependents_group);
     if (it == model.node_sets.end())
       throw InputError(msg(spec.path, ": ", what, ": '", r.dependents_group, "' is not a node set of the deck ",
                            spec.mesh_path));
-    link.dependents = it->second;
-    model.rigid_links.push_back(link);
+    model.rigid_links.push_back({r.name, reference, it->second});
   }
 
   // Interfaces: deck nodes; with an ASET, exactly the ASET grids.

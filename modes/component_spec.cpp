@@ -64,6 +64,13 @@ class Spec : public core::YamlFields {
     const std::string name = text(required(item, "name", kind), kind + ".name");
     return {name, kind + " '" + name + "'"};
   }
+  /// An entry `KEY: {...}` of the map `field` holding only `allowed`: KEY, and "KIND 'KEY'".
+  std::pair<std::string, std::string> entry(const YAML::Node& k, const YAML::Node& v, const std::string& field,
+                                            const std::string& kind, std::initializer_list<const char*> allowed) const {
+    const std::string name = key(k, field);
+    only(v, kind + " '" + name + "'", allowed);
+    return {name, kind + " '" + name + "'"};
+  }
   /// A path written in the spec, resolved against the spec's folder.
   std::string beside(const std::string& path) const {
     return (std::filesystem::path(file()).parent_path() / path).string();
@@ -263,6 +270,11 @@ void read_mesh_field(const Spec& s, const YAML::Node& n, const std::filesystem::
   }
 }
 
+bool has_interface(const ComponentSpec& spec, const std::string& name) {
+  return std::any_of(spec.interfaces.begin(), spec.interfaces.end(),
+                     [&](const InterfaceSpec& i) { return i.name == name; });
+}
+
 // The text of a top-level `include: FILE` line, or empty.
 std::string include_line(const std::string& text) {
   static const std::regex re(R"(^include:[ \t]*["']?([^"'#\r\n]*?)["']?[ \t]*(#.*)?$)");
@@ -296,9 +308,7 @@ void component_modes(const Spec& s, const YAML::Node& m, const std::string& w, c
                      ModeSetSpec& ms) {
   static const char* kDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
   auto declared_free = [&](const YAML::Node& at, const std::string& iname, const std::string& field) {
-    bool found = false;
-    for (const auto& i : spec.interfaces) found = found || i.name == iname;
-    if (!found)
+    if (!has_interface(spec, iname))
       s.fail(at, msg(w, ".", field, ": '", iname, "' is not a declared interface (expected one of: ",
                      join_names(spec.interfaces, [](const InterfaceSpec& i) { return i.name; }), ")"));
     for (const auto& [name, b] : ms.boundary)
@@ -322,10 +332,8 @@ void component_modes(const Spec& s, const YAML::Node& m, const std::string& w, c
       } else if (kv.second.IsSequence() && kv.second.size() > 0) {
         for (const auto& d : kv.second) {
           const std::string name = d.IsScalar() ? d.Scalar() : Spec::dump(d);
-          int k = -1;
-          for (int a = 0; a < 6; ++a)
-            if (name == kDofNames[a]) k = a;
-          if (k < 0) s.fail(d, msg(wi, ": expected DOF names ux, uy, uz, rx, ry, rz, found '", name, "'"));
+          const int k = static_cast<int>(std::find(kDofNames, kDofNames + 6, name) - kDofNames);
+          if (k == 6) s.fail(d, msg(wi, ": expected DOF names ux, uy, uz, rx, ry, rz, found '", name, "'"));
           if (std::find(cm.dofs.begin(), cm.dofs.end(), k) != cm.dofs.end())
             s.fail(d, msg(wi, ": DOF '", name, "' is given twice; expected each DOF once"));
           cm.dofs.push_back(k);
@@ -459,9 +467,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   const YAML::Node mats = deck ? YAML::Node(YAML::NodeType::Map) : s.required(root, "materials", "the component spec");
   if (!mats.IsMap()) s.fail(mats, "materials: expected a map name: {E, nu, density}");
   for (const auto& kv : mats) {
-    const std::string name = s.key(kv.first, "materials");
-    const std::string what = "material '" + name + "'";
-    s.only(kv.second, what, {"E", "nu", "density"});
+    const auto [name, what] = s.entry(kv.first, kv.second, "materials", "material", {"E", "nu", "density"});
     fem::Material m;
     m.name = name;
     m.E = s.positive(s.required(kv.second, "E", what), what + ".E");
@@ -475,9 +481,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   const YAML::Node sets = deck ? YAML::Node(YAML::NodeType::Map) : s.required(root, "sets", "the component spec");
   if (!sets.IsMap()) s.fail(sets, "sets: expected a map group: {material, beam|shell}");
   for (const auto& kv : sets) {
-    const std::string group = s.key(kv.first, "sets");
-    const std::string what = "set '" + group + "'";
-    s.only(kv.second, what, {"material", "beam", "shell"});
+    const auto [group, what] = s.entry(kv.first, kv.second, "sets", "set", {"material", "beam", "shell"});
     const std::string mname = s.text(s.required(kv.second, "material", what), what + ".material");
     if (!materials.count(mname)) s.fail(kv.second["material"], msg(what, ": unknown material '", mname, "'"));
     const fem::Material& mat = materials[mname];
@@ -565,11 +569,6 @@ ComponentSpec read_component_spec(const std::string& path) {
   }
   if (inboard != 1)
     s.fail(ifs, msg("interfaces: expected exactly one with role inboard (the body frame origin q), found ", inboard));
-  auto has_interface = [&](const std::string& n) {
-    for (const auto& i : spec.interfaces)
-      if (i.name == n) return true;
-    return false;
-  };
 
   // Mode sets.
   const YAML::Node sets_node = s.required(root, "mode_sets", "the component spec");
@@ -587,7 +586,8 @@ ComponentSpec read_component_spec(const std::string& path) {
       if (!b.IsMap()) s.fail(b, w + ".boundary: expected a map interface: condition");
       for (const auto& kv : b) {
         const std::string iname = s.key(kv.first, w + ".boundary");
-        if (!has_interface(iname)) s.fail(kv.first, msg(w, ".boundary: '", iname, "' is not a declared interface"));
+        if (!has_interface(spec, iname))
+          s.fail(kv.first, msg(w, ".boundary: '", iname, "' is not a declared interface"));
         ms.boundary.emplace_back(iname, boundary(s, kv.second, w + ".boundary." + iname));
       }
     }
@@ -595,7 +595,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       if (!a.IsMap()) s.fail(a, w + ".augmentation: expected a map interface: {mass, inertia, offset} or {matrix}");
       for (const auto& kv : a) {
         const std::string iname = s.key(kv.first, w + ".augmentation");
-        if (!has_interface(iname))
+        if (!has_interface(spec, iname))
           s.fail(kv.first, msg(w, ".augmentation: '", iname, "' is not a declared interface"));
         if (spec.inboard().name == iname)
           s.fail(kv.first, msg(w, ".augmentation: '", iname, "' is the inboard interface q; augmentation stands for ",

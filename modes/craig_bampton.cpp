@@ -36,11 +36,7 @@ Eigen::MatrixXd constraint_modes(const fem::Model& model, const BasisOperators& 
     Ub.col(j) = Eigen::VectorXd(red_set.T.col(r));
   }
   // The interior response with the boundary held: K_ii x = -T_fixed^T K U_b.
-  Eigen::MatrixXd KUb;
-  {
-    const auto products = ops.products();
-    KUb = products->K_times(Ub);
-  }
+  const Eigen::MatrixXd KUb = ops.products()->K_times(Ub);  // the products released before the factor
   fem::StaticFactor Kii = ops.stiffness_factor(red_fixed);
   if (!Kii.solver)
     throw NumericalError(msg(where, ": craig_bampton: the stiffness with the boundary DOFs fixed is singular ",

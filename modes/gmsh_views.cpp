@@ -47,8 +47,8 @@ void write_mode_views_msh(const std::string& path, const ModeViews& v) {
     os << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n" << has[0] << " " << has[1] << " " << has[2] << " 0\n";
     if (has[0]) os << "1 " << lo.x() << " " << lo.y() << " " << lo.z() << " 0\n";
     auto box = [&] { os << " " << lo.x() << " " << lo.y() << " " << lo.z() << " " << hi.x() << " " << hi.y() << " " << hi.z(); };
-    if (has[1]) { os << "1"; box(); os << " 0 0\n"; }
-    if (has[2]) { os << "1"; box(); os << " 0 0\n"; }
+    for (int dim = 1; dim < 3; ++dim)
+      if (has[dim]) { os << "1"; box(); os << " 0 0\n"; }
     os << "$EndEntities\n";
     // Every node in one block on the highest-dimensional entity (classification only).
     const int node_dim = has[2] ? 2 : has[1] ? 1 : 0;

@@ -75,9 +75,7 @@ void write_contents(const Group& root, const ModalData& d) {
     const Group set = groups.at("/geometric_stiffness").open_object(c.name);
     set.write_string_attribute("kind", layout::kind_text(c.kind));
     set.write_string_attribute("axes", layout::axes_text(c));
-    if (c.kind == GeometricStiffnessCase::Kind::InterfaceForce ||
-        c.kind == GeometricStiffnessCase::Kind::InterfaceMoment)
-      set.write_string_attribute("interface", c.interface);
+    if (!c.interface.empty()) set.write_string_attribute("interface", c.interface);  // interface cases only (validated)
   }
 }
 

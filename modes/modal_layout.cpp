@@ -9,9 +9,18 @@ namespace fmbd::modes::layout {
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using Kind = GeometricStiffnessCase::Kind;
 
-// Every kind, in the order messages list them.
-constexpr Kind kKinds[] = {Kind::AngularVelocityProduct, Kind::AngularAcceleration, Kind::LinearAcceleration,
-                           Kind::InterfaceForce, Kind::InterfaceMoment};
+// Every kind, in the order messages list them: its attribute text and the
+// prefix of its case names (after "<interface>:" for the interface kinds).
+struct KindNames {
+  Kind kind;
+  const char* text;
+  const char* prefix;
+};
+constexpr KindNames kKinds[] = {{Kind::AngularVelocityProduct, "angular_velocity_product", "omega_"},
+                                {Kind::AngularAcceleration, "angular_acceleration", "alpha_"},
+                                {Kind::LinearAcceleration, "linear_acceleration", "accel_"},
+                                {Kind::InterfaceForce, "interface_force", "force_"},
+                                {Kind::InterfaceMoment, "interface_moment", "moment_"}};
 
 bool standard_root_attribute(const std::string& name) {
   if (name == "format" || name == "version") return true;
@@ -51,46 +60,31 @@ MatrixXd from_row_major(const std::vector<double>& values, Eigen::Index rows, Ei
 
 std::string index_text(const h5::Shape& shape, std::size_t flat) {
   if (shape.empty()) return "";
-  std::vector<std::size_t> index(shape.size());
+  std::vector<std::string> index(shape.size());
   for (std::size_t d = shape.size(); d-- > 0;) {
-    index[d] = flat % shape[d];
+    index[d] = std::to_string(flat % shape[d]);
     flat /= shape[d];
   }
-  std::string text = "[";
-  for (std::size_t d = 0; d < index.size(); ++d) {
-    if (d > 0) text += ",";
-    text += std::to_string(index[d]);
-  }
-  return text + "]";
+  return msg("[", join_list(index, ','), "]");
 }
 
 const char* kind_text(GeometricStiffnessCase::Kind kind) {
-  switch (kind) {
-    case Kind::AngularVelocityProduct:
-      return "angular_velocity_product";
-    case Kind::AngularAcceleration:
-      return "angular_acceleration";
-    case Kind::LinearAcceleration:
-      return "linear_acceleration";
-    case Kind::InterfaceForce:
-      return "interface_force";
-    case Kind::InterfaceMoment:
-      return "interface_moment";
-  }
+  for (const KindNames& k : kKinds)
+    if (k.kind == kind) return k.text;
   return "?";
 }
 
 bool kind_from_text(const std::string& text, GeometricStiffnessCase::Kind& kind) {
-  for (GeometricStiffnessCase::Kind k : kKinds)
-    if (text == kind_text(k)) {
-      kind = k;
+  for (const KindNames& k : kKinds)
+    if (text == k.text) {
+      kind = k.kind;
       return true;
     }
   return false;
 }
 
 std::string kind_texts() {
-  return join_names(kKinds, kind_text);
+  return join_names(kKinds, [](const KindNames& k) { return k.text; });
 }
 
 namespace {
@@ -104,19 +98,9 @@ std::string axes_text(const GeometricStiffnessCase& c) {
 }
 
 std::string case_name(const GeometricStiffnessCase& c) {
-  const std::string axes = axes_text(c);
-  switch (c.kind) {
-    case Kind::AngularVelocityProduct:
-      return "omega_" + axes;
-    case Kind::AngularAcceleration:
-      return "alpha_" + axes;
-    case Kind::LinearAcceleration:
-      return "accel_" + axes;
-    case Kind::InterfaceForce:
-      return c.interface + ":force_" + axes;
-    case Kind::InterfaceMoment:
-      return c.interface + ":moment_" + axes;
-  }
+  const bool at_interface = c.kind == Kind::InterfaceForce || c.kind == Kind::InterfaceMoment;
+  for (const KindNames& k : kKinds)
+    if (k.kind == c.kind) return (at_interface ? c.interface + ":" : std::string()) + k.prefix + axes_text(c);
   return "?";
 }
 

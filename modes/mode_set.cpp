@@ -116,18 +116,12 @@ ModeSetSpec with_spc(const ComponentSpec& spec, const fem::Model& model, const M
       if (!spc.fixed[k]) b.free_translations.push_back(spc.axes.col(k));
       if (!spc.fixed[3 + k]) b.free_rotations.push_back(spc.axes.col(k));
     }
-    const bool all = b.free_translations.empty() && b.free_rotations.empty();
-    b.condition = all ? "fixed" : "general";
+    b.condition = b.free_translations.empty() && b.free_rotations.empty() ? "fixed" : "general";
     const InterfaceSpec* at = nullptr;
     for (const auto& i : spec.interfaces)
       if (interface_node(model, i) == spc.node) at = &i;
     if (!at) {
-      fem::NodeCondition c;
-      c.node = spc.node;
-      c.name = msg("spc ", set.spc);
-      c.free_translations = b.free_translations;
-      c.free_rotations = b.free_rotations;
-      others.push_back(c);
+      others.push_back({spc.node, msg("spc ", set.spc), b.free_translations, b.free_rotations});
       continue;
     }
     for (const auto& [name, given] : set.boundary)
@@ -466,12 +460,13 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
 
   // Checks: joint coupling (Eqs. 27-28), completeness, conditioning.
   const Eigen::MatrixXd R = fem::rigid_body_modes(model, model.nodes[q_node]);
+  Eigen::MatrixXd body(nm, 6);  // [alpha h]: the body alone
+  body << d.alpha, d.h;
   // NM x 6, augmented metric; from the integrals' Phi^T M R and the
   // augmentation's point masses when they were summed (no serial M).
   Eigen::MatrixXd coupled;
   if (summed) {
-    coupled.resize(nm, 6);
-    coupled << d.alpha, d.h;
+    coupled = body;
     for (const auto& pm : aug) coupled += Phi.middleRows(6 * pm.node, 6).transpose() * (pm.M * R.middleRows(6 * pm.node, 6));
   } else {
     coupled = Phi.transpose() * (Maug() * R);
@@ -489,16 +484,12 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   if (jt == "free" || jt == "spherical" || jt == "unspecified")
     for (int a = 0; a < 3; ++a) add_dof(msg("rotation about ", "xyz"[a]), Vec3::Unit(a), true);
   if (jt == "revolute") add_dof("rotation about " + axis_text(qi.joint.axes[0]), qi.joint.axes[0], true);
-  Eigen::Matrix<double, 6, 6> G0 = Eigen::Matrix<double, 6, 6>::Zero();
-  G0 = summed ? Eigen::Matrix<double, 6, 6>(rigid_elastic_mass(d).topLeftCorner<6, 6>())
-               : Eigen::Matrix<double, 6, 6>(R.transpose() * (KM_of().M * R));
+  const Mat6 G0 = summed ? Mat6(rigid_elastic_mass(d).topLeftCorner<6, 6>()) : Mat6(R.transpose() * (KM_of().M * R));
   for (const auto& [label, v] : dofs) {
     JointCheck c;
     c.dof = label;
     const double scale = std::sqrt(std::max(v.dot(G0 * v), 1e-300));
     if (nm > 0) {
-      Eigen::MatrixXd body(nm, 6);
-      body << d.alpha, d.h;
       c.body = (body * v).cwiseAbs().maxCoeff() / scale;
       c.coupled = (coupled * v).cwiseAbs().maxCoeff() / scale;
     }

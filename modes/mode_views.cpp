@@ -66,8 +66,7 @@ void write_mode_views(const std::string& path, const ModeViews& v) {
     cd.write_doubles("thickness", m.thickness, {nc});
     cd.write_doubles("kind", std::vector<double>(m.kind.begin(), m.kind.end()), {nc});
     h5::Group fd = g.create_group("FieldData", true);
-    fd.write_doubles("frequency_hz", std::vector<double>(v.frequency_hz.data(), v.frequency_hz.data() + v.num_modes()),
-                     {static_cast<hsize_t>(v.num_modes())});
+    fd.write_doubles("frequency_hz", layout::row_major(v.frequency_hz), {static_cast<hsize_t>(v.num_modes())});
     h5::Group x = f.create_group("fmbd", true);
     x.write_string_attribute("format", kViewsFormat);
     x.write_long_attribute("version", 1);
@@ -75,7 +74,7 @@ void write_mode_views(const std::string& path, const ModeViews& v) {
     x.write_string_attribute("displacement_fields", layout::join_list(disp, kFieldSeparator));
     x.write_string_attribute("rotation_fields", layout::join_list(rot, kFieldSeparator));
     x.write_longs("node_tags", m.node_tags, {nn});
-    x.write_doubles("origin", {m.origin.x(), m.origin.y(), m.origin.z()}, {3});
+    x.write_doubles("origin", layout::row_major(m.origin), {3});
     f.close();
   });
 }
@@ -99,8 +98,7 @@ ModeViews read_mode_views(const std::string& path) {
     m.node_tags = x.read_longs_any("node_tags", shape);
     if (static_cast<int>(m.node_tags.size()) != nn)
       throw InputError(msg("dataset /fmbd/node_tags: expected ", nn, " ids, found ", m.node_tags.size()));
-    const std::vector<double> o = x.read_doubles("origin", {3});
-    m.origin = Vec3(o[0], o[1], o[2]);
+    m.origin = layout::from_row_major(x.read_doubles("origin", {3}), 3, 1);
     for (long t : g.read_longs_any("Types", shape)) m.types.push_back(static_cast<ViewCell>(t));
     m.connectivity = g.read_longs_any("Connectivity", shape);
     m.offsets = g.read_longs_any("Offsets", shape);

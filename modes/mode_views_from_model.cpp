@@ -32,14 +32,12 @@ ModeViews make_mode_views(const fem::Model& model, const MatrixXd& Phi, const Mo
   m.origin = model.nodes[model.node_index(data.inboard().node)];
   m.offsets.push_back(0);
   for (const auto& b : model.beams) {
-    if (model.sets[b.set].kind == fem::SetKind::Rod) {  // the radius of a round rod of the same area
-      add_cell(m, ViewCell::Line, {b.nodes[0], b.nodes[1]}, ViewCellKind::Rod,
-               std::sqrt(model.sets[b.set].rod.A / std::numbers::pi), 0.0);
-      continue;
-    }
-    const fem::BeamSection& s = model.sets[b.set].beam;
-    const double radius = s.A > 0 ? std::sqrt((s.Iy + s.Iz) / s.A) : 0.0;
-    add_cell(m, ViewCell::Line, {b.nodes[0], b.nodes[1]}, ViewCellKind::Beam, radius, 0.0);
+    // Rods: the radius of a round rod of the same area; beams: the polar radius of gyration.
+    const fem::ElementSet& set = model.sets[b.set];
+    const bool rod = set.kind == fem::SetKind::Rod;
+    const fem::BeamSection& s = set.beam;
+    const double radius = rod ? std::sqrt(set.rod.A / std::numbers::pi) : s.A > 0 ? std::sqrt((s.Iy + s.Iz) / s.A) : 0.0;
+    add_cell(m, ViewCell::Line, {b.nodes[0], b.nodes[1]}, rod ? ViewCellKind::Rod : ViewCellKind::Beam, radius, 0.0);
   }
   for (const auto& sh : model.shells) {
     const double t = model.sets[sh.set].shell.thickness;

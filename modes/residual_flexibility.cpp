@@ -26,10 +26,7 @@ Eigen::MatrixXd residual_flexibility_shapes(const fem::Model& model, const Basis
   Eigen::MatrixXd load = F;
   if (k > 0) {
     R = admitted_rigid_modes(model, red, q_node, where).full;
-    {
-      const auto products = ops.products();
-      MR = products->M_times(R);
-    }
+    MR = ops.products()->M_times(R);
     RtMR = R.transpose() * MR;
     load -= MR * RtMR.ldlt().solve(R.transpose() * F);  // P F: inertia relief
     std::vector<fem::NodeCondition> c;
