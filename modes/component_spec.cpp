@@ -586,8 +586,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       if (!b.IsMap()) s.fail(b, w + ".boundary: expected a map interface: condition");
       for (const auto& kv : b) {
         const std::string iname = s.key(kv.first, w + ".boundary");
-        if (!has_interface(spec, iname))
-          s.fail(kv.first, msg(w, ".boundary: '", iname, "' is not a declared interface"));
+        if (!has_interface(spec, iname)) s.fail(kv.first, msg(w, ".boundary: '", iname, "' is not a declared interface"));
         ms.boundary.emplace_back(iname, boundary(s, kv.second, w + ".boundary." + iname));
       }
     }

@@ -28,7 +28,14 @@ set_target_properties(fmbd_core fmbd_fem fmbd_modal fmbd_modes fmbd_multibody fm
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-pybind11_add_module(fmbd_python ${PY_SOURCES})
+# Link-time optimised as pybind11 does by default, but by CMake's IPO
+# (-flto=auto): pybind11's plain -flto makes GCC warn at every link that it
+# compiles the LTO partitions serially.
+pybind11_add_module(fmbd_python NO_EXTRAS ${PY_SOURCES})
+set_target_properties(fmbd_python PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
+if(NOT CMAKE_BUILD_TYPE MATCHES "^(Debug|RelWithDebInfo)$")
+  pybind11_strip(fmbd_python)
+endif()
 set_target_properties(fmbd_python PROPERTIES OUTPUT_NAME fmbd LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(fmbd_python PRIVATE fmbd_genmodes_run fmbd_scene fmbd_modes)
 fmbd_include_view(fmbd_python PRIVATE python)
