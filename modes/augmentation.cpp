@@ -83,9 +83,8 @@ RigidMass rigid_mass_in(const RigidSource& src, const std::string& interface_nam
   for (const auto& i : spec.interfaces)
     if (i.name == want) at = &i;
   if (!at && !src.about.empty()) {
-    std::string names;
-    for (const auto& i : spec.interfaces) names += (names.empty() ? "" : ", ") + i.name;
-    throw InputError(msg(spec.path, ": rigid_of: no interface named '", src.about, "' (interfaces: ", names, ")"));
+    throw InputError(msg(spec.path, ": rigid_of: no interface named '", src.about, "' (interfaces: ",
+                         join_names(spec.interfaces, [](const InterfaceSpec& i) { return i.name; }), ")"));
   }
   if (!at) at = &spec.inboard();
   out.interface = at->name;
@@ -96,8 +95,7 @@ RigidMass rigid_mass_in(const RigidSource& src, const std::string& interface_nam
     const ModeSetSpec& set = spec.mode_set(src.mode_set);  // throws listing the sets
     std::vector<fem::PointMass> aug;
     for (const auto& a : set.augmentation) {
-      for (const auto& i : spec.interfaces)
-        if (i.name == a.interface) aug.push_back({"augmentation at " + a.interface, interface_node(model, i), a.M});
+      aug.push_back({"augmentation at " + a.interface, interface_node(model, spec, a.interface), a.M});
       extra += msg("; plus its mode set '", set.name, "' augmentation at ", a.interface, " (", a.description, ")");
     }
     if (!aug.empty()) M = M + fem::assemble_point_masses(model, aug);

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <limits>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "core/files.hpp"
 #include "core/validate.hpp"
@@ -48,6 +50,31 @@ class Spec : public core::YamlFields {
     }
     return r;
   }
+  /// A text that is `a` or `b`: "WHAT: expected 'a' or 'b', got 'x'" otherwise.
+  std::string one_of(const YAML::Node& n, const std::string& what, const char* a, const char* b) const {
+    const std::string v = text(n, what);
+    if (v != a && v != b) fail(n, msg(what, ": expected '", a, "' or '", b, "', got '", v, "'"));
+    return v;
+  }
+  /// A list item of `kind` (e.g. "rigid link") holding only `allowed`: its
+  /// `name`, and "KIND 'NAME'" for the messages about its other fields.
+  std::pair<std::string, std::string> named(const YAML::Node& item, const std::string& kind,
+                                            std::initializer_list<const char*> allowed) const {
+    only(item, kind, allowed);
+    const std::string name = text(required(item, "name", kind), kind + ".name");
+    return {name, kind + " '" + name + "'"};
+  }
+  /// An entry `KEY: {...}` of the map `field` holding only `allowed`: KEY, and "KIND 'KEY'".
+  std::pair<std::string, std::string> entry(const YAML::Node& k, const YAML::Node& v, const std::string& field,
+                                            const std::string& kind, std::initializer_list<const char*> allowed) const {
+    const std::string name = key(k, field);
+    only(v, kind + " '" + name + "'", allowed);
+    return {name, kind + " '" + name + "'"};
+  }
+  /// A path written in the spec, resolved against the spec's folder.
+  std::string beside(const std::string& path) const {
+    return (std::filesystem::path(file()).parent_path() / path).string();
+  }
 };
 
 fem::BeamSection beam_section(const Spec& s, const YAML::Node& n, const std::string& what, double nu) {
@@ -70,14 +97,9 @@ fem::BeamSection beam_section(const Spec& s, const YAML::Node& n, const std::str
     sec.Iz = s.positive(s.required(n, "Iz", what), what + ".Iz");
     sec.J = s.positive(s.required(n, "J", what), what + ".J");
   }
-  const std::string theory = n["theory"] ? s.text(n["theory"], what + ".theory") : "euler-bernoulli";
-  if (theory == "timoshenko") {
-    sec.theory = fem::BeamTheory::Timoshenko;
-  } else if (theory == "euler-bernoulli") {
-    sec.theory = fem::BeamTheory::EulerBernoulli;
-  } else {
-    s.fail(n["theory"], msg(what, ".theory: expected 'euler-bernoulli' or 'timoshenko', got '", theory, "'"));
-  }
+  const bool timoshenko =
+      n["theory"] && s.one_of(n["theory"], what + ".theory", "euler-bernoulli", "timoshenko") == "timoshenko";
+  sec.theory = timoshenko ? fem::BeamTheory::Timoshenko : fem::BeamTheory::EulerBernoulli;
   if (n["shear_factor"]) sec.ky = sec.kz = s.positive(n["shear_factor"], what + ".shear_factor");
   if (n["shear_factor_y"]) sec.ky = s.positive(n["shear_factor_y"], what + ".shear_factor_y");
   if (n["shear_factor_z"]) sec.kz = s.positive(n["shear_factor_z"], what + ".shear_factor_z");
@@ -142,8 +164,6 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
   AugmentationSpec a;
   a.interface = name;
   a.at = s.at(n);
-  const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
-  std::string desc;
   if (const YAML::Node list = n["rigid_of"]) {
     if (!list.IsSequence() || list.size() == 0)
       s.fail(list, what + ".rigid_of: expected a list of component specs [SPEC.yaml | {spec, mode_set, about}]");
@@ -158,7 +178,7 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
         if (e["mode_set"]) src.mode_set = s.text(e["mode_set"], what + ".rigid_of.mode_set");
         if (e["about"]) src.about = s.text(e["about"], what + ".rigid_of.about");
       }
-      src.spec_path = (dir / src.spec_path).string();
+      src.spec_path = s.beside(src.spec_path);
       if (!std::filesystem::exists(src.spec_path))
         s.fail(e, msg(what, ".rigid_of: component spec '", src.spec_path, "' does not exist"));
       sources.push_back(src.spec_path);
@@ -172,11 +192,10 @@ AugmentationSpec augmentation_from_sources(const Spec& s, const YAML::Node& n, c
       s.only(e, what + ".masses", {"mass", "inertia", "offset"});
       std::string d;
       a.M += rigid_point_mass(s, e, what + ".masses", d);
-      desc += (desc.empty() ? "" : "; ") + ("rigid " + d);
+      a.description += (a.description.empty() ? "" : "; ") + ("rigid " + d);
     }
   }
   a.M = 0.5 * (a.M + a.M.transpose());
-  a.description = desc;
   a.resolved = a.rigid_of.empty();
   if (a.resolved) {
     Eigen::SelfAdjointEigenSolver<Mat6> es(a.M);
@@ -198,8 +217,7 @@ AugmentationSpec augmentation(const Spec& s, const YAML::Node& n, const std::str
     AugmentationSpec a;
     a.interface = name;
     a.at = s.at(f);
-    const std::filesystem::path dir = std::filesystem::path(s.file()).parent_path();
-    a.scene_path = (dir / s.text(s.required(f, "scene", what + ".from_scene"), what + ".from_scene.scene")).string();
+    a.scene_path = s.beside(s.text(s.required(f, "scene", what + ".from_scene"), what + ".from_scene.scene"));
     a.scene_body = s.text(s.required(f, "body", what + ".from_scene"), what + ".from_scene.body");
     if (!std::filesystem::exists(a.scene_path))
       s.fail(f, msg(what, ".from_scene: scene '", a.scene_path, "' does not exist"));
@@ -252,6 +270,11 @@ void read_mesh_field(const Spec& s, const YAML::Node& n, const std::filesystem::
   }
 }
 
+bool has_interface(const ComponentSpec& spec, const std::string& name) {
+  return std::any_of(spec.interfaces.begin(), spec.interfaces.end(),
+                     [&](const InterfaceSpec& i) { return i.name == name; });
+}
+
 // The text of a top-level `include: FILE` line, or empty.
 std::string include_line(const std::string& text) {
   static const std::regex re(R"(^include:[ \t]*["']?([^"'#\r\n]*?)["']?[ \t]*(#.*)?$)");
@@ -272,12 +295,10 @@ const InterfaceSpec& ComponentSpec::inboard() const {
 }
 
 const ModeSetSpec& ComponentSpec::mode_set(const std::string& name) const {
-  std::string names;
-  for (const auto& m : mode_sets) {
+  for (const auto& m : mode_sets)
     if (m.name == name) return m;
-    names += (names.empty() ? "" : ", ") + m.name;
-  }
-  throw InputError(msg(path, ": no mode set named '", name, "' (mode sets: ", names, ")"));
+  throw InputError(msg(path, ": no mode set named '", name, "' (mode sets: ",
+                       join_names(mode_sets, [](const ModeSetSpec& m) { return m.name; }), ")"));
 }
 
 // `craig_bampton`, `residual_flexibility` and `basis` of a mode set: interfaces
@@ -287,13 +308,9 @@ void component_modes(const Spec& s, const YAML::Node& m, const std::string& w, c
                      ModeSetSpec& ms) {
   static const char* kDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
   auto declared_free = [&](const YAML::Node& at, const std::string& iname, const std::string& field) {
-    bool found = false;
-    for (const auto& i : spec.interfaces) found = found || i.name == iname;
-    if (!found) {
-      std::string list;
-      for (const auto& i : spec.interfaces) list += (list.empty() ? "" : ", ") + i.name;
-      s.fail(at, msg(w, ".", field, ": '", iname, "' is not a declared interface (expected one of: ", list, ")"));
-    }
+    if (!has_interface(spec, iname))
+      s.fail(at, msg(w, ".", field, ": '", iname, "' is not a declared interface (expected one of: ",
+                     join_names(spec.interfaces, [](const InterfaceSpec& i) { return i.name; }), ")"));
     for (const auto& [name, b] : ms.boundary)
       if (name == iname && b.condition != "free")
         s.fail(at, msg(w, ".", field, ": interface '", iname, "' is ", b.condition,
@@ -315,10 +332,8 @@ void component_modes(const Spec& s, const YAML::Node& m, const std::string& w, c
       } else if (kv.second.IsSequence() && kv.second.size() > 0) {
         for (const auto& d : kv.second) {
           const std::string name = d.IsScalar() ? d.Scalar() : Spec::dump(d);
-          int k = -1;
-          for (int a = 0; a < 6; ++a)
-            if (name == kDofNames[a]) k = a;
-          if (k < 0) s.fail(d, msg(wi, ": expected DOF names ux, uy, uz, rx, ry, rz, found '", name, "'"));
+          const int k = static_cast<int>(std::find(kDofNames, kDofNames + 6, name) - kDofNames);
+          if (k == 6) s.fail(d, msg(wi, ": expected DOF names ux, uy, uz, rx, ry, rz, found '", name, "'"));
           if (std::find(cm.dofs.begin(), cm.dofs.end(), k) != cm.dofs.end())
             s.fail(d, msg(wi, ": DOF '", name, "' is given twice; expected each DOF once"));
           cm.dofs.push_back(k);
@@ -400,16 +415,11 @@ ComponentSpec read_component_spec(const std::string& path) {
   s.only(root, "the component spec",
          {"body", "units", "mesh", "mesh_options", "mass_matrix", "eigen_backend", "materials", "sets", "masses", "rigid_links",
           "node_sets", "interfaces", "mode_sets", "include", "definitions"});
-  if (!included.empty()) {
-    int definitions = 0;
-    for (const auto& kv : root) {
-      const std::string key = kv.first.Scalar();
-      definitions += key == "definitions";
-      if (s.from_included(kv.first) && key != "definitions")
-        s.fail(kv.first, msg("an included file may hold only 'definitions', found '", key, "'"));
-    }
-    if (definitions > 1) s.fail(root, "'definitions' is given both in the spec and in its include; keep one");
-  }
+  // (Both giving `definitions` is a duplicate key, refused by s.load.)
+  if (!included.empty())
+    for (const auto& kv : root)
+      if (s.from_included(kv.first) && kv.first.Scalar() != "definitions")
+        s.fail(kv.first, msg("an included file may hold only 'definitions', found '", kv.first.Scalar(), "'"));
   // The body and set names make the output file names <body>.<set>.h5.
   spec.body = s.file_name_part(s.required(root, "body", "the component spec"), "body");
   spec.units = s.text(s.required(root, "units", "the component spec"), "units");
@@ -448,25 +458,16 @@ ComponentSpec read_component_spec(const std::string& path) {
       }
     }
   }
-  if (const YAML::Node mm = root["mass_matrix"]) {
-    const std::string v = s.text(mm, "mass_matrix");
-    if (v == "lumped") spec.mass = fem::MassFormulation::Lumped;
-    else if (v != "consistent") s.fail(mm, msg("mass_matrix: expected 'consistent' or 'lumped', got '", v, "'"));
-  }
-  if (const YAML::Node eb = root["eigen_backend"]) {
-    spec.eigen_backend = s.text(eb, "eigen_backend");
-    if (spec.eigen_backend != "cholmod" && spec.eigen_backend != "slepc")
-      s.fail(eb, msg("eigen_backend: expected 'cholmod' or 'slepc', got '", spec.eigen_backend, "'"));
-  }
+  if (const YAML::Node mm = root["mass_matrix"])
+    if (s.one_of(mm, "mass_matrix", "consistent", "lumped") == "lumped") spec.mass = fem::MassFormulation::Lumped;
+  if (const YAML::Node eb = root["eigen_backend"]) spec.eigen_backend = s.one_of(eb, "eigen_backend", "cholmod", "slepc");
 
   // Materials.
   std::map<std::string, fem::Material> materials;
   const YAML::Node mats = deck ? YAML::Node(YAML::NodeType::Map) : s.required(root, "materials", "the component spec");
   if (!mats.IsMap()) s.fail(mats, "materials: expected a map name: {E, nu, density}");
   for (const auto& kv : mats) {
-    const std::string name = s.key(kv.first, "materials");
-    const std::string what = "material '" + name + "'";
-    s.only(kv.second, what, {"E", "nu", "density"});
+    const auto [name, what] = s.entry(kv.first, kv.second, "materials", "material", {"E", "nu", "density"});
     fem::Material m;
     m.name = name;
     m.E = s.positive(s.required(kv.second, "E", what), what + ".E");
@@ -480,9 +481,7 @@ ComponentSpec read_component_spec(const std::string& path) {
   const YAML::Node sets = deck ? YAML::Node(YAML::NodeType::Map) : s.required(root, "sets", "the component spec");
   if (!sets.IsMap()) s.fail(sets, "sets: expected a map group: {material, beam|shell}");
   for (const auto& kv : sets) {
-    const std::string group = s.key(kv.first, "sets");
-    const std::string what = "set '" + group + "'";
-    s.only(kv.second, what, {"material", "beam", "shell"});
+    const auto [group, what] = s.entry(kv.first, kv.second, "sets", "set", {"material", "beam", "shell"});
     const std::string mname = s.text(s.required(kv.second, "material", what), what + ".material");
     if (!materials.count(mname)) s.fail(kv.second["material"], msg(what, ": unknown material '", mname, "'"));
     const fem::Material& mat = materials[mname];
@@ -493,11 +492,8 @@ ComponentSpec read_component_spec(const std::string& path) {
       const YAML::Node sh = kv.second["shell"];
       s.only(sh, what + ".shell", {"thickness", "element"});
       fem::ShellFormulation form = fem::ShellFormulation::Mitc4;
-      if (const YAML::Node el = sh["element"]) {
-        const std::string v = s.text(el, what + ".shell.element");
-        if (v == "mitc9") form = fem::ShellFormulation::Mitc9;
-        else if (v != "mitc4") s.fail(el, msg(what, ".shell.element: expected 'mitc4' or 'mitc9', got '", v, "'"));
-      }
+      if (const YAML::Node el = sh["element"])
+        if (s.one_of(el, what + ".shell.element", "mitc4", "mitc9") == "mitc9") form = fem::ShellFormulation::Mitc9;
       if (!spec.recipe.shells.empty() && spec.recipe.shells.front().formulation != form)
         s.fail(sh, msg(what, ".shell.element: every shell set of one mesh must use the same element (set '",
                        spec.recipe.shells.front().group, "' uses the other one); gmsh meshes at one order"));
@@ -512,11 +508,9 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (const YAML::Node ms = root["masses"]) {
     if (!ms.IsSequence()) s.fail(ms, "masses: expected a list");
     for (const auto& m : ms) {
-      const std::string what = "concentrated mass";
-      s.only(m, what, {"name", "node", "mass", "inertia", "offset"});
+      const auto [name, w] = s.named(m, "concentrated mass", {"name", "node", "mass", "inertia", "offset"});
       fem::ConcentratedMassRecipe r;
-      r.name = s.text(s.required(m, "name", what), what + ".name");
-      const std::string w = "concentrated mass '" + r.name + "'";
+      r.name = name;
       r.node = s.node_ref(s.required(m, "node", w), w + ".node");
       r.mass = s.positive(s.required(m, "mass", w), w + ".mass");
       if (m["inertia"]) r.inertia = s.inertia(m["inertia"], w + ".inertia");
@@ -527,10 +521,9 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (const YAML::Node rl = root["rigid_links"]) {
     if (!rl.IsSequence()) s.fail(rl, "rigid_links: expected a list");
     for (const auto& l : rl) {
-      s.only(l, "rigid link", {"name", "reference", "nodes"});
+      const auto [name, w] = s.named(l, "rigid link", {"name", "reference", "nodes"});
       fem::RigidLinkRecipe r;
-      r.name = s.text(s.required(l, "name", "rigid link"), "rigid link.name");
-      const std::string w = "rigid link '" + r.name + "'";
+      r.name = name;
       r.reference = s.node_ref(s.required(l, "reference", w), w + ".reference");
       r.dependents_group = s.text(s.required(l, "nodes", w), w + ".nodes");
       spec.recipe.rigid_links.push_back(r);
@@ -546,15 +539,12 @@ ComponentSpec read_component_spec(const std::string& path) {
   if (!ifs.IsSequence() || ifs.size() == 0) s.fail(ifs, "interfaces: expected a list with one inboard interface");
   int inboard = 0;
   for (const auto& i : ifs) {
-    s.only(i, "interface", {"name", "node", "role", "joint"});
+    const auto [name, w] = s.named(i, "interface", {"name", "node", "role", "joint"});
     InterfaceSpec is;
     is.at = s.at(i);
-    is.name = s.text(s.required(i, "name", "interface"), "interface.name");
-    const std::string w = "interface '" + is.name + "'";
+    is.name = name;
     is.node = s.node_ref(s.required(i, "node", w), w + ".node");
-    is.role = s.text(s.required(i, "role", w), w + ".role");
-    if (is.role != "inboard" && is.role != "outboard")
-      s.fail(i["role"], msg(w, ".role: expected 'inboard' or 'outboard', got '", is.role, "'"));
+    is.role = s.one_of(s.required(i, "role", w), w + ".role", "inboard", "outboard");
     inboard += is.role == "inboard";
     if (const YAML::Node j = i["joint"]) {
       s.only(j, w + ".joint", {"type", "axis", "axes"});
@@ -579,11 +569,6 @@ ComponentSpec read_component_spec(const std::string& path) {
   }
   if (inboard != 1)
     s.fail(ifs, msg("interfaces: expected exactly one with role inboard (the body frame origin q), found ", inboard));
-  auto has_interface = [&](const std::string& n) {
-    for (const auto& i : spec.interfaces)
-      if (i.name == n) return true;
-    return false;
-  };
 
   // Mode sets.
   const YAML::Node sets_node = s.required(root, "mode_sets", "the component spec");
@@ -601,7 +586,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       if (!b.IsMap()) s.fail(b, w + ".boundary: expected a map interface: condition");
       for (const auto& kv : b) {
         const std::string iname = s.key(kv.first, w + ".boundary");
-        if (!has_interface(iname)) s.fail(kv.first, msg(w, ".boundary: '", iname, "' is not a declared interface"));
+        if (!has_interface(spec, iname)) s.fail(kv.first, msg(w, ".boundary: '", iname, "' is not a declared interface"));
         ms.boundary.emplace_back(iname, boundary(s, kv.second, w + ".boundary." + iname));
       }
     }
@@ -609,7 +594,7 @@ ComponentSpec read_component_spec(const std::string& path) {
       if (!a.IsMap()) s.fail(a, w + ".augmentation: expected a map interface: {mass, inertia, offset} or {matrix}");
       for (const auto& kv : a) {
         const std::string iname = s.key(kv.first, w + ".augmentation");
-        if (!has_interface(iname))
+        if (!has_interface(spec, iname))
           s.fail(kv.first, msg(w, ".augmentation: '", iname, "' is not a declared interface"));
         if (spec.inboard().name == iname)
           s.fail(kv.first, msg(w, ".augmentation: '", iname, "' is the inboard interface q; augmentation stands for ",
@@ -643,25 +628,18 @@ ComponentSpec read_component_spec(const std::string& path) {
 }
 
 std::string source_sha256(const ComponentSpec& spec) {
-  EVP_MD_CTX* ctx = EVP_MD_CTX_new();
-  FMBD_CHECK(ctx && EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr) == 1);
+  // The hash of the files' bytes one after the other.
   std::vector<std::string> files{spec.path, spec.mesh_path};
   files.insert(files.end(), spec.sources.begin(), spec.sources.end());
+  std::string bytes;
   for (const std::string& file : files) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) {
-      EVP_MD_CTX_free(ctx);
-      throw InputError(msg(file, ": cannot open (needed for the source hash)"));
-    }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string bytes = ss.str();
-    EVP_DigestUpdate(ctx, bytes.data(), bytes.size());
+    if (!in) throw InputError(msg(file, ": cannot open (needed for the source hash)"));
+    bytes.append(std::istreambuf_iterator<char>(in), {});
   }
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
-  EVP_DigestFinal_ex(ctx, md, &len);
-  EVP_MD_CTX_free(ctx);
+  FMBD_CHECK(EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr) == 1);
   static const char* hex = "0123456789abcdef";
   std::string out;
   for (unsigned i = 0; i < len; ++i) {

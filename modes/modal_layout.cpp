@@ -2,9 +2,50 @@
 
 #include <Eigen/Core>
 
+#include "core/errors.hpp"
+
 namespace fmbd::modes::layout {
 
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Kind = GeometricStiffnessCase::Kind;
+
+// Every kind, in the order messages list them: its attribute text and the
+// prefix of its case names (after "<interface>:" for the interface kinds).
+struct KindNames {
+  Kind kind;
+  const char* text;
+  const char* prefix;
+};
+constexpr KindNames kKinds[] = {{Kind::AngularVelocityProduct, "angular_velocity_product", "omega_"},
+                                {Kind::AngularAcceleration, "angular_acceleration", "alpha_"},
+                                {Kind::LinearAcceleration, "linear_acceleration", "accel_"},
+                                {Kind::InterfaceForce, "interface_force", "force_"},
+                                {Kind::InterfaceMoment, "interface_moment", "moment_"}};
+
+bool standard_root_attribute(const std::string& name) {
+  if (name == "format" || name == "version") return true;
+  for (const auto& [text, member] : kRootTexts)
+    if (name == text) return true;
+  return false;
+}
+
+std::string join_list(const std::vector<std::string>& names, char separator) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : std::string(1, separator)) + name;
+  return text;
+}
+
+std::vector<std::string> split_list(const std::string& text, char separator) {
+  std::vector<std::string> names;
+  if (text.empty()) return names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(separator, start);
+    names.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) return names;
+    start = end + 1;
+  }
+}
 
 std::vector<double> row_major(const MatrixXd& a) {
   std::vector<double> values(static_cast<std::size_t>(a.size()));
@@ -19,54 +60,31 @@ MatrixXd from_row_major(const std::vector<double>& values, Eigen::Index rows, Ei
 
 std::string index_text(const h5::Shape& shape, std::size_t flat) {
   if (shape.empty()) return "";
-  std::vector<std::size_t> index(shape.size());
+  std::vector<std::string> index(shape.size());
   for (std::size_t d = shape.size(); d-- > 0;) {
-    index[d] = flat % shape[d];
+    index[d] = std::to_string(flat % shape[d]);
     flat /= shape[d];
   }
-  std::string text = "[";
-  for (std::size_t d = 0; d < index.size(); ++d) {
-    if (d > 0) text += ",";
-    text += std::to_string(index[d]);
-  }
-  return text + "]";
+  return msg("[", join_list(index, ','), "]");
 }
 
 const char* kind_text(GeometricStiffnessCase::Kind kind) {
-  using Kind = GeometricStiffnessCase::Kind;
-  switch (kind) {
-    case Kind::AngularVelocityProduct:
-      return "angular_velocity_product";
-    case Kind::AngularAcceleration:
-      return "angular_acceleration";
-    case Kind::LinearAcceleration:
-      return "linear_acceleration";
-    case Kind::InterfaceForce:
-      return "interface_force";
-    case Kind::InterfaceMoment:
-      return "interface_moment";
-  }
+  for (const KindNames& k : kKinds)
+    if (k.kind == kind) return k.text;
   return "?";
 }
 
 bool kind_from_text(const std::string& text, GeometricStiffnessCase::Kind& kind) {
-  using Kind = GeometricStiffnessCase::Kind;
-  for (Kind k : {Kind::AngularVelocityProduct, Kind::AngularAcceleration, Kind::LinearAcceleration,
-                 Kind::InterfaceForce, Kind::InterfaceMoment})
-    if (text == kind_text(k)) {
-      kind = k;
+  for (const KindNames& k : kKinds)
+    if (text == k.text) {
+      kind = k.kind;
       return true;
     }
   return false;
 }
 
 std::string kind_texts() {
-  using Kind = GeometricStiffnessCase::Kind;
-  std::string list;
-  for (Kind k : {Kind::AngularVelocityProduct, Kind::AngularAcceleration, Kind::LinearAcceleration,
-                 Kind::InterfaceForce, Kind::InterfaceMoment})
-    list += (list.empty() ? "" : ", ") + std::string(kind_text(k));
-  return list;
+  return join_names(kKinds, [](const KindNames& k) { return k.text; });
 }
 
 namespace {
@@ -80,20 +98,9 @@ std::string axes_text(const GeometricStiffnessCase& c) {
 }
 
 std::string case_name(const GeometricStiffnessCase& c) {
-  using Kind = GeometricStiffnessCase::Kind;
-  const std::string axes = axes_text(c);
-  switch (c.kind) {
-    case Kind::AngularVelocityProduct:
-      return "omega_" + axes;
-    case Kind::AngularAcceleration:
-      return "alpha_" + axes;
-    case Kind::LinearAcceleration:
-      return "accel_" + axes;
-    case Kind::InterfaceForce:
-      return c.interface + ":force_" + axes;
-    case Kind::InterfaceMoment:
-      return c.interface + ":moment_" + axes;
-  }
+  const bool at_interface = c.kind == Kind::InterfaceForce || c.kind == Kind::InterfaceMoment;
+  for (const KindNames& k : kKinds)
+    if (k.kind == c.kind) return (at_interface ? c.interface + ":" : std::string()) + k.prefix + axes_text(c);
   return "?";
 }
 

@@ -86,8 +86,7 @@ void check_joint_match(const ComponentSpec& spec, const ModeSetSpec& set, ModeSe
     if (i.role != "outboard") continue;
     bool aug = false;
     for (const auto& a : set.augmentation) aug = aug || a.interface == i.name;
-    BoundarySpec ob;
-    ob.condition = "free";
+    BoundarySpec ob;  // free unless the set says otherwise
     for (const auto& [name, b] : set.boundary)
       if (name == i.name) ob = b;
     for (const auto& c : set.craig_bampton) aug = aug || c.interface == i.name;  // static shapes load it
@@ -117,18 +116,12 @@ ModeSetSpec with_spc(const ComponentSpec& spec, const fem::Model& model, const M
       if (!spc.fixed[k]) b.free_translations.push_back(spc.axes.col(k));
       if (!spc.fixed[3 + k]) b.free_rotations.push_back(spc.axes.col(k));
     }
-    const bool all = b.free_translations.empty() && b.free_rotations.empty();
-    b.condition = all ? "fixed" : "general";
+    b.condition = b.free_translations.empty() && b.free_rotations.empty() ? "fixed" : "general";
     const InterfaceSpec* at = nullptr;
     for (const auto& i : spec.interfaces)
       if (interface_node(model, i) == spc.node) at = &i;
     if (!at) {
-      fem::NodeCondition c;
-      c.node = spc.node;
-      c.name = msg("spc ", set.spc);
-      c.free_translations = b.free_translations;
-      c.free_rotations = b.free_rotations;
-      others.push_back(c);
+      others.push_back({spc.node, msg("spc ", set.spc), b.free_translations, b.free_rotations});
       continue;
     }
     for (const auto& [name, given] : set.boundary)
@@ -162,6 +155,12 @@ int interface_node(const fem::Model& model, const InterfaceSpec& i) {
   } catch (const InputError& e) {
     throw InputError(msg("interface '", i.name, "': ", e.what()));
   }
+}
+
+int interface_node(const fem::Model& model, const ComponentSpec& spec, const std::string& name) {
+  for (const auto& i : spec.interfaces)
+    if (i.name == name) return interface_node(model, i);
+  throw InternalError(msg(spec.path, ": no interface '", name, "'"));
 }
 
 ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& model, const fem::SystemMatrices& KM,
@@ -209,11 +208,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   std::vector<BoundaryDof> cb_dofs;
   std::vector<fem::NodeCondition> conds_eig = conds;
   for (const auto& c : set.craig_bampton) {
-    const InterfaceSpec* is = nullptr;
-    for (const auto& i : spec.interfaces)
-      if (i.name == c.interface) is = &i;
-    FMBD_CHECK(is);
-    const int node = interface_node(model, *is);
+    const int node = interface_node(model, spec, c.interface);
     for (int a : c.dofs) cb_dofs.push_back({node, a, msg(c.interface, " ", kDofNames[a])});
     conds_eig.push_back(fixed_dofs_condition(node, c.dofs, c.interface));
   }
@@ -244,11 +239,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       throw InputError(msg(a.at, ": mode set '", set.name, "': the augmentation at ", a.interface,
                            " comes from ", a.scene_path.empty() ? "rigid_of components" : "scene " + a.scene_path,
                            " and must be resolved first (modes::resolve_augmentations; genmodes does)"));
-    const InterfaceSpec* is = nullptr;
-    for (const auto& i : spec.interfaces)
-      if (i.name == a.interface) is = &i;
-    FMBD_CHECK(is);
-    aug.push_back({"augmentation at " + a.interface, interface_node(model, *is), a.M});
+    aug.push_back({"augmentation at " + a.interface, interface_node(model, spec, a.interface), a.M});
     for (auto& r : d.boundary)
       if (r.interface == a.interface) {
         r.augmented = true;
@@ -332,9 +323,7 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
       rigid = red.expected_rigid_modes;  // spanned by the constraint modes (modes/craig_bampton.hpp)
     } else {
       std::vector<int> nodes;
-      for (const auto& name : set.residual_flexibility)
-        for (const auto& i : spec.interfaces)
-          if (i.name == name) nodes.push_back(interface_node(model, i));
+      for (const auto& name : set.residual_flexibility) nodes.push_back(interface_node(model, spec, name));
       if (progress) progress(msg("residual flexibility: ", 6 * nodes.size(), " attachment shapes"));
       statics = residual_flexibility_shapes(model, ops, conds, red, q_node, interface_unit_loads(model, nodes), Phi,
                                             where);
@@ -460,12 +449,13 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
 
   // Checks: joint coupling (Eqs. 27-28), completeness, conditioning.
   const Eigen::MatrixXd R = fem::rigid_body_modes(model, model.nodes[q_node]);
+  Eigen::MatrixXd body(nm, 6);  // [alpha h]: the body alone
+  body << d.alpha, d.h;
   // NM x 6, augmented metric; from the integrals' Phi^T M R and the
   // augmentation's point masses when they were summed (no serial M).
   Eigen::MatrixXd coupled;
   if (summed) {
-    coupled.resize(nm, 6);
-    coupled << d.alpha, d.h;
+    coupled = body;
     for (const auto& pm : aug) coupled += Phi.middleRows(6 * pm.node, 6).transpose() * (pm.M * R.middleRows(6 * pm.node, 6));
   } else {
     coupled = Phi.transpose() * (Maug() * R);
@@ -483,16 +473,12 @@ ModeSetResult compute_mode_set(const ComponentSpec& spec, const fem::Model& mode
   if (jt == "free" || jt == "spherical" || jt == "unspecified")
     for (int a = 0; a < 3; ++a) add_dof(msg("rotation about ", "xyz"[a]), Vec3::Unit(a), true);
   if (jt == "revolute") add_dof("rotation about " + axis_text(qi.joint.axes[0]), qi.joint.axes[0], true);
-  Eigen::Matrix<double, 6, 6> G0 = Eigen::Matrix<double, 6, 6>::Zero();
-  G0 = summed ? Eigen::Matrix<double, 6, 6>(rigid_elastic_mass(d).topLeftCorner<6, 6>())
-               : Eigen::Matrix<double, 6, 6>(R.transpose() * (KM_of().M * R));
+  const Mat6 G0 = summed ? Mat6(rigid_elastic_mass(d).topLeftCorner<6, 6>()) : Mat6(R.transpose() * (KM_of().M * R));
   for (const auto& [label, v] : dofs) {
     JointCheck c;
     c.dof = label;
     const double scale = std::sqrt(std::max(v.dot(G0 * v), 1e-300));
     if (nm > 0) {
-      Eigen::MatrixXd body(nm, 6);
-      body << d.alpha, d.h;
       c.body = (body * v).cwiseAbs().maxCoeff() / scale;
       c.coupled = (coupled * v).cwiseAbs().maxCoeff() / scale;
     }

@@ -23,12 +23,8 @@ void add_cell(ViewMesh& m, ViewCell type, const std::vector<long>& nodes, ViewCe
 ModeViews make_mode_views(const fem::Model& model, const MatrixXd& Phi, const ModalData& data) {
   const int nn = model.num_nodes();
   FMBD_CHECK(Phi.rows() == model.num_dofs() && Phi.cols() == data.num_modes());
-  ModeViews v;
-  v.body = data.body;
-  v.mode_set = data.mode_set;
-  v.units = data.units;
-  v.source_sha256 = data.source_sha256;
-  v.frequency_hz = data.frequency_hz;
+  ModeViews v{.body = data.body, .mode_set = data.mode_set, .units = data.units, .source_sha256 = data.source_sha256,
+              .mesh = {}, .frequency_hz = data.frequency_hz, .shapes = {}};  // mesh and shapes filled below
   ViewMesh& m = v.mesh;
   m.nodes.resize(nn, 3);
   for (int n = 0; n < nn; ++n) m.nodes.row(n) = model.nodes[n].transpose();
@@ -36,14 +32,12 @@ ModeViews make_mode_views(const fem::Model& model, const MatrixXd& Phi, const Mo
   m.origin = model.nodes[model.node_index(data.inboard().node)];
   m.offsets.push_back(0);
   for (const auto& b : model.beams) {
-    if (model.sets[b.set].kind == fem::SetKind::Rod) {  // the radius of a round rod of the same area
-      add_cell(m, ViewCell::Line, {b.nodes[0], b.nodes[1]}, ViewCellKind::Rod,
-               std::sqrt(model.sets[b.set].rod.A / std::numbers::pi), 0.0);
-      continue;
-    }
-    const fem::BeamSection& s = model.sets[b.set].beam;
-    const double radius = s.A > 0 ? std::sqrt((s.Iy + s.Iz) / s.A) : 0.0;
-    add_cell(m, ViewCell::Line, {b.nodes[0], b.nodes[1]}, ViewCellKind::Beam, radius, 0.0);
+    // Rods: the radius of a round rod of the same area; beams: the polar radius of gyration.
+    const fem::ElementSet& set = model.sets[b.set];
+    const bool rod = set.kind == fem::SetKind::Rod;
+    const fem::BeamSection& s = set.beam;
+    const double radius = rod ? std::sqrt(set.rod.A / std::numbers::pi) : s.A > 0 ? std::sqrt((s.Iy + s.Iz) / s.A) : 0.0;
+    add_cell(m, ViewCell::Line, {b.nodes[0], b.nodes[1]}, rod ? ViewCellKind::Rod : ViewCellKind::Beam, radius, 0.0);
   }
   for (const auto& sh : model.shells) {
     const double t = model.sets[sh.set].shell.thickness;
