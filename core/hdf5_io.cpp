@@ -78,11 +78,16 @@ Handle string_type() {
   return type;
 }
 
-// The callback of H5Literate (Info = H5L_info_t) and H5Aiterate2 (H5A_info_t).
-template <class Info>
-herr_t collect_name(hid_t, const char* name, const Info*, void* out) {
-  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-  return 0;
+// The names H5Literate (Info = H5L_info_t) or H5Aiterate2 (H5A_info_t)
+// visits at `id` in `index` order; false when HDF5 fails.
+template <class Info, class Iterate>
+bool collect_names(Iterate iterate, hid_t id, H5_index_t index, std::vector<std::string>& names) {
+  const auto collect = [](hid_t, const char* name, const Info*, void* out) -> herr_t {
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+    return 0;
+  };
+  hsize_t position = 0;
+  return iterate(id, index, H5_ITER_INC, &position, collect, &names) >= 0;
 }
 
 std::string attribute_label(const std::string& name, const std::string& path) {
@@ -204,8 +209,7 @@ std::vector<std::string> Group::child_names() const {
   if (plist.valid()) H5Pget_link_creation_order(plist.get(), &flags);
   const H5_index_t index = (flags & H5P_CRT_ORDER_INDEXED) ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
   std::vector<std::string> names;
-  hsize_t position = 0;
-  if (H5Literate(id(), index, H5_ITER_INC, &position, collect_name<H5L_info_t>, &names) < 0)
+  if (!collect_names<H5L_info_t>(H5Literate, id(), index, names))
     fail("group", path_, "HDF5 could not list its members");
   return names;
 }
@@ -230,20 +234,25 @@ Shape Group::dataset_shape(const std::string& name) const {
   return shape;
 }
 
-std::vector<double> Group::read_doubles_any(const std::string& name, Shape& shape) const {
+template <class T>
+std::vector<T> Group::read_any(const std::string& name, Shape& shape, H5T_class_t type_class, hid_t memory_type,
+                               const char* expected) const {
   shape = dataset_shape(name);
   Handle set = open_dataset(name);
   Handle type(H5Dget_type(set.get()), H5Tclose);
-  if (!type.valid() || H5Tget_class(type.get()) != H5T_FLOAT)
-    fail("dataset", child_path(name), "expected float64 values, found another type");
-  if (H5Tget_size(type.get()) != 8)
+  if (!type.valid() || H5Tget_class(type.get()) != type_class)
+    fail("dataset", child_path(name), msg("expected ", expected, ", found another type"));
+  if (type_class == H5T_FLOAT && H5Tget_size(type.get()) != 8)
     fail("dataset", child_path(name), msg("expected float64 values, found a ", 8 * H5Tget_size(type.get()),
                                           "-bit float (write it as float64)"));
-  std::vector<double> values(element_count(shape));
-  if (!values.empty() &&
-      H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+  std::vector<T> values(element_count(shape));
+  if (!values.empty() && H5Dread(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
     fail("dataset", child_path(name), "HDF5 could not read it (file damaged?)");
   return values;
+}
+
+std::vector<double> Group::read_doubles_any(const std::string& name, Shape& shape) const {
+  return read_any<double>(name, shape, H5T_FLOAT, H5T_NATIVE_DOUBLE, "float64 values");
 }
 
 std::vector<double> Group::read_doubles(const std::string& name, const Shape& expected) const {
@@ -264,15 +273,7 @@ long Group::read_long(const std::string& name) const {
 }
 
 std::vector<long> Group::read_longs_any(const std::string& name, Shape& shape) const {
-  shape = dataset_shape(name);
-  Handle set = open_dataset(name);
-  Handle type(H5Dget_type(set.get()), H5Tclose);
-  if (!type.valid() || H5Tget_class(type.get()) != H5T_INTEGER)
-    fail("dataset", child_path(name), "expected integers, found another type");
-  std::vector<long> values(element_count(shape));
-  if (!values.empty() && H5Dread(set.get(), H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    fail("dataset", child_path(name), "HDF5 could not read it (file damaged?)");
-  return values;
+  return read_any<long>(name, shape, H5T_INTEGER, H5T_NATIVE_LONG, "integers");
 }
 
 bool Group::has_attribute(const std::string& name) const {
@@ -281,8 +282,7 @@ bool Group::has_attribute(const std::string& name) const {
 
 std::vector<std::string> Group::attribute_names() const {
   std::vector<std::string> names;
-  hsize_t position = 0;
-  if (H5Aiterate2(id(), H5_INDEX_NAME, H5_ITER_INC, &position, collect_name<H5A_info_t>, &names) < 0)
+  if (!collect_names<H5A_info_t>(H5Aiterate2, id(), H5_INDEX_NAME, names))
     fail("group", path_, "HDF5 could not list its attributes");
   return names;
 }

@@ -110,6 +110,11 @@ class Group {
   [[noreturn]] void fail(const std::string& what, const std::string& name,
                          const std::string& problem) const;
   Handle open_dataset(const std::string& name) const;
+  /// A dataset of any shape (into `shape`) whose type is of `type_class` (a
+  /// float: float64), read as `memory_type`; `expected` names the type in messages.
+  template <class T>
+  std::vector<T> read_any(const std::string& name, Shape& shape, H5T_class_t type_class, hid_t memory_type,
+                          const char* expected) const;
   void write_raw(const std::string& name, const void* values, std::size_t count, const Shape& shape, hid_t file_type,
                  hid_t memory_type) const;
   Handle open_attribute(const std::string& name) const;

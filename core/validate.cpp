@@ -130,7 +130,7 @@ class DuplicateKeys : public YAML::EventHandler {
   struct Frame {
     bool map = false;
     bool expecting_key = true;
-    std::map<std::string, int> keys;  // key -> 0-based line
+    std::map<std::string, int> keys{};  // key -> 0-based line
   };
   // A node begins; in a map it is alternately a key and a value.
   void node(const YAML::Mark& m, const std::string& text, bool scalar) {

@@ -35,8 +35,6 @@ inline Dual sqrt(const Dual& x) { double s = std::sqrt(x.a); return {s, x.b / (2
 inline Dual abs(const Dual& x) { return x.a < 0 ? -x : x; }
 inline double value(const Dual& x) { return x.a; }
 inline double value(double x) { return x; }
-inline double deriv(const Dual& x) { return x.b; }
-inline double deriv(double) { return 0; }
 
 }  // namespace fmbd::multibody
 

@@ -80,12 +80,10 @@ double antiderivative(const TimeProfile& p, double t) {
 }  // namespace
 
 ProfileShape profile_shape_from_name(const std::string& name) {
-  std::string known;
-  for (const auto& n : kNames) {
+  for (const auto& n : kNames)
     if (name == n.name) return n.shape;
-    known += (known.empty() ? "" : ", ") + std::string(n.name);
-  }
-  throw InputError(msg("profile type: expected one of ", known, ", found '", name, "'"));
+  throw InputError(msg("profile type: expected one of ", join_names(kNames, [](const ShapeName& n) { return n.name; }),
+                       ", found '", name, "'"));
 }
 
 const char* profile_shape_name(ProfileShape s) {
@@ -123,9 +121,6 @@ double TimeProfile::value(double t) const {
 double TimeProfile::rate(double t) const {
   const double A = amplitude, tau = t - start, d = duration;
   switch (shape) {
-    case ProfileShape::Constant:
-    case ProfileShape::Step:
-    case ProfileShape::Pulse: return 0;
     case ProfileShape::Ramp: return tau > 0 && tau < d ? A / d : 0;
     case ProfileShape::PiecewiseLinear: {
       const int k = segment(points, t), n = static_cast<int>(points.size());
@@ -139,18 +134,13 @@ double TimeProfile::rate(double t) const {
     case ProfileShape::HalfSine: return tau >= 0 && tau <= d ? A * M_PI / d * std::cos(M_PI * tau / d) : 0;
     case ProfileShape::Versine: return tau >= 0 && tau <= d ? A * M_PI / d * std::sin(kTwoPi * tau / d) : 0;
     case ProfileShape::SpinUp: return tau > 0 && tau < d ? A / d * (1 - std::cos(kTwoPi * tau / d)) : 0;
+    default: return 0;  // constant, step, pulse
   }
-  return 0;
 }
 
 double TimeProfile::accel(double t) const {
   const double A = amplitude, tau = t - start, d = duration;
   switch (shape) {
-    case ProfileShape::Constant:
-    case ProfileShape::Step:
-    case ProfileShape::Pulse:
-    case ProfileShape::Ramp:
-    case ProfileShape::PiecewiseLinear: return 0;
     case ProfileShape::Sine: {
       const double w = kTwoPi * frequency_hz;
       return -A * w * w * std::sin(w * t + phase);
@@ -161,8 +151,8 @@ double TimeProfile::accel(double t) const {
       return tau >= 0 && tau <= d ? A * 2 * M_PI * M_PI / (d * d) * std::cos(kTwoPi * tau / d) : 0;
     case ProfileShape::SpinUp:
       return tau > 0 && tau < d ? A / d * (kTwoPi / d) * std::sin(kTwoPi * tau / d) : 0;
+    default: return 0;  // piecewise linear in t (constant, step, pulse, ramp, piecewise_linear)
   }
-  return 0;
 }
 
 double TimeProfile::integral(double t) const { return antiderivative(*this, t) - antiderivative(*this, 0.0); }

@@ -38,7 +38,7 @@ JointSize joint_size(JointType type, int nt, int nr) {
 
 // The file's /geometric_stiffness cases for the kept modes (body_inertia.hpp).
 // Inertial cases the file lacks are zero; interface cases go to their interface.
-void load_geometric_stiffness(const modes::ModalData& d, const std::string& where, BodyModel& b) {
+void load_geometric_stiffness(const modes::ModalData& d, BodyModel& b) {
   const int nm = b.nm;
   if (nm == 0 || d.geometric_stiffness.empty()) return;
   b.KG_omega.assign(6, MatrixXd::Zero(nm, nm));
@@ -46,14 +46,8 @@ void load_geometric_stiffness(const modes::ModalData& d, const std::string& wher
   b.KG_linear.assign(3, MatrixXd::Zero(nm, nm));
   using Kind = modes::GeometricStiffnessCase::Kind;
   for (const auto& c : d.geometric_stiffness) {
-    const std::string ds = where + ": /geometric_stiffness/" + c.name;
-    if (c.K.rows() < nm || c.K.cols() < nm)
-      throw InputError(msg(ds, ": expected [", d.num_modes(), ",", d.num_modes(), "], found [", c.K.rows(), ",",
-                           c.K.cols(), "]"));
     const MatrixXd K = c.K.topLeftCorner(nm, nm);
-    require_finite(K, ds);
     const MatrixXd Ks = 0.5 * (K + K.transpose());
-    if (c.a < 0 || c.a > 2 || c.b < 0 || c.b > 2) throw InputError(msg(ds, ": axes out of range"));
     switch (c.kind) {
       case Kind::AngularVelocityProduct: b.KG_omega[omega_pair_index(c.a, c.b)] = Ks; break;
       case Kind::AngularAcceleration: b.KG_angular[c.a] = Ks; break;
@@ -61,7 +55,7 @@ void load_geometric_stiffness(const modes::ModalData& d, const std::string& wher
       case Kind::InterfaceForce:
       case Kind::InterfaceMoment: {
         const int k = b.interface_index(c.interface);
-        if (k < 0) throw InputError(msg(ds, ": interface '", c.interface, "' is not an interface of the file"));
+        FMBD_CHECK(k >= 0, c.name, " names an interface of the data");
         InterfaceModel& itf = b.interfaces[k];
         if (itf.KG_force.empty()) {
           itf.KG_force.assign(3, MatrixXd::Zero(nm, nm));
@@ -74,7 +68,10 @@ void load_geometric_stiffness(const modes::ModalData& d, const std::string& wher
   }
 }
 
-// Keeps the first nm modes of the body's data.
+// Keeps the first nm modes of the body's data: data as read_modal_file
+// validates them (modes/modal_validate.cpp: shapes of NM modes, finite,
+// symmetric, exactly one inboard interface, geometric stiffness cases that
+// name interfaces of the file), or rigid (NM = 0, rigid_body_data).
 BodyModel make_body(const BodySpec& s, const std::string& units) {
   // build_system names the body (InputError::about); this names the file.
   const std::string where = s.source.empty() ? std::string("its data") : s.source;
@@ -98,28 +95,17 @@ BodyModel make_body(const BodySpec& s, const std::string& units) {
   require_finite(d.r_qc, where + ": /rigid/r_qc");
   require_finite(d.I_q, where + ": /rigid/I_q");
   b.nm = nm;
-  auto rows = [&](const MatrixXd& a, int cols, const char* name) -> MatrixXd {
-    if (nm == 0) return MatrixXd::Zero(0, cols);
-    if (a.rows() < nm || a.cols() != cols)
-      throw InputError(msg(where, ": ", name, ": expected [", avail, ",", cols, "], found [", a.rows(), ",",
-                           a.cols(), "]"));
-    require_finite(a.topRows(nm), where + ": " + name);
-    return a.topRows(nm);
+  auto rows = [&](const MatrixXd& a, int cols) -> MatrixXd {
+    return nm == 0 ? MatrixXd::Zero(0, cols) : MatrixXd(a.topRows(nm));
   };
-  auto square = [&](const MatrixXd& a, const char* name, bool allow_empty) -> MatrixXd {
-    if (nm == 0) return MatrixXd::Zero(0, 0);
-    if (allow_empty && a.size() == 0) return MatrixXd::Zero(nm, nm);
-    if (a.rows() < nm || a.cols() < nm)
-      throw InputError(msg(where, ": ", name, ": expected [", avail, ",", avail, "], found [", a.rows(), ",",
-                           a.cols(), "]"));
-    require_finite(a.topLeftCorner(nm, nm), where + ": " + name);
-    return a.topLeftCorner(nm, nm);
+  auto square = [&](const MatrixXd& a) -> MatrixXd {
+    return a.size() == 0 ? MatrixXd::Zero(nm, nm) : MatrixXd(a.topLeftCorner(nm, nm));
   };
-  b.alpha = rows(d.alpha, 3, "/zeroth/alpha");
-  b.h = rows(d.h, 3, "/zeroth/h");
-  b.mu = square(d.modal_mass, "/modes/modal_mass", false);
-  b.K = square(d.modal_stiffness, "/modes/modal_stiffness", false);
-  b.D = square(d.modal_damping, "/modes/modal_damping", true);
+  b.alpha = rows(d.alpha, 3);
+  b.h = rows(d.h, 3);
+  b.mu = square(d.modal_mass);
+  b.K = square(d.modal_stiffness);
+  b.D = square(d.modal_damping);
   if (s.damping_ratio) {
     if (s.damping_ratio->size() != nm)
       throw InputError(msg(where, ": damping_ratio: expected ", nm, " values (modes kept), found ",
@@ -146,42 +132,27 @@ BodyModel make_body(const BodySpec& s, const std::string& units) {
       b.D(i, i) = 2.0 * (*s.damping_ratio)(i) * w;
     }
   }
-  if (nm > 0 && static_cast<int>(d.M.size()) >= nm) {
-    b.M.assign(d.M.begin(), d.M.begin() + nm);
-    for (int i = 0; i < nm; ++i) require_finite(b.M[i], where + ": /first/M");
-  }
+  if (nm > 0 && static_cast<int>(d.M.size()) >= nm) b.M.assign(d.M.begin(), d.M.begin() + nm);
   // Y_ik and P_ik (i, k < nm) of the kept modes.
-  auto pairs = [&](const auto& from, auto& to, const char* name) {
+  auto pairs = [&](const auto& from, auto& to) {
     if (nm == 0 || static_cast<int>(from.size()) < nm) return;
     to.resize(nm);
-    for (int i = 0; i < nm; ++i) {
-      if (static_cast<int>(from[i].size()) < nm) throw InputError(msg(where, ": ", name, ": wrong shape"));
-      to[i].assign(from[i].begin(), from[i].begin() + nm);
-      for (int k = 0; k < nm; ++k) require_finite(to[i][k], where + ": " + name);
-    }
+    for (int i = 0; i < nm; ++i) to[i].assign(from[i].begin(), from[i].begin() + nm);
   };
-  pairs(d.Y, b.Y, "/first/Y");
-  pairs(d.P, b.P, "/second/P");
-  int inboard = -1;
+  pairs(d.Y, b.Y);
+  pairs(d.P, b.P);
   for (const auto& itf : d.interfaces) {
     InterfaceModel m;
     m.name = itf.name;
     m.position = itf.position;
-    m.phi = rows(itf.phi, 3, ("/interfaces/" + itf.name + "/phi").c_str());
-    m.phi_rot = rows(itf.phi_rot, 3, ("/interfaces/" + itf.name + "/phi_rot").c_str());
-    require_finite(m.position, where + ": /interfaces/" + itf.name + "/position");
-    if (itf.role == "inboard") {
-      if (inboard >= 0) throw InputError(msg(where, ": two inboard interfaces ('", b.interfaces[inboard].name,
-                                              "', '", itf.name, "'), expected exactly one"));
-      inboard = static_cast<int>(b.interfaces.size());
-    }
+    m.phi = rows(itf.phi, 3);
+    m.phi_rot = rows(itf.phi_rot, 3);
+    if (itf.role == "inboard") b.inboard = static_cast<int>(b.interfaces.size());
     b.interfaces.push_back(m);
   }
-  if (inboard < 0) throw InputError(msg(where, ": no interface with role 'inboard' (the node q)"));
-  b.inboard = inboard;
   b.rotary_first = d.first_includes_rotary;
   b.rotary_second = d.second_includes_rotary;
-  load_geometric_stiffness(d, where, b);
+  load_geometric_stiffness(d, b);
   prepare_inertia_terms(b);
   for (InterfaceModel& itf : b.interfaces)
     itf.moves = b.nm > 0 && (!itf.phi.isZero(0) || !itf.phi_rot.isZero(0) || itf.has_stiffening());
@@ -289,10 +260,10 @@ double first_modal_frequency(const BodyModel& b) {
 }
 
 std::string children_of(const System& sys, int i) {
-  std::string names;
+  std::vector<std::string> names;
   for (const JointModel& j : sys.joints)
-    if (j.parent == i) names += (names.empty() ? "" : ", ") + sys.bodies[j.child].name;
-  return names;
+    if (j.parent == i) names.push_back(sys.bodies[j.child].name);
+  return join_names(names);
 }
 
 // Term selection (issue 11): first order by geometry and rates (guideline 3),
@@ -459,23 +430,18 @@ void resolve_terms(System& sys, const SystemSpec& spec, const std::vector<int>& 
   }
 }
 
+template <class Named>
+int index_by_name(const std::vector<Named>& items, const std::string& n) {
+  for (size_t k = 0; k < items.size(); ++k)
+    if (items[k].name == n) return static_cast<int>(k);
+  return -1;
+}
+
 }  // namespace
 
-int BodyModel::interface_index(const std::string& n) const {
-  for (size_t k = 0; k < interfaces.size(); ++k)
-    if (interfaces[k].name == n) return static_cast<int>(k);
-  return -1;
-}
-int System::body_index(const std::string& n) const {
-  for (size_t k = 0; k < bodies.size(); ++k)
-    if (bodies[k].name == n) return static_cast<int>(k);
-  return -1;
-}
-int System::joint_index(const std::string& n) const {
-  for (size_t k = 0; k < joints.size(); ++k)
-    if (joints[k].name == n) return static_cast<int>(k);
-  return -1;
-}
+int BodyModel::interface_index(const std::string& n) const { return index_by_name(interfaces, n); }
+int System::body_index(const std::string& n) const { return index_by_name(bodies, n); }
+int System::joint_index(const std::string& n) const { return index_by_name(joints, n); }
 
 std::string TermReport::text() const {
   std::string s;
@@ -493,22 +459,17 @@ std::shared_ptr<modes::ModalData> rigid_body_data(const std::string& name, doubl
   d->mass = mass;
   d->r_qc = r_qc;
   d->I_q = I_q;
-  d->frequency_hz.resize(0);
-  modes::Interface q;
-  q.name = "q";
-  q.role = "inboard";
-  q.phi = MatrixXd::Zero(0, 3);
-  q.phi_rot = MatrixXd::Zero(0, 3);
-  d->interfaces.push_back(q);
-  for (const auto& [n, p] : outboard) {
-    modes::Interface o;
-    o.name = n;
-    o.role = "outboard";
-    o.position = p;
-    o.phi = MatrixXd::Zero(0, 3);
-    o.phi_rot = MatrixXd::Zero(0, 3);
-    d->interfaces.push_back(o);
-  }
+  auto add = [&](const std::string& name, const char* role, const Vec3& position) {
+    modes::Interface f;
+    f.name = name;
+    f.role = role;
+    f.position = position;
+    f.phi = MatrixXd::Zero(0, 3);
+    f.phi_rot = MatrixXd::Zero(0, 3);
+    d->interfaces.push_back(f);
+  };
+  add("q", "inboard", Vec3::Zero());
+  for (const auto& [n, p] : outboard) add(n, "outboard", p);
   return d;
 }
 
@@ -553,10 +514,11 @@ System build_system(const SystemSpec& spec) {
     }
   }
   if (static_cast<int>(order.size()) < nb) {
-    std::string names;
+    std::vector<std::string> names;
     for (int i = 0; i < nb; ++i)
-      if (placed[i] < 0) names += (names.empty() ? "" : ", ") + spec.bodies[i].name;
-    throw InputError(msg("joints: loop in the tree: bodies ", names, " never connect to the inertial frame"));
+      if (placed[i] < 0) names.push_back(spec.bodies[i].name);
+    throw InputError(
+        msg("joints: loop in the tree: bodies ", join_names(names), " never connect to the inertial frame"));
   }
   System sys;
   sys.units = spec.units;
@@ -583,8 +545,7 @@ System build_system(const SystemSpec& spec) {
     if (j.parent >= 0) {
       j.parent_interface = sys.bodies[j.parent].interface_index(s.parent_interface);
       if (j.parent_interface < 0) {
-        std::string known;
-        for (const auto& itf : sys.bodies[j.parent].interfaces) known += (known.empty() ? "" : ", ") + itf.name;
+        const std::string known = join_names(sys.bodies[j.parent].interfaces, [](const auto& itf) { return itf.name; });
         throw InputError::about("joint", s.name, msg("body '", s.parent_body, "' has no interface '", s.parent_interface,
                              "' (it has: ", known, ")"));
       }

@@ -35,11 +35,9 @@ Mat6 twist_transform(const Mat3& R_WB, const Vec3& p_WB) {
 Scene subtree_scene(const Scene& full, const std::string& body, const std::string& iface,
                     std::vector<std::string>& names) {
   const auto& bodies = full.spec.bodies;
-  if (std::none_of(bodies.begin(), bodies.end(), [&](const BodySpec& b) { return b.name == body; })) {
-    std::string list;
-    for (const auto& b : bodies) list += (list.empty() ? "" : ", ") + b.name;
-    throw InputError(msg(full.path, ": no body named '", body, "' (the scene has: ", list, ")"));
-  }
+  if (std::none_of(bodies.begin(), bodies.end(), [&](const BodySpec& b) { return b.name == body; }))
+    throw InputError(msg(full.path, ": no body named '", body, "' (the scene has: ",
+                         join_names(bodies, [](const BodySpec& b) { return b.name; }), ")"));
   Scene sub;
   sub.path = full.path;
   sub.units = full.units;
@@ -138,11 +136,9 @@ OutboardInertia outboard_inertia(const std::string& scene_path, const std::strin
   out.M = 0.5 * (out.M + out.M.transpose());
   out.free_dofs = nf;
   out.sources.insert(out.sources.begin(), scene_path);
-  std::string list;
-  for (const auto& b : out.bodies) list += (list.empty() ? "" : ", ") + b;
   const Vec3 c = first_moment / mass;
   out.description = msg("from scene ", scene_path, ": ", nf == 0 ? "composite rigid inertia" : "articulated-body inertia",
-                        " of ", list, " outboard of ", body, ".", iface, " (", nf, " free joint DOFs eliminated), mass ",
+                        " of ", join_names(out.bodies), " outboard of ", body, ".", iface, " (", nf, " free joint DOFs eliminated), mass ",
                         mass, ", centre (", c.x(), ", ", c.y(), ", ", c.z(), ") from the node");
   return out;
 }

@@ -175,7 +175,6 @@ std::vector<double> sample_times(double t0, double t_end, double dt) {
 void write_history_hdf5(const std::string& path, const TimeHistory& h, const std::string& units, bool complete,
                         const std::string& stop_reason, const std::map<std::string, std::string>& attributes) {
   namespace h5 = modes::h5;
-  h5::silence_errors();
   core::write_atomically(path, "output", [&](const std::string& tmp) {
     try {
       h5::Group f = h5::create_file(tmp);
@@ -230,7 +229,6 @@ void write_history_csv(const std::string& path, const TimeHistory& h, bool compl
 
 HistoryFileInfo read_history_info(const std::string& path) {
   namespace h5 = modes::h5;
-  h5::silence_errors();
   h5::Group f = h5::open_file(path);
   HistoryFileInfo info;
   info.complete = f.read_long_attribute("complete") != 0;
@@ -249,7 +247,6 @@ HistoryFileInfo read_history_info(const std::string& path) {
 
 std::vector<double> read_history_signal(const std::string& path, const std::string& signal) {
   namespace h5 = modes::h5;
-  h5::silence_errors();
   h5::Group f = h5::open_file(path);
   h5::Shape shape;
   if (signal == "time") return f.read_doubles_any("time", shape);

@@ -173,19 +173,13 @@ std::string summary_text(const Scene& sc, const RunReport& r) {
   return os.str();
 }
 
-nlohmann::json integrator_stats_json(const IntegratorStats& s) {
-  return {{"steps", s.steps},
-          {"rejected_steps", s.rejected_steps},
-          {"rhs_evaluations", s.rhs_evaluations},
-          {"jacobian_evaluations", s.jacobian_evaluations},
-          {"jacobian_rhs_evaluations", s.jacobian_rhs_evaluations},
-          {"nonlinear_iterations", s.nonlinear_iterations},
-          {"nonlinear_failures", s.nonlinear_failures},
-          {"mean_step", s.mean_step},
-          {"last_step", s.last_step},
-          {"stiff", s.stiff},
-          {"note", s.note}};
-}
+// The JSON fields are the members' names (omega_max and a warning's mode stay out).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(IntegratorStats, steps, rejected_steps, rhs_evaluations, jacobian_evaluations,
+                                   jacobian_rhs_evaluations, nonlinear_iterations, nonlinear_failures, mean_step,
+                                   last_step, stiff, note)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ValidityWarning, body, interface, t, value, limit, text, invalidates)
+
+nlohmann::json integrator_stats_json(const IntegratorStats& s) { return s; }
 
 nlohmann::json summary_json(const Scene& sc, const RunReport& r) {
   const IntegratorStats& s = r.result.stats;
@@ -209,15 +203,10 @@ nlohmann::json summary_json(const Scene& sc, const RunReport& r) {
   j["angular_momentum_drift"] = drift(r.angular_momentum);
   j["valid"] = r.validity.valid();
   j["warnings"] = nlohmann::json::array();
-  for (const auto& w : r.validity.warnings)
-    j["warnings"].push_back({{"kind", validity_kind_name(w.kind)},
-                             {"body", w.body},
-                             {"interface", w.interface},
-                             {"t", w.t},
-                             {"value", w.value},
-                             {"limit", w.limit},
-                             {"text", w.text},
-                             {"invalidates", w.invalidates}});
+  for (const auto& w : r.validity.warnings) {
+    j["warnings"].push_back(w);
+    j["warnings"].back()["kind"] = validity_kind_name(w.kind);
+  }
   j["validity"] = {{"max_deflection_ratio", r.validity.max_deflection_ratio},
                    {"max_deflection_body", r.validity.max_deflection_body},
                    {"max_deflection_time", r.validity.max_deflection_time},

@@ -78,25 +78,19 @@ std::string data_item(const std::string& h5_name, const std::string& path, const
 }  // namespace
 
 void request_view_signals(Scene& scene) {
-  auto has = [&](SignalSpec::Kind kind, const std::string& body) {
+  // Adds the body's signal of that kind unless the scene samples it already.
+  auto request = [&](SignalSpec::Kind kind, const std::string& body, const std::string& euler) {
     for (const auto& s : scene.output.signals)
-      if (s.kind == kind && s.body == body) return true;
-    return false;
+      if (s.kind == kind && s.body == body) return;
+    SignalSpec s;
+    s.kind = kind;
+    s.body = body;
+    s.euler = euler;
+    scene.output.signals.push_back(s);
   };
   for (const auto& b : scene.spec.bodies) {
-    if (!has(SignalSpec::Kind::Body, b.name)) {
-      SignalSpec s;
-      s.kind = SignalSpec::Kind::Body;
-      s.body = b.name;
-      s.euler = scene.output.euler;
-      scene.output.signals.push_back(s);
-    }
-    if (b.data && b.data->num_modes() > 0 && b.modes_kept != 0 && !has(SignalSpec::Kind::Modal, b.name)) {
-      SignalSpec s;
-      s.kind = SignalSpec::Kind::Modal;
-      s.body = b.name;
-      scene.output.signals.push_back(s);
-    }
+    request(SignalSpec::Kind::Body, b.name, scene.output.euler);
+    if (b.data && b.data->num_modes() > 0 && b.modes_kept != 0) request(SignalSpec::Kind::Modal, b.name, "");
   }
 }
 
@@ -158,7 +152,6 @@ void write_run_views(const std::string& xdmf_path, const System& sys, const Time
     drawings.push_back(views[b] ? flexible_drawing(sys.bodies[b].name, views[b]->mesh)
                                 : rigid_drawing(sys.bodies[b], rigid_points[b]));
 
-  h5::silence_errors();
   core::write_atomically(h5_path, "run views", [&](const std::string& tmp) {
     h5::Group f = h5::create_file(tmp);
     f.write_string_attribute("format", "fmbd-run-views");

@@ -1,5 +1,6 @@
 #include "scene/scene_overrides.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/errors.hpp"
@@ -90,13 +91,10 @@ void apply_overrides(Scene& sc, const SceneOverrides& o) {
                                     ? std::string(".")
                                     : std::filesystem::path(sc.path).parent_path().string();
   for (const auto& [name, bo] : o.bodies) {
-    bool known = false;
-    std::string names;
-    for (const BodySpec& b : sc.spec.bodies) {
-      known = known || b.name == name;
-      names += (names.empty() ? "" : ", ") + b.name;
-    }
-    if (!known) throw InputError(msg("body '", name, "': the scene ", sc.path, " has no such body (bodies: ", names, ")"));
+    const auto& bodies = sc.spec.bodies;
+    if (std::none_of(bodies.begin(), bodies.end(), [&](const BodySpec& b) { return b.name == name; }))
+      throw InputError(msg("body '", name, "': the scene ", sc.path, " has no such body (bodies: ",
+                           join_names(bodies, [](const BodySpec& b) { return b.name; }), ")"));
   }
   for (BodySpec& b : sc.spec.bodies) {
     BodyOverride bo;

@@ -89,11 +89,7 @@ TimeProfile parse_profile(const Reader& rd, const YAML::Node& n, const std::stri
       p.shape == ProfileShape::Versine || p.shape == ProfileShape::SpinUp)
     rd.required(n, "duration", w);
   if (p.shape == ProfileShape::Sine) rd.required(n, "frequency_hz", w);
-  try {
-    validate_profile(p, w);
-  } catch (const InputError& e) {
-    rd.fail(n, e.what());
-  }
+  rd.check(n, [&] { validate_profile(p, w); });
   return p;
 }
 
@@ -228,14 +224,11 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
     rd.fail(n["type"], msg(w, ": type: expected one of locked, revolute, euler, translation, spherical, free, found '",
                            type, "'"));
   // unknown fields first, so that a mistyped name is reported as such
-  {
-    std::string list;
-    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
-        rd.fail(it->first, msg(w, ": unknown field '", key, "' for a ", type, " joint (expected one of: ", list, ")"));
-    }
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+      rd.fail(it->first, msg(w, ": unknown field '", key, "' for a ", type, " joint (expected one of: ",
+                             join_names(allowed), ")"));
   }
   if (type == "locked") {
     j.type = JointType::Locked;
@@ -358,11 +351,7 @@ void check_tree(const Reader& rd, const YAML::Node& joints, const std::vector<Jo
     const JointSpec& j = js[k];
     const YAML::Node n = joints[k];
     const std::string w = quoted("joint", j.name);
-    auto known = [&]() {
-      std::string s;
-      for (const auto& [name, info] : bodies) s += (s.empty() ? "" : ", ") + name;
-      return s;
-    };
+    auto known = [&] { return join_names(bodies, [](const auto& body) { return body.first; }); };
     if (!bodies.count(j.child_body))
       rd.fail(n["child"], msg(w, ": child: unknown body '", j.child_body, "' (bodies: ", known(), ")"));
     if (joint_of.count(j.child_body))
@@ -626,13 +615,9 @@ Scene parse_scene_text(const std::string& text, const std::string& name) {
     const YAML::Node in = root["integrator"];
     rd.only(in, "integrator",
             {"method", "rtol", "atol", "step", "max_step", "order", "max_steps", "jacobian", "rho_inf"});
-    if (in["method"]) {
-      try {
-        sc.integrator.method = method_from_name(rd.text(in["method"], "integrator: method"));
-      } catch (const InputError& e) {
-        rd.fail(in["method"], e.what());
-      }
-    }
+    if (in["method"])
+      sc.integrator.method =
+          rd.check(in["method"], [&] { return method_from_name(rd.text(in["method"], "integrator: method")); });
     if (in["rtol"]) {
       sc.integrator.rtol = rd.positive(in["rtol"], "integrator: rtol");
       rd.check(in["rtol"], [&] {
@@ -655,11 +640,8 @@ Scene parse_scene_text(const std::string& text, const std::string& name) {
       sc.integrator.order = static_cast<int>(order);
     }
     if (in["jacobian"]) {
-      try {
-        sc.integrator.jacobian = jacobian_from_name(rd.text(in["jacobian"], "integrator: jacobian"));
-      } catch (const InputError& e) {
-        rd.fail(in["jacobian"], e.what());
-      }
+      sc.integrator.jacobian =
+          rd.check(in["jacobian"], [&] { return jacobian_from_name(rd.text(in["jacobian"], "integrator: jacobian")); });
       const Method m = sc.integrator.method;
       if (m != Method::CvodeBdf && m != Method::FixedDirk && m != Method::GeneralizedAlpha)
         rd.fail(in["jacobian"], msg("integrator: jacobian: ", method_name(m),
@@ -671,11 +653,7 @@ Scene parse_scene_text(const std::string& text, const std::string& name) {
         rd.fail(in["rho_inf"], msg("integrator: rho_inf: only generalized-alpha takes rho_inf (method is ",
                                    method_name(sc.integrator.method), ")"));
       sc.integrator.rho_inf = rd.number(in["rho_inf"], "integrator: rho_inf");
-      try {
-        generalized_alpha_parameters(sc.integrator.rho_inf);
-      } catch (const InputError& e) {
-        rd.fail(in["rho_inf"], e.what());
-      }
+      rd.check(in["rho_inf"], [&] { return generalized_alpha_parameters(sc.integrator.rho_inf); });
     }
     if (in["max_steps"])
       sc.integrator.max_steps = rd.check(in["max_steps"], [&] {

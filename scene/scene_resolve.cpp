@@ -90,11 +90,9 @@ void resolve_scene(Scene& sc, const std::string& modal_dir) {
 
   for (const InterfaceUse& u : sc.interface_uses) {
     const std::vector<std::string> names = interfaces_of(*body.at(u.body));
-    if (!std::count(names.begin(), names.end(), u.interface)) {
-      std::string list;
-      for (const auto& s : names) list += (list.empty() ? "" : ", ") + s;
-      fail_at(rd, u.line0, msg(u.what, ": body '", u.body, "' has no interface '", u.interface, "' (it has: ", list, ")"));
-    }
+    if (!std::count(names.begin(), names.end(), u.interface))
+      fail_at(rd, u.line0, msg(u.what, ": body '", u.body, "' has no interface '", u.interface, "' (it has: ",
+                               join_names(names), ")"));
   }
   // "nodes": a Node signal without an interface stands for each of the body's.
   std::vector<SignalSpec> signals;

@@ -36,13 +36,10 @@ void Stepper::set_state(double t, const VectorXd& q, const VectorXd& u) {
 
 std::shared_ptr<std::optional<double>>& Stepper::cell(const std::string& name) {
   auto it = held_.find(name);
-  if (it == held_.end()) {
-    std::string names;
-    for (const auto& n : input_names_) names += (names.empty() ? "" : ", ") + n;
+  if (it == held_.end())
     throw InputError(msg("simulator: inputs: no load '", name, "' in ", scene_.path,
-                         names.empty() ? " (the scene has no loads; add one with a unit direction)"
-                                       : " (loads: " + names + ")"));
-  }
+                         input_names_.empty() ? " (the scene has no loads; add one with a unit direction)"
+                                              : " (loads: " + join_names(input_names_) + ")"));
   return it->second;
 }
 
