@@ -164,11 +164,7 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
   const int n = sys.nq() + sys.nv();
   check_flag(SUNContext_Create(nullptr, &S.ctx), "SUNContext_Create");
   S.y = N_VNew_Serial(n, S.ctx);
-  {
-    double* Y = N_VGetArrayPointer(S.y);
-    Eigen::Map<VectorXd>(Y, sys.nq()) = x0.q;
-    Eigen::Map<VectorXd>(Y + sys.nq(), sys.nv()) = x0.u;
-  }
+  Eigen::Map<VectorXd>(N_VGetArrayPointer(S.y), n) << x0.q, x0.u;
   RunResult res;
   res.final_state = x0;
   IntegratorStats& st = res.stats;
@@ -194,12 +190,10 @@ RunResult integrate(const System& sys, const State& x0, double t_end, const Inte
     if (opt.jacobian == Jacobian::Modal) check_flag(CVodeSetJacFn(S.mem, jacobian), "CVodeSetJacFn");
     check_flag(CVodeSetMaxNumSteps(S.mem, opt.max_steps), "CVodeSetMaxNumSteps");
     check_flag(CVodeSetStopTime(S.mem, t_end), "CVodeSetStopTime");
-    {
-      check_flag(CVodeSStolerances(S.mem, opt.rtol, opt.atol), "CVodeSStolerances");
-      if (opt.order > 0) check_flag(CVodeSetMaxOrd(S.mem, opt.order), "CVodeSetMaxOrd");
-      if (opt.step > 0) check_flag(CVodeSetInitStep(S.mem, opt.step), "CVodeSetInitStep");
-      if (opt.max_step > 0) check_flag(CVodeSetMaxStep(S.mem, opt.max_step), "CVodeSetMaxStep");
-    }
+    check_flag(CVodeSStolerances(S.mem, opt.rtol, opt.atol), "CVodeSStolerances");
+    if (opt.order > 0) check_flag(CVodeSetMaxOrd(S.mem, opt.order), "CVodeSetMaxOrd");
+    if (opt.step > 0) check_flag(CVodeSetInitStep(S.mem, opt.step), "CVodeSetInitStep");
+    if (opt.max_step > 0) check_flag(CVodeSetMaxStep(S.mem, opt.max_step), "CVodeSetMaxStep");
   } else {
     const bool implicit = opt.method == Method::FixedDirk;
     S.mem = implicit ? ARKStepCreate(nullptr, rhs, x0.t, S.y, S.ctx) : ARKStepCreate(rhs, nullptr, x0.t, S.y, S.ctx);

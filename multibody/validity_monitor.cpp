@@ -53,12 +53,6 @@ ValidityMonitor::ValidityMonitor(const System& sys, const IntegratorOptions& opt
   if (adaptive && opt.rtol > 0) rep_.condition_limit = std::min(kMassConditionLimit, kConditionRtolFraction * opt.rtol / DBL_EPSILON);
 }
 
-bool ValidityMonitor::warned(ValidityKind k, const std::string& body) const {
-  for (const auto& w : rep_.warnings)
-    if (w.kind == k && w.body == body) return true;
-  return false;
-}
-
 void ValidityMonitor::check(const State& x) {
   if (!x.q.allFinite() || !x.u.allFinite()) return;
   check_deflection(x);
@@ -81,14 +75,14 @@ void ValidityMonitor::check_deflection(const State& x) {
         rep_.max_deflection_body = b.name;
         rep_.max_deflection_time = x.t;
       }
-      if (d > kDeflectionLimit && !warned(ValidityKind::Deflection, b.name)) {
+      if (d > kDeflectionLimit && !rep_.first(ValidityKind::Deflection, b.name)) {
         ValidityWarning w{ValidityKind::Deflection, b.name, itf.name, x.t, d, kDeflectionLimit, ""};
         w.text = msg("t = ", x.t, ": body '", b.name, "': elastic deflection at interface '", itf.name, "' is ", d,
                      " of the body's length ", b.characteristic_length, " (limit ", kDeflectionLimit,
                      "): beyond the linear-elastic modal model; results from here on are not valid");
         rep_.warnings.push_back(w);
       }
-      if (r > kRotationLimit && !warned(ValidityKind::Rotation, b.name)) {
+      if (r > kRotationLimit && !rep_.first(ValidityKind::Rotation, b.name)) {
         ValidityWarning w{ValidityKind::Rotation, b.name, itf.name, x.t, r, kRotationLimit, ""};
         w.text = msg("t = ", x.t, ": body '", b.name, "': elastic rotation at interface '", itf.name, "' is ", r,
                      " rad (limit ", kRotationLimit, " rad): beyond the small-rotation modal model; results from here on are not valid");
@@ -105,7 +99,7 @@ void ValidityMonitor::check_softening(const State& x) {
   for (size_t ib = 0; ib < sys_.bodies.size(); ++ib) {
     const int i = static_cast<int>(ib);
     const BodyModel& b = sys_.bodies[ib];
-    if (b.nm == 0 || warned(ValidityKind::Softening, b.name)) continue;
+    if (b.nm == 0 || rep_.first(ValidityKind::Softening, b.name)) continue;
     StiffnessMargin kept, other;
     bool have_other = false;
     try {
@@ -172,7 +166,7 @@ void ValidityMonitor::check_conditioning(const State& x) {
   const double kappa_s = cond(d.asDiagonal() * Mff * d.asDiagonal());
   rep_.max_mass_condition = std::max(rep_.max_mass_condition, kappa);
   rep_.max_scaled_condition = std::max(rep_.max_scaled_condition, kappa_s);
-  if (kappa_s > rep_.condition_limit && !warned(ValidityKind::Conditioning, "")) {
+  if (kappa_s > rep_.condition_limit && !rep_.has(ValidityKind::Conditioning)) {
     ValidityWarning w{ValidityKind::Conditioning, "", "", x.t, kappa_s, rep_.condition_limit, ""};
     w.invalidates = kappa_s > kMassConditionLimit;
     w.text = msg("t = ", x.t, ": the mass matrix condition number is ", kappa, ", ", kappa_s,

@@ -102,7 +102,6 @@ class ValidityMonitor {
   void check_deflection(const State& x);
   void check_softening(const State& x);
   void check_conditioning(const State& x);
-  bool warned(ValidityKind k, const std::string& body) const;
   const System& sys_;
   Workspace ws_;
   System alt_;        ///< sys_ with the geometric stiffening toggled where the data allow

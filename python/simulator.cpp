@@ -16,7 +16,7 @@ namespace mb = multibody;
 
 struct PySimulator {
   explicit PySimulator(const mb::Scene& scene)
-      : stepper(scene), sampler(stepper.system(), scene.output, scene.units), ws(stepper.system()) {}
+      : stepper(scene), sampler(stepper.system(), scene.output), ws(stepper.system()) {}
   mb::Stepper stepper;
   mb::Sampler sampler;  // the scene's output signals, recorded by sample()
   mb::Workspace ws;

@@ -95,9 +95,8 @@ OutboardInertia outboard_inertia(const std::string& scene_path, const std::strin
   OutboardInertia out;
   Scene sc = subtree_scene(parse_scene_text(core::read_text_file(scene_path, "scene"), scene_path), body, iface,
                            out.bodies);
-  const std::string dir = std::filesystem::path(scene_path).parent_path().string();
   const std::string name = msg(scene_path, " (the bodies outboard of ", body, ".", iface, ")");
-  resolve_scene(sc, !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir);
+  resolve_scene(sc, modal_folder(scene_path, modal_dir));
   const System sys = build_scene_system(sc);
 
   // M_aa, M_au, M_uu at the initial configuration, bodies rigid.

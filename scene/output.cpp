@@ -39,8 +39,7 @@ Eigen::Vector4d quaternion_of(const Mat3& R) {
 
 }  // namespace
 
-Sampler::Sampler(const System& sys, const OutputSpec& spec, const std::string& units) : sys_(sys), ws_(sys) {
-  (void)units;
+Sampler::Sampler(const System& sys, const OutputSpec& spec) : sys_(sys), ws_(sys) {
   auto add = [&](const std::string& name, std::vector<std::string> cols, const std::string& unit) {
     history_.signals.push_back({name, std::move(cols), unit});
     history_.values.emplace_back();

@@ -48,7 +48,7 @@ struct TimeHistory {
 /// throws InputError for names the system does not have).
 class Sampler {
  public:
-  Sampler(const System& sys, const OutputSpec& spec, const std::string& units);
+  Sampler(const System& sys, const OutputSpec& spec);
   const std::vector<Signal>& signals() const { return history_.signals; }
   /// Appends one row of every signal at state x (runs the kinematics).
   void sample(const State& x);

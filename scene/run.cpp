@@ -57,7 +57,7 @@ RunReport run_scene(const System& sys, const Scene& sc, const ProgressCallback& 
   conservation_conditions(sys, rep.energy, rep.linear_momentum, rep.angular_momentum);
   const State x0 = initial_state(sys, 0.0);
   const double dt = sc.output.interval > 0 ? sc.output.interval : sc.t_end / 1000;
-  Sampler sampler(sys, sc.output, sc.units);
+  Sampler sampler(sys, sc.output);
   Workspace ws(sys);
   const std::vector<double> times = sample_times(x0.t, sc.t_end, dt);
   ValidityMonitor monitor(sys, sc.integrator, static_cast<int>(times.size()) + 2);

@@ -110,8 +110,10 @@ Scene parse_scene_text(const std::string& yaml_text, const std::string& name);
 /// Resolves a parsed scene; relative modal-file names are read from `modal_dir`.
 void resolve_scene(Scene& scene, const std::string& modal_dir);
 
-/// Reads, parses and resolves a scene file; relative modal-file names are read
-/// from `modal_dir` when given (mbrun --modal-dir), else from the scene's folder.
+/// Where a scene's relative modal-file names are read: `modal_dir` when given
+/// (mbrun --modal-dir), else the folder of the scene file `path` (".": none).
+std::string modal_folder(const std::string& path, const std::string& modal_dir);
+/// Reads, parses and resolves a scene file, its modal files from modal_folder.
 Scene read_scene(const std::string& path, const std::string& modal_dir = "");
 /// parse_scene_text then resolve_scene(base_dir).
 Scene parse_scene(const std::string& yaml_text, const std::string& name, const std::string& base_dir);

@@ -86,10 +86,7 @@ void apply_overrides(Scene& sc, const SceneOverrides& o) {
   system_term(o.second_order, sc.spec.second_order, &BodySpec::second_order);
   system_term(o.geometric_stiffness, sc.spec.geometric_stiffness, &BodySpec::geometric_stiffness);
 
-  const std::string modal_dir = !o.modal_dir.empty() ? o.modal_dir
-                                : std::filesystem::path(sc.path).parent_path().empty()
-                                    ? std::string(".")
-                                    : std::filesystem::path(sc.path).parent_path().string();
+  const std::string modal_dir = modal_folder(sc.path, o.modal_dir);
   for (const auto& [name, bo] : o.bodies) {
     const auto& bodies = sc.spec.bodies;
     if (std::none_of(bodies.begin(), bodies.end(), [&](const BodySpec& b) { return b.name == name; }))

@@ -192,15 +192,11 @@ struct PrescribedDof {
 PrescribedDof parse_prescribed_dof(const Reader& rd, const YAML::Node& n, const std::string& what, double scale) {
   rd.only(n, what, {"coordinate", "rate"});
   if (n["coordinate"] && n["rate"]) rd.fail(n, what + ": give either 'coordinate' or 'rate', not both");
+  if (!n["coordinate"] && !n["rate"]) rd.fail(n, what + ": missing field 'coordinate' or 'rate'");
   PrescribedDof d;
-  if (n["coordinate"]) {
-    d.profile = parse_profile(rd, n["coordinate"], what + ": coordinate").scaled(scale);
-  } else if (n["rate"]) {
-    d.profile = parse_profile(rd, n["rate"], what + ": rate").scaled(scale);
-    d.by_rate = true;
-  } else {
-    rd.fail(n, what + ": missing field 'coordinate' or 'rate'");
-  }
+  d.by_rate = !n["coordinate"];
+  const std::string key = d.by_rate ? "rate" : "coordinate";
+  d.profile = parse_profile(rd, n[key], what + ": " + key).scaled(scale);
   return d;
 }
 

@@ -116,10 +116,13 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
   return sc;
 }
 
-Scene read_scene(const std::string& path, const std::string& modal_dir) {
-  const std::string text = core::read_text_file(path, "scene");
+std::string modal_folder(const std::string& path, const std::string& modal_dir) {
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(text, path, !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir);
+  return !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir;
+}
+
+Scene read_scene(const std::string& path, const std::string& modal_dir) {
+  return parse_scene(core::read_text_file(path, "scene"), path, modal_folder(path, modal_dir));
 }
 
 void check_scene_limits(const Scene& sc) {
