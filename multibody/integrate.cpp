@@ -82,10 +82,7 @@ int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, void* user, N_Vec
 
 State to_state(const System& sys, double t, N_Vector y) {
   const double* Y = N_VGetArrayPointer(y);
-  State s;
-  s.t = t;
-  s.q = Eigen::Map<const VectorXd>(Y, sys.nq());
-  s.u = Eigen::Map<const VectorXd>(Y + sys.nq(), sys.nv());
+  State s{t, Eigen::Map<const VectorXd>(Y, sys.nq()), Eigen::Map<const VectorXd>(Y + sys.nq(), sys.nv())};
   normalize_quaternions(sys, s.q);
   apply_prescribed(sys, t, s.q, s.u);
   return s;

@@ -29,9 +29,7 @@ VectorXd perturb(const System& sys, const VectorXd& q, int dof, double eps) {
       if (qq >= 0) {
         // q (x) (cos(eps/2), sin(eps/2) e_rot): a rotation by eps about M's axis
         const Eigen::Quaterniond a(p(qq), p(qq + 1), p(qq + 2), p(qq + 3));
-        Vec3 e = Vec3::Zero();
-        e(rot) = 1;
-        const Eigen::Quaterniond b(Eigen::AngleAxisd(eps, e));
+        const Eigen::Quaterniond b(Eigen::AngleAxisd(eps, Vec3::Unit(rot)));
         const Eigen::Quaterniond c = a * b;
         p(qq) = c.w(); p(qq + 1) = c.x(); p(qq + 2) = c.y(); p(qq + 3) = c.z();
       }

@@ -53,12 +53,7 @@ void normalize_quaternions(const System& sys, VectorXd& q) {
 }
 
 State initial_state(const System& sys, double t0) {
-  // build_system stored the initial values in the joints/bodies' specs; they
-  // are kept in System::initial (set by build_system).
-  State x;
-  x.t = t0;
-  x.q = sys.initial_q;
-  x.u = sys.initial_u;
+  State x{t0, sys.initial_q, sys.initial_u};
   apply_prescribed(sys, t0, x.q, x.u);
   return x;
 }

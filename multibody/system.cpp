@@ -68,10 +68,9 @@ void load_geometric_stiffness(const modes::ModalData& d, BodyModel& b) {
   }
 }
 
-// Keeps the first nm modes of the body's data: data as read_modal_file
-// validates them (modes/modal_validate.cpp: shapes of NM modes, finite,
-// symmetric, exactly one inboard interface, geometric stiffness cases that
-// name interfaces of the file), or rigid (NM = 0, rigid_body_data).
+// Keeps the first nm modes of the body's data: as read_modal_file validates them
+// (modes/modal_validate.cpp: shapes, finite, symmetric, one inboard interface,
+// geometric stiffness cases naming interfaces of the file) or rigid (NM = 0).
 BodyModel make_body(const BodySpec& s, const std::string& units) {
   // build_system names the body (InputError::about); this names the file.
   const std::string where = s.source.empty() ? std::string("its data") : s.source;

@@ -48,6 +48,10 @@ Sampler::Sampler(const System& sys, const OutputSpec& spec) : sys_(sys), ws_(sys
     Item it;
     it.kind = s.kind;
     it.euler = s.euler;
+    if (!s.body.empty()) {
+      it.index = sys.body_index(s.body);
+      if (it.index < 0) throw InputError(msg("output: body '", s.body, "' is not a body of the system"));
+    }
     switch (s.kind) {
       case SignalSpec::Kind::Joint: {
         it.index = sys.joint_index(s.joint);
@@ -70,15 +74,11 @@ Sampler::Sampler(const System& sys, const OutputSpec& spec) : sys_(sys), ws_(sys
         break;
       }
       case SignalSpec::Kind::Body:
-        it.index = sys.body_index(s.body);
-        if (it.index < 0) throw InputError(msg("output: body '", s.body, "' is not a body of the system"));
         add(s.body + ".position", xyz(), "length, W");
         add(s.body + ".quaternion", kQuaternionColumns, "R_WB");
         add(s.body + ".euler" + s.euler, {"a1", "a2", "a3"}, "deg, sequence " + s.euler);
         break;
       case SignalSpec::Kind::Node: {
-        it.index = sys.body_index(s.body);
-        if (it.index < 0) throw InputError(msg("output: body '", s.body, "' is not a body of the system"));
         it.iface = sys.bodies[it.index].interface_index(s.interface);
         if (it.iface < 0) throw InputError(msg("output: body '", s.body, "' has no interface '", s.interface, "'"));
         const std::string n = s.body + "." + s.interface;
@@ -90,8 +90,6 @@ Sampler::Sampler(const System& sys, const OutputSpec& spec) : sys_(sys), ws_(sys
         break;
       }
       case SignalSpec::Kind::Modal: {
-        it.index = sys.body_index(s.body);
-        if (it.index < 0) throw InputError(msg("output: body '", s.body, "' is not a body of the system"));
         std::vector<std::string> c;
         for (int k = 0; k < sys.bodies[it.index].nm; ++k) c.push_back(msg("eta_", k + 1));
         add(s.body + ".eta", c, "modal coordinate");

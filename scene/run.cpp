@@ -246,9 +246,8 @@ nlohmann::json linearization_json(const System& sys, const Linearization& lin) {
     j["unstable_modes"].push_back({{"mode", i + 1}, {"omega2", lin.omega2(i)}, {"growth_rate", std::sqrt(-lin.omega2(i))}});
   j["influence"] = nlohmann::json::object();
   for (size_t c = 0; c < lin.input_names.size(); ++c) {
-    std::vector<double> col(lin.influence.rows());
-    for (int r = 0; r < lin.influence.rows(); ++r) col[r] = lin.influence(r, static_cast<int>(c));
-    j["influence"][lin.input_names[c]] = col;
+    const VectorXd col = lin.influence.col(static_cast<int>(c));
+    j["influence"][lin.input_names[c]] = std::vector<double>(col.data(), col.data() + col.size());
   }
   j["mass_matrix_condition"] = lin.mass_condition;
   j["dof_names"] = lin.dof_names;

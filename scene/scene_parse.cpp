@@ -267,14 +267,14 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
   // initial values; rotations in degrees
   const int nv = nt + nr;
   auto scale_of = [&](int k) { return k < nt ? 1.0 : kDeg; };
-  if (n["q0"]) {
-    j.q0 = rd.vector(n["q0"], msg(w, ": q0 (", nt, " translations then ", nr, " angles in degrees)"), nv);
-    for (int k = 0; k < nv; ++k) j.q0(k) *= scale_of(k);
-  }
-  if (n["u0"]) {
-    j.u0 = rd.vector(n["u0"], msg(w, ": u0 (", nt, " velocities then ", nr, " rates in deg/s)"), nv);
-    for (int k = 0; k < nv; ++k) j.u0(k) *= scale_of(k);
-  }
+  auto in_radians = [&](VectorXd v) {
+    for (int k = 0; k < nv; ++k) v(k) *= scale_of(k);
+    return v;
+  };
+  if (n["q0"])
+    j.q0 = in_radians(rd.vector(n["q0"], msg(w, ": q0 (", nt, " translations then ", nr, " angles in degrees)"), nv));
+  if (n["u0"])
+    j.u0 = in_radians(rd.vector(n["u0"], msg(w, ": u0 (", nt, " velocities then ", nr, " rates in deg/s)"), nv));
   if (j.type == JointType::Spherical || j.type == JointType::Free) {
     Eigen::Vector4d quat(1, 0, 0, 0);
     if (n["orientation0"] && n["quaternion0"]) rd.fail(n, w + ": give either 'orientation0' or 'quaternion0', not both");
