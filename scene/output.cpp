@@ -39,8 +39,7 @@ Eigen::Vector4d quaternion_of(const Mat3& R) {
 
 }  // namespace
 
-Sampler::Sampler(const System& sys, const OutputSpec& spec, const std::string& units) : sys_(sys), ws_(sys) {
-  (void)units;
+Sampler::Sampler(const System& sys, const OutputSpec& spec) : sys_(sys), ws_(sys) {
   auto add = [&](const std::string& name, std::vector<std::string> cols, const std::string& unit) {
     history_.signals.push_back({name, std::move(cols), unit});
     history_.values.emplace_back();
@@ -49,6 +48,10 @@ Sampler::Sampler(const System& sys, const OutputSpec& spec, const std::string& u
     Item it;
     it.kind = s.kind;
     it.euler = s.euler;
+    if (!s.body.empty()) {
+      it.index = sys.body_index(s.body);
+      if (it.index < 0) throw InputError(msg("output: body '", s.body, "' is not a body of the system"));
+    }
     switch (s.kind) {
       case SignalSpec::Kind::Joint: {
         it.index = sys.joint_index(s.joint);
@@ -71,15 +74,11 @@ Sampler::Sampler(const System& sys, const OutputSpec& spec, const std::string& u
         break;
       }
       case SignalSpec::Kind::Body:
-        it.index = sys.body_index(s.body);
-        if (it.index < 0) throw InputError(msg("output: body '", s.body, "' is not a body of the system"));
         add(s.body + ".position", xyz(), "length, W");
         add(s.body + ".quaternion", kQuaternionColumns, "R_WB");
         add(s.body + ".euler" + s.euler, {"a1", "a2", "a3"}, "deg, sequence " + s.euler);
         break;
       case SignalSpec::Kind::Node: {
-        it.index = sys.body_index(s.body);
-        if (it.index < 0) throw InputError(msg("output: body '", s.body, "' is not a body of the system"));
         it.iface = sys.bodies[it.index].interface_index(s.interface);
         if (it.iface < 0) throw InputError(msg("output: body '", s.body, "' has no interface '", s.interface, "'"));
         const std::string n = s.body + "." + s.interface;
@@ -91,8 +90,6 @@ Sampler::Sampler(const System& sys, const OutputSpec& spec, const std::string& u
         break;
       }
       case SignalSpec::Kind::Modal: {
-        it.index = sys.body_index(s.body);
-        if (it.index < 0) throw InputError(msg("output: body '", s.body, "' is not a body of the system"));
         std::vector<std::string> c;
         for (int k = 0; k < sys.bodies[it.index].nm; ++k) c.push_back(msg("eta_", k + 1));
         add(s.body + ".eta", c, "modal coordinate");
@@ -175,7 +172,6 @@ std::vector<double> sample_times(double t0, double t_end, double dt) {
 void write_history_hdf5(const std::string& path, const TimeHistory& h, const std::string& units, bool complete,
                         const std::string& stop_reason, const std::map<std::string, std::string>& attributes) {
   namespace h5 = modes::h5;
-  h5::silence_errors();
   core::write_atomically(path, "output", [&](const std::string& tmp) {
     try {
       h5::Group f = h5::create_file(tmp);
@@ -230,7 +226,6 @@ void write_history_csv(const std::string& path, const TimeHistory& h, bool compl
 
 HistoryFileInfo read_history_info(const std::string& path) {
   namespace h5 = modes::h5;
-  h5::silence_errors();
   h5::Group f = h5::open_file(path);
   HistoryFileInfo info;
   info.complete = f.read_long_attribute("complete") != 0;
@@ -249,7 +244,6 @@ HistoryFileInfo read_history_info(const std::string& path) {
 
 std::vector<double> read_history_signal(const std::string& path, const std::string& signal) {
   namespace h5 = modes::h5;
-  h5::silence_errors();
   h5::Group f = h5::open_file(path);
   h5::Shape shape;
   if (signal == "time") return f.read_doubles_any("time", shape);

@@ -57,7 +57,7 @@ RunReport run_scene(const System& sys, const Scene& sc, const ProgressCallback& 
   conservation_conditions(sys, rep.energy, rep.linear_momentum, rep.angular_momentum);
   const State x0 = initial_state(sys, 0.0);
   const double dt = sc.output.interval > 0 ? sc.output.interval : sc.t_end / 1000;
-  Sampler sampler(sys, sc.output, sc.units);
+  Sampler sampler(sys, sc.output);
   Workspace ws(sys);
   const std::vector<double> times = sample_times(x0.t, sc.t_end, dt);
   ValidityMonitor monitor(sys, sc.integrator, static_cast<int>(times.size()) + 2);
@@ -173,19 +173,13 @@ std::string summary_text(const Scene& sc, const RunReport& r) {
   return os.str();
 }
 
-nlohmann::json integrator_stats_json(const IntegratorStats& s) {
-  return {{"steps", s.steps},
-          {"rejected_steps", s.rejected_steps},
-          {"rhs_evaluations", s.rhs_evaluations},
-          {"jacobian_evaluations", s.jacobian_evaluations},
-          {"jacobian_rhs_evaluations", s.jacobian_rhs_evaluations},
-          {"nonlinear_iterations", s.nonlinear_iterations},
-          {"nonlinear_failures", s.nonlinear_failures},
-          {"mean_step", s.mean_step},
-          {"last_step", s.last_step},
-          {"stiff", s.stiff},
-          {"note", s.note}};
-}
+// The JSON fields are the members' names (omega_max and a warning's mode stay out).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(IntegratorStats, steps, rejected_steps, rhs_evaluations, jacobian_evaluations,
+                                   jacobian_rhs_evaluations, nonlinear_iterations, nonlinear_failures, mean_step,
+                                   last_step, stiff, note)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ValidityWarning, body, interface, t, value, limit, text, invalidates)
+
+nlohmann::json integrator_stats_json(const IntegratorStats& s) { return s; }
 
 nlohmann::json summary_json(const Scene& sc, const RunReport& r) {
   const IntegratorStats& s = r.result.stats;
@@ -209,15 +203,10 @@ nlohmann::json summary_json(const Scene& sc, const RunReport& r) {
   j["angular_momentum_drift"] = drift(r.angular_momentum);
   j["valid"] = r.validity.valid();
   j["warnings"] = nlohmann::json::array();
-  for (const auto& w : r.validity.warnings)
-    j["warnings"].push_back({{"kind", validity_kind_name(w.kind)},
-                             {"body", w.body},
-                             {"interface", w.interface},
-                             {"t", w.t},
-                             {"value", w.value},
-                             {"limit", w.limit},
-                             {"text", w.text},
-                             {"invalidates", w.invalidates}});
+  for (const auto& w : r.validity.warnings) {
+    j["warnings"].push_back(w);
+    j["warnings"].back()["kind"] = validity_kind_name(w.kind);
+  }
   j["validity"] = {{"max_deflection_ratio", r.validity.max_deflection_ratio},
                    {"max_deflection_body", r.validity.max_deflection_body},
                    {"max_deflection_time", r.validity.max_deflection_time},
@@ -257,9 +246,8 @@ nlohmann::json linearization_json(const System& sys, const Linearization& lin) {
     j["unstable_modes"].push_back({{"mode", i + 1}, {"omega2", lin.omega2(i)}, {"growth_rate", std::sqrt(-lin.omega2(i))}});
   j["influence"] = nlohmann::json::object();
   for (size_t c = 0; c < lin.input_names.size(); ++c) {
-    std::vector<double> col(lin.influence.rows());
-    for (int r = 0; r < lin.influence.rows(); ++r) col[r] = lin.influence(r, static_cast<int>(c));
-    j["influence"][lin.input_names[c]] = col;
+    const VectorXd col = lin.influence.col(static_cast<int>(c));
+    j["influence"][lin.input_names[c]] = std::vector<double>(col.data(), col.data() + col.size());
   }
   j["mass_matrix_condition"] = lin.mass_condition;
   j["dof_names"] = lin.dof_names;

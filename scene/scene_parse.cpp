@@ -89,11 +89,7 @@ TimeProfile parse_profile(const Reader& rd, const YAML::Node& n, const std::stri
       p.shape == ProfileShape::Versine || p.shape == ProfileShape::SpinUp)
     rd.required(n, "duration", w);
   if (p.shape == ProfileShape::Sine) rd.required(n, "frequency_hz", w);
-  try {
-    validate_profile(p, w);
-  } catch (const InputError& e) {
-    rd.fail(n, e.what());
-  }
+  rd.check(n, [&] { validate_profile(p, w); });
   return p;
 }
 
@@ -196,15 +192,11 @@ struct PrescribedDof {
 PrescribedDof parse_prescribed_dof(const Reader& rd, const YAML::Node& n, const std::string& what, double scale) {
   rd.only(n, what, {"coordinate", "rate"});
   if (n["coordinate"] && n["rate"]) rd.fail(n, what + ": give either 'coordinate' or 'rate', not both");
+  if (!n["coordinate"] && !n["rate"]) rd.fail(n, what + ": missing field 'coordinate' or 'rate'");
   PrescribedDof d;
-  if (n["coordinate"]) {
-    d.profile = parse_profile(rd, n["coordinate"], what + ": coordinate").scaled(scale);
-  } else if (n["rate"]) {
-    d.profile = parse_profile(rd, n["rate"], what + ": rate").scaled(scale);
-    d.by_rate = true;
-  } else {
-    rd.fail(n, what + ": missing field 'coordinate' or 'rate'");
-  }
+  d.by_rate = !n["coordinate"];
+  const std::string key = d.by_rate ? "rate" : "coordinate";
+  d.profile = parse_profile(rd, n[key], what + ": " + key).scaled(scale);
   return d;
 }
 
@@ -228,14 +220,11 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
     rd.fail(n["type"], msg(w, ": type: expected one of locked, revolute, euler, translation, spherical, free, found '",
                            type, "'"));
   // unknown fields first, so that a mistyped name is reported as such
-  {
-    std::string list;
-    for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
-        rd.fail(it->first, msg(w, ": unknown field '", key, "' for a ", type, " joint (expected one of: ", list, ")"));
-    }
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+      rd.fail(it->first, msg(w, ": unknown field '", key, "' for a ", type, " joint (expected one of: ",
+                             join_names(allowed), ")"));
   }
   if (type == "locked") {
     j.type = JointType::Locked;
@@ -278,14 +267,14 @@ JointSpec parse_joint(const Reader& rd, const YAML::Node& n, int index, std::str
   // initial values; rotations in degrees
   const int nv = nt + nr;
   auto scale_of = [&](int k) { return k < nt ? 1.0 : kDeg; };
-  if (n["q0"]) {
-    j.q0 = rd.vector(n["q0"], msg(w, ": q0 (", nt, " translations then ", nr, " angles in degrees)"), nv);
-    for (int k = 0; k < nv; ++k) j.q0(k) *= scale_of(k);
-  }
-  if (n["u0"]) {
-    j.u0 = rd.vector(n["u0"], msg(w, ": u0 (", nt, " velocities then ", nr, " rates in deg/s)"), nv);
-    for (int k = 0; k < nv; ++k) j.u0(k) *= scale_of(k);
-  }
+  auto in_radians = [&](VectorXd v) {
+    for (int k = 0; k < nv; ++k) v(k) *= scale_of(k);
+    return v;
+  };
+  if (n["q0"])
+    j.q0 = in_radians(rd.vector(n["q0"], msg(w, ": q0 (", nt, " translations then ", nr, " angles in degrees)"), nv));
+  if (n["u0"])
+    j.u0 = in_radians(rd.vector(n["u0"], msg(w, ": u0 (", nt, " velocities then ", nr, " rates in deg/s)"), nv));
   if (j.type == JointType::Spherical || j.type == JointType::Free) {
     Eigen::Vector4d quat(1, 0, 0, 0);
     if (n["orientation0"] && n["quaternion0"]) rd.fail(n, w + ": give either 'orientation0' or 'quaternion0', not both");
@@ -358,11 +347,7 @@ void check_tree(const Reader& rd, const YAML::Node& joints, const std::vector<Jo
     const JointSpec& j = js[k];
     const YAML::Node n = joints[k];
     const std::string w = quoted("joint", j.name);
-    auto known = [&]() {
-      std::string s;
-      for (const auto& [name, info] : bodies) s += (s.empty() ? "" : ", ") + name;
-      return s;
-    };
+    auto known = [&] { return join_names(bodies, [](const auto& body) { return body.first; }); };
     if (!bodies.count(j.child_body))
       rd.fail(n["child"], msg(w, ": child: unknown body '", j.child_body, "' (bodies: ", known(), ")"));
     if (joint_of.count(j.child_body))
@@ -626,13 +611,9 @@ Scene parse_scene_text(const std::string& text, const std::string& name) {
     const YAML::Node in = root["integrator"];
     rd.only(in, "integrator",
             {"method", "rtol", "atol", "step", "max_step", "order", "max_steps", "jacobian", "rho_inf"});
-    if (in["method"]) {
-      try {
-        sc.integrator.method = method_from_name(rd.text(in["method"], "integrator: method"));
-      } catch (const InputError& e) {
-        rd.fail(in["method"], e.what());
-      }
-    }
+    if (in["method"])
+      sc.integrator.method =
+          rd.check(in["method"], [&] { return method_from_name(rd.text(in["method"], "integrator: method")); });
     if (in["rtol"]) {
       sc.integrator.rtol = rd.positive(in["rtol"], "integrator: rtol");
       rd.check(in["rtol"], [&] {
@@ -655,11 +636,8 @@ Scene parse_scene_text(const std::string& text, const std::string& name) {
       sc.integrator.order = static_cast<int>(order);
     }
     if (in["jacobian"]) {
-      try {
-        sc.integrator.jacobian = jacobian_from_name(rd.text(in["jacobian"], "integrator: jacobian"));
-      } catch (const InputError& e) {
-        rd.fail(in["jacobian"], e.what());
-      }
+      sc.integrator.jacobian =
+          rd.check(in["jacobian"], [&] { return jacobian_from_name(rd.text(in["jacobian"], "integrator: jacobian")); });
       const Method m = sc.integrator.method;
       if (m != Method::CvodeBdf && m != Method::FixedDirk && m != Method::GeneralizedAlpha)
         rd.fail(in["jacobian"], msg("integrator: jacobian: ", method_name(m),
@@ -671,11 +649,7 @@ Scene parse_scene_text(const std::string& text, const std::string& name) {
         rd.fail(in["rho_inf"], msg("integrator: rho_inf: only generalized-alpha takes rho_inf (method is ",
                                    method_name(sc.integrator.method), ")"));
       sc.integrator.rho_inf = rd.number(in["rho_inf"], "integrator: rho_inf");
-      try {
-        generalized_alpha_parameters(sc.integrator.rho_inf);
-      } catch (const InputError& e) {
-        rd.fail(in["rho_inf"], e.what());
-      }
+      rd.check(in["rho_inf"], [&] { return generalized_alpha_parameters(sc.integrator.rho_inf); });
     }
     if (in["max_steps"])
       sc.integrator.max_steps = rd.check(in["max_steps"], [&] {

@@ -90,11 +90,9 @@ void resolve_scene(Scene& sc, const std::string& modal_dir) {
 
   for (const InterfaceUse& u : sc.interface_uses) {
     const std::vector<std::string> names = interfaces_of(*body.at(u.body));
-    if (!std::count(names.begin(), names.end(), u.interface)) {
-      std::string list;
-      for (const auto& s : names) list += (list.empty() ? "" : ", ") + s;
-      fail_at(rd, u.line0, msg(u.what, ": body '", u.body, "' has no interface '", u.interface, "' (it has: ", list, ")"));
-    }
+    if (!std::count(names.begin(), names.end(), u.interface))
+      fail_at(rd, u.line0, msg(u.what, ": body '", u.body, "' has no interface '", u.interface, "' (it has: ",
+                               join_names(names), ")"));
   }
   // "nodes": a Node signal without an interface stands for each of the body's.
   std::vector<SignalSpec> signals;
@@ -118,10 +116,13 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::s
   return sc;
 }
 
-Scene read_scene(const std::string& path, const std::string& modal_dir) {
-  const std::string text = core::read_text_file(path, "scene");
+std::string modal_folder(const std::string& path, const std::string& modal_dir) {
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(text, path, !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir);
+  return !modal_dir.empty() ? modal_dir : dir.empty() ? "." : dir;
+}
+
+Scene read_scene(const std::string& path, const std::string& modal_dir) {
+  return parse_scene(core::read_text_file(path, "scene"), path, modal_folder(path, modal_dir));
 }
 
 void check_scene_limits(const Scene& sc) {
