@@ -84,6 +84,7 @@ class ShiftInvertOp {
     stats_.seconds_solves += seconds_since(t0);
   }
   double shift() const { return sigma_; }
+  const SparseMatrix& K() const { return K_; }
 
  private:
   const SparseMatrix& K_;
@@ -102,6 +103,56 @@ constexpr int kLanczosBlock = 8;
 // Block Lanczos only where its basis is small against the DOFs (below that
 // the restarted single-vector solver is as quick and needs less memory).
 constexpr int kBlockMinDofsPerBasisVector = 4;
+// A block result whose pairs' residual (shifted_residual) exceeds this many
+// times the Lanczos tolerance is refined (refine_pairs), at most kRefinements
+// steps, then given to the restarted solver. Converged runs sit at 1e-12 to
+// 3e-9 for tolerance 1e-10; one step takes the clamped shell link with its
+// payload from 8e-7 to 2e-9, and a second gains nothing there (rounding).
+constexpr double kRefineAbove = 100;
+constexpr int kRefinements = 2;
+
+// Largest relative residual ||K x - lambda M x|| / (|lambda - sigma| ||M x||) of
+// the pairs: the shift-inverted equation's own scale, so rigid modes count too.
+double shifted_residual(const SparseMatrix& K, const SparseMatrix& M, const RawPairs& p, double sigma) {
+  double worst = 0;
+  for (int k = 0; k < p.X.cols(); ++k) {
+    const Eigen::VectorXd Mx = M * p.X.col(k);
+    const double r = (K * p.X.col(k) - p.lambda(k) * Mx).norm();
+    worst = std::max(worst, r / std::max(std::abs(p.lambda(k) - sigma) * Mx.norm(), 1e-300));
+  }
+  return worst;
+}
+
+// One Rayleigh-Ritz step over span[X, (K - sigma M)^-1 M X] (X's inverse
+// iterate M-orthogonalised against X): each pair's error along mode j shrinks
+// by at least |lambda - sigma| / |lambda_j - sigma|. Keeps the nev pairs
+// nearest above sigma, as block Lanczos picks them.
+void refine_pairs(ShiftInvertOp& op, const SparseMatrix& M, double sigma, RawPairs& p) {
+  const Eigen::Index nev = p.X.cols();
+  Eigen::MatrixXd Z;
+  op.solve_block(M * p.X, Z);
+  for (int pass = 0; pass < 2; ++pass) Z -= p.X * (p.X.transpose() * (M * Z));
+  Eigen::MatrixXd Q(p.X.rows(), 2 * nev);
+  Q << p.X, Z;
+  const Eigen::MatrixXd MQ = M * Q, KQ = op.K() * Q;
+  const Eigen::MatrixXd Mq = Q.transpose() * MQ, Kq = Q.transpose() * KQ;
+  // Scale to a unit diagonal so the small problem's Cholesky sees Z's columns
+  // (nearly in span X for converged pairs) at their own size.
+  const Eigen::VectorXd d = Mq.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(d.asDiagonal() * Kq * d.asDiagonal(),
+                                                               d.asDiagonal() * Mq * d.asDiagonal());
+  if (es.info() != Eigen::Success) return;  // the basis is dependent: X is already as good as it gets
+  std::vector<int> order;
+  for (int i = 0; i < es.eigenvalues().size(); ++i)
+    if (es.eigenvalues()(i) > sigma) order.push_back(i);
+  if (static_cast<Eigen::Index>(order.size()) < nev) return;
+  // Ascending lambda above sigma is descending theta = 1 / (lambda - sigma).
+  const Eigen::MatrixXd S = d.asDiagonal() * es.eigenvectors();
+  for (Eigen::Index c = 0; c < nev; ++c) {
+    p.X.col(c) = Q * S.col(order[c]);
+    p.lambda(c) = es.eigenvalues()(order[c]);
+  }
+}
 
 // Lowest `nev` eigenpairs at shift sigma by block Lanczos (fem/block_lanczos.hpp);
 // false when it is not used or does not converge within its basis. The count
@@ -130,6 +181,24 @@ bool block_lanczos_pairs(ShiftInvertOp& op, const SparseMatrix& M, int nev, doub
   }
   out.lambda = (sigma + res.theta.array().inverse()).matrix();  // ascending: theta descends
   out.X = std::move(res.X);
+  // The block run's residual estimates hold while its basis stays
+  // M-orthogonal; a heavy augmentation mass (M_aug far from the structure's
+  // scale) erodes that, and the run stops with pairs that are not converged
+  // (the 0.6 Hz pair of a clamped shell link with its payload: 8e-7). Check
+  // the pairs themselves and refine those runs.
+  double worst = shifted_residual(op.K(), M, out, sigma);
+  for (int step = 0; step < kRefinements && worst > kRefineAbove * tol; ++step) {
+    refine_pairs(op, M, sigma, out);
+    const double before = worst;
+    worst = shifted_residual(op.K(), M, out, sigma);
+    if (req.progress)
+      req.progress(msg("block Lanczos: largest residual ", before, " above ", kRefineAbove * tol,
+                       "; one Rayleigh-Ritz refinement step: ", worst));
+  }
+  if (worst > kRefineAbove * tol) {
+    if (req.progress) req.progress(msg("block Lanczos: residual ", worst, " after refinement; restarted Lanczos instead"));
+    return false;
+  }
   return true;
 }
 

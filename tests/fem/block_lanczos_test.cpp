@@ -5,8 +5,9 @@
 // pairs like the issue-13 tube's. Checked: the lowest pairs, each double one
 // twice, M-orthonormal Ritz vectors with small residuals, for blocks of 2
 // and 8 (a block of b holds an eigenspace of multiplicity up to b); a mass matrix with massless DOFs; a basis too
-// small reported as not converged; and solve_eigen's count path, which now
-// runs block Lanczos.
+// small reported as not converged; solve_eigen's count path, which now
+// runs block Lanczos; and its check and refinement of the pairs where a heavy
+// point mass leaves the block run short of convergence.
 #include "fem/block_lanczos.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -173,6 +175,39 @@ TEST(BlockLanczos, SolveEigenCountPathFindsTheGridsPairs) {
   }
   const Eigen::MatrixXd G = sol.modes.transpose() * g.M * sol.modes;
   EXPECT_LT((G - Eigen::MatrixXd::Identity(20, 20)).cwiseAbs().maxCoeff(), kOrthonormalTol);
+}
+
+// A heavy point mass (a payload on a structure: M far from one scale) erodes
+// the block basis's M-orthogonality, and the run may stop with pairs that are
+// not converged; solve_eigen checks every pair and refines. Reference: a
+// dense generalised eigen solver (a second algorithm) on the same matrices.
+TEST(BlockLanczos, SolveEigenPairsAreConvergedWithAHeavyPointMass) {
+  Grid g(40);
+  const int heavy = 20 * 40 + 20;
+  g.M.coeffRef(heavy, heavy) = 1e6 * g.mass;  // the block run alone stops at 6e-7
+  constexpr int nev = 20;
+  const BlockLanczosResult raw = run(g.K, g.M, 0.0, nev, 8);
+  double raw_worst = 0;
+  for (int k = 0; k < nev; ++k) {
+    const Eigen::VectorXd x = raw.X.col(k), Kx = g.K * x;
+    raw_worst = std::max(raw_worst, (Kx - (1.0 / raw.theta(k)) * (g.M * x)).norm() / Kx.norm());
+  }
+  std::printf("  block run alone: largest residual %.2e\n", raw_worst);
+  EigenRequest req;
+  req.num_modes = nev;
+  const EigenSolution sol = solve_eigen(g.K, g.M, req);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense{Eigen::MatrixXd(g.K), Eigen::MatrixXd(g.M)};
+  // The dense solver's eigenvalues are good to about eps times the largest
+  // (backward stable), which at the heavy mass's 6.7e-7 is 1e-9 relative: the
+  // floor. The residuals certify solve_eigen's pairs on their own.
+  const double dense_floor = 100 * std::numeric_limits<double>::epsilon() * dense.eigenvalues().maxCoeff();
+  ASSERT_EQ(sol.omega2.size(), nev);
+  for (int k = 0; k < nev; ++k) {
+    EXPECT_NEAR(sol.omega2(k), dense.eigenvalues()(k), kLambdaTol * dense.eigenvalues()(k) + dense_floor)
+        << "mode " << k;
+    EXPECT_LT(sol.residual(k), kResidualTol) << "mode " << k;
+  }
+  std::printf("  solve_eigen: largest residual %.2e\n", sol.residual.maxCoeff());
 }
 
 }  // namespace

@@ -86,7 +86,9 @@ TEST(StiffCantileverModes, ImplicitCostDoesNotGrowWithTheHighestFrequency) {
     }
     std::printf("cvode-bdf rtol %.0e, max order %d: NM = 5: %ld steps (omega_max %.0f); NM = 20: %ld steps (omega_max %.0f)\n",
                 rtol, order ? order : 5, r5.res.stats.steps, r5.omega_max, r20.res.stats.steps, r20.omega_max);
-    if (order == 2) EXPECT_LT(static_cast<double>(r20.res.stats.steps), 2.0 * r5.res.stats.steps);
+    if (order == 2) {
+      EXPECT_LT(static_cast<double>(r20.res.stats.steps), 2.0 * r5.res.stats.steps);
+    }
   }
 }
 

@@ -80,10 +80,15 @@ TEST(StiffMassRatio, EnergyAndDiagnosticAcrossRatios) {
                 "conditioning warning %d\n", ratio, r.energy.value, r.validity.max_mass_condition, cond,
                 r.validity.condition_limit, r.result.stats.steps, r.validity.has(mb::ValidityKind::Conditioning));
     EXPECT_LT(r.energy.value, kEnergyFactor * (drift_1 + cond * DBL_EPSILON)) << "ratio " << ratio;
-    if (ratio >= 1e4) EXPECT_TRUE(r.validity.has(mb::ValidityKind::Conditioning)) << "ratio " << ratio;
-    if (ratio == 1) EXPECT_FALSE(r.validity.has(mb::ValidityKind::Conditioning));
+    if (ratio >= 1e4) {
+      EXPECT_TRUE(r.validity.has(mb::ValidityKind::Conditioning)) << "ratio " << ratio;
+    }
+    if (ratio == 1) {
+      EXPECT_FALSE(r.validity.has(mb::ValidityKind::Conditioning));
+    }
     // the warning states the figure, the limit and what it means
-    if (const auto* w = r.validity.first(mb::ValidityKind::Conditioning))
+    if (const auto* w = r.validity.first(mb::ValidityKind::Conditioning)) {
       EXPECT_THAT(w->text, ::testing::HasSubstr("condition number"));
+    }
   }
 }

@@ -8,16 +8,13 @@
 # augmentation at W (inertia relief; the shapes by
 # G_e (F - M_aug Phi Phi^T F), modes/residual_flexibility.hpp).
 #
-# Left out: the clamped residual-flexibility set with the payload
-# augmentation. Its kept modes carry all but 2e-6 to 8e-5 (M_aug-norm) of the
+# The clamped residual-flexibility set with the payload augmentation is the
+# hardest case: its kept modes carry all but 2e-6 to 8e-5 (M_aug-norm) of the
 # interface flexibility, so its Ritz shapes hold the kept modes' error
-# magnified, and the CHOLMOD backend's block Lanczos (fem/block_lanczos.hpp)
-# leaves that error large there: residuals ||K x - w^2 M x|| / ||K x|| up to
-# 8e-7 (the 0.6 Hz pair; SLEPc 6e-11), 4.5e-8 of those modes outside the
-# span of SLEPc's. The set then agrees to 3.7e-9 in frequency and 1.8e-6 in
-# geometric stiffness (CHOLMOD's restarted Lanczos instead: 8e-11 and 2e-10;
-# MUMPS on 1 against 2 ranks: 4e-11 and 2e-10); the normal modes alone of
-# that set agree to 2.7e-8 only in geometric stiffness.
+# magnified. It agrees at the issue's tolerances only since solve_eigen checks
+# the block Lanczos pairs and refines them (fem/eigensolver.cpp): the block
+# run alone stopped with the 0.6 Hz pair at residuals 8e-7, and the set then
+# differed by 1.6e-6 in frequency and 3e-5 in geometric stiffness.
 include: ../../../../meshes/srms/srms_common.yaml
 body: lower_arm
 units: *units
@@ -40,3 +37,4 @@ mode_sets:
      augmentation: {W: *payload}, cutoff_hz: 150}
   - {name: residual-fixed, boundary: {E: fixed}, residual_flexibility: [W], modes: 10}
   - {name: residual-free-augmented, residual_flexibility: [W], augmentation: {W: *payload}, modes: 10}
+  - {name: residual-fixed-augmented, boundary: {E: fixed}, residual_flexibility: [W], augmentation: {W: *payload}, modes: 10}
