@@ -6,7 +6,7 @@
 # every path of the serial code: fixed-interface and free (the constraint
 # modes span the six rigid motions, dropped), orthogonalised and raw, and the
 # residual flexibility clamped and free (inertia relief, modal damping of the
-# reduced model), the free one also with the payload augmentation at W: its
+# reduced model), both also with the payload augmentation at W: the free set's
 # kept modes carry all but 4e-4 of the transverse interface flexibility, so
 # the shapes hold the kept modes' error magnified unless computed as
 # G_e (F - M_aug Phi Phi^T F) (modes/residual_flexibility.hpp).
@@ -32,3 +32,5 @@ mode_sets:
   - {name: residual-free, residual_flexibility: [W], modes: 8, damping: 0.01}
   - {name: residual-free-augmented, residual_flexibility: [W], augmentation: {W: *payload}, modes: 8,
      damping: 0.01}
+  - {name: residual-augmented, boundary: {E: fixed}, residual_flexibility: [W], augmentation: {W: *payload},
+     cutoff_hz: 300}
