@@ -8,6 +8,8 @@
 // sides per solve, so the factor is read once per block); Spectra's
 // SymGEigsShiftSolver (ShiftInvert mode) for small models, for the probe that
 // places the shift, and as the fallback when the block basis fills unconverged.
+// The block pairs' residuals are checked; where a heavy mass left them short of
+// convergence they are refined by Rayleigh-Ritz steps (or handed to Spectra).
 // All modes below a cutoff: first the Sturm count of K - lambda_cut M (the
 // number of eigenvalues below the cutoff, fem/sturm_count.hpp), then one
 // Lanczos run that stops when exactly that many pairs have converged
