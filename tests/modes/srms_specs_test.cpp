@@ -270,6 +270,16 @@ TEST_F(SrmsBadInput, MissingIncludeAndUnknownAliasNameTheFile) {
   EXPECT_THAT(e, HasSubstr("not valid YAML"));
 }
 
+// Definitions in both the included file and the spec: one key twice in the
+// text the loader reads, refused with both places named.
+TEST_F(SrmsBadInput, DefinitionsInTheSpecAndItsIncludeAreRefused) {
+  write("common.yaml", "definitions: {x: &x 1.0}\n");
+  const std::string e = error_of(write("c.yaml", spec("include: common.yaml\ndefinitions: {y: 2.0}\n", "")));
+  EXPECT_THAT(e, HasSubstr("c.yaml:"));
+  EXPECT_THAT(e, HasSubstr("duplicate key 'definitions' (first given at "));
+  EXPECT_THAT(e, HasSubstr("common.yaml:1"));
+}
+
 TEST_F(SrmsBadInput, RigidOfMissingSpecUnknownSetAndCycle) {
   EXPECT_THAT(error_of(write("a.yaml", spec("", ", augmentation: {W: {rigid_of: [missing.yaml]}}"))),
               HasSubstr("component spec '"));

@@ -5,6 +5,8 @@
 // example's relative paths ("../../") made absolute. Written to `to`.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -37,4 +39,16 @@ inline std::filesystem::path example_study(const std::string& example, const std
 inline int run_command(const std::string& cmd) {
   std::cerr << "+ " << cmd << std::endl;
   return std::system(cmd.c_str());
+}
+
+// Runs mbsweep on `study` with the modal files in `modes`, its report into
+// `out`; the report's JSON (`json_name`), null when mbsweep failed or wrote none.
+inline nlohmann::json run_study(const std::filesystem::path& study, const std::string& modes,
+                                const std::filesystem::path& out, const std::string& json_name) {
+  const int status = run_command(std::string(MBSWEEP_EXE) + " " + study.string() + " -m " + modes + " -o " +
+                                 out.string() + " --no-plot -q > /dev/null");
+  EXPECT_EQ(status, 0) << "mbsweep " << study;
+  std::ifstream f(out / json_name);
+  if (status != 0 || !f) return nullptr;
+  return nlohmann::json::parse(f);
 }

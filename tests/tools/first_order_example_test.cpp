@@ -43,11 +43,8 @@ TEST(FirstOrderExample, Example2TermsEnergyAndNoise) {
   // The example's study file at a 20 Hz cut, sampled every 2 ms.
   const fs::path study_path = example_study("first_order/first-order.yaml", dir / "first-order.yaml",
                                             {{R"(\ncut_hz: 100\n)", "\ncut_hz: 20\ninterval: 0.002\n"}});
-  ASSERT_EQ(run_command(std::string(MBSWEEP_EXE) + " " + study_path.string() + " -m " + modes + " -o " +
-                        (dir / "report").string() + " --no-plot -q > /dev/null"),
-            0);
-  std::ifstream f(dir / "report" / "first-order.json");
-  const nlohmann::json report = nlohmann::json::parse(f);
+  const nlohmann::json report = run_study(study_path, modes, dir / "report", "first-order.json");
+  ASSERT_FALSE(report.is_null());
   std::map<std::pair<std::string, std::string>, nlohmann::json> runs;
   for (const auto& r : report["runs"]) runs[{r["case"].get<std::string>(), r["model"].get<std::string>()}] = r;
   ASSERT_EQ(runs.size(), 6u);

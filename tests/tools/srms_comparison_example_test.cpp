@@ -51,11 +51,7 @@ class SrmsLocked : public ::testing::Test {
       // The example's study file, its cuts reduced.
       const fs::path study_path = example_study("srms_comparison/comparison-beam.yaml", dir_ / "comparison.yaml",
                                                 {{R"(cut_hz: \[100, 300, 1000\])", "cut_hz: [100, 1000]"}});
-      EXPECT_EQ(run_command(std::string(MBSWEEP_EXE) + " " + study_path.string() + " -m " + modes + " -o " +
-                            (dir_ / "report").string() + " --no-plot -q > /dev/null"),
-                0);
-      std::ifstream f(dir_ / "report" / "comparison.json");
-      report_ = nlohmann::json::parse(f);
+      report_ = run_study(study_path, modes, dir_ / "report", "comparison.json");
     }
     return report_;
   }
